@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(raycast VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RAYCAST_BUILD_TESTS "Build the test suite" ON)
+option(RAYCAST_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Flags as INTERFACE targets (pbrt's habit): warnings for our own code; the instruction set is
+# fixed at x86-64-v3 (AVX2, FMA) so a binary built here runs on any such machine.
+add_library(raycast_warnings INTERFACE)
+target_compile_options(raycast_warnings INTERFACE -Wall -Wextra)
+add_library(raycast_isa INTERFACE)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
+endif()
+
+add_library(raycast
+  src/core/error.cpp
+  src/scene/lexer.cpp
+  src/scene/parser.cpp
+  src/scene/suggest.cpp
+  src/scene/block_reader.cpp
+  src/scene/build.cpp
+  src/scene/load_scene.cpp
+  src/geometry/plane.cpp
+  src/geometry/sphere.cpp
+  src/geometry/cylinder.cpp
+  src/geometry/triangle.cpp
+  src/geometry/quadric.cpp
+  src/accel/bvh_build.cpp
+  src/accel/scene_accel.cpp
+  src/render/camera.cpp
+  src/render/sampler.cpp
+  src/render/shading.cpp
+  src/render/renderer.cpp
+  src/render/progress.cpp
+  src/image/srgb.cpp
+  src/image/write_image.cpp
+  src/image/write_png.cpp
+  src/image/write_tga.cpp
+  src/image/write_ppm.cpp
+  src/image/write_pfm.cpp
+  src/image/read_image.cpp
+)
+add_library(raycast::raycast ALIAS raycast)
+target_include_directories(raycast PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:include/raycast>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(raycast
+  PUBLIC fmt::fmt
+  PRIVATE TBB::tbb PNG::PNG raycast_warnings raycast_isa)
+target_compile_features(raycast PUBLIC cxx_std_20)
+
+add_executable(raycast_cli
+  src/app/main.cpp
+  src/app/render_command.cpp
+)
+set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
+target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 raycast_warnings raycast_isa)
+
+if(RAYCAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RAYCAST_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

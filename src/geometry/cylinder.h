@@ -1,0 +1,24 @@
+// Finite circular cylinder between two points, with optional disc caps.
+#pragma once
+
+#include "core/aabb.h"
+#include "core/ray.h"
+#include "geometry/shape.h"
+
+namespace raycast {
+
+struct Cylinder {
+    Vec3 start;     // centre of the first cap
+    Vec3 end;       // centre of the second cap
+    double radius;  // r > 0
+    bool capped;    // disc caps at start and end
+
+    // Which piece a SurfaceHit::part names.
+    static constexpr std::uint32_t side = 0, startCap = 1, endCap = 2;
+};
+
+Aabb bounds(const Cylinder& cylinder);
+bool intersect(const Cylinder& cylinder, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
+Vec3 normalAt(const Cylinder& cylinder, const Vec3& p, const SurfaceHit& hit);
+
+}  // namespace raycast

@@ -1,0 +1,28 @@
+// Writing images to files, the format chosen by the output's extension.
+#pragma once
+
+#include <string>
+
+#include "image/image.h"
+
+namespace raycast {
+
+// How 8-bit outputs store linear values: sRGB transfer curve (default) or the values as they are.
+// Float outputs (PFM) are always linear.
+enum class Encoding { Srgb, Linear };
+
+enum class ImageFormat { Png, Tga, Ppm, Pfm };
+
+// The format for a path's extension (.png, .tga, .ppm, .pfm, case-insensitive); throws Error
+// naming the supported extensions otherwise.
+ImageFormat formatForPath(const std::string& path);
+
+// Fails early, before any rendering, when `path` cannot be written: unknown extension, missing
+// or unwritable folder. Throws Error.
+void checkWritable(const std::string& path);
+
+// Writes `image` to `path` through a temporary file in the same folder, renamed into place only
+// once complete, so a failed or interrupted write never leaves a half-written file.
+void writeImage(const Image& image, const std::string& path, Encoding encoding = Encoding::Srgb);
+
+}  // namespace raycast

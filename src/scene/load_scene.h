@@ -1,0 +1,18 @@
+// Reading a scene: text -> tokens -> AST -> validated Scene. Throws Error with the
+// file:line:column of the first problem; nothing is returned unless the whole scene is valid.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.h"
+
+namespace raycast {
+
+// Reads and validates the scene file at `path`; relative paths inside it are relative to its folder.
+Scene loadSceneFile(const std::string& path);
+
+// Validates scene text already in memory; `fileName` is used in messages, `baseDir` resolves
+// relative paths named in the scene.
+Scene loadSceneText(const std::string& text, const std::string& fileName, const std::string& baseDir = ".");
+
+}  // namespace raycast

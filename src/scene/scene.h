@@ -1,0 +1,71 @@
+// The validated scene: plain data built from the scene file's blocks (scene/build.h).
+// Nothing here reads files or knows the text format.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+#include "geometry/cylinder.h"
+#include "geometry/plane.h"
+#include "geometry/quadric.h"
+#include "geometry/shape.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle.h"
+
+namespace raycast {
+
+struct ImageSettings {
+    int    width      = 640;  // W, pixels
+    int    height     = 480;  // H, pixels
+    Colour background = {};   // colour of rays that hit nothing
+    int    samples    = 1;    // samples per pixel
+    int    maxDepth   = 5;    // reflection rays are traced while depth < maxDepth
+};
+
+struct CameraSettings {
+    Vec3   position = {0, 0, 0};   // o
+    Vec3   lookAt   = {0, 0, -1};  // l = normalize(lookAt - position)
+    Vec3   up       = {0, 1, 0};   // approximate up u
+    double fovY     = 60;          // full vertical field of view in degrees (2 theta)
+};
+
+struct Light {
+    enum class Kind { Point, Directional };
+    Kind   kind      = Kind::Point;
+    Vec3   position  = {};         // point lights
+    Vec3   direction = {0, -1, 0}; // directional lights: unit direction the light travels
+    Colour intensity = {1, 1, 1};  // I, no falloff
+};
+
+struct Material {
+    int    id         = -1;               // the scene file's Id (-1: the default material)
+    Colour diffuse    = {0.8, 0.8, 0.8};
+    Colour ambient    = {0, 0, 0};
+    Colour specular   = {0, 0, 0};
+    double shininess  = 32;
+    double reflection = 0;                // 0..1
+};
+
+struct Object {
+    ShapeRef      shape;
+    std::uint32_t material;  // index into Scene::materials (0 is the default material)
+};
+
+struct Scene {
+    std::string           file;       // scene file path, for messages
+    ImageSettings         image;
+    CameraSettings        camera;
+    std::vector<Light>    lights;
+    std::vector<Material> materials = {Material{}};  // [0] is the default material
+    std::vector<Object>   objects;                    // object id = index here (--aov id)
+
+    std::vector<Plane>    planes;
+    std::vector<Sphere>   spheres;
+    std::vector<Cylinder> cylinders;
+    std::vector<Triangle> triangles;
+    std::vector<Quadric>  quadrics;
+};
+
+}  // namespace raycast
