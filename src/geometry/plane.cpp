@@ -1,1 +1,26 @@
-// placeholder: being written
+// Ray-plane intersection as in the notes: substituting x(t) = o + t v into n . x + d = 0 gives
+// t = -(n . o + d) / (n . v).
+#include "geometry/plane.h"
+
+namespace raycast {
+
+Aabb bounds(const Plane&) {
+    constexpr double inf = Aabb::inf;
+    return {{-inf, -inf, -inf}, {inf, inf, inf}};
+}
+
+bool intersect(const Plane& plane, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
+    double denominator = dot(plane.normal, ray.dir);
+    if (denominator == 0) return false;  // parallel: no crossing (or the ray lies in the plane)
+    double t = -(dot(plane.normal, ray.origin) + plane.distance) / denominator;
+    if (!(t > tMin && t < tMax)) return false;
+    hit.t = t;
+    hit.part = 0;
+    return true;
+}
+
+// n is stored unit length (normalised together with d when the scene is built), and it is the
+// gradient of n . x + d, so it is already the outward normal.
+Vec3 normalAt(const Plane& plane, const Vec3&, const SurfaceHit&) { return plane.normal; }
+
+}  // namespace raycast

@@ -12,7 +12,7 @@ struct Quadric {
     // Ax^2 + 2Bxy + 2Cxz + 2Dx + Ey^2 + 2Fyz + 2Gy + Hz^2 + 2Iz + J = 0
     double a, b, c, d, e, f, g, h, i, j;
     bool clipped = false;  // when true only the part inside `box` exists
-    Aabb box;
+    Aabb box{};            // the clip box (empty unless clipped)
 };
 
 Aabb bounds(const Quadric& quadric);  // the box when clipped, infinite otherwise

@@ -1,1 +1,28 @@
-// placeholder: being written
+// Ray-sphere intersection: the notes' quadratic |o + t v - c|^2 = r^2, solved with the robust
+// discriminant and stable roots of Ray Tracing Gems ch. 7 (geometry/quadratic.h).
+#include "geometry/sphere.h"
+
+#include "geometry/quadratic.h"
+
+namespace raycast {
+
+Aabb bounds(const Sphere& sphere) {
+    Vec3 r{sphere.radius, sphere.radius, sphere.radius};
+    return {sphere.centre - r, sphere.centre + r};
+}
+
+// From inside the sphere t0 < tMin < t1, so the far root (the inside of the far side) is seen.
+bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
+    double t0, t1, t;
+    if (!solveSphereQuadratic(ray.origin - sphere.centre, ray.dir, sphere.radius, t0, t1)) return false;
+    if (!nearestRoot(t0, t1, tMin, tMax, t)) return false;
+    hit.t = t;
+    hit.part = 0;
+    return true;
+}
+
+// The normalised gradient 2 (p - c); normalising rather than dividing by r keeps it unit length
+// when p lies a rounding error off the surface.
+Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit&) { return normalize(p - sphere.centre); }
+
+}  // namespace raycast
