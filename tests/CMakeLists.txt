@@ -12,9 +12,20 @@ add_executable(raycast_tests
   triangle_test.cpp
   quadric_test.cpp
   image_test.cpp
+  bvh_test.cpp
+  camera_test.cpp
+  shading_test.cpp
+  render_test.cpp
+  cli_test.cpp
 )
 target_link_libraries(raycast_tests PRIVATE raycast GTest::gtest raycast_warnings raycast_isa)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RAYCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  RAYCAST_CLI="$<TARGET_FILE:raycast_cli>")
+add_dependencies(raycast_tests raycast_cli)
 gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
+
+# The installed library used from another CMake project (examples/render_from_cpp).
+add_test(NAME InstallExample
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)

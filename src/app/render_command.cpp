@@ -1,1 +1,100 @@
-// placeholder: being written
+#include "app/render_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "raycast.h"
+
+namespace raycast {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+Aov parseAov(const std::string& name) {
+    if (name == "normal") return Aov::Normal;
+    if (name == "depth") return Aov::Depth;
+    if (name == "id") return Aov::Id;
+    return Aov::Colour;
+}
+
+// The output may never overwrite the scene it was rendered from.
+void checkNotScene(const std::string& output, const std::string& scene) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, scene, ec))
+        throw Error(fmt::format("output '{}' is the scene file itself; choose another name with -o", output));
+}
+
+std::string defaultOutput(const std::string& scene) {
+    return std::filesystem::path(scene).filename().replace_extension(".png").string();
+}
+
+}  // namespace
+
+CLI::App* RenderCommand::addTo(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene file to a picture");
+    cmd->add_option("scene", scene, "Scene file (the block format of docs/scene-format.md)")->required();
+    cmd->add_option("-o,--output", output,
+                    "Picture to write: .png, .tga, .ppm or .pfm (default: the scene's name with .png, here)");
+    cmd->add_option("-W,--width", width, "Image width in pixels (overrides Image.Width)")->check(CLI::Range(1, 65536));
+    cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")->check(CLI::Range(1, 65536));
+    cmd->add_option("-s,--spp", samples, "Samples per pixel for antialiasing (overrides Image.Samples)")
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option("-t,--threads", threads, "Worker threads (default 0: every core)")->check(CLI::Range(0, 1024));
+    cmd->add_option("--encoding", encoding, "How 8-bit outputs store colour: srgb (default) or linear")
+        ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_option("--aov", aov,
+                    "Write a debugging channel instead of colour: normal, depth (use .pfm) or id")
+        ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
+    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
+    cmd->add_flag("-q,--quiet", quiet, "No progress bar");
+    return cmd;
+}
+
+int RenderCommand::run() const {
+    const auto start = Clock::now();
+    const std::string out = output.empty() ? defaultOutput(scene) : output;
+    checkWritable(out);  // before any work: a bad destination is reported at once
+    checkNotScene(out, scene);
+
+    Scene s = loadSceneFile(scene);
+    if (width) s.image.width = *width;
+    if (height) s.image.height = *height;
+    if (samples) s.image.samples = *samples;
+    const double loadMs = millisecondsSince(start);
+
+    const auto buildStart = Clock::now();
+    const SceneAccel accel(s);
+    const double buildMs = millisecondsSince(buildStart);
+
+    RenderOptions options;
+    options.threads = threads;
+    options.aov = parseAov(aov);
+    options.progress = !quiet && isatty(STDERR_FILENO);
+    RenderStats renderStats;
+    const Image image = render(accel, options, &renderStats);
+
+    const auto writeStart = Clock::now();
+    const bool linear = encoding == "linear" || options.aov != Aov::Colour;
+    writeImage(image, out, linear ? Encoding::Linear : Encoding::Srgb);
+    const double writeMs = millisecondsSince(writeStart);
+
+    if (stats) {
+        fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
+        fmt::print("build   {:9.2f} ms  BVH of {} nodes\n", buildMs, accel.bvh().nodes().size());
+        fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
+                   options.aov == Aov::Colour ? s.image.samples : 1);
+        fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);
+        fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
+                   renderStats.seconds > 0 ? renderStats.rays / renderStats.seconds * 1e-6 : 0.0);
+        fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
+    }
+    return 0;
+}
+
+}  // namespace raycast

@@ -1,1 +1,21 @@
-// placeholder: being written
+#include "render/camera.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace raycast {
+
+Camera::Camera(const CameraSettings& s, int width, int height)
+    : origin_(s.position), invWidth_(1.0 / width), invHeight_(1.0 / height) {
+    const Vec3 look = normalize(s.lookAt - s.position);         // l
+    const Vec3 right = normalize(cross(look, s.up));            // right = normalize(l x u)
+    const Vec3 up = cross(right, look);                         // up = right x l
+    const double theta = 0.5 * s.fovY * std::numbers::pi / 180.0;
+    const double h = 2.0 * std::tan(theta);                     // h = 2 d tan(theta), d = 1
+    const double w = h * width / height;                        // w = h W / H
+    screenCentre_ = origin_ + look;
+    horizontal_ = w * right;
+    vertical_ = h * up;
+}
+
+}  // namespace raycast

@@ -1,1 +1,95 @@
-// placeholder: being written
+#include "render/renderer.h"
+
+#include <chrono>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "render/camera.h"
+#include "render/progress.h"
+#include "render/sampler.h"
+#include "render/shading.h"
+
+namespace raycast {
+namespace {
+
+constexpr int tileSize = 16;  // 16 x 16 pixels: enough work per task, small enough to balance
+
+Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays) {
+    ++rays;
+    Hit hit;
+    if (!accel.intersect(ray, 0.0, INFINITY, hit)) return {};
+    switch (aov) {
+        case Aov::Normal: return 0.5 * (surfacePoint(accel.scene(), ray, hit).geometricNormal + Vec3{1, 1, 1});
+        case Aov::Depth: return Vec3{1, 1, 1} * hit.surface.t;
+        case Aov::Id: return objectIdColour(hit.object);
+        case Aov::Colour: break;
+    }
+    return {};
+}
+
+}  // namespace
+
+Colour objectIdColour(std::uint32_t id) {
+    // Golden-ratio hue steps keep neighbouring ids far apart in colour.
+    const double hue = std::fmod(0.1 + id * 0.6180339887498949, 1.0) * 6.0;
+    const double f = hue - std::floor(hue);
+    switch (static_cast<int>(hue)) {
+        case 0: return {1, f, 0.2};
+        case 1: return {1 - f, 1, 0.2};
+        case 2: return {0.2, 1, f};
+        case 3: return {0.2, 1 - f, 1};
+        case 4: return {f, 0.2, 1};
+        default: return {1, 0.2, 1 - f};
+    }
+}
+
+Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {
+    const Scene& scene = accel.scene();
+    const int width = scene.image.width, height = scene.image.height;
+    const int spp = options.aov == Aov::Colour ? scene.image.samples : 1;
+    const Camera camera(scene.camera, width, height);
+    const Shader shader(accel);
+    Image image(width, height);
+
+    const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
+    std::atomic<std::uint64_t> rayCount{0};
+    const auto start = std::chrono::steady_clock::now();
+    {
+        Progress progress(static_cast<std::uint64_t>(tilesX) * tilesY, options.progress);
+        const int threads = options.threads > 0 ? options.threads : tbb::task_arena::automatic;
+        tbb::task_arena arena(threads);
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
+                std::uint64_t rays = 0;
+                for (int tile = range.begin(); tile != range.end(); ++tile) {
+                    const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
+                    const int x1 = std::min(x0 + tileSize, width), y1 = std::min(y0 + tileSize, height);
+                    for (int y = y0; y < y1; ++y) {
+                        for (int x = x0; x < x1; ++x) {
+                            const std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
+                            Colour sum;
+                            for (int s = 0; s < spp; ++s) {
+                                const PixelOffset at = samplePosition(pixel, s, spp);
+                                const Ray ray = camera.rayThrough(x + at.x, y + at.y);
+                                sum += options.aov == Aov::Colour ? shader.trace(ray, 0, rays)
+                                                                  : aovValue(accel, ray, options.aov, rays);
+                            }
+                            image.set(x, y, sum / spp);
+                        }
+                    }
+                    progress.advance(1);
+                }
+                rayCount.fetch_add(rays, std::memory_order_relaxed);
+            });
+        });
+    }
+    if (stats) {
+        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats->rays = rayCount.load();
+    }
+    return image;
+}
+
+}  // namespace raycast

@@ -1,0 +1,75 @@
+// Speed of the foundation: the notes' example at 1920x1080, and the object BVH from 100 to
+// 100,000 spheres (build time and Mrays/s). Run: build/bench/raycast_bench
+// Counters: Mrays/s counts every primary, shadow and reflection ray.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "accel/scene_accel.h"
+#include "render/renderer.h"
+#include "scene/load_scene.h"
+
+namespace raycast {
+namespace {
+
+void reportRays(benchmark::State& state, std::uint64_t rays, double seconds) {
+    state.counters["Mrays/s"] = benchmark::Counter(static_cast<double>(rays) * 1e-6 / seconds);
+}
+
+void renderLoop(benchmark::State& state, const Scene& scene) {
+    const SceneAccel accel(scene);
+    std::uint64_t rays = 0;
+    double seconds = 0;
+    for (auto _ : state) {
+        RenderStats stats;
+        Image image = render(accel, {}, &stats);
+        benchmark::DoNotOptimize(image.rgb.data());
+        rays += stats.rays;
+        seconds += stats.seconds;
+    }
+    reportRays(state, rays, seconds);
+}
+
+void NotesExample1080p(benchmark::State& state) {
+    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/notes-example.scene");
+    scene.image.width = 1920;
+    scene.image.height = 1080;
+    renderLoop(state, scene);
+}
+BENCHMARK(NotesExample1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// n random spheres in a 20-unit cube, radius shrinking as n^(-1/2) so that their total
+// projected area, and so the picture's coverage, stays about the same.
+Scene sphereCloud(int n) {
+    Scene scene;
+    scene.image.width = 640;
+    scene.image.height = 480;
+    scene.camera.position = {0, 0, -40};
+    scene.camera.lookAt = {0, 0, 0};
+    scene.lights.push_back({Light::Kind::Point, {30, 40, -50}, {}, {1, 1, 1}});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(-10, 10);
+    const double radius = 3.0 / std::sqrt(n);
+    for (int i = 0; i < n; ++i) {
+        scene.spheres.push_back({{pos(rng), pos(rng), pos(rng)}, radius});
+        scene.objects.push_back({{ShapeKind::Sphere, static_cast<std::uint32_t>(i)}, 0});
+    }
+    return scene;
+}
+
+void SphereCloudRender(benchmark::State& state) { renderLoop(state, sphereCloud(static_cast<int>(state.range(0)))); }
+BENCHMARK(SphereCloudRender)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void SphereCloudBuild(benchmark::State& state) {
+    const Scene scene = sphereCloud(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        SceneAccel accel(scene);
+        benchmark::DoNotOptimize(&accel);
+    }
+}
+BENCHMARK(SphereCloudBuild)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace raycast
+
+BENCHMARK_MAIN();

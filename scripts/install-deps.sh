@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages raycast builds, tests and benchmarks with (run as root).
+# Skips apt entirely when everything is already there, so repeated runs are quick.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libfmt-dev libtbb-dev libpng-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

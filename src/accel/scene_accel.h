@@ -1,0 +1,38 @@
+// Ray queries against a whole scene: a BVH over the objects with finite bounds, plus a short
+// list of unbounded ones (planes, unclipped quadrics) tested for every ray.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+struct Hit {
+    SurfaceHit surface;              // t, part, barycentrics
+    std::uint32_t object = ~0u;      // index into Scene::objects
+};
+
+class SceneAccel {
+public:
+    // Keeps a reference to `scene`, which must outlive this object.
+    explicit SceneAccel(const Scene& scene);
+
+    const Scene& scene() const { return scene_; }
+    const Bvh& bvh() const { return bvh_; }
+
+    // Nearest hit with tMin < t < tMax.
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const;
+    // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
+    bool occluded(const Ray& ray, double tMin, double tMax) const;
+
+private:
+    const Scene& scene_;
+    Bvh bvh_;                           // primitive i is object bounded_[i]
+    std::vector<std::uint32_t> bounded_;
+    std::vector<std::uint32_t> unbounded_;
+};
+
+}  // namespace raycast

@@ -1,0 +1,28 @@
+// `raycast render`: scene file in, picture out.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace raycast {
+
+struct RenderCommand {
+    std::string scene;                  // scene file
+    std::string output;                 // picture to write; default: the scene's name with .png
+    std::optional<int> width, height;   // override Image.Width / Image.Height
+    std::optional<int> samples;         // override Image.Samples
+    int threads = 0;                    // 0: every core
+    std::string encoding = "srgb";      // srgb | linear
+    std::string aov = "colour";         // colour | normal | depth | id
+    bool stats = false;
+    bool quiet = false;
+
+    CLI::App* addTo(CLI::App& app);  // registers the subcommand and its options
+    int run() const;  // throws Error
+};
+
+}  // namespace raycast

@@ -1,0 +1,32 @@
+// The notes' pinhole camera (SCENE_FORMAT.md, "Coordinates and camera"):
+//   x[i,j] = o + d l + ((j + 0.5)/W - 0.5) w right + (0.5 - (i + 0.5)/H) h up,  v = normalize(x - o)
+// with right = normalize(l x u), up = right x l, h = 2 d tan(theta), w = h W / H. The distance d
+// cancels in v, so d = 1.
+#pragma once
+
+#include "core/ray.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+class Camera {
+public:
+    Camera(const CameraSettings& settings, int width, int height);
+
+    // Ray through the image-plane point (px, py), in pixels from the top-left corner: the centre
+    // of pixel row i, column j is (j + 0.5, i + 0.5).
+    Ray rayThrough(double px, double py) const {
+        const Vec3 x = screenCentre_ + (px * invWidth_ - 0.5) * horizontal_ + (0.5 - py * invHeight_) * vertical_;
+        return {origin_, normalize(x - origin_)};
+    }
+    Ray pixelCentreRay(int row, int column) const { return rayThrough(column + 0.5, row + 0.5); }
+
+private:
+    Vec3 origin_;        // o
+    Vec3 screenCentre_;  // o + d l
+    Vec3 horizontal_;    // w right
+    Vec3 vertical_;      // h up
+    double invWidth_, invHeight_;
+};
+
+}  // namespace raycast

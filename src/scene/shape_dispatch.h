@@ -1,0 +1,42 @@
+// Per-kind dispatch over a scene's flat shape arrays: one switch instead of virtual calls
+// (DESIGN.md, pattern 2). Adding a surface kind means adding one case to each function here.
+#pragma once
+
+#include "scene/scene.h"
+
+namespace raycast {
+
+inline Aabb shapeBounds(const Scene& scene, ShapeRef s) {
+    switch (s.kind) {
+        case ShapeKind::Plane: return bounds(scene.planes[s.index]);
+        case ShapeKind::Sphere: return bounds(scene.spheres[s.index]);
+        case ShapeKind::Cylinder: return bounds(scene.cylinders[s.index]);
+        case ShapeKind::Triangle: return bounds(scene.triangles[s.index]);
+        case ShapeKind::Quadric: return bounds(scene.quadrics[s.index]);
+    }
+    return {};
+}
+
+inline bool intersectShape(const Scene& scene, ShapeRef s, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
+    switch (s.kind) {
+        case ShapeKind::Plane: return intersect(scene.planes[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Sphere: return intersect(scene.spheres[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Cylinder: return intersect(scene.cylinders[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Triangle: return intersect(scene.triangles[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Quadric: return intersect(scene.quadrics[s.index], ray, tMin, tMax, hit);
+    }
+    return false;
+}
+
+inline Vec3 shapeNormal(const Scene& scene, ShapeRef s, const Vec3& p, const SurfaceHit& hit) {
+    switch (s.kind) {
+        case ShapeKind::Plane: return normalAt(scene.planes[s.index], p, hit);
+        case ShapeKind::Sphere: return normalAt(scene.spheres[s.index], p, hit);
+        case ShapeKind::Cylinder: return normalAt(scene.cylinders[s.index], p, hit);
+        case ShapeKind::Triangle: return normalAt(scene.triangles[s.index], p, hit);
+        case ShapeKind::Quadric: return normalAt(scene.quadrics[s.index], p, hit);
+    }
+    return {0, 0, 1};
+}
+
+}  // namespace raycast

@@ -1,0 +1,20 @@
+# Installs raycast into a fresh prefix, builds examples/render_from_cpp against it with
+# find_package(raycast), and runs it on the notes' example: the library as a user consumes it.
+# Run as: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P install_example.cmake
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+function(step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}")
+  endif()
+endfunction()
+step(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/render_from_cpp" -B "${WORK_DIR}/build"
+     -G Ninja "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+step(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+step("${WORK_DIR}/build/render_from_cpp" "${SOURCE_DIR}/scenes/notes-example.scene" "${WORK_DIR}/out.png")
+if(NOT EXISTS "${WORK_DIR}/out.png")
+  message(FATAL_ERROR "the example wrote no picture")
+endif()
+file(REMOVE_RECURSE "${WORK_DIR}")
