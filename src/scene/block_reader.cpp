@@ -1,1 +1,135 @@
-// placeholder: being written
+#include "scene/block_reader.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "scene/suggest.h"
+
+namespace raycast {
+namespace {
+
+// How a value is named after "found" in messages.
+std::string describe(const ast::Value& value) {
+    switch (value.kind) {
+        case ast::Value::Kind::String: return fmt::format("\"{}\"", value.text);
+        case ast::Value::Kind::Word:
+            return fmt::format("'{}'{}", value.text, namesNonFinite(value.text) ? " (NaN and infinity are not allowed)" : "");
+        case ast::Value::Kind::Numbers: break;
+    }
+    if (value.numbers.size() == 1) return fmt::format("{}", value.numbers[0]);
+    return fmt::format("{} numbers", value.numbers.size());
+}
+
+}  // namespace
+
+BlockReader::BlockReader(const ast::Block& block, const std::string& fileName)
+    : block_(block), file_(fileName), read_(block.entries.size(), false) {
+    for (std::size_t i = 0; i < block.entries.size(); ++i) {
+        const ast::Entry& entry = block.entries[i];
+        auto [it, inserted] = index_.emplace(entry.key, i);
+        if (!inserted) {
+            TextPos first = block.entries[it->second].pos;
+            throw Error(at(entry.pos), fmt::format("key '{}' given twice in {} (first at {}:{})", entry.key,
+                                                   block.type, first.line, first.column));
+        }
+    }
+}
+
+const ast::Entry* BlockReader::entry(std::string_view key) const {
+    auto it = index_.find(key);
+    return it == index_.end() ? nullptr : &block_.entries[it->second];
+}
+
+const ast::Entry* BlockReader::find(std::string_view key) {
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
+    auto it = index_.find(key);
+    if (it == index_.end()) return nullptr;
+    read_[it->second] = true;
+    return &block_.entries[it->second];
+}
+
+void BlockReader::expectCount(const ast::Entry& entry, std::size_t count, std::string_view expected) const {
+    const ast::Value& value = entry.value;
+    if (value.kind != ast::Value::Kind::Numbers || value.numbers.size() != count)
+        fail(entry.key, fmt::format("'{}' expects {}, found {}", entry.key, expected, describe(value)));
+}
+
+std::optional<double> BlockReader::number(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    expectCount(*e, 1, "a number");
+    return e->value.numbers[0];
+}
+
+std::optional<int> BlockReader::integer(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    expectCount(*e, 1, "an integer");
+    double x = e->value.numbers[0];
+    if (std::floor(x) != x) fail(key, fmt::format("'{}' expects an integer, found {}", key, x));
+    if (x < INT_MIN || x > INT_MAX)
+        fail(key, fmt::format("'{}' expects an integer from {} to {}, found {}", key, INT_MIN, INT_MAX, x));
+    return static_cast<int>(x);
+}
+
+std::optional<Vec3> BlockReader::vec3(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    expectCount(*e, 3, "3 numbers");
+    const std::vector<double>& n = e->value.numbers;
+    return Vec3{n[0], n[1], n[2]};
+}
+
+std::optional<Colour> BlockReader::colour(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    const ast::Value& value = e->value;
+    if (value.kind == ast::Value::Kind::Numbers && value.numbers.size() == 1)
+        return Colour{value.numbers[0], value.numbers[0], value.numbers[0]};
+    expectCount(*e, 3, "3 numbers (r, g, b) or 1 (grey)");
+    return Colour{value.numbers[0], value.numbers[1], value.numbers[2]};
+}
+
+std::optional<std::vector<double>> BlockReader::numbers(std::string_view key, std::size_t count) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    expectCount(*e, count, fmt::format("{} numbers", count));
+    return e->value.numbers;
+}
+
+std::optional<bool> BlockReader::boolean(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    const ast::Value& value = e->value;
+    if (value.kind == ast::Value::Kind::Word && (value.text == "true" || value.text == "false"))
+        return value.text == "true";
+    fail(key, fmt::format("'{}' expects true or false, found {}", key, describe(value)));
+}
+
+void BlockReader::finish() const {
+    for (std::size_t i = 0; i < block_.entries.size(); ++i) {
+        if (read_[i]) continue;
+        const ast::Entry& unknown = block_.entries[i];
+        std::string hint = didYouMean(unknown.key, known_);
+        if (hint.empty()) hint = fmt::format(" (known keys: {})", fmt::join(known_, ", "));
+        throw Error(at(unknown.pos), fmt::format("unknown key '{}' in {}{}", unknown.key, block_.type, hint));
+    }
+    if (!block_.children.empty())
+        throw Error(at(block_.children.front().pos), fmt::format("block '{}' cannot contain blocks", block_.type));
+}
+
+void BlockReader::fail(std::string_view key, const std::string& message) const { throw Error(locationOf(key), message); }
+
+void BlockReader::failAtBlock(const std::string& message) const { throw Error(location(), message); }
+
+SourceLocation BlockReader::locationOf(std::string_view key) const {
+    const ast::Entry* e = entry(key);
+    return e ? at(e->value.pos) : location();
+}
+
+SourceLocation BlockReader::location() const { return at(block_.pos); }
+
+}  // namespace raycast

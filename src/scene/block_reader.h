@@ -1,0 +1,65 @@
+// Typed getters over one AST block (DESIGN.md, pattern 6). Every getter records the key it was
+// asked for, given or not, so after the builder has asked for all the keys a block type knows,
+// finish() can report every other key as unknown, with the nearest known key as a suggestion.
+// Keys given twice are rejected on construction; wrong types and vector lengths by the getters.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "core/vec.h"
+#include "scene/ast.h"
+
+namespace raycast {
+
+class BlockReader {
+public:
+    BlockReader(const ast::Block& block, const std::string& fileName);
+
+    // Each returns nullopt when the key is absent and throws when it is present with a value
+    // of the wrong type or length.
+    std::optional<double>              number(std::string_view key);
+    std::optional<int>                 integer(std::string_view key);  // a number with no fraction
+    std::optional<Vec3>                vec3(std::string_view key);
+    std::optional<Colour>              colour(std::string_view key);   // r, g, b, or one number for grey
+    std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count);
+    std::optional<bool>                boolean(std::string_view key);  // the words true and false
+
+    // Call once every key of the block type has been asked for: throws for the first key in
+    // file order that was never asked for, and for any nested block.
+    void finish() const;
+
+    template <class T>
+    T require(const std::optional<T>& value, std::string_view key) const {
+        if (!value) failAtBlock(fmt::format("missing required key '{}' in {}", key, block_.type));
+        return *value;
+    }
+
+    // Errors at the value of `key` (at the block when the key is absent, e.g. for a default).
+    [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+    [[noreturn]] void failAtBlock(const std::string& message) const;
+
+    SourceLocation locationOf(std::string_view key) const;  // of the value; the block's when absent
+    SourceLocation location() const;                        // of the block type
+
+private:
+    const ast::Entry* find(std::string_view key);
+    const ast::Entry* entry(std::string_view key) const;
+    void              expectCount(const ast::Entry& entry, std::size_t count, std::string_view expected) const;
+    SourceLocation    at(TextPos pos) const { return SourceLocation{file_, pos.line, pos.column}; }
+
+    const ast::Block&                                 block_;
+    const std::string&                                file_;
+    std::unordered_map<std::string_view, std::size_t> index_;  // key -> entry
+    std::vector<bool>                                 read_;   // per entry
+    std::vector<std::string_view>                     known_;  // keys asked for, in order
+};
+
+}  // namespace raycast

@@ -1,0 +1,13 @@
+// AST -> validated Scene: gives the blocks of scene/ast.h their meaning (SCENE_FORMAT.md and
+// docs/scene-format.md). Throws Error at the first invalid block, key or value; material ids
+// are resolved after all blocks are read, so materials may follow the objects that use them.
+#pragma once
+
+#include "scene/ast.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+Scene buildScene(const ast::Document& document);
+
+}  // namespace raycast
