@@ -26,7 +26,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
 endif()
 
+include(cmake/sources_mesh.cmake)
+include(cmake/sources_implicit.cmake)
+
 add_library(raycast
+  ${RAYCAST_MESH_SOURCES}
+  ${RAYCAST_IMPLICIT_SOURCES}
   src/core/error.cpp
   src/scene/lexer.cpp
   src/scene/parser.cpp

@@ -18,6 +18,9 @@ add_executable(raycast_tests
   render_test.cpp
   cli_test.cpp
 )
+foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
+  target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
+endforeach()
 target_link_libraries(raycast_tests PRIVATE raycast GTest::gtest raycast_warnings raycast_isa)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

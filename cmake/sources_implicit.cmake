@@ -1,0 +1,5 @@
+# Sources of implicit surfaces (expressions, interval root finding, Gaussian blobs, molecules),
+# relative to the project root: RAYCAST_IMPLICIT_SOURCES go into the library,
+# RAYCAST_IMPLICIT_TESTS into raycast_tests.
+set(RAYCAST_IMPLICIT_SOURCES)
+set(RAYCAST_IMPLICIT_TESTS)

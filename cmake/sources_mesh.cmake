@@ -1,0 +1,4 @@
+# Sources of triangle meshes (OBJ, PLY, OFF; watertight triangles; mesh BVH), relative to the
+# project root: RAYCAST_MESH_SOURCES go into the library, RAYCAST_MESH_TESTS into raycast_tests.
+set(RAYCAST_MESH_SOURCES)
+set(RAYCAST_MESH_TESTS)
