@@ -1,5 +1,9 @@
 find_package(benchmark REQUIRED)
 
-add_executable(raycast_bench scene_bench.cpp)
-target_link_libraries(raycast_bench PRIVATE raycast benchmark::benchmark raycast_warnings raycast_isa)
-target_compile_definitions(raycast_bench PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# One executable per benchmark file, named after it (scene_bench.cpp -> raycast_scene_bench).
+foreach(bench IN ITEMS bench/scene_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IMPLICIT_BENCH)
+  get_filename_component(name ${bench} NAME_WE)
+  add_executable(raycast_${name} ${PROJECT_SOURCE_DIR}/${bench})
+  target_link_libraries(raycast_${name} PRIVATE raycast benchmark::benchmark raycast_warnings raycast_isa)
+  target_compile_definitions(raycast_${name} PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

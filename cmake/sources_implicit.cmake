@@ -3,3 +3,4 @@
 # RAYCAST_IMPLICIT_TESTS into raycast_tests.
 set(RAYCAST_IMPLICIT_SOURCES)
 set(RAYCAST_IMPLICIT_TESTS)
+set(RAYCAST_IMPLICIT_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable

@@ -2,3 +2,4 @@
 # project root: RAYCAST_MESH_SOURCES go into the library, RAYCAST_MESH_TESTS into raycast_tests.
 set(RAYCAST_MESH_SOURCES)
 set(RAYCAST_MESH_TESTS)
+set(RAYCAST_MESH_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable

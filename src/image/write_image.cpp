@@ -1,1 +1,158 @@
-// placeholder: being written
+#include "image/write_image.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <system_error>
+
+#include "core/error.h"
+#include "image/encoders.h"
+
+namespace fs = std::filesystem;
+
+namespace raycast {
+namespace {
+
+struct FormatName {
+    const char* extension;  // lower case, with the dot
+    ImageFormat format;
+};
+constexpr FormatName kFormats[] = {
+    {".png", ImageFormat::Png},
+    {".tga", ImageFormat::Tga},
+    {".ppm", ImageFormat::Ppm},
+    {".pfm", ImageFormat::Pfm},
+};
+constexpr const char* kSupported = ".png, .tga, .ppm, .pfm";
+
+// std::error_code's text is strerror's, without strerror's shared buffer.
+std::string describe(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+fs::path folderOf(const std::string& path) {
+    fs::path parent = fs::path(path).parent_path();
+    return parent.empty() ? fs::path(".") : parent;
+}
+
+// A hidden temporary beside the destination (".name.tmp.XXXXXX"): the same folder, hence the
+// same file system, so rename() replaces the destination atomically. Removed on destruction
+// unless committed. Opened with O_EXCL and mode 0666 rather than by mkstemp, whose 0600 would
+// leave the image unreadable to others; the umask applies as for any new file.
+class TempFile {
+public:
+    explicit TempFile(const std::string& destination) {
+        const fs::path folder = folderOf(destination);
+        const std::string name = fs::path(destination).filename().string();
+        std::random_device entropy;
+        std::uniform_int_distribution<int> pick(0, 35);
+        constexpr int kAttempts = 100;
+        for (int attempt = 0; attempt < kAttempts; ++attempt) {
+            std::string suffix(6, '0');
+            for (char& c : suffix) {
+                int d = pick(entropy);
+                c = static_cast<char>(d < 10 ? '0' + d : 'a' + d - 10);
+            }
+            path_ = (folder / fmt::format(".{}.tmp.{}", name, suffix)).string();
+            int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd < 0 && errno == EEXIST) continue;
+            if (fd < 0) throw Error(describe(errno));
+            file_ = ::fdopen(fd, "wb");
+            if (!file_) {
+                int err = errno;
+                ::close(fd);
+                ::unlink(path_.c_str());
+                throw Error(describe(err));
+            }
+            return;
+        }
+        throw Error("could not create a temporary file beside it");
+    }
+
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+
+    ~TempFile() {
+        if (file_) std::fclose(file_);
+        if (!committed_) ::unlink(path_.c_str());
+    }
+
+    std::FILE* stream() const { return file_; }
+
+    // Completes the file and renames it into place; throws Error with the reason otherwise.
+    void commit(const std::string& destination) {
+        int err = 0;
+        if (std::fflush(file_) != 0) err = errno;
+        if (std::fclose(file_) != 0 && err == 0) err = errno;
+        file_ = nullptr;
+        if (err != 0) throw Error(describe(err));
+        if (std::rename(path_.c_str(), destination.c_str()) != 0) throw Error(describe(errno));
+        committed_ = true;
+    }
+
+private:
+    std::string path_;
+    std::FILE* file_ = nullptr;
+    bool committed_ = false;
+};
+
+}  // namespace
+
+void writeBytes(std::FILE* out, const void* data, std::size_t size) {
+    if (std::fwrite(data, 1, size, out) != size) throw Error(describe(errno));
+}
+
+ImageFormat formatForPath(const std::string& path) {
+    std::string extension = fs::path(path).extension().string();
+    if (extension.empty())
+        throw Error(fmt::format("'{}' has no extension to choose an image format; supported: {}",
+                                path, kSupported));
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const FormatName& f : kFormats)
+        if (extension == f.extension) return f.format;
+    throw Error(fmt::format("'{}': unsupported image format '{}'; supported: {}", path,
+                            fs::path(path).extension().string(), kSupported));
+}
+
+void checkWritable(const std::string& path) {
+    formatForPath(path);
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+        throw Error(fmt::format("cannot write '{}': it is a directory", path));
+    fs::path folder = folderOf(path);
+    if (!fs::exists(folder, ec))
+        throw Error(fmt::format("cannot write '{}': folder '{}' does not exist", path,
+                                folder.string()));
+    if (!fs::is_directory(folder, ec))
+        throw Error(fmt::format("cannot write '{}': '{}' is not a folder", path, folder.string()));
+    if (::access(folder.c_str(), W_OK) != 0)
+        throw Error(fmt::format("cannot write '{}': folder '{}': {}", path, folder.string(),
+                                describe(errno)));
+}
+
+void writeImage(const Image& image, const std::string& path, Encoding encoding) {
+    ImageFormat format = formatForPath(path);
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
+        throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path,
+                                image.width, image.height));
+    try {
+        TempFile temp(path);
+        switch (format) {
+            case ImageFormat::Png: writePng(temp.stream(), image, encoding); break;
+            case ImageFormat::Tga: writeTga(temp.stream(), image, encoding); break;
+            case ImageFormat::Ppm: writePpm(temp.stream(), image, encoding); break;
+            case ImageFormat::Pfm: writePfm(temp.stream(), image); break;
+        }
+        temp.commit(path);
+    } catch (const Error& e) {
+        throw Error(fmt::format("cannot write '{}': {}", path, e.message()));
+    }
+}
+
+}  // namespace raycast

@@ -1,1 +1,90 @@
-// placeholder: being written
+// 8-bit RGB PNG through libpng. Whole-process render time is benchmarked, so encoding favours
+// speed over size: zlib level 1 and a single cheap filter instead of libpng's per-row search.
+#include <png.h>
+
+#include <fmt/core.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "core/error.h"
+#include "image/encoders.h"
+#include "image/srgb.h"
+
+namespace raycast {
+namespace {
+
+// libpng reports errors by longjmp. The jump must cross no C++ object with a destructor, so the
+// state the callbacks share is this plain struct and encodeRows holds only trivial locals.
+struct PngSink {
+    std::FILE* out = nullptr;
+    int writeErrno = 0;       // errno of a failed fwrite, reported in preference to libpng's text
+    char message[256] = {};  // libpng's reason
+};
+
+[[noreturn]] void onError(png_structp png, png_const_charp message) {
+    auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+    std::snprintf(sink->message, sizeof sink->message, "%s", message);
+    longjmp(png_jmpbuf(png), 1);
+}
+
+void onWarning(png_structp, png_const_charp) {}  // nothing the writer sets can warn
+
+void onWrite(png_structp png, png_bytep data, png_size_t size) {
+    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+    if (std::fwrite(data, 1, size, sink->out) != size) {
+        sink->writeErrno = errno;
+        png_error(png, "write failed");
+    }
+}
+
+// Needed although a no-op: libpng's default flush would treat our io pointer as a FILE*.
+// writeImage flushes the stream when it closes it.
+void onFlush(png_structp) {}
+
+// Returns false, with the reason in the sink, when libpng failed.
+bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int height,
+                Encoding encoding) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    // Tag what the bytes mean, so viewers display linear outputs correctly too.
+    if (encoding == Encoding::Srgb)
+        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    else
+        png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_write_info(png, info);
+    png_write_image(png, rows);
+    png_write_end(png, nullptr);
+    return true;
+}
+
+}  // namespace
+
+void writePng(std::FILE* out, const Image& image, Encoding encoding) {
+    std::vector<std::uint8_t> rgb = encode8Bit(image, encoding);
+    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = rgb.data() + y * stride;
+
+    PngSink sink;
+    sink.out = out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onError, onWarning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        throw Error("PNG encoder: out of memory");
+    }
+    png_set_write_fn(png, &sink, onWrite, onFlush);
+    bool ok = encodeRows(png, info, rows.data(), image.width, image.height, encoding);
+    png_destroy_write_struct(&png, &info);
+    if (!ok) {
+        if (sink.writeErrno != 0) throw Error(std::strerror(sink.writeErrno));
+        throw Error(fmt::format("PNG encoder: {}", sink.message));
+    }
+}
+
+}  // namespace raycast
