@@ -72,10 +72,11 @@ TEST(Lexer, CommaSeparatedNegativeNumbers) {
 TEST(Lexer, NanAndInfAreWordsNotNumbers) {
     auto tokens = lex("nan inf Infinity");
     EXPECT_EQ(tokens[0].kind, TokenKind::Word);
-    EXPECT_TRUE(namesNonFinite(tokens[0].text));
-    EXPECT_TRUE(namesNonFinite(tokens[1].text));
-    EXPECT_TRUE(namesNonFinite(tokens[2].text));
-    EXPECT_FALSE(namesNonFinite("info"));
+    EXPECT_EQ(tokens[1].kind, TokenKind::Word);
+    EXPECT_EQ(nonFiniteHint(tokens[0].text), " (NaN and infinity are not allowed)");
+    EXPECT_EQ(nonFiniteHint(tokens[1].text), " (NaN and infinity are not allowed)");
+    EXPECT_EQ(nonFiniteHint(tokens[2].text), " (NaN and infinity are not allowed)");
+    EXPECT_EQ(nonFiniteHint("info"), "");
 }
 
 TEST(Lexer, CommentsRunToTheEndOfTheLine) {

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "scene/load_scene.h"
+#include "scene/suggest.h"
 
 namespace raycast {
 namespace {
@@ -257,14 +258,14 @@ TEST(SceneBuild, MissingRequiredKey) {
 
 TEST(SceneBuild, WrongVectorLength) {
     EXPECT_EQ(loadError("Sphere { Center = 0, 0; Radius = 1; }"),
-              "t.scene:1:19: error: 'Center' expects 3 numbers, found 2 numbers");
-    EXPECT_EQ(loadError("Sphere { Center = 0; Radius = 1; }"), "t.scene:1:19: error: 'Center' expects 3 numbers, found 0");
+              "t.scene:1:19: error: 'Center' expects 3 numbers, found 2");
+    EXPECT_EQ(loadError("Sphere { Center = 0; Radius = 1; }"), "t.scene:1:19: error: 'Center' expects 3 numbers, found 1");
     EXPECT_EQ(loadError("Sphere { Center = 0, 0, 0; Radius = 1, 2; }"),
-              "t.scene:1:37: error: 'Radius' expects a number, found 2 numbers");
+              "t.scene:1:37: error: 'Radius' expects 1 number, found 2");
     EXPECT_EQ(loadError("Quadric { Coefficients = 1, 2, 3; }"),
-              "t.scene:1:26: error: 'Coefficients' expects 10 numbers, found 3 numbers");
+              "t.scene:1:26: error: 'Coefficients' expects 10 numbers, found 3");
     EXPECT_EQ(loadError("Material { Id = 1; Diffuse = 1, 0; }"),
-              "t.scene:1:30: error: 'Diffuse' expects 3 numbers (r, g, b) or 1 (grey), found 2 numbers");
+              "t.scene:1:30: error: 'Diffuse' expects 3 numbers (r, g, b) or 1 (grey), found 2");
 }
 
 TEST(SceneBuild, WrongValueType) {
@@ -274,6 +275,10 @@ TEST(SceneBuild, WrongValueType) {
               "t.scene:1:37: error: 'Radius' expects a number, found \"1\"");
     EXPECT_EQ(loadError("Sphere { Center = 0, 0, 0; Radius = nan; }"),
               "t.scene:1:37: error: 'Radius' expects a number, found 'nan' (NaN and infinity are not allowed)");
+    EXPECT_EQ(loadError("Sphere { Center = up; Radius = 1; }"), "t.scene:1:19: error: 'Center' expects 3 numbers, found 'up'");
+    EXPECT_EQ(loadError("Material { Id = 1; Diffuse = \"red\"; }"),
+              "t.scene:1:30: error: 'Diffuse' expects 3 numbers (r, g, b) or 1 (grey), found \"red\"");
+    EXPECT_EQ(loadError("Image { Width = wide; }"), "t.scene:1:17: error: 'Width' expects an integer, found 'wide'");
     EXPECT_EQ(loadError("Sphere { Center = 0, 0, 0; Radius = -inf; }"),
               "t.scene:1:37: error: expected a digit after '-'");
 }
@@ -386,6 +391,24 @@ TEST(SceneBuild, QuadricErrors) {
 TEST(SceneBuild, NestedBlocksAreNotAllowedYet) {
     EXPECT_EQ(loadError("Sphere { Center = 0, 0, 0; Radius = 1;\n  Atom { } }"),
               "t.scene:2:3: error: block 'Sphere' cannot contain blocks");
+}
+
+TEST(SceneBuildSuggest, EditDistance) {
+    EXPECT_EQ(editDistance("Radius", "Radius"), 0u);
+    EXPECT_EQ(editDistance("Radus", "Radius"), 1u);
+    EXPECT_EQ(editDistance("Sphree", "Sphere"), 1u);  // a swap of neighbours costs 1
+    EXPECT_EQ(editDistance("", "abc"), 3u);
+    EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
+}
+
+TEST(SceneBuildSuggest, OnlyCloseNamesAreSuggested) {
+    const std::string_view keys[] = {"Id", "Diffuse", "Reflection"};
+    EXPECT_EQ(nearestName("diffuse", keys), "Diffuse");  // case alone never blocks a suggestion
+    EXPECT_EQ(nearestName("Reflexion", keys), "Reflection");
+    EXPECT_EQ(nearestName("Refl", keys), "");          // 6 edits: too far
+    EXPECT_EQ(nearestName("X", keys), "");             // replacing every letter is no suggestion
+    EXPECT_EQ(didYouMean("Difuse", keys), "; did you mean 'Diffuse'?");
+    EXPECT_EQ(didYouMean("Colour", keys), "");
 }
 
 TEST(SceneBuild, LoadSceneFileReadsAndNamesTheFile) {

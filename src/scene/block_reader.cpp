@@ -16,7 +16,7 @@ std::string describe(const ast::Value& value) {
     switch (value.kind) {
         case ast::Value::Kind::String: return fmt::format("\"{}\"", value.text);
         case ast::Value::Kind::Word:
-            return fmt::format("'{}'{}", value.text, namesNonFinite(value.text) ? " (NaN and infinity are not allowed)" : "");
+            return fmt::format("'{}'{}", value.text, nonFiniteHint(value.text));
         case ast::Value::Kind::Numbers: break;
     }
     if (value.numbers.size() == 1) return fmt::format("{}", value.numbers[0]);
@@ -51,10 +51,15 @@ const ast::Entry* BlockReader::find(std::string_view key) {
     return &block_.entries[it->second];
 }
 
+// A value of another kind is named ("found 'big'"); a vector of another length is counted
+// ("expects 3 numbers, found 2").
 void BlockReader::expectCount(const ast::Entry& entry, std::size_t count, std::string_view expected) const {
     const ast::Value& value = entry.value;
-    if (value.kind != ast::Value::Kind::Numbers || value.numbers.size() != count)
+    if (value.kind != ast::Value::Kind::Numbers)
         fail(entry.key, fmt::format("'{}' expects {}, found {}", entry.key, expected, describe(value)));
+    if (value.numbers.size() != count)
+        fail(entry.key, fmt::format("'{}' expects {} number{}, found {}", entry.key, count, count == 1 ? "" : "s",
+                                    value.numbers.size()));
 }
 
 std::optional<double> BlockReader::number(std::string_view key) {
@@ -87,9 +92,11 @@ std::optional<Colour> BlockReader::colour(std::string_view key) {
     const ast::Entry* e = find(key);
     if (!e) return std::nullopt;
     const ast::Value& value = e->value;
-    if (value.kind == ast::Value::Kind::Numbers && value.numbers.size() == 1)
-        return Colour{value.numbers[0], value.numbers[0], value.numbers[0]};
-    expectCount(*e, 3, "3 numbers (r, g, b) or 1 (grey)");
+    bool isNumbers = value.kind == ast::Value::Kind::Numbers;
+    if (isNumbers && value.numbers.size() == 1) return Colour{value.numbers[0], value.numbers[0], value.numbers[0]};
+    if (!isNumbers || value.numbers.size() != 3)
+        fail(key, fmt::format("'{}' expects 3 numbers (r, g, b) or 1 (grey), found {}", key,
+                              isNumbers ? fmt::format("{}", value.numbers.size()) : describe(value)));
     return Colour{value.numbers[0], value.numbers[1], value.numbers[2]};
 }
 

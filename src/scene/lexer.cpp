@@ -186,10 +186,11 @@ std::vector<Token> tokenize(std::string_view text, const std::string& fileName) 
     return Lexer(text, fileName).run();
 }
 
-bool namesNonFinite(std::string_view word) {
+std::string nonFiniteHint(std::string_view word) {
     std::string lower;
     for (char c : word) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return lower == "nan" || lower == "inf" || lower == "infinity";
+    bool nonFinite = lower == "nan" || lower == "inf" || lower == "infinity";
+    return nonFinite ? " (NaN and infinity are not allowed)" : "";
 }
 
 std::string describe(const Token& token) {

@@ -28,9 +28,9 @@ struct Token {
 // position of the first character that does not start a valid token.
 std::vector<Token> tokenize(std::string_view text, const std::string& fileName);
 
-// True for the words `nan`, `inf` and `infinity` in any case: scene numbers must be finite, and
-// messages say so when one of these stands where a number is expected.
-bool namesNonFinite(std::string_view word);
+// " (NaN and infinity are not allowed)" for the words `nan`, `inf` and `infinity` in any case,
+// "" for any other word: added to messages where such a word stands instead of a number.
+std::string nonFiniteHint(std::string_view word);
 
 // How a token is named in messages: `'}'`, `'Radius'`, `'2.5'`, `"path"`, `end of file`.
 std::string describe(const Token& token);

@@ -74,11 +74,6 @@ private:
             open_.back().children.push_back(std::move(block));
     }
 
-    static std::string nonFiniteHint(const Token& token) {
-        bool nonFinite = token.kind == TokenKind::Word && namesNonFinite(token.text);
-        return nonFinite ? " (NaN and infinity are not allowed)" : "";
-    }
-
     ast::Entry readEntry(const Token& key) {
         ast::Entry entry{key.text, key.pos, {}};
         ast::Value& value = entry.value;
@@ -93,7 +88,8 @@ private:
                     const Token& number = next();
                     if (number.kind != TokenKind::Number)
                         fail(number, fmt::format("expected a number after ',' in value of '{}', found {}{}", key.text,
-                                                 describe(number), nonFiniteHint(number)));
+                                                 describe(number),
+                                                 number.kind == TokenKind::Word ? nonFiniteHint(number.text) : ""));
                     value.numbers.push_back(number.number);
                 }
                 break;
