@@ -42,12 +42,12 @@ double bruteNearest(const SphereSet& s, const Ray& ray, double tMax, int& which)
 }
 
 TEST(Bvh, NearestHitMatchesBruteForce) {
-    const SphereSet s = randomSpheres(3000, 50, 1.5, 1);
+    const SphereSet s = randomSpheres(3000, 30, 1.5, 1);
     const Bvh bvh(s.boxes);
     std::mt19937 rng(2);
     int hits = 0;
     for (int r = 0; r < 4000; ++r) {
-        const Ray ray = randomRay(rng, 50);
+        const Ray ray = randomRay(rng, 30);
         int expected;
         const double tExpected = bruteNearest(s, ray, INFINITY, expected);
         double tMax = INFINITY;
@@ -66,13 +66,13 @@ TEST(Bvh, NearestHitMatchesBruteForce) {
 }
 
 TEST(Bvh, OcclusionMatchesBruteForceWithinSegment) {
-    const SphereSet s = randomSpheres(2000, 40, 1.0, 3);
+    const SphereSet s = randomSpheres(3000, 25, 1.0, 3);
     const Bvh bvh(s.boxes);
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> len(1, 60);
     int blocked = 0;
     for (int r = 0; r < 4000; ++r) {
-        const Ray ray = randomRay(rng, 40);
+        const Ray ray = randomRay(rng, 25);
         const double tMax = len(rng);
         int which;
         const bool expected = bruteNearest(s, ray, tMax, which) < tMax;

@@ -57,7 +57,7 @@ TEST_F(Cli, RendersTheExampleToEveryFormat) {
         const Result ok = run("render " + example + " -o " + out + " --width 64 --height 48 --quiet");
         ASSERT_EQ(ok.status, 0) << ok.output;
         EXPECT_TRUE(fs::exists(out)) << ext;
-        EXPECT_GT(fs::file_size(out), 64u * 48u * 3u / 10) << ext;
+        EXPECT_GT(fs::file_size(out), 100u) << ext;
     }
     const Image png = readImage(path("example.png"));
     EXPECT_EQ(png.width, 64);

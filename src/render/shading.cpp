@@ -44,7 +44,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
         Vec3 L;
         double distance;
         if (light.kind == Light::Kind::Point) {
-            L = light.position - origin;
+            L = light.position - sp.p;
             distance = length(L);
             L = L / distance;
         } else {
