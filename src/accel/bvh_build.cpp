@@ -151,10 +151,10 @@ struct Builder {
 BoxRay::BoxRay(const Ray& ray) {
     for (int a = 0; a < 3; ++a) {
         origin[a] = static_cast<float>(ray.origin[a]);
-        // A zero component becomes a huge finite reciprocal, so (bound - origin) * invDir never
+        // A zero (or subnormal) component becomes a huge finite reciprocal, so (bound - origin) * invDir never
         // produces the NaN of 0 * infinity.
-        const double d = ray.dir[a] != 0 ? ray.dir[a] : std::copysign(1e-30, ray.dir[a]);
-        invDir[a] = static_cast<float>(1.0 / d);
+        const float d = static_cast<float>(ray.dir[a]);
+        invDir[a] = 1.0f / (std::fabs(d) > 1e-30f ? d : std::copysign(1e-30f, d));
     }
 }
 

@@ -52,7 +52,10 @@ inline bool solveSphereQuadratic(const Vec3& f, const Vec3& v, double r, double&
     if (a == 0) return false;
     double b = 2 * dot(f, v);
     double c = lengthSquared(f) - r * r;
-    double l = length(f - (0.5 * b / a) * v);
+    // l is the distance from the centre to the ray's line; l > r is a miss, known before any sqrt.
+    const double l2 = lengthSquared(f - (0.5 * b / a) * v);
+    if (l2 > r * r) return false;
+    const double l = std::sqrt(l2);
     return solveQuadratic(a, b, c, 4 * a * (r - l) * (r + l), t0, t1);
 }
 
