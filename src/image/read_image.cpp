@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "image/png_error.h"
 
 namespace raycast {
 namespace {
@@ -97,8 +98,9 @@ Image decodePfm(const Bytes& b) {
     for (std::uint32_t row = 0; row < height; ++row) {
         float* out = image.pixel(0, static_cast<int>(height - 1 - row));
         for (std::size_t i = 0; i < rowFloats; ++i, data += 4) {
-            std::uint32_t bits = little ? data[0] | data[1] << 8 | data[2] << 16 | std::uint32_t{data[3]} << 24
-                                        : data[3] | data[2] << 8 | data[1] << 16 | std::uint32_t{data[0]} << 24;
+            std::uint32_t bits =
+                little ? data[0] | data[1] << 8 | data[2] << 16 | std::uint32_t{data[3]} << 24
+                       : data[3] | data[2] << 8 | data[1] << 16 | std::uint32_t{data[0]} << 24;
             float v = std::bit_cast<float>(bits) * factor;
             if (channels == 3) {
                 out[i] = v;
@@ -112,23 +114,11 @@ Image decodePfm(const Bytes& b) {
 
 // ---- PNG -------------------------------------------------------------------------------------
 
-// libpng reports errors by longjmp; as in write_png.cpp the jump must cross no C++ object with
-// a destructor, so the callbacks share this plain struct and the setjmp functions hold only
-// trivial locals.
 struct PngSource {
     const std::uint8_t* data = nullptr;
     std::size_t size = 0;
     std::size_t pos = 0;
-    char message[256] = {};
 };
-
-[[noreturn]] void onError(png_structp png, png_const_charp message) {
-    auto* source = static_cast<PngSource*>(png_get_error_ptr(png));
-    std::snprintf(source->message, sizeof source->message, "%s", message);
-    longjmp(png_jmpbuf(png), 1);
-}
-
-void onWarning(png_structp, png_const_charp) {}  // warnings concern ancillary data we ignore
 
 void onRead(png_structp png, png_bytep out, png_size_t size) {
     auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
@@ -143,7 +133,9 @@ struct PngLayout {
     int bitDepth = 0;  // 8 or 16 after the transformations
 };
 
-// Reads the header and asks libpng for 8- or 16-bit RGB rows without gamma conversion.
+// Each setjmp function returns false, with libpng's reason in the error text, when libpng failed
+// (png_error.h). This one reads the header and asks libpng for 8- or 16-bit RGB rows without gamma
+// conversion.
 bool readPngLayout(png_structp png, png_infop info, PngLayout* layout) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_read_info(png, info);
@@ -173,7 +165,9 @@ Image decodePng(const Bytes& bytes) {
     PngSource source;
     source.data = bytes.data();
     source.size = bytes.size();
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &source, onError, onWarning);
+    PngErrorText error;
+    png_structp png =
+        png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     struct Release {
         png_structp* png;
@@ -183,7 +177,7 @@ Image decodePng(const Bytes& bytes) {
     if (!info) throw Error("PNG decoder: out of memory");
     png_set_read_fn(png, &source, onRead);
 
-    auto failed = [&] { return Error(fmt::format("malformed PNG: {}", source.message)); };
+    auto failed = [&] { return Error(fmt::format("malformed PNG: {}", error.message)); };
     PngLayout layout;
     if (!readPngLayout(png, info, &layout)) throw failed();
     checkSize(layout.width, layout.height);

@@ -1,60 +1,96 @@
 #include "image/srgb.h"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 
 namespace raycast {
 namespace {
 
-// The table splits [0,1) into kBuckets equal buckets of linear values. The curve's steepest
-// slope is 12.92 (its linear toe), so consecutive code thresholds lie at least
-// 1 / (255 * 12.92) ~ 3.0e-4 apart, more than a bucket's width 1/4096 ~ 2.4e-4: a bucket holds
-// at most one threshold, and one comparison after the lookup finishes the job exactly.
-constexpr int kBuckets = 4096;
+constexpr std::int32_t kOneBits = 0x3f800000;       // bit pattern of 1.0f
+constexpr std::int32_t kInfinityBits = 0x7f800000;  // bit pattern of +infinity
+constexpr std::int32_t kBaseBits = 0x39000000;  // bit pattern of 2^-13, below code 1's threshold
+
+// x clipped to [lowest,1], NaN to lowest, returned as its bit pattern (non-negative floats order
+// like their bits), `lowest` being a bit pattern too. Integer operations rather than float
+// compares: GCC does not vectorise a float compare followed by float arithmetic under
+// -ftrapping-math (the default), and these loops touch every pixel of every output.
+inline std::int32_t clippedBits(float x, std::int32_t lowest) {
+    std::int32_t i = std::bit_cast<std::int32_t>(x);
+    i &= ~((kInfinityBits - (i & 0x7fffffff)) >> 31);  // all ones for NaN: NaN becomes +0
+    return std::min(std::max(i, lowest), kOneBits);
+}
 
 int referenceCode(float x) { return static_cast<int>(std::round(255.0 * srgbFromLinear(x))); }
 
-struct SrgbTable {
-    // threshold[k]: the smallest float whose code is >= k (k = 1..255); threshold[256] is a
-    // sentinel above 1 so the comparison below never reads past the end.
-    std::array<float, 257> threshold{};
-    // code[b]: the code of the bucket's lowest value b / kBuckets.
-    std::array<std::uint8_t, kBuckets> code{};
-
+// Exact sRGB codes with one table read and one comparison. Bucket k holds the floats whose bit
+// pattern less kBaseBits has k in bits 16 and up: 1/128 of a binade each. The curve's codes are
+// further apart than that everywhere in [2^-13, 1] (at most 255 * slope * x / 128 < 0.9 codes
+// per bucket), so a bucket holds at most one code threshold. Floats below 2^-13 all have code 0
+// and share bucket 0.
+class SrgbTable {
+public:
     SrgbTable() {
+        // threshold[k]: bit pattern of the smallest float whose code is >= k; [256] is a sentinel.
+        std::array<std::int32_t, 257> threshold{};
         for (int k = 1; k < 256; ++k) {
-            // Start from the inverse curve at the rounding midpoint, then step by single floats
-            // until the formula itself agrees: exact by construction, not by the inverse's
-            // accuracy.
+            // Start from the inverse curve at the rounding midpoint, then step one float at a
+            // time until the formula itself agrees: exact by construction, whatever the
+            // inverse's accuracy.
             double y = (k - 0.5) / 255.0;
-            double inverse = y <= 12.92 * 0.0031308 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
+            double inverse =
+                y <= 12.92 * 0.0031308 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
             float t = static_cast<float>(inverse);
             while (referenceCode(t) < k) t = std::nextafter(t, 2.0f);
             while (referenceCode(std::nextafter(t, -1.0f)) >= k) t = std::nextafter(t, -1.0f);
-            threshold[k] = t;
+            threshold[k] = std::bit_cast<std::int32_t>(t);
         }
-        threshold[256] = 2.0f;
-        int c = 0;
-        for (int b = 0; b < kBuckets; ++b) {
-            float low = static_cast<float>(b) / kBuckets;
-            while (c < 255 && threshold[c + 1] <= low) ++c;
-            code[b] = static_cast<std::uint8_t>(c);
+        threshold[256] = kInfinityBits;
+
+        int code = 0;
+        for (std::size_t k = 0; k < entry_.size(); ++k) {
+            std::int32_t low = kBaseBits + static_cast<std::int32_t>(k << 16);
+            while (code < 255 && threshold[code + 1] <= low) ++code;
+            std::int32_t offset = threshold[code + 1] - low;  // reached inside the bucket?
+            entry_[k] = static_cast<std::uint32_t>(code) << 17 |
+                        static_cast<std::uint32_t>(std::min(offset, 0x10000));
         }
     }
 
+    // Entry: the code at the bucket's first float (bits 17 up) and the offset of the next code's
+    // threshold from that float (low 17 bits; 0x10000, beyond every offset, when none is inside).
     std::uint8_t encode(float x) const {
-        if (!(x > 0.0f)) return 0;  // also catches NaN
-        if (x >= 1.0f) return 255;
-        // x * kBuckets is exact (a power of two) and below kBuckets for every float below 1.
-        int c = code[static_cast<int>(x * kBuckets)];
-        return static_cast<std::uint8_t>(c + (x >= threshold[c + 1]));
+        std::int32_t j = clippedBits(x, kBaseBits) - kBaseBits;
+        std::uint32_t e = entry_.data()[j >> 16];
+        return static_cast<std::uint8_t>((e >> 17) +
+                                         (static_cast<std::uint32_t>(j & 0xffff) >= (e & 0x1ffff)));
     }
+
+private:
+    std::array<std::uint32_t, ((kOneBits - kBaseBits) >> 16) + 1> entry_{};
 };
 
 const SrgbTable& srgbTable() {
     static const SrgbTable table;
     return table;
+}
+
+// In double, 255 * x + 0.5 is exact for every float x, so the truncation rounds halves up exactly.
+inline std::uint8_t quantiseClipped(float linear) {
+    double x = std::bit_cast<float>(clippedBits(linear, 0));
+    return static_cast<std::uint8_t>(static_cast<std::int32_t>(x * 255.0 + 0.5));
+}
+
+// Separate loops over restrict pointers, so the compiler may vectorise without alias checks.
+void encodeSrgb(const SrgbTable& table, const float* __restrict in, std::uint8_t* __restrict out,
+                std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = table.encode(in[i]);
+}
+
+void encodeLinear(const float* __restrict in, std::uint8_t* __restrict out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = quantiseClipped(in[i]);
 }
 
 }  // namespace
@@ -65,21 +101,14 @@ double srgbFromLinear(double linear) {
 
 std::uint8_t srgb8FromLinear(float linear) { return srgbTable().encode(linear); }
 
-std::uint8_t quantise8(float linear) {
-    if (!(linear > 0.0f)) return 0;
-    if (linear >= 1.0f) return 255;
-    // In double, 255 * x + 0.5 is exact for every float x, so this rounds halves up, exactly.
-    return static_cast<std::uint8_t>(static_cast<double>(linear) * 255.0 + 0.5);
-}
+std::uint8_t quantise8(float linear) { return quantiseClipped(linear); }
 
 std::vector<std::uint8_t> encode8Bit(const Image& image, Encoding encoding) {
     std::vector<std::uint8_t> out(image.rgb.size());
-    if (encoding == Encoding::Srgb) {
-        const SrgbTable& table = srgbTable();
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = table.encode(image.rgb[i]);
-    } else {
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = quantise8(image.rgb[i]);
-    }
+    if (encoding == Encoding::Srgb)
+        encodeSrgb(srgbTable(), image.rgb.data(), out.data(), out.size());
+    else
+        encodeLinear(image.rgb.data(), out.data(), out.size());
     return out;
 }
 

@@ -126,8 +126,8 @@ void checkWritable(const std::string& path) {
         throw Error(fmt::format("cannot write '{}': it is a directory", path));
     fs::path folder = folderOf(path);
     if (!fs::exists(folder, ec))
-        throw Error(fmt::format("cannot write '{}': folder '{}' does not exist", path,
-                                folder.string()));
+        throw Error(
+            fmt::format("cannot write '{}': folder '{}' does not exist", path, folder.string()));
     if (!fs::is_directory(folder, ec))
         throw Error(fmt::format("cannot write '{}': '{}' is not a folder", path, folder.string()));
     if (::access(folder.c_str(), W_OK) != 0)
@@ -144,10 +144,18 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding) 
     try {
         TempFile temp(path);
         switch (format) {
-            case ImageFormat::Png: writePng(temp.stream(), image, encoding); break;
-            case ImageFormat::Tga: writeTga(temp.stream(), image, encoding); break;
-            case ImageFormat::Ppm: writePpm(temp.stream(), image, encoding); break;
-            case ImageFormat::Pfm: writePfm(temp.stream(), image); break;
+            case ImageFormat::Png:
+                writePng(temp.stream(), image, encoding);
+                break;
+            case ImageFormat::Tga:
+                writeTga(temp.stream(), image, encoding);
+                break;
+            case ImageFormat::Ppm:
+                writePpm(temp.stream(), image, encoding);
+                break;
+            case ImageFormat::Pfm:
+                writePfm(temp.stream(), image);
+                break;
         }
         temp.commit(path);
     } catch (const Error& e) {

@@ -1,34 +1,27 @@
 // 8-bit RGB PNG through libpng. Whole-process render time is benchmarked, so encoding favours
-// speed over size: zlib level 1 and a single cheap filter instead of libpng's per-row search.
+// speed over size: zlib level 1 and the "up" filter on every row. Measured on a 1920x1080
+// render-like image with and without pixel noise: 21-32 ms and 250-740 kB, against 52-72 ms
+// for level 1 with libpng's per-row filter search (about the same sizes) and 100-180 ms for its
+// defaults (150-650 kB). Level 0 would take 5 ms but write 6 MB.
 #include <png.h>
 
 #include <fmt/core.h>
 
 #include <cerrno>
-#include <cstring>
+#include <system_error>
 
 #include "core/error.h"
 #include "image/encoders.h"
+#include "image/png_error.h"
 #include "image/srgb.h"
 
 namespace raycast {
 namespace {
 
-// libpng reports errors by longjmp. The jump must cross no C++ object with a destructor, so the
-// state the callbacks share is this plain struct and encodeRows holds only trivial locals.
 struct PngSink {
     std::FILE* out = nullptr;
-    int writeErrno = 0;       // errno of a failed fwrite, reported in preference to libpng's text
-    char message[256] = {};  // libpng's reason
+    int writeErrno = 0;  // errno of a failed fwrite, reported in preference to libpng's text
 };
-
-[[noreturn]] void onError(png_structp png, png_const_charp message) {
-    auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-    std::snprintf(sink->message, sizeof sink->message, "%s", message);
-    longjmp(png_jmpbuf(png), 1);
-}
-
-void onWarning(png_structp, png_const_charp) {}  // nothing the writer sets can warn
 
 void onWrite(png_structp png, png_bytep data, png_size_t size) {
     auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
@@ -42,7 +35,7 @@ void onWrite(png_structp png, png_bytep data, png_size_t size) {
 // writeImage flushes the stream when it closes it.
 void onFlush(png_structp) {}
 
-// Returns false, with the reason in the sink, when libpng failed.
+// Returns false, with libpng's reason in the error text, when libpng failed (png_error.h).
 bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int height,
                 Encoding encoding) {
     if (setjmp(png_jmpbuf(png))) return false;
@@ -55,7 +48,7 @@ bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int
     else
         png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);
     png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_write_info(png, info);
     png_write_image(png, rows);
     png_write_end(png, nullptr);
@@ -72,7 +65,9 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
 
     PngSink sink;
     sink.out = out;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onError, onWarning);
+    PngErrorText error;
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) {
         png_destroy_write_struct(&png, nullptr);
@@ -82,8 +77,9 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
     bool ok = encodeRows(png, info, rows.data(), image.width, image.height, encoding);
     png_destroy_write_struct(&png, &info);
     if (!ok) {
-        if (sink.writeErrno != 0) throw Error(std::strerror(sink.writeErrno));
-        throw Error(fmt::format("PNG encoder: {}", sink.message));
+        if (sink.writeErrno != 0)
+            throw Error(std::error_code(sink.writeErrno, std::generic_category()).message());
+        throw Error(fmt::format("PNG encoder: {}", error.message));
     }
 }
 

@@ -1,0 +1,22 @@
+// The per-format encoders behind writeImage (image/write_image.h). Each writes one complete file
+// to an open stream and throws Error with the reason on failure; writeImage owns the temporary
+// file, names the path in the message and removes what was written.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+
+#include "image/image.h"
+#include "image/write_image.h"
+
+namespace raycast {
+
+void writePng(std::FILE* out, const Image& image, Encoding encoding);
+void writeTga(std::FILE* out, const Image& image, Encoding encoding);
+void writePpm(std::FILE* out, const Image& image, Encoding encoding);
+void writePfm(std::FILE* out, const Image& image);  // always linear floats
+
+// fwrite that throws Error carrying strerror(errno) on a short write.
+void writeBytes(std::FILE* out, const void* data, std::size_t size);
+
+}  // namespace raycast

@@ -1,0 +1,27 @@
+// Linear floats to 8-bit codes: the sRGB transfer curve (IEC 61966-2-1) or plain quantisation.
+// The 8-bit writers (PNG, TGA, PPM) share this; float writers (PFM) store linear values as they
+// are.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "image/image.h"
+#include "image/write_image.h"
+
+namespace raycast {
+
+// The IEC 61966-2-1 encoding curve for a linear value in [0,1]: the reference formula, exact
+// but slow (one pow per value); the 8-bit paths below use a table that reproduces it.
+double srgbFromLinear(double linear);
+
+// round(255 * srgbFromLinear(x)) with x clipped to [0,1]; NaN gives 0.
+std::uint8_t srgb8FromLinear(float linear);
+
+// round(255 * x) with x clipped to [0,1], no transfer curve; NaN gives 0.
+std::uint8_t quantise8(float linear);
+
+// The whole image as 8-bit RGB triples, rows from the top, through `encoding`.
+std::vector<std::uint8_t> encode8Bit(const Image& image, Encoding encoding);
+
+}  // namespace raycast
