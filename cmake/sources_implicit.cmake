@@ -1,6 +1,12 @@
 # Sources of implicit surfaces (expressions, interval root finding, Gaussian blobs, molecules),
 # relative to the project root: RAYCAST_IMPLICIT_SOURCES go into the library,
 # RAYCAST_IMPLICIT_TESTS into raycast_tests.
-set(RAYCAST_IMPLICIT_SOURCES)
-set(RAYCAST_IMPLICIT_TESTS)
+set(RAYCAST_IMPLICIT_SOURCES
+  src/geometry/expr.cpp
+  src/geometry/implicit.cpp
+)
+set(RAYCAST_IMPLICIT_TESTS
+  tests/expr_test.cpp
+  tests/implicit_test.cpp
+)
 set(RAYCAST_IMPLICIT_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable

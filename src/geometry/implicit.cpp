@@ -1,0 +1,87 @@
+// Ray-implicit intersection: f(o + t v) restricted to the ray's overlap with the box, searched
+// by interval subdivision (geometry/root_isolation.h). On a piece [a, b] the point x(t) ranges
+// over o + [a, b] v, and evaluating f on Dual<Interval, 1> seeded with dx/dt = v gives both
+// F([a, b]) and the derivative bound F'([a, b]) in one pass (Knoll et al. 2009, sec. 4).
+#include "geometry/implicit.h"
+
+#include <limits>
+#include <utility>
+
+#include "geometry/root_isolation.h"
+
+namespace raycast {
+namespace {
+
+using IntervalDual = Dual<Interval, 1>;
+using PointDual = Dual<double, 1>;
+
+struct RayFunction {
+    const Expression& f;
+    const Ray&        ray;
+
+    static IntervalDual coordinate(double o, double v, double a, double b) {
+        const Interval x = v >= 0 ? Interval{o + a * v, o + b * v} : Interval{o + b * v, o + a * v};
+        return IntervalDual{x, {Interval{v}}};
+    }
+    RangeSample range(double a, double b) const {
+        const IntervalDual r = f.eval(coordinate(ray.origin.x, ray.dir.x, a, b), coordinate(ray.origin.y, ray.dir.y, a, b),
+                                      coordinate(ray.origin.z, ray.dir.z, a, b));
+        return {r.v, r.d[0]};
+    }
+    PointSample at(double t) const {
+        const Vec3 p = ray.at(t);
+        const PointDual r = f.eval(PointDual{p.x, {ray.dir.x}}, PointDual{p.y, {ray.dir.y}}, PointDual{p.z, {ray.dir.z}});
+        return {r.v, r.d[0]};
+    }
+};
+
+// The ray's parameter interval inside the box, by slabs (Kay and Kajiya 1986). A ray parallel
+// to a slab is inside it everywhere or nowhere; testing that apart avoids 0 * inf = NaN.
+bool clipToBox(const Aabb& box, const Ray& ray, double& tNear, double& tFar) {
+    for (int axis = 0; axis < 3; ++axis) {
+        const double o = ray.origin[axis], v = ray.dir[axis];
+        if (v == 0) {
+            if (o < box.lo[axis] || o > box.hi[axis]) return false;
+            continue;
+        }
+        double t0 = (box.lo[axis] - o) / v, t1 = (box.hi[axis] - o) / v;
+        if (t0 > t1) std::swap(t0, t1);
+        tNear = std::max(tNear, t0);
+        tFar = std::min(tFar, t1);
+    }
+    return tNear <= tFar;
+}
+
+}  // namespace
+
+Aabb bounds(const Implicit& implicit) { return implicit.box; }
+
+bool intersect(const Implicit& implicit, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
+    double t0 = tMin, t1 = tMax;
+    if (!clipToBox(implicit.box, ray, t0, t1)) return false;
+    // Widths in t: the box diagonal over |v|, so they mean the same distance whatever |v| is.
+    const double scale = length(implicit.box.extent()) / length(ray.dir);
+    double t;
+    if (!firstRoot(RayFunction{implicit.f, ray}, t0, t1, implicitMinWidth * scale, implicitTolerance * scale, t))
+        return false;
+    if (!(t > tMin && t < tMax)) return false;
+    hit.t = t;
+    hit.part = 0;
+    return true;
+}
+
+Vec3 gradient(const Expression& f, const Vec3& p) {
+    using D = Dual<double, 3>;
+    const D g = f.eval(D{p.x, {1, 0, 0}}, D{p.y, {0, 1, 0}}, D{p.z, {0, 0, 1}});
+    return {g.d[0], g.d[1], g.d[2]};
+}
+
+// Where the gradient vanishes or is undefined there is no tangent plane; the zero vector then
+// shades as unlit instead of spreading NaN (as for a quadric's apex).
+Vec3 normalAt(const Implicit& implicit, const Vec3& p, const SurfaceHit&) {
+    const Vec3 g = gradient(implicit.f, p);
+    const double len = length(g);
+    return len > 0 && std::isfinite(len) ? g / len : Vec3{};
+}
+
+}  // namespace raycast

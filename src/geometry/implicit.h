@@ -1,0 +1,30 @@
+// An implicit surface f(x, y, z) = 0 given by an expression, inside an axis-aligned box (the
+// `Implicit` block). Intersections come from geometry/root_isolation.h with interval bounds of
+// the compiled expression; normals from its exact gradient by forward-mode differentiation.
+#pragma once
+
+#include "core/aabb.h"
+#include "core/ray.h"
+#include "geometry/expr.h"
+#include "geometry/shape.h"
+
+namespace raycast {
+
+struct Implicit {
+    Expression f;    // f(x, y, z), compiled
+    Aabb       box;  // only the part of the surface inside the box exists
+};
+
+// Widths along the ray, as fractions of the box's diagonal: pieces narrower than this are not
+// subdivided further, and roots are refined to the second.
+inline constexpr double implicitMinWidth  = 1e-7;
+inline constexpr double implicitTolerance = 1e-12;
+
+Aabb bounds(const Implicit& implicit);
+bool intersect(const Implicit& implicit, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
+Vec3 normalAt(const Implicit& implicit, const Vec3& p, const SurfaceHit& hit);  // normalize(grad f)
+
+// The exact gradient of f at p (forward-mode automatic differentiation).
+Vec3 gradient(const Expression& f, const Vec3& p);
+
+}  // namespace raycast
