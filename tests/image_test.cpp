@@ -365,7 +365,7 @@ TEST_F(ImageReadTest, GreyscalePfm) {
     Image image = readImage(path("g.pfm"));
     ASSERT_EQ(image.width, 2);
     ASSERT_EQ(image.height, 1);
-    EXPECT_EQ(image.rgb, (std::vector<float>{0.25f, 0.25f, 0.25f, 3.0f, 3.0f, 3.0f}));
+    EXPECT_EQ(image.rgb, (Image::Buffer{0.25f, 0.25f, 0.25f, 3.0f, 3.0f, 3.0f}));
 }
 
 TEST_F(ImageReadTest, BigEndianPfmIsScaled) {
@@ -375,7 +375,7 @@ TEST_F(ImageReadTest, BigEndianPfmIsScaled) {
         for (int b = 3; b >= 0; --b) data.push_back(static_cast<char>(bits >> (8 * b)));
     }
     spit(path("be.pfm"), data);
-    EXPECT_EQ(readImage(path("be.pfm")).rgb, (std::vector<float>{0.5f, 2.0f, -6.0f}));
+    EXPECT_EQ(readImage(path("be.pfm")).rgb, (Image::Buffer{0.5f, 2.0f, -6.0f}));
 }
 
 // 2x2 8-bit greyscale PNG with samples 0, 51 / 204, 255 (made with Python's zlib).
@@ -407,7 +407,7 @@ TEST_F(ImageReadTest, GreyscalePngIsReplicated) {
 TEST_F(ImageReadTest, SixteenBitRgbaPngDropsAlpha) {
     spit(path("c.png"), kRgba16Png);
     Image image = readImage(path("c.png"));
-    EXPECT_EQ(image.rgb, (std::vector<float>{0.0f, 32768.0f / 65535, 1.0f}));
+    EXPECT_EQ(image.rgb, (Image::Buffer{0.0f, 32768.0f / 65535, 1.0f}));
 }
 
 TEST_F(ImageReadTest, MalformedFilesAreErrorsNamingThePath) {

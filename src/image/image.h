@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/large_buffer_allocator.h"
 #include "core/vec.h"
 
 namespace raycast {
@@ -12,7 +13,8 @@ namespace raycast {
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float> rgb;  // width * height * 3, row-major from the top-left pixel
+    using Buffer = std::vector<float, LargeBufferAllocator<float>>;
+    Buffer rgb;  // width * height * 3, row-major from the top-left pixel
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0.0f) {}

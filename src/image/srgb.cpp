@@ -103,12 +103,16 @@ std::uint8_t srgb8FromLinear(float linear) { return srgbTable().encode(linear); 
 
 std::uint8_t quantise8(float linear) { return quantiseClipped(linear); }
 
+void encode8Bit(const float* in, std::uint8_t* out, std::size_t count, Encoding encoding) {
+    if (encoding == Encoding::Srgb)
+        encodeSrgb(srgbTable(), in, out, count);
+    else
+        encodeLinear(in, out, count);
+}
+
 std::vector<std::uint8_t> encode8Bit(const Image& image, Encoding encoding) {
     std::vector<std::uint8_t> out(image.rgb.size());
-    if (encoding == Encoding::Srgb)
-        encodeSrgb(srgbTable(), image.rgb.data(), out.data(), out.size());
-    else
-        encodeLinear(image.rgb.data(), out.data(), out.size());
+    encode8Bit(image.rgb.data(), out.data(), out.size(), encoding);
     return out;
 }
 

@@ -21,6 +21,9 @@ std::uint8_t srgb8FromLinear(float linear);
 // round(255 * x) with x clipped to [0,1], no transfer curve; NaN gives 0.
 std::uint8_t quantise8(float linear);
 
+// `count` linear values to 8-bit codes through `encoding` (one row at a time for streaming writers).
+void encode8Bit(const float* in, std::uint8_t* out, std::size_t count, Encoding encoding);
+
 // The whole image as 8-bit RGB triples, rows from the top, through `encoding`.
 std::vector<std::uint8_t> encode8Bit(const Image& image, Encoding encoding);
 

@@ -36,10 +36,13 @@ void onWrite(png_structp png, png_bytep data, png_size_t size) {
 void onFlush(png_structp) {}
 
 // Returns false, with libpng's reason in the error text, when libpng failed (png_error.h).
-bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int height,
-                Encoding encoding) {
+// Rows are converted to 8 bits one at a time into a small buffer: a whole-image 8-bit copy
+// would cost more in first-touch page faults than the conversion itself.
+// `row` is allocated by the caller: nothing with a destructor may live in this frame, which
+// libpng leaves by longjmp on error.
+bool encodeRows(png_structp png, png_infop info, const Image& image, Encoding encoding, std::uint8_t* row) {
     if (setjmp(png_jmpbuf(png))) return false;
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     // Tag what the bytes mean, so viewers display linear outputs correctly too.
@@ -50,7 +53,11 @@ bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int
     png_set_compression_level(png, 1);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_write_info(png, info);
-    png_write_image(png, rows);
+    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+    for (int y = 0; y < image.height; ++y) {
+        encode8Bit(image.pixel(0, y), row, stride, encoding);
+        png_write_row(png, row);
+    }
     png_write_end(png, nullptr);
     return true;
 }
@@ -58,11 +65,6 @@ bool encodeRows(png_structp png, png_infop info, png_bytepp rows, int width, int
 }  // namespace
 
 void writePng(std::FILE* out, const Image& image, Encoding encoding) {
-    std::vector<std::uint8_t> rgb = encode8Bit(image, encoding);
-    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = rgb.data() + y * stride;
-
     PngSink sink;
     sink.out = out;
     PngErrorText error;
@@ -74,7 +76,8 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
         throw Error("PNG encoder: out of memory");
     }
     png_set_write_fn(png, &sink, onWrite, onFlush);
-    bool ok = encodeRows(png, info, rows.data(), image.width, image.height, encoding);
+    std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
+    bool ok = encodeRows(png, info, image, encoding, row.data());
     png_destroy_write_struct(&png, &info);
     if (!ok) {
         if (sink.writeErrno != 0)

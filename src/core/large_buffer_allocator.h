@@ -1,0 +1,47 @@
+// Allocator for large pixel buffers. On this kind of virtual machine every first touch of a
+// 4 KiB page costs about 10 us, so zeroing a 1920x1080 float image took 68 ms, more than
+// rendering it; buffers of 2 MiB and more are therefore aligned to 2 MiB and marked
+// MADV_HUGEPAGE (transparent huge pages), which cut that to about 9 ms. Smaller buffers, and
+// systems without the hint, get ordinary memory.
+#pragma once
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace raycast {
+
+template <class T>
+struct LargeBufferAllocator {
+    using value_type = T;
+    static constexpr std::size_t hugePage = std::size_t{2} << 20;
+
+    LargeBufferAllocator() = default;
+    template <class U>
+    constexpr LargeBufferAllocator(const LargeBufferAllocator<U>&) noexcept {}
+
+    T* allocate(std::size_t n) {
+        if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < hugePage) return static_cast<T*>(::operator new(bytes));
+        const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+        void* p = std::aligned_alloc(hugePage, rounded);
+        if (!p) throw std::bad_alloc();
+        ::madvise(p, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
+        return static_cast<T*>(p);
+    }
+
+    void deallocate(T* p, std::size_t n) noexcept {
+        if (n * sizeof(T) < hugePage)
+            ::operator delete(p);
+        else
+            std::free(p);
+    }
+
+    template <class U>
+    bool operator==(const LargeBufferAllocator<U>&) const noexcept { return true; }
+};
+
+}  // namespace raycast
