@@ -4,9 +4,11 @@
 set(RAYCAST_IMPLICIT_SOURCES
   src/geometry/expr.cpp
   src/geometry/implicit.cpp
+  src/geometry/blob.cpp
 )
 set(RAYCAST_IMPLICIT_TESTS
   tests/expr_test.cpp
   tests/implicit_test.cpp
+  tests/blob_test.cpp
 )
 set(RAYCAST_IMPLICIT_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable

@@ -1,0 +1,68 @@
+// Gaussian blob (the notes' "Gaussian blob surfaces"; Blinn 1982, "A Generalization of Algebraic
+// Surface Drawing"): f(x) = sum_i a_i exp(-q_i(x)) - T = 0 with
+// q_i(x) = (x - x_i)^2 / (2 sx_i^2) + (y - y_i)^2 / (2 sy_i^2) + (z - z_i)^2 / (2 sz_i^2).
+// f >= 0 is the inside. Negative strengths a_i carve the surface.
+//
+// Each term is cut off where |a_i| exp(-q_i) < blobCutoff * T, i.e. outside the ellipsoid
+// q_i < ln(|a_i| / (blobCutoff T)) (its support), so that a ray meets only the few terms whose
+// support it crosses, found with a BVH over the supports' boxes. Where the cut changes f, it
+// changes it by less than blobCutoff * T per term cut (docs/implicit-surfaces.md gives the
+// resulting bound on the surface's position).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "core/aabb.h"
+#include "core/ray.h"
+#include "geometry/shape.h"
+
+namespace raycast {
+
+inline constexpr double blobCutoff = 1e-3;  // a term counts where |a| exp(-q) >= blobCutoff * T
+
+// Pieces of a ray narrower than this fraction of the blob's box diagonal are not subdivided
+// further (geometry/root_isolation.h); roots are refined to the second fraction.
+inline constexpr double blobMinWidth  = 1e-7;
+inline constexpr double blobTolerance = 1e-12;
+
+// One Gaussian as the scene describes it.
+struct BlobTerm {
+    Vec3   centre;                // (x_i, y_i, z_i)
+    Vec3   sigma;                 // (sx, sy, sz), each > 0
+    double strength = 1;          // a_i
+    Colour colour   = {-1, -1, -1};  // for Colour = ByElement; negative: the material's diffuse
+};
+
+// The blob ready for ray casting: terms as structure of arrays, and the BVH over their supports.
+struct Blob {
+    double threshold   = 1;      // T > 0
+    bool   byElement   = false;  // diffuse colour blended from the terms' colours
+    bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
+    std::vector<Vec3>   centre;
+    std::vector<Vec3>   falloff;   // 1 / (2 sigma^2) per axis
+    std::vector<double> strength;  // a_i
+    std::vector<double> cutoff;    // q beyond which term i is dropped: ln(|a_i| / (blobCutoff T))
+    std::vector<double> core;      // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
+    std::vector<Colour> colour;    // per term (ByElement only)
+    Bvh    bvh;                    // primitive i is term i's support box
+    Aabb   box;                    // union of the supports
+    double scale = 1;              // box diagonal, the length that tolerances are relative to
+};
+
+// Terms weaker than blobCutoff * T everywhere are left out.
+Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement);
+
+Aabb bounds(const Blob& blob);
+bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
+// The outward normal -grad f / |grad f| (f grows inwards).
+Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit& hit);
+
+// f(p), cut-off terms included as the intersection sees them.
+double field(const Blob& blob, const Vec3& p);
+// Diffuse colour at p for Colour = ByElement: the terms' colours weighted by a_i exp(-q_i(p))
+// over the positive terms; a term without a colour contributes `material`.
+Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material);
+
+}  // namespace raycast

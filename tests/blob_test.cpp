@@ -1,0 +1,202 @@
+// Gaussian blobs: one term is a sphere (or an ellipsoid) of radius sigma sqrt(2 ln(a / T)); close
+// atoms merge without cracks; negative strengths carve; and a brute-force march with tiny fixed
+// steps finds no pixel that the interval caster misses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "geometry/blob.h"
+#include "geometry/sphere.h"
+#include "geometry_expect.h"
+
+namespace raycast {
+namespace {
+
+using test::expectNear;
+using test::inf;
+
+Vec3 randomUnit(std::mt19937& rng) {
+    std::normal_distribution<double> n;
+    return normalize(Vec3{n(rng), n(rng), n(rng)});
+}
+
+TEST(BlobIntersect, OneTermIsASphereOfRadiusSigmaSqrt2LnAOverT) {
+    const double a = 2, T = 0.5, sigma = 0.7;
+    const Vec3 centre{0.3, -1, 2};
+    const BlobTerm term{centre, {sigma, sigma, sigma}, a};
+    const Blob blob = makeBlob({&term, 1}, T, false);
+    const Sphere sphere{centre, sigma * std::sqrt(2 * std::log(a / T))};
+    std::mt19937 rng(7);
+    int hits = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 origin = centre + 5.0 * randomUnit(rng);
+        const Ray ray{origin, normalize(centre + 1.2 * randomUnit(rng) - origin)};
+        SurfaceHit hb, hs;
+        const bool hitB = intersect(blob, ray, 0, inf, hb);
+        const bool hitS = intersect(sphere, ray, 0, inf, hs);
+        if (std::fabs(length(cross(origin - centre, ray.dir)) - sphere.radius) < 1e-6) continue;  // tangent
+        ASSERT_EQ(hitB, hitS) << i;
+        if (!hitS) continue;
+        ++hits;
+        EXPECT_NEAR(hb.t, hs.t, 1e-6 * hs.t);
+        expectNear(normalAt(blob, ray.at(hb.t), hb), normalAt(sphere, ray.at(hs.t), hs), 1e-6);
+    }
+    EXPECT_GT(hits, 500);
+}
+
+TEST(BlobIntersect, AnisotropicTermIsAnEllipsoid) {
+    const double a = 1, T = 0.2;
+    const Vec3 sigma{0.5, 1.0, 2.0};
+    const BlobTerm term{{0, 0, 0}, sigma, a};
+    const Blob blob = makeBlob({&term, 1}, T, false);
+    const Vec3 semi = std::sqrt(2 * std::log(a / T)) * sigma;
+    std::mt19937 rng(8);
+    for (int i = 0; i < 500; ++i) {
+        const Vec3 origin = 10.0 * randomUnit(rng);
+        const Ray ray{origin, normalize(0.5 * randomUnit(rng) - origin)};
+        SurfaceHit hit;
+        if (!intersect(blob, ray, 0, inf, hit)) continue;
+        const Vec3 p = ray.at(hit.t);
+        const Vec3 u{p.x / semi.x, p.y / semi.y, p.z / semi.z};
+        EXPECT_NEAR(lengthSquared(u), 1, 1e-9);
+        expectNear(normalAt(blob, p, hit), normalize(Vec3{u.x / semi.x, u.y / semi.y, u.z / semi.z}), 1e-9);
+    }
+}
+
+TEST(BlobIntersect, RayFromInsideFindsTheExit) {
+    const BlobTerm term{{1, 2, 3}, {1, 1, 1}, 1};
+    const Blob blob = makeBlob({&term, 1}, 0.5, false);
+    SurfaceHit hit;
+    ASSERT_TRUE(intersect(blob, Ray{{1, 2, 3}, {0, 0, -1}}, 0, inf, hit));
+    EXPECT_NEAR(hit.t, std::sqrt(2 * std::log(2.0)), 1e-9);
+}
+
+TEST(BlobIntersect, CloseAtomsMergeWithoutACrack) {
+    // Alone each atom has radius sqrt(2 ln 2) ~ 1.18 < 1.25: the two spheres would not touch,
+    // but the sum at the midpoint is 2 exp(-1.25^2 / 2) ~ 0.92 > T: a neck joins them.
+    const BlobTerm terms[] = {{{-1.25, 0, 0}, {1, 1, 1}, 1}, {{1.25, 0, 0}, {1, 1, 1}, 1}};
+    const Blob blob = makeBlob(terms, 0.5, false);
+    SurfaceHit hit;
+    const Ray ray{{0, 0, -5}, {0, 0, 1}};
+    ASSERT_TRUE(intersect(blob, ray, 0, inf, hit));
+    // On the axis x = 0 the neck's surface is at 2 exp(-(1.25^2 + z^2) / 2) = 0.5.
+    const double z = std::sqrt(2 * std::log(4.0) - 1.25 * 1.25);
+    EXPECT_NEAR(hit.t, 5 - z, 1e-9);
+    expectNear(normalAt(blob, ray.at(hit.t), hit), {0, 0, -1}, 1e-9);
+}
+
+TEST(BlobIntersect, NegativeStrengthCarves) {
+    // A negative term at the near side of an atom bites a dimple into it.
+    const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{0, 0, -1.2}, {0.4, 0.4, 0.4}, -1}};
+    const Blob blob = makeBlob(terms, 0.5, false);
+    EXPECT_TRUE(blob.anyNegative);
+    SurfaceHit hit;
+    ASSERT_TRUE(intersect(blob, Ray{{0, 0, -5}, {0, 0, 1}}, 0, inf, hit));
+    EXPECT_GT(hit.t, 5 - std::sqrt(2 * std::log(2.0)) + 0.05);
+    EXPECT_NEAR(field(blob, Ray{{0, 0, -5}, {0, 0, 1}}.at(hit.t)), 0, 1e-9);
+}
+
+TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
+    const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{5, 0, 0}, {1, 1, 1}, 0.5 * blobCutoff}};
+    const Blob blob = makeBlob(terms, 1.0 / 1.5, false);
+    EXPECT_EQ(blob.centre.size(), 1u);
+    // The support: exp(-r^2 / 2) = blobCutoff T.
+    const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
+    EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
+    EXPECT_NEAR(field(blob, {r * 0.999, 0, 0}), std::exp(-0.5 * r * r * 0.998001) - 1 / 1.5, 1e-12);
+    EXPECT_DOUBLE_EQ(field(blob, {r * 1.001, 0, 0}), -1 / 1.5);
+}
+
+TEST(BlobNormal, AgreesWithFiniteDifferencesOfTheField) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-2, 2);
+    std::vector<BlobTerm> terms;
+    for (int i = 0; i < 20; ++i) terms.push_back({{u(rng), u(rng), u(rng)}, {0.8, 0.6, 1.0}, i % 5 == 0 ? -0.5 : 1.0});
+    const Blob blob = makeBlob(terms, 0.3, false);
+    for (int i = 0; i < 100; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        const double h = 1e-6;
+        Vec3 g;
+        for (int k = 0; k < 3; ++k) {
+            Vec3 a = p, b = p;
+            a[k] -= h;
+            b[k] += h;
+            g[k] = (field(blob, b) - field(blob, a)) / (2 * h);
+        }
+        if (length(g) < 1e-3) continue;
+        expectNear(normalAt(blob, p, SurfaceHit{}), -normalize(g), 1e-5);
+    }
+}
+
+TEST(BlobColour, ByElementBlendsByContribution) {
+    const BlobTerm terms[] = {{{-1, 0, 0}, {1, 1, 1}, 1, {1, 0, 0}}, {{1, 0, 0}, {1, 1, 1}, 1, {0, 0, 1}},
+                              {{0, 10, 0}, {1, 1, 1}, 1}};
+    const Blob blob = makeBlob(terms, 0.3, true);
+    expectNear(diffuseAt(blob, {0, 0, 0}, {0, 1, 0}), {0.5, 0, 0.5}, 1e-12);
+    expectNear(diffuseAt(blob, {0, 10, 0}, {0, 1, 0}), {0, 1, 0}, 1e-12);  // no colour: the material's
+    const Blob plain = makeBlob(terms, 0.3, false);
+    expectNear(diffuseAt(plain, {0, 0, 0}, {0, 1, 0}), {0, 1, 0}, 0);
+}
+
+// The brute-force reference: f(o + t v) sampled every `step` along the ray inside the blob's
+// box; the first sign change, or none.
+bool marchFirstRoot(const Blob& blob, const Ray& ray, double step, double& t) {
+    const Aabb box = bounds(blob);
+    double t0 = 0, t1 = inf;
+    for (int a = 0; a < 3; ++a) {
+        double ta = (box.lo[a] - ray.origin[a]) / ray.dir[a], tb = (box.hi[a] - ray.origin[a]) / ray.dir[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    if (t0 >= t1) return false;
+    bool inside = field(blob, ray.at(t0)) >= 0;
+    for (double s = t0 + step; s < t1 + step; s += step) {
+        if ((field(blob, ray.at(s)) >= 0) != inside) {
+            t = s;
+            return true;
+        }
+    }
+    return false;
+}
+
+TEST(BlobNoHoles, BruteForceFindsNoPixelTheCasterMisses) {
+    // A small molecule-like cluster: touching, merging and carved atoms, seen by a 96 x 72
+    // camera; the brute-force march uses steps of 1/2000 of the box.
+    std::mt19937 rng(10);
+    std::uniform_real_distribution<double> u(-1.5, 1.5), s(0.3, 0.6);
+    std::vector<BlobTerm> terms;
+    for (int i = 0; i < 14; ++i) {
+        const double sx = s(rng);
+        terms.push_back({{u(rng), u(rng), u(rng)}, i % 3 == 0 ? Vec3{sx, s(rng), s(rng)} : Vec3{sx, sx, sx},
+                         i % 7 == 6 ? -0.6 : 1.0});
+    }
+    const Blob blob = makeBlob(terms, 0.4, false);
+    const double step = blob.scale / 2000;
+    const Vec3 eye{0.3, 0.4, -7};
+    int missed = 0, extra = 0, covered = 0;
+    const int W = 96, H = 72;
+    for (int i = 0; i < H; ++i) {
+        for (int j = 0; j < W; ++j) {
+            const Vec3 target{((j + 0.5) / W - 0.5) * 5.0, (0.5 - (i + 0.5) / H) * 3.75, 0};
+            const Ray ray{eye, normalize(target - eye)};
+            SurfaceHit hit;
+            double tRef = 0;
+            const bool cast = intersect(blob, ray, 0, inf, hit);
+            const bool reference = marchFirstRoot(blob, ray, step, tRef);
+            covered += cast;
+            if (reference && !cast) ++missed;
+            if (cast && !reference) ++extra;  // a part thinner than the step: the march misses it
+            if (cast && reference) {
+                EXPECT_LE(hit.t, tRef + 1e-9) << i << " " << j;  // not a later root
+            }
+        }
+    }
+    EXPECT_EQ(missed, 0);
+    EXPECT_GT(covered, W * H / 10);
+    RecordProperty("extra", extra);
+}
+
+}  // namespace
+}  // namespace raycast
