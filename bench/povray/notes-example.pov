@@ -4,7 +4,7 @@
 // right vector is negated to give raycast's right-handed picture.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 6 adc_bailout 0 ambient_light 0 }
-background { rgb 0 }
+background { rgb <0.05, 0.07, 0.15> }
 camera {
   perspective
   location <20, 20, -60>

@@ -1,89 +1,149 @@
-// 8-bit RGB PNG through libpng. Whole-process render time is benchmarked, so encoding favours
-// speed over size: zlib level 1 and the "up" filter on every row. Measured on a 1920x1080
-// render-like image with and without pixel noise: 21-32 ms and 250-740 kB, against 52-72 ms
-// for level 1 with libpng's per-row filter search (about the same sizes) and 100-180 ms for its
-// defaults (150-650 kB). Level 0 would take 5 ms but write 6 MB.
-#include <png.h>
+// 8-bit RGB PNG (ISO/IEC 15948), written here with zlib rather than through libpng so that
+// compression runs on every core, the way pigz does it: the rows are cut into bands, each band
+// is filtered and deflated on its own (raw deflate ending in a sync flush, so the pieces
+// concatenate into one valid zlib stream), and the Adler-32 checksums are joined with
+// adler32_combine. Whole-process render time is benchmarked, so the settings favour speed:
+// zlib level 1 and the "up" filter on every row. libpng alone, single-threaded with the same
+// settings, took 21-32 ms for a 1920x1080 render; its per-row filter search 52-72 ms.
+// Reading PNGs (read_image.cpp) still goes through libpng, which also checks these files in the tests.
+#include <zlib.h>
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <system_error>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/error.h"
 #include "image/encoders.h"
-#include "image/png_error.h"
 #include "image/srgb.h"
 
 namespace raycast {
 namespace {
 
-struct PngSink {
-    std::FILE* out = nullptr;
-    int writeErrno = 0;  // errno of a failed fwrite, reported in preference to libpng's text
-};
+constexpr int minRowsPerBand = 64;  // ~370 kB of 1080p pixels: enough for deflate to find its matches
+constexpr std::uint8_t filterUp = 2;
 
-void onWrite(png_structp png, png_bytep data, png_size_t size) {
-    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-    if (std::fwrite(data, 1, size, sink->out) != size) {
-        sink->writeErrno = errno;
-        png_error(png, "write failed");
-    }
+void putBigEndian(std::uint8_t* p, std::uint32_t v) {
+    p[0] = static_cast<std::uint8_t>(v >> 24);
+    p[1] = static_cast<std::uint8_t>(v >> 16);
+    p[2] = static_cast<std::uint8_t>(v >> 8);
+    p[3] = static_cast<std::uint8_t>(v);
 }
 
-// Needed although a no-op: libpng's default flush would treat our io pointer as a FILE*.
-// writeImage flushes the stream when it closes it.
-void onFlush(png_structp) {}
+void writeAll(std::FILE* out, const void* data, std::size_t size) {
+    if (size > 0 && std::fwrite(data, 1, size, out) != size)
+        throw Error(std::error_code(errno, std::generic_category()).message());
+}
 
-// Returns false, with libpng's reason in the error text, when libpng failed (png_error.h).
-// Rows are converted to 8 bits one at a time into a small buffer: a whole-image 8-bit copy
-// would cost more in first-touch page faults than the conversion itself.
-// `row` is allocated by the caller: nothing with a destructor may live in this frame, which
-// libpng leaves by longjmp on error.
-bool encodeRows(png_structp png, png_infop info, const Image& image, Encoding encoding, std::uint8_t* row) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    // Tag what the bytes mean, so viewers display linear outputs correctly too.
-    if (encoding == Encoding::Srgb)
-        png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    else
-        png_set_gAMA_fixed(png, info, PNG_GAMMA_LINEAR);
-    png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-    png_write_info(png, info);
+// One chunk: length, type, data, CRC-32 of type and data.
+void writeChunk(std::FILE* out, const char type[4], const std::uint8_t* data, std::size_t size) {
+    std::uint8_t header[8];
+    putBigEndian(header, static_cast<std::uint32_t>(size));
+    std::memcpy(header + 4, type, 4);
+    uLong crc = crc32(0, reinterpret_cast<const Bytef*>(type), 4);
+    if (size > 0) crc = crc32(crc, data, static_cast<uInt>(size));
+    std::uint8_t trailer[4];
+    putBigEndian(trailer, static_cast<std::uint32_t>(crc));
+    writeAll(out, header, 8);
+    writeAll(out, data, size);
+    writeAll(out, trailer, 4);
+}
+
+struct Band {
+    std::vector<std::uint8_t> deflated;
+    uLong adler = 1;
+    std::size_t rawSize = 0;
+};
+
+// Filters rows [y0, y1) with the "up" filter and deflates them; the last band finishes the stream.
+void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& band) {
     const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-    for (int y = 0; y < image.height; ++y) {
-        encode8Bit(image.pixel(0, y), row, stride, encoding);
-        png_write_row(png, row);
+    std::vector<std::uint8_t> previous(stride, 0), current(stride);
+    if (y0 > 0) encode8Bit(image.pixel(0, y0 - 1), previous.data(), stride, encoding);
+    std::vector<std::uint8_t> raw;
+    raw.reserve((stride + 1) * static_cast<std::size_t>(y1 - y0));
+    for (int y = y0; y < y1; ++y) {
+        encode8Bit(image.pixel(0, y), current.data(), stride, encoding);
+        raw.push_back(filterUp);
+        for (std::size_t i = 0; i < stride; ++i) raw.push_back(static_cast<std::uint8_t>(current[i] - previous[i]));
+        std::swap(previous, current);
     }
-    png_write_end(png, nullptr);
-    return true;
+    band.rawSize = raw.size();
+    band.adler = adler32(1, raw.data(), static_cast<uInt>(raw.size()));
+
+    z_stream z{};
+    // Raw deflate (negative window bits): the zlib header and checksum are written once for all bands.
+    if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw Error("PNG encoder: out of memory");
+    band.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
+    z.next_in = raw.data();
+    z.avail_in = static_cast<uInt>(raw.size());
+    z.next_out = band.deflated.data();
+    z.avail_out = static_cast<uInt>(band.deflated.size());
+    const bool last = y1 == image.height;
+    const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+    band.deflated.resize(band.deflated.size() - z.avail_out);
+    deflateEnd(&z);
+    if (status != (last ? Z_STREAM_END : Z_OK) || z.avail_in != 0) throw Error("PNG encoder: deflate failed");
 }
 
 }  // namespace
 
 void writePng(std::FILE* out, const Image& image, Encoding encoding) {
-    PngSink sink;
-    sink.out = out;
-    PngErrorText error;
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        throw Error("PNG encoder: out of memory");
+    static constexpr std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    writeAll(out, signature, 8);
+
+    std::uint8_t ihdr[13];
+    putBigEndian(ihdr, static_cast<std::uint32_t>(image.width));
+    putBigEndian(ihdr + 4, static_cast<std::uint32_t>(image.height));
+    ihdr[8] = 8;   // bits per channel
+    ihdr[9] = 2;   // colour type: RGB
+    ihdr[10] = 0;  // deflate
+    ihdr[11] = 0;  // adaptive filtering (per-row filter bytes)
+    ihdr[12] = 0;  // not interlaced
+    writeChunk(out, "IHDR", ihdr, sizeof ihdr);
+
+    // Tag what the bytes mean, so viewers display linear outputs correctly too: sRGB with the
+    // gAMA value the PNG specification recommends beside it, or gamma 1.0.
+    std::uint8_t gama[4];
+    if (encoding == Encoding::Srgb) {
+        const std::uint8_t intent = 0;  // perceptual
+        writeChunk(out, "sRGB", &intent, 1);
+        putBigEndian(gama, 45455);
+    } else {
+        putBigEndian(gama, 100000);
     }
-    png_set_write_fn(png, &sink, onWrite, onFlush);
-    std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 3);
-    bool ok = encodeRows(png, info, image, encoding, row.data());
-    png_destroy_write_struct(&png, &info);
-    if (!ok) {
-        if (sink.writeErrno != 0)
-            throw Error(std::error_code(sink.writeErrno, std::generic_category()).message());
-        throw Error(fmt::format("PNG encoder: {}", error.message));
+    writeChunk(out, "gAMA", gama, 4);
+
+    // A few bands per core: enough to balance the load; each band costs a deflate state
+    // (~300 kB to set up), so no more than that.
+    const int bandCount = std::clamp(image.height / minRowsPerBand, 1, 4 * tbb::this_task_arena::max_concurrency());
+    const int rowsPerBand = (image.height + bandCount - 1) / bandCount;
+    std::vector<Band> bands(static_cast<std::size_t>(bandCount));
+    tbb::parallel_for(0, bandCount, [&](int b) {
+        if (b * rowsPerBand >= image.height) return;
+        compressBand(image, encoding, b * rowsPerBand, std::min(image.height, (b + 1) * rowsPerBand), bands[b]);
+    });
+
+    // One zlib stream: header (deflate, 32 KiB window, fastest), the bands, Adler-32 of all rows.
+    std::vector<std::uint8_t> stream = {0x78, 0x01};
+    uLong adler = 1;
+    for (const Band& band : bands) {
+        stream.insert(stream.end(), band.deflated.begin(), band.deflated.end());
+        adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.rawSize));
     }
+    std::uint8_t check[4];
+    putBigEndian(check, static_cast<std::uint32_t>(adler));
+    stream.insert(stream.end(), check, check + 4);
+    constexpr std::size_t maxChunk = std::size_t{1} << 20;
+    for (std::size_t at = 0; at < stream.size(); at += maxChunk)
+        writeChunk(out, "IDAT", stream.data() + at, std::min(maxChunk, stream.size() - at));
+    writeChunk(out, "IEND", nullptr, 0);
 }
 
 }  // namespace raycast
