@@ -45,13 +45,45 @@ Colour objectIdColour(std::uint32_t id) {
     }
 }
 
+View sceneView(const Scene& scene) {
+    return {scene.camera, scene.image.width, scene.image.height, scene.image.samples};
+}
+
+namespace {
+
+Image averaged(int width, int height, int samples, Image::Buffer sum) {
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.rgb = std::move(sum);
+    if (samples > 1) {
+        const float scale = 1.0f / static_cast<float>(samples);
+        for (float& v : image.rgb) v *= scale;
+    } else if (samples == 0) {
+        std::fill(image.rgb.begin(), image.rgb.end(), 0.0f);
+    }
+    return image;
+}
+
+}  // namespace
+
+Image Film::resolve() const { return averaged(width, height, samples, sum); }
+
+Image Film::release() && { return averaged(width, height, samples, std::move(sum)); }
+
 Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {
-    const Scene& scene = accel.scene();
-    const int width = scene.image.width, height = scene.image.height;
-    const int spp = options.aov == Aov::Colour ? scene.image.samples : 1;
-    const Camera camera(scene.camera, width, height);
+    View view = sceneView(accel.scene());
+    if (options.aov != Aov::Colour) view.samplesPerPixel = 1;
+    Film film(view.width, view.height);
+    renderPass(accel, view, 0, view.samplesPerPixel, film, options, stats);
+    return std::move(film).release();
+}
+
+void renderPass(const SceneAccel& accel, const View& view, int firstSample, int endSample, Film& film,
+                const RenderOptions& options, RenderStats* stats) {
+    const int width = view.width, height = view.height, spp = view.samplesPerPixel;
+    const Camera camera(view.camera, width, height);
     const Shader shader(accel);
-    Image image(width, height);
 
     const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
     std::atomic<std::uint64_t> rayCount{0};
@@ -70,13 +102,16 @@ Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats*
                         for (int x = x0; x < x1; ++x) {
                             const std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
                             Colour sum;
-                            for (int s = 0; s < spp; ++s) {
+                            for (int s = firstSample; s < endSample; ++s) {
                                 const PixelOffset at = samplePosition(pixel, s, spp);
                                 const Ray ray = camera.rayThrough(x + at.x, y + at.y);
                                 sum += options.aov == Aov::Colour ? shader.trace(ray, 0, rays)
                                                                   : aovValue(accel, ray, options.aov, rays);
                             }
-                            image.set(x, y, sum / spp);
+                            float* out = &film.sum[3 * pixel];
+                            out[0] += static_cast<float>(sum.x);
+                            out[1] += static_cast<float>(sum.y);
+                            out[2] += static_cast<float>(sum.z);
                         }
                     }
                     progress.advance(1);
@@ -85,11 +120,11 @@ Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats*
             });
         });
     }
+    film.samples += endSample - firstSample;
     if (stats) {
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats->rays = rayCount.load();
     }
-    return image;
 }
 
 }  // namespace raycast

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "accel/scene_accel.h"
 #include "image/image.h"
@@ -31,6 +32,37 @@ struct RenderStats {
 
 // Renders at scene.image's width, height and samples.
 Image render(const SceneAccel& accel, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+// What one pass looks through. render() uses the scene's own camera and image; the viewer moves
+// the camera and renders small previews while it moves.
+struct View {
+    CameraSettings camera;
+    int width           = 0;  // pixels
+    int height          = 0;
+    int samplesPerPixel = 1;  // size of the stratified pattern (render/sampler.h) passes draw from
+};
+View sceneView(const Scene& scene);
+
+// Per-pixel sums of samples, for the viewer's progressive refinement: passes over consecutive
+// sample ranges accumulate into one film. Sums are floats in a huge-page buffer (a double film
+// of a 1080p picture cost 50 MB of first-touch page faults, more than the render itself).
+struct Film {
+    int width   = 0;
+    int height  = 0;
+    int samples = 0;       // samples summed into every pixel so far
+    Image::Buffer sum;     // width * height * 3 floats, row-major from the top-left pixel
+
+    Film() = default;
+    Film(int w, int h) : width(w), height(h), sum(static_cast<std::size_t>(w) * h * 3) {}
+    Image resolve() const;  // sum / samples (black while samples is 0)
+    Image release() &&;     // the same, dividing in place instead of copying
+};
+
+// Adds samples [firstSample, endSample) of the view's pattern to every pixel of `film`, which
+// must have the view's size; film.samples grows by endSample - firstSample. Passes must come in
+// order of their sample ranges for the sums to match one render over the whole range.
+void renderPass(const SceneAccel& accel, const View& view, int firstSample, int endSample, Film& film,
+                const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
 // The colour --aov id gives object `id`: a hash spread over hues, never black.
 Colour objectIdColour(std::uint32_t id);
