@@ -1,0 +1,70 @@
+// The BVH of one mesh's triangles: 8-wide nodes tested with AVX2 and leaves of one
+// TrianglePack (four triangles) tested with the watertight algorithm in SSE
+// (geometry/watertight_triangle.h).
+//
+// Why 8-wide: a single ray visits about a third as many nodes as in a binary tree, and one AVX2
+// slab test covers all eight children in about the time of one binary node; this is Embree's
+// layout for single rays on AVX2 (Wald et al., "Embree: A Kernel Framework for Efficient CPU
+// Ray Tracing", 2014). Figures in docs/meshes.md.
+//
+// Built top-down with binned SAH (Wald 2007) straight into wide nodes: each node splits its
+// largest child in two until it has eight (Embree's builder), so no binary tree is ever stored.
+// Subtrees and large binning passes run in parallel on oneTBB.
+//
+// Everything is in the mesh's own float coordinates. The float slab test is made conservative
+// (Ize, "Robust BVH Ray Traversal", JCGT 2013): boxes are exact float bounds of float vertices
+// and exit distances are widened by 1 + 2 gamma(3), so a box is never culled while the exact
+// ray still meets it; with the watertight triangle test, no ray slips through the mesh.
+#pragma once
+
+#include <cstdint>
+
+#include "accel/page_array.h"
+#include "geometry/mesh_geometry.h"
+#include "geometry/watertight_triangle.h"
+
+namespace raycast {
+
+// Eight children's boxes as rows lo x, hi x, lo y, hi y, lo z, hi z; empty slots have lo = +inf
+// and hi = -inf, which every ray misses. 256 bytes: four cache lines.
+struct alignas(64) WideNode {
+    float bounds[6][8];
+    std::uint32_t child[8];  // inner node index, leafBit | pack index, or emptyChild
+};
+static_assert(sizeof(WideNode) == 256);
+
+struct TriangleHit {
+    float t;
+    float u, v;               // barycentric weights of the triangle's vertices 1 and 2
+    std::uint32_t triangle;   // index into the mesh's triangles
+};
+
+class TriangleBvh {
+public:
+    static constexpr std::uint32_t leafBit = 0x80000000u;
+    static constexpr std::uint32_t emptyChild = 0xffffffffu;
+    static constexpr int width = 8;
+    static constexpr int leafSize = 4;  // triangles per leaf: one pack
+
+    TriangleBvh() = default;
+    explicit TriangleBvh(const MeshGeometry& mesh);  // built in parallel on oneTBB
+
+    // Nearest triangle hit with tMin < t < tMax, in the mesh's coordinates; `dir` need not be unit.
+    bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit) const;
+    // Whether any triangle lies on the ray with tMin < t < tMax; stops at the first found.
+    bool occluded(const float origin[3], const float dir[3], float tMin, float tMax) const;
+
+    std::size_t nodeCount() const { return nodes_.size(); }
+    std::size_t packCount() const { return packs_.size(); }
+    std::size_t memoryBytes() const { return nodes_.size() * sizeof(WideNode) + packs_.size() * sizeof(TrianglePack); }
+    const WideNode& node(std::size_t i) const { return nodes_[i]; }
+    const TrianglePack& pack(std::size_t i) const { return packs_[i]; }
+    std::uint32_t root() const { return root_; }
+
+private:
+    PageArray<WideNode> nodes_;
+    PageArray<TrianglePack> packs_;
+    std::uint32_t root_ = emptyChild;
+};
+
+}  // namespace raycast

@@ -1,0 +1,363 @@
+// Top-down binned-SAH construction of the 8-wide triangle BVH (triangle_bvh.h).
+//
+// Primitive references are 32-byte float boxes (SSE min/max); a node's split is chosen over 32
+// bins on each of the three axes in one pass (Wald 2007), with leaf costs counted in packs of
+// four so that the SAH prefers full leaves. A wide node is made by splitting its largest child
+// until it has eight (Embree's BVHBuilderBinnedSAH). Children larger than parallelGrain are
+// built as separate oneTBB tasks, and binning passes over more than parallelBinning references
+// are split across threads too.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "accel/triangle_bvh.h"
+
+namespace raycast {
+namespace {
+
+constexpr int binCount = 32;
+constexpr int maxSahDepth = 40;                   // wide levels; deeper nodes split at the median so the traversal stack suffices
+constexpr std::size_t parallelGrain = 8192;       // subtrees larger than this become separate tasks
+constexpr std::size_t parallelBinning = 1 << 17;  // binning passes larger than this use several threads
+
+// Box with the w lanes ignored. lo is kept negated, so that growing is two max operations.
+struct Box {
+    __m128 negLo = _mm_set1_ps(-INFINITY);
+    __m128 hi = _mm_set1_ps(-INFINITY);
+
+    void grow(__m128 negLoOther, __m128 hiOther) {
+        negLo = _mm_max_ps(negLo, negLoOther);
+        hi = _mm_max_ps(hi, hiOther);
+    }
+    void grow(const Box& b) { grow(b.negLo, b.hi); }
+    void growPoint(__m128 p) { grow(_mm_sub_ps(_mm_setzero_ps(), p), p); }
+    __m128 lo() const { return _mm_sub_ps(_mm_setzero_ps(), negLo); }
+    // Half the surface area; 0 for an empty box.
+    float halfArea() const {
+        alignas(16) float e[4];
+        _mm_store_ps(e, _mm_max_ps(_mm_add_ps(hi, negLo), _mm_setzero_ps()));
+        return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
+    }
+};
+
+// A triangle's float bounds, negated low corner first; the id rides in the w lane of `hi`.
+struct PrimRef {
+    __m128 negLo, hi;
+
+    std::uint32_t id() const { return static_cast<std::uint32_t>(_mm_extract_ps(hi, 3)); }
+    // Twice the box centre (the factor 2 is shared by all centroids, so it cancels in binning).
+    __m128 centroid2() const { return _mm_sub_ps(hi, negLo); }
+};
+static_assert(sizeof(PrimRef) == 32);
+
+struct Range {
+    std::size_t begin = 0, end = 0;
+    Box bounds;     // of the triangles
+    Box centroids;  // of their doubled centroids
+
+    std::size_t count() const { return end - begin; }
+};
+
+struct Bins {
+    Box box[3][binCount];
+    std::uint32_t count[3][binCount] = {};
+
+    void merge(const Bins& other) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < binCount; ++b) {
+                box[a][b].grow(other.box[a][b]);
+                count[a][b] += other.count[a][b];
+            }
+    }
+};
+
+// Maps doubled centroids to bin numbers on all three axes at once; the same arithmetic decides
+// binning and partitioning, so they always agree.
+struct BinMap {
+    __m128 lo, scale;
+
+    explicit BinMap(const Box& centroids) {
+        lo = centroids.lo();
+        const __m128 extent = _mm_sub_ps(centroids.hi, lo);
+        // 0.99999 keeps the largest centroid inside the last bin; a flat axis maps to bin 0.
+        const __m128 s = _mm_div_ps(_mm_set1_ps(binCount * 0.99999f), extent);
+        scale = _mm_and_ps(s, _mm_cmpgt_ps(extent, _mm_setzero_ps()));
+    }
+    __m128i bins(__m128 c) const {
+        const __m128i b = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, lo), scale));
+        return _mm_min_epi32(_mm_max_epi32(b, _mm_setzero_si128()), _mm_set1_epi32(binCount - 1));
+    }
+};
+
+std::uint32_t packCost(std::size_t n) { return static_cast<std::uint32_t>((n + TriangleBvh::leafSize - 1) / TriangleBvh::leafSize); }
+
+class Builder {
+public:
+    Builder(const MeshGeometry& mesh, PageArray<WideNode>& nodes, PageArray<TrianglePack>& packs)
+        : mesh_(mesh), nodes_(nodes), packs_(packs), prims_(mesh.triangleCount()) {}
+
+    std::uint32_t run() {
+        const std::size_t n = prims_.size();
+        Range root = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, n, 4096), Range{},
+            [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
+                for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                    prims_[i] = primRef(static_cast<std::uint32_t>(i));
+                    acc.bounds.grow(prims_[i].negLo, prims_[i].hi);
+                    acc.centroids.growPoint(prims_[i].centroid2());
+                }
+                return acc;
+            },
+            [](Range a, const Range& b) {
+                a.bounds.grow(b.bounds);
+                a.centroids.grow(b.centroids);
+                return a;
+            });
+        root.begin = 0;
+        root.end = n;
+        return build(root, 0);
+    }
+
+    std::uint32_t nodeCount() const { return nextNode_.load(); }
+    std::uint32_t packCount() const { return nextPack_.load(); }
+
+private:
+    PrimRef primRef(std::uint32_t triangle) const {
+        const std::uint32_t* idx = &mesh_.indices[3 * std::size_t{triangle}];
+        __m128 lo = _mm_set1_ps(INFINITY), hi = _mm_set1_ps(-INFINITY);
+        for (int k = 0; k < 3; ++k) {
+            const Float3& p = mesh_.positions[idx[k]];
+            const __m128 v = _mm_setr_ps(p.x, p.y, p.z, 0);
+            lo = _mm_min_ps(lo, v);
+            hi = _mm_max_ps(hi, v);
+        }
+        PrimRef ref;
+        ref.negLo = _mm_sub_ps(_mm_setzero_ps(), lo);
+        // The centroid arithmetic sees the id lane too; 0 there keeps it a harmless number.
+        ref.negLo = _mm_blend_ps(ref.negLo, _mm_setzero_ps(), 8);
+        ref.hi = _mm_castsi128_ps(_mm_insert_epi32(_mm_castps_si128(hi), static_cast<int>(triangle), 3));
+        return ref;
+    }
+
+    std::uint32_t build(const Range& range, int depth) {
+        if (range.count() <= static_cast<std::size_t>(TriangleBvh::leafSize)) return makeLeaf(range);
+        Range kids[TriangleBvh::width];
+        int n = 1;
+        kids[0] = range;
+        const bool median = depth >= maxSahDepth;
+        while (n < TriangleBvh::width) {
+            // Split the child with the largest area (by count in median mode, to bound the depth).
+            int best = -1;
+            float bestKey = -1;
+            for (int i = 0; i < n; ++i) {
+                if (kids[i].count() <= static_cast<std::size_t>(TriangleBvh::leafSize)) continue;
+                const float key = median ? static_cast<float>(kids[i].count()) : kids[i].bounds.halfArea();
+                if (key > bestKey) { bestKey = key; best = i; }
+            }
+            if (best < 0) break;
+            split(kids[best], median, kids[best], kids[n]);
+            ++n;
+        }
+        const std::uint32_t index = nextNode_.fetch_add(1);
+        WideNode& node = nodes_[index];
+        for (int i = 0; i < TriangleBvh::width; ++i) {
+            alignas(16) float lo[4], hi[4];
+            if (i < n) {
+                _mm_store_ps(lo, kids[i].bounds.lo());
+                _mm_store_ps(hi, kids[i].bounds.hi);
+            } else {
+                std::fill_n(lo, 4, INFINITY);
+                std::fill_n(hi, 4, -INFINITY);
+                node.child[i] = TriangleBvh::emptyChild;
+            }
+            for (int a = 0; a < 3; ++a) {
+                node.bounds[2 * a][i] = lo[a];
+                node.bounds[2 * a + 1][i] = hi[a];
+            }
+        }
+        if (range.count() > parallelGrain) {
+            tbb::parallel_for(0, n, [&](int i) { node.child[i] = build(kids[i], depth + 1); });
+        } else {
+            for (int i = 0; i < n; ++i) node.child[i] = build(kids[i], depth + 1);
+        }
+        return index;
+    }
+
+    std::uint32_t makeLeaf(const Range& range) {
+        const std::uint32_t index = nextPack_.fetch_add(1);
+        TrianglePack& pack = packs_[index];
+        for (int lane = 0; lane < 4; ++lane) {
+            const std::size_t k = std::min(range.begin + lane, range.end - 1);  // repeat the last triangle
+            const std::uint32_t triangle = prims_[k].id();
+            pack.id[lane] = triangle;
+            for (int vertex = 0; vertex < 3; ++vertex) {
+                const Float3& p = mesh_.positions[mesh_.indices[3 * std::size_t{triangle} + vertex]];
+                for (int a = 0; a < 3; ++a) pack.v[vertex][a][lane] = p[a];
+            }
+        }
+        return TriangleBvh::leafBit | index;
+    }
+
+    Bins bin(const Range& range, const BinMap& map) const {
+        auto binSome = [&](std::size_t begin, std::size_t end, Bins& bins) {
+            alignas(16) std::int32_t b[4];
+            for (std::size_t k = begin; k < end; ++k) {
+                const PrimRef& p = prims_[k];
+                _mm_store_si128(reinterpret_cast<__m128i*>(b), map.bins(p.centroid2()));
+                for (int a = 0; a < 3; ++a) {
+                    bins.box[a][b[a]].grow(p.negLo, p.hi);
+                    ++bins.count[a][b[a]];
+                }
+            }
+        };
+        if (range.count() <= parallelBinning) {
+            Bins bins;
+            binSome(range.begin, range.end, bins);
+            return bins;
+        }
+        return tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(range.begin, range.end, parallelBinning / 4), Bins{},
+            [&](const tbb::blocked_range<std::size_t>& r, Bins bins) {
+                binSome(r.begin(), r.end(), bins);
+                return bins;
+            },
+            [](Bins a, const Bins& b) {
+                a.merge(b);
+                return a;
+            });
+    }
+
+    // Splits `range` into two non-empty halves (`left` may alias `range`).
+    void split(Range range, bool median, Range& left, Range& right) {
+        int axis = -1, lastLeftBin = 0;
+        if (!median) findSahSplit(range, axis, lastLeftBin);
+        if (axis >= 0) {
+            const BinMap map(range.centroids);
+            if (partition(range, [&](const PrimRef& p) {
+                    alignas(16) std::int32_t b[4];
+                    _mm_store_si128(reinterpret_cast<__m128i*>(b), map.bins(p.centroid2()));
+                    return b[axis] <= lastLeftBin;
+                }, left, right))
+                return;
+        }
+        medianSplit(range, left, right);
+    }
+
+    // The SAH's best (axis, last bin of the left half), or axis -1 when every centroid coincides.
+    void findSahSplit(const Range& range, int& bestAxis, int& bestBin) const {
+        const BinMap map(range.centroids);
+        const Bins bins = bin(range, map);
+        float bestCost = std::numeric_limits<float>::infinity();
+        alignas(16) float extent[4];
+        _mm_store_ps(extent, _mm_add_ps(range.centroids.hi, range.centroids.negLo));
+        for (int a = 0; a < 3; ++a) {
+            if (!(extent[a] > 0)) continue;
+            float rightArea[binCount];
+            std::uint32_t rightCount[binCount];
+            Box acc;
+            std::uint32_t count = 0;
+            for (int b = binCount - 1; b > 0; --b) {
+                acc.grow(bins.box[a][b]);
+                count += bins.count[a][b];
+                rightArea[b] = acc.halfArea();
+                rightCount[b] = count;
+            }
+            acc = Box{};
+            count = 0;
+            for (int b = 0; b < binCount - 1; ++b) {
+                acc.grow(bins.box[a][b]);
+                count += bins.count[a][b];
+                if (count == 0 || rightCount[b + 1] == 0) continue;
+                const float cost = acc.halfArea() * packCost(count) + rightArea[b + 1] * packCost(rightCount[b + 1]);
+                if (cost < bestCost) { bestCost = cost; bestAxis = a; bestBin = b; }
+            }
+        }
+    }
+
+    // In-place partition that also gathers both halves' bounds; false when one half is empty.
+    template <class IsLeft>
+    bool partition(const Range& range, IsLeft isLeft, Range& left, Range& right) {
+        Range l, r;
+        std::size_t i = range.begin, j = range.end;
+        auto addLeft = [&](const PrimRef& p) { l.bounds.grow(p.negLo, p.hi); l.centroids.growPoint(p.centroid2()); };
+        auto addRight = [&](const PrimRef& p) { r.bounds.grow(p.negLo, p.hi); r.centroids.growPoint(p.centroid2()); };
+        while (true) {
+            while (i < j && isLeft(prims_[i])) addLeft(prims_[i++]);
+            while (i < j && !isLeft(prims_[j - 1])) addRight(prims_[--j]);
+            if (i >= j) break;
+            std::swap(prims_[i], prims_[j - 1]);
+            addLeft(prims_[i++]);
+            addRight(prims_[--j]);
+        }
+        if (i == range.begin || i == range.end) return false;
+        l.begin = range.begin;
+        l.end = r.begin = i;
+        r.end = range.end;
+        left = l;
+        right = r;
+        return true;
+    }
+
+    // Object median along the widest centroid axis (and by position in the range when all
+    // centroids coincide).
+    void medianSplit(Range range, Range& left, Range& right) {
+        alignas(16) float extent[4];
+        _mm_store_ps(extent, _mm_add_ps(range.centroids.hi, range.centroids.negLo));
+        const int axis = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : (extent[1] >= extent[2] ? 1 : 2);
+        const std::size_t mid = range.begin + range.count() / 2;
+        auto key = [axis](const PrimRef& p) {
+            alignas(16) float c[4];
+            _mm_store_ps(c, p.centroid2());
+            return c[axis];
+        };
+        std::nth_element(prims_.begin() + range.begin, prims_.begin() + mid, prims_.begin() + range.end,
+                         [&](const PrimRef& a, const PrimRef& b) { return key(a) < key(b); });
+        Range l, r;
+        for (std::size_t k = range.begin; k < mid; ++k) {
+            l.bounds.grow(prims_[k].negLo, prims_[k].hi);
+            l.centroids.growPoint(prims_[k].centroid2());
+        }
+        for (std::size_t k = mid; k < range.end; ++k) {
+            r.bounds.grow(prims_[k].negLo, prims_[k].hi);
+            r.centroids.growPoint(prims_[k].centroid2());
+        }
+        l.begin = range.begin;
+        l.end = r.begin = mid;
+        r.end = range.end;
+        left = l;
+        right = r;
+    }
+
+    const MeshGeometry& mesh_;
+    PageArray<WideNode>& nodes_;
+    PageArray<TrianglePack>& packs_;
+    std::vector<PrimRef> prims_;
+    std::atomic<std::uint32_t> nextNode_{0};
+    std::atomic<std::uint32_t> nextPack_{0};
+};
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(const MeshGeometry& mesh) {
+    const std::size_t n = mesh.triangleCount();
+    if (n == 0) return;
+    // Every inner node has at least two children and every leaf at least one triangle.
+    nodes_ = PageArray<WideNode>(n);
+    packs_ = PageArray<TrianglePack>(n);
+    std::uint32_t nodes = 0, packs = 0;
+    {
+        Builder builder(mesh, nodes_, packs_);
+        root_ = builder.run();
+        nodes = builder.nodeCount();
+        packs = builder.packCount();
+    }
+    nodes_.trim(nodes);
+    packs_.trim(packs);
+}
+
+}  // namespace raycast

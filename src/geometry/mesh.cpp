@@ -1,0 +1,165 @@
+#include "geometry/mesh.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace raycast {
+namespace {
+
+// Relative size of spawnOffset: 8 float ulps (2^-23 each) of the largest coordinate the test
+// rounds. The triangle test rounds vertex - origin and the shear a few times, each by at most
+// half an ulp of that magnitude, which can move the plane it sees by about that much.
+constexpr double floatOffset = 0x1.0p-20;
+
+Vec3 toVec3(const Float3& p) { return {p.x, p.y, p.z}; }
+
+struct Corners {
+    Vec3 v0, v1, v2;
+};
+Corners corners(const TriangleMesh& mesh, std::uint32_t triangle) {
+    const std::uint32_t* idx = &mesh.geometry.indices[3 * std::size_t{triangle}];
+    return {toVec3(mesh.geometry.positions[idx[0]]), toVec3(mesh.geometry.positions[idx[1]]),
+            toVec3(mesh.geometry.positions[idx[2]])};
+}
+
+// float(t) rounded up, so that a float test bounded by it never misses a hit below t.
+float upperFloat(double t) {
+    const float f = static_cast<float>(t);
+    return static_cast<double>(f) < t ? std::nextafter(f, INFINITY) : f;
+}
+
+struct ObjectRay {
+    Vec3 origin, dir;        // double, in the mesh's space (dir not renormalised: t is the world t)
+    float org[3], direction[3];
+};
+ObjectRay objectRay(const MeshInstance& instance, const Ray& ray) {
+    ObjectRay r{instance.objectFromWorld.point(ray.origin), instance.objectFromWorld.vector(ray.dir), {}, {}};
+    for (int a = 0; a < 3; ++a) {
+        r.org[a] = static_cast<float>(r.origin[a]);
+        r.direction[a] = static_cast<float>(r.dir[a]);
+    }
+    return r;
+}
+
+Vec3 worldNormal(const MeshInstance& instance, const Vec3& objectNormal) {
+    return instance.objectFromWorld.transposedVector(objectNormal);
+}
+
+}  // namespace
+
+Affine inverse(const Affine& a) {
+    const auto& m = a.linear;
+    const Vec3 c0 = cross({m[0][1], m[1][1], m[2][1]}, {m[0][2], m[1][2], m[2][2]});  // cofactor rows
+    const Vec3 c1 = cross({m[0][2], m[1][2], m[2][2]}, {m[0][0], m[1][0], m[2][0]});
+    const Vec3 c2 = cross({m[0][0], m[1][0], m[2][0]}, {m[0][1], m[1][1], m[2][1]});
+    const double det = m[0][0] * c0.x + m[1][0] * c0.y + m[2][0] * c0.z;
+    Affine inv;
+    const Vec3 rows[3] = {c0 / det, c1 / det, c2 / det};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) inv.linear[r][c] = rows[r][c];
+    inv.offset = -inv.vector(a.offset);
+    return inv;
+}
+
+Affine compose(const Affine& outer, const Affine& inner) {
+    Affine out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            out.linear[r][c] = outer.linear[r][0] * inner.linear[0][c] + outer.linear[r][1] * inner.linear[1][c] +
+                               outer.linear[r][2] * inner.linear[2][c];
+    out.offset = outer.point(inner.offset);
+    return out;
+}
+
+Affine scaleRotateTranslate(const Vec3& scale, const Vec3& rotateDegrees, const Vec3& translate) {
+    Affine m;
+    for (int a = 0; a < 3; ++a) m.linear[a][a] = scale[a];
+    for (int axis = 0; axis < 3; ++axis) {
+        const double angle = rotateDegrees[axis] * std::numbers::pi / 180;
+        const double c = std::cos(angle), s = std::sin(angle);
+        const int i = (axis + 1) % 3, j = (axis + 2) % 3;  // the rotated plane: y-z about x, z-x about y, x-y about z
+        Affine rotation;
+        rotation.linear[i][i] = c;
+        rotation.linear[i][j] = -s;
+        rotation.linear[j][i] = s;
+        rotation.linear[j][j] = c;
+        m = compose(rotation, m);
+    }
+    m.offset = translate;
+    return m;
+}
+
+TriangleMesh::TriangleMesh(std::string file_, MeshGeometry geometry_)
+    : file(std::move(file_)), geometry(std::move(geometry_)), bvh(geometry) {}
+
+MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const Affine& worldFromObject) {
+    MeshInstance instance;
+    instance.mesh = meshIndex;
+    instance.worldFromObject = worldFromObject;
+    instance.objectFromWorld = inverse(worldFromObject);
+    double frobenius = 0;
+    for (const auto& row : worldFromObject.linear)
+        for (double x : row) frobenius += x * x;
+    instance.worldScale = std::sqrt(frobenius);
+    for (const Float3& p : mesh.geometry.positions) instance.worldBounds.grow(worldFromObject.point(toVec3(p)));
+    return instance;
+}
+
+Aabb bounds(const MeshInstance& instance) { return instance.worldBounds; }
+
+bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
+               SurfaceHit& hit) {
+    const ObjectRay r = objectRay(instance, ray);
+    TriangleHit found;
+    if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found)) return false;
+    double t = found.t;
+    // Refine t on the plane of the float triangle, in double: t = ((v0 - o) . n) / (d . n).
+    const Corners c = corners(mesh, found.triangle);
+    const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
+    const double dn = dot(r.dir, n);
+    if (dn != 0) {
+        const double refined = dot(c.v0 - r.origin, n) / dn;
+        if (refined > tMin && refined < tMax) t = refined;
+    }
+    if (!(t > tMin && t < tMax)) return false;
+    hit.t = t;
+    hit.part = found.triangle;
+    hit.u = found.u;
+    hit.v = found.v;
+    return true;
+}
+
+bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax) {
+    const ObjectRay r = objectRay(instance, ray);
+    // Rounding tMax up may admit a hit just beyond the light: it lies on the light's own
+    // position within float precision, and counting it as a shadow is harmless there.
+    return mesh.bvh.occluded(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax));
+}
+
+Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3&, const SurfaceHit& hit) {
+    const Corners c = corners(mesh, hit.part);
+    return normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
+}
+
+Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit) {
+    const MeshGeometry& g = mesh.geometry;
+    if (g.normals.empty()) return normalAt(instance, mesh, {}, hit);
+    const std::uint32_t* idx = &g.indices[3 * std::size_t{hit.part}];
+    const Vec3 n = (1 - hit.u - hit.v) * toVec3(g.normals[idx[0]]) + hit.u * toVec3(g.normals[idx[1]]) +
+                   hit.v * toVec3(g.normals[idx[2]]);
+    const Vec3 world = worldNormal(instance, n);
+    const double len = length(world);
+    // Opposite normals at the corners can cancel: fall back to the flat normal there.
+    if (!(len > 0) || !std::isfinite(len)) return normalAt(instance, mesh, {}, hit);
+    return world / len;
+}
+
+double spawnOffset(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit) {
+    const Corners c = corners(mesh, hit.part);
+    const Vec3 local = instance.objectFromWorld.point(p);
+    const double magnitude =
+        std::max({maxComponent(abs(local)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
+    return floatOffset * magnitude * instance.worldScale;
+}
+
+}  // namespace raycast

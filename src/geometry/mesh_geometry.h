@@ -1,0 +1,28 @@
+// What a mesh file holds once read: float vertex positions, optional per-vertex normals and an
+// index triple per triangle. Loaders (scene/load_mesh.h) produce it and have already checked it:
+// every index is in range and every position is finite.
+//
+// Float keeps millions of triangles small and fast; the scene stays double elsewhere, and a mesh
+// is placed in the scene by a double-precision transform (geometry/mesh.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace raycast {
+
+struct Float3 {
+    float x, y, z;
+
+    constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+};
+
+struct MeshGeometry {
+    std::vector<Float3>        positions;
+    std::vector<Float3>        normals;  // empty (flat shading) or one per position (smooth shading)
+    std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
+
+    std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+}  // namespace raycast

@@ -1,0 +1,114 @@
+#include "scene/load_obj.h"
+
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+// The header is the whole library; compiling it here keeps the installed raycast free of a
+// run-time dependency (cmake/sources_mesh.cmake takes only its include directory).
+#define TINYOBJLOADER_IMPLEMENTATION
+#include <tiny_obj_loader.h>
+
+#include "scene/mesh_file.h"
+
+namespace raycast {
+namespace {
+
+// Line numbers of the `v` and `f` statements, for messages. tinyobjloader reads a malformed
+// number as 0 without a word, so this pass also checks every `v` line's coordinates itself.
+struct Statements {
+    std::vector<int> vertexLines, faceLines;
+};
+
+Statements scanStatements(const std::string& path, const std::string& text) {
+    Statements s;
+    LineReader lines(text, '#');
+    std::string_view line;
+    while (lines.next(line)) {
+        Fields f(line);
+        std::string_view keyword;
+        f.word(keyword);
+        if (keyword == "f") {
+            s.faceLines.push_back(lines.lineNumber());
+        } else if (keyword == "v") {
+            double p[3];
+            for (double& c : p)
+                if (!f.number(c)) failAtLine(path, lines.lineNumber(), "expected three numbers after 'v'");
+            if (std::string bad = badCoordinates(p[0], p[1], p[2]); !bad.empty()) failAtLine(path, lines.lineNumber(), bad);
+            s.vertexLines.push_back(lines.lineNumber());
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+MeshGeometry loadObj(const std::string& path) {
+    const std::string text = readWholeFile(path);
+    const Statements statements = scanStatements(path, text);
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;  // fans are made below, where each face's line is known
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromString(text, "", config)) {
+        std::string message = reader.Error();
+        while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
+        throw Error(SourceLocation{path, 0, 0}, fmt::format("malformed OBJ file: {}", message));
+    }
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const std::size_t positionCount = attrib.vertices.size() / 3;
+    const std::size_t normalCount = attrib.normals.size() / 3;
+
+    // Smooth when every corner names a normal.
+    bool smooth = normalCount > 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes())
+        for (const tinyobj::index_t& corner : shape.mesh.indices) smooth &= corner.normal_index >= 0;
+
+    MeshGeometry mesh;
+    auto position = [&](std::size_t i) {
+        return Float3{attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
+    };
+    std::unordered_map<std::uint64_t, std::uint32_t> vertexOf;  // (position, normal) -> vertex, smooth only
+    if (!smooth) {
+        mesh.positions.reserve(positionCount);
+        for (std::size_t i = 0; i < positionCount; ++i) mesh.positions.push_back(position(i));
+    }
+    std::vector<std::int64_t> corners;
+    std::size_t face = 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        std::size_t next = 0;
+        for (const unsigned arity : shape.mesh.num_face_vertices) {
+            const int line = face < statements.faceLines.size() ? statements.faceLines[face] : 0;
+            corners.clear();
+            for (unsigned k = 0; k < arity; ++k) {
+                const tinyobj::index_t& c = shape.mesh.indices[next + k];
+                if (c.vertex_index < 0 || static_cast<std::size_t>(c.vertex_index) >= positionCount)
+                    failAtLine(path, line, fmt::format("vertex index {} is out of range (the file has {} vertices)",
+                                                       c.vertex_index + 1, positionCount));
+                if (!smooth) {
+                    corners.push_back(c.vertex_index);
+                    continue;
+                }
+                if (static_cast<std::size_t>(c.normal_index) >= normalCount)
+                    failAtLine(path, line, fmt::format("normal index {} is out of range (the file has {} normals)",
+                                                       c.normal_index + 1, normalCount));
+                const std::uint64_t key = static_cast<std::uint64_t>(c.vertex_index) << 32 | static_cast<std::uint32_t>(c.normal_index);
+                auto [it, inserted] = vertexOf.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+                if (inserted) {
+                    mesh.positions.push_back(position(static_cast<std::size_t>(c.vertex_index)));
+                    const std::size_t n = static_cast<std::size_t>(c.normal_index);
+                    mesh.normals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1], attrib.normals[3 * n + 2]});
+                }
+                corners.push_back(it->second);
+            }
+            next += arity;
+            if (std::string bad = addPolygon(corners, mesh.positions.size(), mesh.indices); !bad.empty())
+                failAtLine(path, line, bad);
+            ++face;
+        }
+    }
+    return mesh;
+}
+
+}  // namespace raycast

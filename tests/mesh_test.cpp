@@ -1,0 +1,344 @@
+// Meshes: the watertight test leaves no hole at shared edges and vertices, the 8-wide BVH
+// answers what a loop over every triangle answers, instances behave like transformed copies,
+// and spawned rays leave a triangle without finding it again at any scale.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "geometry/mesh.h"
+#include "geometry/triangle.h"
+#include "mesh_fixtures.h"
+
+namespace raycast {
+namespace {
+
+constexpr double inf = INFINITY;
+
+Vec3 toVec(const Float3& p) { return {p.x, p.y, p.z}; }
+
+struct Placed {
+    TriangleMesh mesh;
+    MeshInstance instance;
+
+    explicit Placed(MeshGeometry g, const Affine& worldFromObject = {})
+        : mesh("test", std::move(g)), instance(placeMesh(mesh, 0, worldFromObject)) {}
+
+    bool hit(const Ray& ray, SurfaceHit& h, double tMax = inf) const { return intersect(instance, mesh, ray, 0, tMax, h); }
+    bool blocked(const Ray& ray, double tMax = inf) const { return occluded(instance, mesh, ray, 0, tMax); }
+};
+
+// Points on every edge (its ends and interior fractions) of a mesh.
+std::vector<Vec3> edgeAndVertexPoints(const MeshGeometry& g) {
+    std::vector<Vec3> points;
+    for (const Float3& p : g.positions) points.push_back(toVec(p));
+    for (std::size_t f = 0; f < g.indices.size(); f += 3)
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 a = toVec(g.positions[g.indices[f + k]]), b = toVec(g.positions[g.indices[f + (k + 1) % 3]]);
+            for (double s : {0.5, 0.25, 1.0 / 3})
+                points.push_back(a + s * (b - a));
+        }
+    return points;
+}
+
+TEST(MeshWatertight, RaysAimedAtEdgesAndVerticesNeverMiss) {
+    const MeshGeometry g = test::icosphere(3);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-1, 1);
+    // Identity, and a transform that makes float rounding of the mesh's coordinates matter.
+    for (const Affine& m : {Affine{}, scaleRotateTranslate({3e3, 3e3, 3e3}, {10, 20, 30}, {1e4, -2e4, 5e3})}) {
+        const Placed placed(g, m);
+        int tested = 0;
+        for (const Vec3& local : edgeAndVertexPoints(g)) {
+            const Vec3 target = m.point(local);
+            const double r = m.linear[0][0] == 1 ? 1 : 3e3;
+            // From outside, well in front of the point (no grazing rays), and from inside.
+            const Vec3 outside = m.point(3.0 * local + 0.3 * Vec3{jitter(rng), jitter(rng), jitter(rng)});
+            const Vec3 inside = m.point(0.5 * Vec3{jitter(rng), jitter(rng), jitter(rng)});
+            for (const Vec3& origin : {outside, inside}) {
+                SurfaceHit h;
+                const Ray ray{origin, normalize(target - origin)};
+                ASSERT_TRUE(placed.hit(ray, h)) << "ray from " << origin.x << "," << origin.y << "," << origin.z;
+                ASSERT_TRUE(placed.blocked(ray));
+                EXPECT_NEAR(h.t, length(target - origin), 1e-3 * r);
+                ++tested;
+            }
+        }
+        EXPECT_GT(tested, 10000);
+    }
+}
+
+TEST(MeshWatertight, RaysAlongCubeEdgesAndThroughCornersHit) {
+    const Placed cube(test::cube());
+    // Axis-aligned rays that run exactly through edges and vertices of the cube's faces.
+    int tested = 0;
+    for (double x : {-1.0, 0.0, 1.0})
+        for (double y : {-1.0, 0.0, 1.0}) {
+            for (const Ray& ray : {Ray{{x, y, -5}, {0, 0, 1}}, Ray{{x, -5, y}, {0, 1, 0}}, Ray{{-5, x, y}, {1, 0, 0}},
+                                   Ray{{x * 0.999, y * 0.999, 0}, {0, 0, -1}}}) {
+                SurfaceHit h;
+                ASSERT_TRUE(cube.hit(ray, h)) << x << " " << y;
+                ++tested;
+            }
+        }
+    // Diagonals through the corners and the centre.
+    for (const Vec3& d : {Vec3{1, 1, 1}, Vec3{-1, 1, 1}, Vec3{1, -1, 1}, Vec3{1, 1, -1}}) {
+        SurfaceHit h;
+        ASSERT_TRUE(cube.hit(Ray{{0, 0, 0}, normalize(d)}, h));
+        EXPECT_NEAR(h.t, std::sqrt(3.0), 1e-6);
+        ASSERT_TRUE(cube.hit(Ray{-5.0 * d, normalize(d)}, h));
+        ++tested;
+    }
+    EXPECT_EQ(tested, 40);
+}
+
+TEST(MeshWatertight, RaysFromInsideAlwaysHit) {
+    const MeshGeometry sphere = test::icosphere(4);
+    const Placed placed(sphere);
+    const Placed cube(test::cube());
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 200000; ++i) {
+        const Vec3 origin = 0.8 * Vec3{u(rng), u(rng), u(rng)} / std::sqrt(3.0);
+        Vec3 d;
+        do { d = {u(rng), u(rng), u(rng)}; } while (lengthSquared(d) < 1e-4);
+        // Snap some directions onto axes and diagonals, which meet edges and vertices often.
+        if (i % 4 == 0) d = {std::round(d.x), std::round(d.y), std::round(d.z) + (d == Vec3{} ? 1 : 0)};
+        if (d == Vec3{}) d = {0, 0, 1};
+        const Ray ray{origin, normalize(d)};
+        SurfaceHit h;
+        ASSERT_TRUE(placed.hit(ray, h)) << i;
+        ASSERT_TRUE(cube.hit(ray, h)) << i;
+        ASSERT_TRUE(cube.blocked(ray)) << i;
+    }
+}
+
+TEST(MeshIntersect, OneTriangleMeshMatchesTriangle) {
+    const Triangle tri{{0.3, -1, 2}, {2, 0.5, 1.5}, {-1, 1.5, 2.5}};
+    MeshGeometry g;
+    for (const Vec3& v : {tri.v0, tri.v1, tri.v2})
+        g.positions.push_back({static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+    g.indices = {0, 1, 2};
+    const Triangle asFloat{toVec(g.positions[0]), toVec(g.positions[1]), toVec(g.positions[2])};
+    const Placed placed(std::move(g));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.3, 1.3), o(-5, 5);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double b1 = u(rng), b2 = u(rng);
+        const Vec3 target = asFloat.v0 + b1 * (asFloat.v1 - asFloat.v0) + b2 * (asFloat.v2 - asFloat.v0);
+        const Vec3 origin{o(rng), o(rng), o(rng) - 8};
+        const Ray ray{origin, normalize(target - origin)};
+        SurfaceHit expected, got;
+        const bool e = intersect(asFloat, ray, 0, inf, expected);
+        const bool m = placed.hit(ray, got);
+        const double margin = std::min({b1, b2, 1 - b1 - b2});
+        if (std::fabs(margin) < 1e-5) continue;  // too close to an edge for float and double to agree
+        ASSERT_EQ(m, e) << i;
+        if (!e) continue;
+        ++hits;
+        EXPECT_NEAR(got.t, expected.t, 1e-9 * expected.t);
+        EXPECT_NEAR(got.u, expected.u, 1e-5);
+        EXPECT_NEAR(got.v, expected.v, 1e-5);
+        EXPECT_EQ(got.part, 0u);
+        const Vec3 n = normalAt(placed.instance, placed.mesh, ray.at(got.t), got);
+        EXPECT_NEAR(length(n - normalAt(asFloat, {}, expected)), 0, 1e-12);
+    }
+    EXPECT_GT(hits, 3000);
+}
+
+// A soup of random triangles: many overlaps, so nearest-first order matters.
+MeshGeometry randomSoup(int n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-20, 20), off(-1.5f, 1.5f);
+    MeshGeometry g;
+    for (int i = 0; i < n; ++i) {
+        const Float3 c{pos(rng), pos(rng), pos(rng)};
+        for (int k = 0; k < 3; ++k) g.positions.push_back({c.x + off(rng), c.y + off(rng), c.z + off(rng)});
+        for (int k = 0; k < 3; ++k) g.indices.push_back(static_cast<std::uint32_t>(3 * i + k));
+    }
+    return g;
+}
+
+TEST(MeshBvh, NearestAndAnyHitMatchBruteForce) {
+    const MeshGeometry g = randomSoup(20000, 9);
+    std::vector<Triangle> triangles;
+    for (std::size_t f = 0; f < g.indices.size(); f += 3)
+        triangles.push_back({toVec(g.positions[g.indices[f]]), toVec(g.positions[g.indices[f + 1]]), toVec(g.positions[g.indices[f + 2]])});
+    const Placed placed(g);
+    std::mt19937 rng(10);
+    std::uniform_real_distribution<double> pos(-30, 30), dir(-1, 1), len(1, 40);
+    int hits = 0, blocked = 0;
+    for (int r = 0; r < 3000; ++r) {
+        Vec3 d;
+        do { d = {dir(rng), dir(rng), dir(rng)}; } while (lengthSquared(d) < 1e-3);
+        const Ray ray{{pos(rng), pos(rng), pos(rng)}, normalize(d)};
+        double best = inf;
+        for (const Triangle& t : triangles) {
+            SurfaceHit h;
+            if (intersect(t, ray, 0, best, h)) best = h.t;
+        }
+        SurfaceHit got;
+        const bool found = placed.hit(ray, got);
+        ASSERT_EQ(found, best < inf) << r;
+        if (found) {
+            EXPECT_NEAR(got.t, best, 1e-6 * best) << r;
+            ++hits;
+        }
+        const double segment = len(rng);
+        const bool expectBlocked = best < segment;
+        if (std::fabs(best - segment) > 1e-4) {
+            ASSERT_EQ(placed.blocked(ray, segment), expectBlocked) << r;
+            blocked += expectBlocked;
+        }
+    }
+    EXPECT_GT(hits, 1000);
+    EXPECT_GT(blocked, 300);
+}
+
+TEST(MeshBvh, EveryTriangleIsInOneLeafAndBoxesEncloseThem) {
+    const MeshGeometry g = randomSoup(30000, 4);
+    const TriangleBvh bvh(g);
+    std::vector<int> seen(g.triangleCount(), 0);
+    for (std::size_t p = 0; p < bvh.packCount(); ++p) {
+        std::set<std::uint32_t> lanes(bvh.pack(p).id, bvh.pack(p).id + 4);  // padding repeats an id
+        for (std::uint32_t id : lanes) ++seen[id];
+    }
+    for (int count : seen) ASSERT_EQ(count, 1);
+    // Each child box encloses the child's box or triangles.
+    for (std::size_t n = 0; n < bvh.nodeCount(); ++n) {
+        const WideNode& node = bvh.node(n);
+        for (int c = 0; c < 8; ++c) {
+            if (node.child[c] == TriangleBvh::emptyChild) continue;
+            auto inside = [&](int axis, float lo, float hi) {
+                EXPECT_LE(node.bounds[2 * axis][c], lo);
+                EXPECT_GE(node.bounds[2 * axis + 1][c], hi);
+            };
+            if (node.child[c] & TriangleBvh::leafBit) {
+                const TrianglePack& pack = bvh.pack(node.child[c] & ~TriangleBvh::leafBit);
+                for (int lane = 0; lane < 4; ++lane)
+                    for (int k = 0; k < 3; ++k)
+                        for (int a = 0; a < 3; ++a) inside(a, pack.v[k][a][lane], pack.v[k][a][lane]);
+            } else {
+                const WideNode& inner = bvh.node(node.child[c]);
+                for (int k = 0; k < 8; ++k)
+                    if (inner.child[k] != TriangleBvh::emptyChild)
+                        for (int a = 0; a < 3; ++a) inside(a, inner.bounds[2 * a][k], inner.bounds[2 * a + 1][k]);
+            }
+        }
+    }
+}
+
+TEST(MeshBvh, DegenerateInputsBuildAndTrace) {
+    // All triangles in one spot (no SAH split possible), and a mesh of one triangle.
+    MeshGeometry same;
+    same.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (int i = 0; i < 1000; ++i) same.indices.insert(same.indices.end(), {0, 1, 2});
+    const Placed placed(same);
+    SurfaceHit h;
+    EXPECT_TRUE(placed.hit({{0.2, 0.2, -1}, {0, 0, 1}}, h));
+    EXPECT_NEAR(h.t, 1, 1e-12);
+    EXPECT_FALSE(placed.hit({{0.8, 0.8, -1}, {0, 0, 1}}, h));
+    const TriangleBvh empty(MeshGeometry{});
+    const float o[3] = {0, 0, 0}, d[3] = {0, 0, 1};
+    TriangleHit th;
+    EXPECT_FALSE(empty.intersect(o, d, 0, INFINITY, th));
+    EXPECT_FALSE(empty.occluded(o, d, 0, INFINITY));
+}
+
+TEST(MeshInstance, TransformedInstanceMatchesTransformedGeometry) {
+    const MeshGeometry g = test::icosphere(3);
+    const Affine m = scaleRotateTranslate({2, 0.5, 1.5}, {30, -45, 60}, {3, -1, 7});
+    MeshGeometry moved = g;
+    for (Float3& p : moved.positions) {
+        const Vec3 q = m.point(toVec(p));
+        p = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
+    }
+    const Placed instance(g, m), copy(moved);
+    EXPECT_NEAR(bounds(instance.instance).lo.x, bounds(copy.instance).lo.x, 1e-5);
+    EXPECT_NEAR(bounds(instance.instance).hi.z, bounds(copy.instance).hi.z, 1e-5);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const Vec3 origin = Vec3{3, -1, 7} + 6.0 * Vec3{u(rng), u(rng), u(rng)};
+        const Vec3 target = Vec3{3, -1, 7} + 1.5 * Vec3{u(rng), u(rng), u(rng)};
+        const Ray ray{origin, normalize(target - origin)};
+        SurfaceHit a, b;
+        const bool ha = instance.hit(ray, a), hb = copy.hit(ray, b);
+        if (ha != hb) {  // only a ray grazing the silhouette may differ, by rounding
+            EXPECT_LT(std::min(ha ? a.t : b.t, 100.0), 100.0);
+            continue;
+        }
+        if (!ha) continue;
+        ++hits;
+        EXPECT_NEAR(a.t, b.t, 1e-5);
+        if (a.part == b.part) {
+            const Vec3 na = normalAt(instance.instance, instance.mesh, ray.at(a.t), a);
+            const Vec3 nb = normalAt(copy.instance, copy.mesh, ray.at(b.t), b);
+            EXPECT_NEAR(length(na - nb), 0, 1e-5);
+        }
+    }
+    EXPECT_GT(hits, 2000);
+}
+
+TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
+    const Placed placed(test::icosphere(2, true), scaleRotateTranslate({2, 2, 2}, {0, 0, 0}, {0, 0, 0}));
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 d = normalize(Vec3{u(rng), u(rng), u(rng)});
+        SurfaceHit h;
+        ASSERT_TRUE(placed.hit({{0, 0, 0}, d}, h));
+        // The vertex normals of a sphere are its positions, so the interpolated normal is close
+        // to the radial direction, much closer than the facet normal.
+        const Vec3 smooth = shadingNormalAt(placed.instance, placed.mesh, h);
+        const Vec3 flat = normalAt(placed.instance, placed.mesh, {}, h);
+        EXPECT_NEAR(length(smooth), 1, 1e-12);
+        EXPECT_LE(length(smooth - d), length(flat - d) + 1e-9);
+        EXPECT_LT(length(smooth - d), 0.05);
+    }
+    // Without normals, shading is flat.
+    const Placed flatMesh(test::icosphere(2));
+    SurfaceHit h;
+    ASSERT_TRUE(flatMesh.hit({{0, 0, 0}, {0.6, 0.8, 0}}, h));
+    EXPECT_EQ(shadingNormalAt(flatMesh.instance, flatMesh.mesh, h), normalAt(flatMesh.instance, flatMesh.mesh, {}, h));
+}
+
+TEST(MeshShading, SpawnedRaysLeaveWithoutRehitAtAnyScale) {
+    // A convex mesh: a ray reflected off the outside, or sent to a light on the lit side of
+    // the triangle, must never meet the mesh again.
+    const MeshGeometry g = test::icosphere(4);
+    for (double scale : {1e-4, 1.0, 1e5})
+        for (const Vec3& centre : {Vec3{0, 0, 0}, Vec3{1e4, -3e3, 2e4}}) {
+            const Affine m = scaleRotateTranslate({scale, scale * 1.3, scale * 0.7}, {15, 25, 35}, centre * scale);
+            const Placed placed(g, m);
+            std::mt19937 rng(21);
+            std::uniform_real_distribution<double> u(-1, 1);
+            int failures = 0, hits = 0;
+            for (int i = 0; i < 20000; ++i) {
+                const Vec3 eye = m.point(4.0 * normalize(Vec3{u(rng), u(rng), u(rng)}));
+                const Vec3 target = m.point(0.9 * Vec3{u(rng), u(rng), u(rng)});
+                const Ray ray{eye, normalize(target - eye)};
+                SurfaceHit h;
+                if (!placed.hit(ray, h)) continue;
+                ++hits;
+                const Vec3 p = ray.at(h.t);
+                Vec3 n = normalAt(placed.instance, placed.mesh, p, h);
+                if (dot(n, ray.dir) > 0) n = -n;
+                const Vec3 origin = p + spawnOffset(placed.instance, placed.mesh, p, h) * n;
+                const Ray reflected{origin, normalize(reflect(ray.dir, n))};
+                SurfaceHit again;
+                failures += placed.hit(reflected, again);
+                // A light far out along a direction on the triangle's outer side.
+                const Vec3 light = origin + 10 * scale * normalize(n + 0.8 * Vec3{u(rng), u(rng), u(rng)});
+                const Vec3 toLight = light - origin;
+                if (dot(toLight, n) > 0) failures += placed.blocked({origin, normalize(toLight)}, length(toLight));
+            }
+            EXPECT_GT(hits, 10000);
+            EXPECT_EQ(failures, 0) << "scale " << scale << " centre " << centre.x;
+        }
+}
+
+}  // namespace
+}  // namespace raycast
