@@ -19,7 +19,7 @@
 
 namespace raycast {
 
-enum class ShapeKind : std::uint8_t { Plane, Sphere, Cylinder, Triangle, Quadric };
+enum class ShapeKind : std::uint8_t { Plane, Sphere, Cylinder, Triangle, Quadric, Blob, Implicit };
 
 struct ShapeRef {
     ShapeKind kind;

@@ -38,6 +38,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     const SurfacePoint sp = surfacePoint(scene_, ray, hit);
     const Vec3 origin = sp.p + sp.offset * sp.normal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
+    const Colour diffuse = shapeDiffuse(scene_, scene_.objects[hit.object].shape, sp.p, m.diffuse);
 
     Colour colour = m.ambient;
     for (const Light& light : scene_.lights) {
@@ -55,7 +56,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
         if (nDotL <= 0) continue;  // the light is behind the surface: the surface itself shadows it
         ++rays;
         if (accel_.occluded({origin, L}, 0.0, distance)) continue;
-        colour += m.diffuse * light.intensity * nDotL;
+        colour += diffuse * light.intensity * nDotL;
         if (m.specular != Colour{}) {
             const Vec3 R = 2.0 * nDotL * sp.normal - L;
             const double rDotV = dot(R, V);

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "core/vec.h"
+#include "geometry/blob.h"
 #include "geometry/cylinder.h"
+#include "geometry/implicit.h"
 #include "geometry/plane.h"
 #include "geometry/quadric.h"
 #include "geometry/shape.h"
@@ -66,6 +68,8 @@ struct Scene {
     std::vector<Cylinder> cylinders;
     std::vector<Triangle> triangles;
     std::vector<Quadric>  quadrics;
+    std::vector<Blob>     blobs;
+    std::vector<Implicit> implicits;
 };
 
 }  // namespace raycast

@@ -13,6 +13,8 @@ inline Aabb shapeBounds(const Scene& scene, ShapeRef s) {
         case ShapeKind::Cylinder: return bounds(scene.cylinders[s.index]);
         case ShapeKind::Triangle: return bounds(scene.triangles[s.index]);
         case ShapeKind::Quadric: return bounds(scene.quadrics[s.index]);
+        case ShapeKind::Blob: return bounds(scene.blobs[s.index]);
+        case ShapeKind::Implicit: return bounds(scene.implicits[s.index]);
     }
     return {};
 }
@@ -24,6 +26,8 @@ inline bool intersectShape(const Scene& scene, ShapeRef s, const Ray& ray, doubl
         case ShapeKind::Cylinder: return intersect(scene.cylinders[s.index], ray, tMin, tMax, hit);
         case ShapeKind::Triangle: return intersect(scene.triangles[s.index], ray, tMin, tMax, hit);
         case ShapeKind::Quadric: return intersect(scene.quadrics[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Blob: return intersect(scene.blobs[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Implicit: return intersect(scene.implicits[s.index], ray, tMin, tMax, hit);
     }
     return false;
 }
@@ -35,8 +39,17 @@ inline Vec3 shapeNormal(const Scene& scene, ShapeRef s, const Vec3& p, const Sur
         case ShapeKind::Cylinder: return normalAt(scene.cylinders[s.index], p, hit);
         case ShapeKind::Triangle: return normalAt(scene.triangles[s.index], p, hit);
         case ShapeKind::Quadric: return normalAt(scene.quadrics[s.index], p, hit);
+        case ShapeKind::Blob: return normalAt(scene.blobs[s.index], p, hit);
+        case ShapeKind::Implicit: return normalAt(scene.implicits[s.index], p, hit);
     }
     return {0, 0, 1};
+}
+
+// The diffuse colour at a hit: the material's, unless the surface colours itself per point
+// (a blob with Colour = ByElement).
+inline Colour shapeDiffuse(const Scene& scene, ShapeRef s, const Vec3& p, const Colour& material) {
+    if (s.kind == ShapeKind::Blob) return diffuseAt(scene.blobs[s.index], p, material);
+    return material;
 }
 
 }  // namespace raycast
