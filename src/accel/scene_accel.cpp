@@ -40,12 +40,10 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit) c
 }
 
 bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
-    SurfaceHit ignored;
     for (std::uint32_t object : unbounded_)
-        if (intersectShape(scene_, scene_.objects[object].shape, ray, tMin, tMax, ignored)) return true;
+        if (occludedShape(scene_, scene_.objects[object].shape, ray, tMin, tMax)) return true;
     return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) {
-        SurfaceHit candidate;
-        return intersectShape(scene_, scene_.objects[bounded_[prim]].shape, ray, tMin, tMax, candidate);
+        return occludedShape(scene_, scene_.objects[bounded_[prim]].shape, ray, tMin, tMax);
     });
 }
 

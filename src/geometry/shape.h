@@ -19,7 +19,7 @@
 
 namespace raycast {
 
-enum class ShapeKind : std::uint8_t { Plane, Sphere, Cylinder, Triangle, Quadric, Blob, Implicit };
+enum class ShapeKind : std::uint8_t { Plane, Sphere, Cylinder, Triangle, Quadric, Blob, Implicit, Mesh };
 
 struct ShapeRef {
     ShapeKind kind;

@@ -19,10 +19,21 @@ constexpr double relativeOffset = 0x1.0p-28;
 
 SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
     SurfacePoint sp;
+    const ShapeRef shape = scene.objects[hit.object].shape;
     sp.p = ray.at(hit.surface.t);
-    sp.geometricNormal = shapeNormal(scene, scene.objects[hit.object].shape, sp.p, hit.surface);
-    sp.normal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
+    sp.geometricNormal = shapeNormal(scene, shape, sp.p, hit.surface);
+    sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
+    sp.normal = sp.spawnNormal;
     sp.offset = relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir));
+    if (shape.kind == ShapeKind::Mesh) {
+        // Smooth shading from the file's vertex normals, on the side the ray came from; spawned
+        // rays still leave along the triangle's own normal, by the float test's margin.
+        const MeshInstance& instance = scene.meshes[shape.index];
+        const TriangleMesh& mesh = scene.meshData[instance.mesh];
+        const Vec3 n = shadingNormalAt(instance, mesh, hit.surface);
+        sp.normal = dot(n, sp.spawnNormal) < 0 ? -n : n;
+        sp.offset = std::max(sp.offset, spawnOffset(instance, mesh, sp.p, hit.surface));
+    }
     return sp;
 }
 
@@ -36,7 +47,7 @@ Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays) const {
 Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const {
     const Material& m = scene_.materials[scene_.objects[hit.object].material];
     const SurfacePoint sp = surfacePoint(scene_, ray, hit);
-    const Vec3 origin = sp.p + sp.offset * sp.normal;  // on the side the ray came from
+    const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
     const Colour diffuse = shapeDiffuse(scene_, scene_.objects[hit.object].shape, sp.p, m.diffuse);
 

@@ -16,7 +16,8 @@ struct SurfacePoint {
     Vec3 p;                  // hit point
     Vec3 normal;             // unit normal turned to face the incoming ray
     Vec3 geometricNormal;    // unit normal as the surface defines it (for --aov normal)
-    double offset;           // how far to move spawned rays off the surface along `normal`
+    Vec3 spawnNormal;        // unit geometric normal turned to face the incoming ray (`normal` may be smoothed)
+    double offset;           // how far to move spawned rays off the surface along `spawnNormal`
 };
 
 SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit);

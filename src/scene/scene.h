@@ -10,6 +10,7 @@
 #include "geometry/blob.h"
 #include "geometry/cylinder.h"
 #include "geometry/implicit.h"
+#include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/quadric.h"
 #include "geometry/shape.h"
@@ -70,6 +71,8 @@ struct Scene {
     std::vector<Quadric>  quadrics;
     std::vector<Blob>     blobs;
     std::vector<Implicit> implicits;
+    std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances
+    std::vector<MeshInstance> meshes;    // ShapeKind::Mesh indexes this
 };
 
 }  // namespace raycast

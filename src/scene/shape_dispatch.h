@@ -6,6 +6,8 @@
 
 namespace raycast {
 
+inline const TriangleMesh& meshOf(const Scene& scene, ShapeRef s) { return scene.meshData[scene.meshes[s.index].mesh]; }
+
 inline Aabb shapeBounds(const Scene& scene, ShapeRef s) {
     switch (s.kind) {
         case ShapeKind::Plane: return bounds(scene.planes[s.index]);
@@ -15,6 +17,7 @@ inline Aabb shapeBounds(const Scene& scene, ShapeRef s) {
         case ShapeKind::Quadric: return bounds(scene.quadrics[s.index]);
         case ShapeKind::Blob: return bounds(scene.blobs[s.index]);
         case ShapeKind::Implicit: return bounds(scene.implicits[s.index]);
+        case ShapeKind::Mesh: return bounds(scene.meshes[s.index]);
     }
     return {};
 }
@@ -28,6 +31,7 @@ inline bool intersectShape(const Scene& scene, ShapeRef s, const Ray& ray, doubl
         case ShapeKind::Quadric: return intersect(scene.quadrics[s.index], ray, tMin, tMax, hit);
         case ShapeKind::Blob: return intersect(scene.blobs[s.index], ray, tMin, tMax, hit);
         case ShapeKind::Implicit: return intersect(scene.implicits[s.index], ray, tMin, tMax, hit);
+        case ShapeKind::Mesh: return intersect(scene.meshes[s.index], meshOf(scene, s), ray, tMin, tMax, hit);
     }
     return false;
 }
@@ -41,6 +45,7 @@ inline Vec3 shapeNormal(const Scene& scene, ShapeRef s, const Vec3& p, const Sur
         case ShapeKind::Quadric: return normalAt(scene.quadrics[s.index], p, hit);
         case ShapeKind::Blob: return normalAt(scene.blobs[s.index], p, hit);
         case ShapeKind::Implicit: return normalAt(scene.implicits[s.index], p, hit);
+        case ShapeKind::Mesh: return normalAt(scene.meshes[s.index], meshOf(scene, s), p, hit);
     }
     return {0, 0, 1};
 }
@@ -50,6 +55,14 @@ inline Vec3 shapeNormal(const Scene& scene, ShapeRef s, const Vec3& p, const Sur
 inline Colour shapeDiffuse(const Scene& scene, ShapeRef s, const Vec3& p, const Colour& material) {
     if (s.kind == ShapeKind::Blob) return diffuseAt(scene.blobs[s.index], p, material);
     return material;
+}
+
+// Whether the shape blocks the ray within tMin < t < tMax (shadow rays): meshes stop at the
+// first triangle found instead of searching for the nearest.
+inline bool occludedShape(const Scene& scene, ShapeRef s, const Ray& ray, double tMin, double tMax) {
+    if (s.kind == ShapeKind::Mesh) return occluded(scene.meshes[s.index], meshOf(scene, s), ray, tMin, tMax);
+    SurfaceHit ignored;
+    return intersectShape(scene, s, ray, tMin, tMax, ignored);
 }
 
 }  // namespace raycast
