@@ -5,10 +5,13 @@ set(RAYCAST_IMPLICIT_SOURCES
   src/geometry/expr.cpp
   src/geometry/implicit.cpp
   src/geometry/blob.cpp
+  src/scene/elements.cpp
+  src/scene/load_molecule.cpp
 )
 set(RAYCAST_IMPLICIT_TESTS
   tests/expr_test.cpp
   tests/implicit_test.cpp
   tests/blob_test.cpp
+  tests/molecule_test.cpp
 )
 set(RAYCAST_IMPLICIT_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable

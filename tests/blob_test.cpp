@@ -9,6 +9,7 @@
 #include "geometry/blob.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
+#include "scene/load_scene.h"
 
 namespace raycast {
 namespace {
@@ -196,6 +197,53 @@ TEST(BlobNoHoles, BruteForceFindsNoPixelTheCasterMisses) {
     EXPECT_EQ(missed, 0);
     EXPECT_GT(covered, W * H / 10);
     RecordProperty("extra", extra);
+}
+
+std::string sceneError(const std::string& text) {
+    try {
+        loadSceneText(text, "b.scene");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(BlobScene, AtomBlocks) {
+    const Scene scene = loadSceneText(
+        "Blob { Threshold = 0.5;\n"
+        "  Atom { Center = 0, 0, 0; Sigma = 1; }\n"
+        "  Atom { Center = 1, 0, 0; Strength = -0.5; Sigma = 0.5, 1, 2; }\n"
+        "}\n",
+        "b.scene");
+    ASSERT_EQ(scene.blobs.size(), 1u);
+    ASSERT_EQ(scene.objects.size(), 1u);
+    EXPECT_EQ(scene.objects[0].shape.kind, ShapeKind::Blob);
+    const Blob& blob = scene.blobs[0];
+    ASSERT_EQ(blob.centre.size(), 2u);
+    EXPECT_TRUE(blob.anyNegative);
+    EXPECT_FALSE(blob.byElement);
+    EXPECT_EQ(blob.strength[1], -0.5);
+    EXPECT_EQ(blob.falloff[1].z, 0.5 / 4);
+}
+
+TEST(BlobScene, Errors) {
+    EXPECT_EQ(sceneError("Blob { Atom { Center = 0, 0, 0; Sigma = 1; } }"),
+              "b.scene:1:1: error: missing required key 'Threshold' in Blob");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; }"), "b.scene:1:1: error: a Blob needs 'Atom' blocks or a 'File'");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Atm { Center = 0, 0, 0; Sigma = 1; } }"),
+              "b.scene:1:25: error: block 'Blob' cannot contain 'Atm' blocks; did you mean 'Atom'?");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Atom { Center = 0, 0, 0; Sigma = -1; } }"),
+              "b.scene:1:58: error: 'Sigma' must be positive, found -1, -1, -1");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Atom { Center = 0, 0, 0; Sigma = 1, 2; } }"),
+              "b.scene:1:58: error: 'Sigma' expects 1 number or 3, found 2");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Atom { Centre = 0, 0, 0; Sigma = 1; } }"),
+              "b.scene:1:32: error: unknown key 'Centre' in Atom; did you mean 'Center'?");
+    EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Colour = ByElemnt; Atom { Center = 0, 0, 0; Sigma = 1; } }"),
+              "b.scene:1:34: error: 'Colour' expects ByElement or Material, found 'ByElemnt'; did you mean 'ByElement'?");
+    EXPECT_EQ(sceneError("Blob { Threshold = -1; Atom { Center = 0, 0, 0; Sigma = 1; } }"),
+              "b.scene:1:20: error: 'Threshold' must be positive, found -1");
+    EXPECT_EQ(sceneError("Sphere { Center = 0, 0, 0; Radius = 1; Atom { Center = 0, 0, 0; } }"),
+              "b.scene:1:40: error: block 'Sphere' cannot contain blocks");
 }
 
 }  // namespace

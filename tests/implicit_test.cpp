@@ -10,6 +10,7 @@
 #include "geometry/implicit.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
+#include "scene/load_scene.h"
 
 namespace raycast {
 namespace {
@@ -168,6 +169,38 @@ TEST(ImplicitNormal, GradientAgreesWithFiniteDifferences) {
             EXPECT_NEAR(g[k], fd, 1e-7 * (1 + std::fabs(fd)));
         }
     }
+}
+
+std::string sceneError(const std::string& text) {
+    try {
+        loadSceneText(text, "i.scene");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(ImplicitScene, FunctionAndBox) {
+    const Scene scene = loadSceneText(
+        "Implicit { Function = \"x^2 + y^2 + z^2 - 1\"; BoundsMin = -2, -2, -2; BoundsMax = 2, 2, 2; }", "i.scene");
+    ASSERT_EQ(scene.implicits.size(), 1u);
+    EXPECT_EQ(scene.objects[0].shape.kind, ShapeKind::Implicit);
+    EXPECT_EQ(scene.implicits[0].f.eval(1.0, 2.0, 2.0), 8);
+    EXPECT_EQ(bounds(scene.implicits[0]).lo.y, -2);
+}
+
+TEST(ImplicitScene, ErrorsPointInsideTheString) {
+    // The string opens at column 14 of line 3, so its 7th character is at column 21.
+    EXPECT_EQ(sceneError("// torus\nImplicit {\n  Function = \"x^2 + foo(y)\"; BoundsMin = -1, -1, -1; BoundsMax = 1, 1, 1; }"),
+              "i.scene:3:21: error: in Function: unknown name 'foo'; did you mean 'cos'?");
+    EXPECT_EQ(sceneError("Implicit { Function = \"max(x, (y)\"; BoundsMin = -1, -1, -1; BoundsMax = 1, 1, 1; }"),
+              "i.scene:1:27: error: in Function: unbalanced parentheses: this '(' has no matching ')'");
+    EXPECT_EQ(sceneError("Implicit { Function = \"x\"; BoundsMin = -1, -1, -1; }"),
+              "i.scene:1:1: error: missing required key 'BoundsMax' in Implicit");
+    EXPECT_EQ(sceneError("Implicit { Function = 3; BoundsMin = -1, -1, -1; BoundsMax = 1, 1, 1; }"),
+              "i.scene:1:23: error: 'Function' expects a quoted string, found 3");
+    EXPECT_EQ(sceneError("Implicit { Function = \"x\"; BoundsMin = 1, -1, -1; BoundsMax = 0, 1, 1; }"),
+              "i.scene:1:40: error: 'BoundsMin' must not exceed 'BoundsMax' (x: 1 > 0)");
 }
 
 }  // namespace

@@ -229,8 +229,6 @@ TEST(SceneBuild, UnknownBlockType) {
 
 TEST(SceneBuild, UnsupportedBlockTypes) {
     EXPECT_EQ(loadError("Mesh { File = \"a.obj\"; }"), "t.scene:1:1: error: 'Mesh' blocks are not supported yet");
-    EXPECT_EQ(loadError("Blob { }"), "t.scene:1:1: error: 'Blob' blocks are not supported yet");
-    EXPECT_EQ(loadError("Implicit { }"), "t.scene:1:1: error: 'Implicit' blocks are not supported yet");
 }
 
 TEST(SceneBuild, UnknownKey) {

@@ -116,6 +116,47 @@ std::optional<bool> BlockReader::boolean(std::string_view key) {
     fail(key, fmt::format("'{}' expects true or false, found {}", key, describe(value)));
 }
 
+std::optional<Vec3> BlockReader::scalarOrVec3(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    const ast::Value& value = e->value;
+    const bool isNumbers = value.kind == ast::Value::Kind::Numbers;
+    if (isNumbers && value.numbers.size() == 1) return Vec3{value.numbers[0], value.numbers[0], value.numbers[0]};
+    if (!isNumbers || value.numbers.size() != 3)
+        fail(key, fmt::format("'{}' expects 1 number or 3, found {}", key,
+                              isNumbers ? fmt::format("{}", value.numbers.size()) : describe(value)));
+    return Vec3{value.numbers[0], value.numbers[1], value.numbers[2]};
+}
+
+std::optional<std::string> BlockReader::string(std::string_view key) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    if (e->value.kind != ast::Value::Kind::String)
+        fail(key, fmt::format("'{}' expects a quoted string, found {}", key, describe(e->value)));
+    return e->value.text;
+}
+
+std::optional<std::string> BlockReader::word(std::string_view key, std::span<const std::string_view> words) {
+    const ast::Entry* e = find(key);
+    if (!e) return std::nullopt;
+    const ast::Value& value = e->value;
+    const bool known = value.kind == ast::Value::Kind::Word &&
+                       std::find(words.begin(), words.end(), value.text) != words.end();
+    if (!known) {
+        std::string hint = value.kind == ast::Value::Kind::Word ? didYouMean(value.text, words) : "";
+        fail(key, fmt::format("'{}' expects {}, found {}{}", key, fmt::join(words, " or "), describe(value), hint));
+    }
+    return value.text;
+}
+
+std::vector<const ast::Block*> BlockReader::children(std::string_view type) {
+    childTypes_.push_back(type);
+    std::vector<const ast::Block*> found;
+    for (const ast::Block& child : block_.children)
+        if (child.type == type) found.push_back(&child);
+    return found;
+}
+
 void BlockReader::finish() const {
     for (std::size_t i = 0; i < block_.entries.size(); ++i) {
         if (read_[i]) continue;
@@ -124,8 +165,13 @@ void BlockReader::finish() const {
         if (hint.empty()) hint = fmt::format(" (known keys: {})", fmt::join(known_, ", "));
         throw Error(at(unknown.pos), fmt::format("unknown key '{}' in {}{}", unknown.key, block_.type, hint));
     }
-    if (!block_.children.empty())
-        throw Error(at(block_.children.front().pos), fmt::format("block '{}' cannot contain blocks", block_.type));
+    for (const ast::Block& child : block_.children) {
+        if (std::find(childTypes_.begin(), childTypes_.end(), child.type) != childTypes_.end()) continue;
+        if (childTypes_.empty())
+            throw Error(at(child.pos), fmt::format("block '{}' cannot contain blocks", block_.type));
+        throw Error(at(child.pos), fmt::format("block '{}' cannot contain '{}' blocks{}", block_.type, child.type,
+                                               didYouMean(child.type, childTypes_)));
+    }
 }
 
 void BlockReader::fail(std::string_view key, const std::string& message) const { throw Error(locationOf(key), message); }

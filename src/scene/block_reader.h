@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -31,6 +32,14 @@ public:
     std::optional<Colour>              colour(std::string_view key);   // r, g, b, or one number for grey
     std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count);
     std::optional<bool>                boolean(std::string_view key);  // the words true and false
+    std::optional<Vec3>                scalarOrVec3(std::string_view key);  // x, y, z, or one number for all three
+    std::optional<std::string>         string(std::string_view key);   // a quoted string
+    // A bare word from `words`; another word is an error with a did-you-mean.
+    std::optional<std::string>         word(std::string_view key, std::span<const std::string_view> words);
+
+    // The nested blocks of type `type`, in file order; finish() then accepts them. Nested
+    // blocks of a type never asked for are errors.
+    std::vector<const ast::Block*>     children(std::string_view type);
 
     // Call once every key of the block type has been asked for: throws for the first key in
     // file order that was never asked for, and for any nested block.
@@ -60,6 +69,7 @@ private:
     std::unordered_map<std::string_view, std::size_t> index_;  // key -> entry
     std::vector<bool>                                 read_;   // per entry
     std::vector<std::string_view>                     known_;  // keys asked for, in order
+    std::vector<std::string_view>                     childTypes_;  // nested block types asked for
 };
 
 }  // namespace raycast

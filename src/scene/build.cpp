@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <span>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "scene/block_reader.h"
+#include "scene/load_molecule.h"
 #include "scene/suggest.h"
 
 namespace raycast {
@@ -49,6 +51,13 @@ void checkNonNegative(const BlockReader& r, std::string_view key, const Colour& 
         r.fail(key, fmt::format("'{}' must not be negative, found {}", key, formatVec(c)));
 }
 
+void checkBounds(const BlockReader& r, const Vec3& boundsMin, const Vec3& boundsMax) {
+    for (int axis = 0; axis < 3; ++axis)
+        if (boundsMin[axis] > boundsMax[axis])
+            r.fail("BoundsMin", fmt::format("'BoundsMin' must not exceed 'BoundsMax' ({}: {} > {})", "xyz"[axis],
+                                            boundsMin[axis], boundsMax[axis]));
+}
+
 // An object's `Material.Id`, kept until every Material block has been read.
 struct MaterialUse {
     std::size_t    object;  // index into Scene::objects
@@ -58,7 +67,9 @@ struct MaterialUse {
 
 class Builder {
 public:
-    explicit Builder(const ast::Document& document) : document_(document) { scene_.file = document.file; }
+    Builder(const ast::Document& document, const std::string& baseDir) : document_(document), baseDir_(baseDir) {
+        scene_.file = document.file;
+    }
 
     Scene run() {
         for (const ast::Block& block : document_.blocks) dispatch(block);
@@ -78,7 +89,7 @@ private:
             {"Image", &Builder::image},       {"Camera", &Builder::camera},     {"Light", &Builder::light},
             {"Material", &Builder::material}, {"Plane", &Builder::plane},       {"Sphere", &Builder::sphere},
             {"Cylinder", &Builder::cylinder}, {"Triangle", &Builder::triangle}, {"Quadric", &Builder::quadric},
-            {"Mesh", nullptr},                {"Blob", nullptr},                {"Implicit", nullptr},
+            {"Mesh", nullptr},                {"Blob", &Builder::blob},         {"Implicit", &Builder::implicit},
         };
         SourceLocation where{document_.file, block.pos.line, block.pos.column};
         auto type = std::find_if(std::begin(types), std::end(types),
@@ -285,14 +296,61 @@ private:
             r.fail(given, fmt::format("'{}' needs '{}' too", given, other));
         }
         if (boundsMin) {
-            for (int axis = 0; axis < 3; ++axis)
-                if ((*boundsMin)[axis] > (*boundsMax)[axis])
-                    r.fail("BoundsMin", fmt::format("'BoundsMin' must not exceed 'BoundsMax' ({}: {} > {})",
-                                                    "xyz"[axis], (*boundsMin)[axis], (*boundsMax)[axis]));
+            checkBounds(r, *boundsMin, *boundsMax);
             quadric.clipped = true;
             quadric.box = Aabb{*boundsMin, *boundsMax};
         }
         addObject(ShapeKind::Quadric, scene_.quadrics, quadric, use);
+    }
+
+    // Gaussian terms from nested Atom blocks and/or a molecule file (docs/implicit-surfaces.md).
+    void blob(BlockReader& r) {
+        static constexpr std::string_view colourWords[] = {"ByElement", "Material"};
+        auto threshold = r.number("Threshold");
+        auto file = r.string("File");
+        auto colour = r.word("Colour", colourWords);
+        auto use = materialUse(r);
+        auto atoms = r.children("Atom");
+        r.finish();
+        const double T = r.require(threshold, "Threshold");
+        checkPositive(r, "Threshold", T);
+        std::vector<BlobTerm> terms;
+        for (const ast::Block* atom : atoms) terms.push_back(blobAtom(BlockReader(*atom, document_.file)));
+        if (file) {
+            if (!(T < 1)) r.fail("Threshold", fmt::format("'Threshold' must be below 1 with 'File' (each atom has strength 1), found {}", T));
+            std::filesystem::path path(*file);
+            if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
+            for (const MoleculeAtom& atom : loadMolecule(path.string(), path.lexically_normal().string()))
+                terms.push_back(atomTerm(atom, T));
+        }
+        if (terms.empty()) r.failAtBlock("a Blob needs 'Atom' blocks or a 'File'");
+        addObject(ShapeKind::Blob, scene_.blobs, makeBlob(terms, T, colour == "ByElement"), use);
+    }
+
+    BlobTerm blobAtom(BlockReader&& r) {
+        auto centre = r.vec3("Center");
+        auto strength = r.number("Strength");
+        auto sigma = r.scalarOrVec3("Sigma");
+        r.finish();
+        BlobTerm term{r.require(centre, "Center"), r.require(sigma, "Sigma"), strength.value_or(1.0)};
+        if (!(term.sigma.x > 0 && term.sigma.y > 0 && term.sigma.z > 0))
+            r.fail("Sigma", fmt::format("'Sigma' must be positive, found {}", formatVec(term.sigma)));
+        if (term.strength == 0) r.fail("Strength", "'Strength' must not be zero");
+        return term;
+    }
+
+    void implicit(BlockReader& r) {
+        auto function = r.string("Function");
+        auto boundsMin = r.vec3("BoundsMin");
+        auto boundsMax = r.vec3("BoundsMax");
+        auto use = materialUse(r);
+        r.finish();
+        const std::string& text = r.require(function, "Function");
+        const Aabb box{r.require(boundsMin, "BoundsMin"), r.require(boundsMax, "BoundsMax")};
+        checkBounds(r, box.lo, box.hi);
+        SourceLocation start = r.locationOf("Function");
+        start.column += 1;  // the string's first character, past the opening quote
+        addObject(ShapeKind::Implicit, scene_.implicits, Implicit{compileExpression(text, start), box}, use);
     }
 
     // Known ids to list after "unknown material id": all of them, or the nearest few.
@@ -325,6 +383,7 @@ private:
     };
 
     const ast::Document&        document_;
+    std::string                 baseDir_;   // resolves relative File paths
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
@@ -333,6 +392,6 @@ private:
 
 }  // namespace
 
-Scene buildScene(const ast::Document& document) { return Builder(document).run(); }
+Scene buildScene(const ast::Document& document, const std::string& baseDir) { return Builder(document, baseDir).run(); }
 
 }  // namespace raycast

@@ -3,11 +3,14 @@
 // are resolved after all blocks are read, so materials may follow the objects that use them.
 #pragma once
 
+#include <string>
+
 #include "scene/ast.h"
 #include "scene/scene.h"
 
 namespace raycast {
 
-Scene buildScene(const ast::Document& document);
+// `baseDir` resolves relative `File` paths (the scene file's folder).
+Scene buildScene(const ast::Document& document, const std::string& baseDir = ".");
 
 }  // namespace raycast

@@ -39,9 +39,9 @@ Scene loadSceneFile(const std::string& path) {
     return loadSceneText(readFile(path), path, baseDir.empty() ? "." : baseDir);
 }
 
-// `baseDir` resolves the `File` keys of Mesh and Blob blocks, which are not supported yet.
-Scene loadSceneText(const std::string& text, const std::string& fileName, [[maybe_unused]] const std::string& baseDir) {
-    return buildScene(parseText(text, fileName));
+// `baseDir` resolves the `File` keys of Mesh and Blob blocks.
+Scene loadSceneText(const std::string& text, const std::string& fileName, const std::string& baseDir) {
+    return buildScene(parseText(text, fileName), baseDir);
 }
 
 }  // namespace raycast
