@@ -69,12 +69,30 @@ target_link_libraries(raycast
   PRIVATE TBB::tbb PNG::PNG raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
+# The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here and in the command
+# alone, so the core library and programs linking it stay free of any window system. Only
+# window.cpp includes SDL; the rest is plain logic the unit tests link.
+find_package(SDL2 REQUIRED)
+add_library(raycast_viewer STATIC
+  src/viewer/orbit_camera.cpp
+  src/viewer/controls.cpp
+  src/viewer/progressive.cpp
+  src/viewer/file_watch.cpp
+  src/viewer/event_replay.cpp
+  src/viewer/live_scene.cpp
+  src/viewer/bitmap_font.cpp
+  src/viewer/window.cpp
+  src/viewer/viewer.cpp
+)
+target_link_libraries(raycast_viewer PUBLIC raycast PRIVATE SDL2::SDL2 raycast_warnings raycast_isa)
+
 add_executable(raycast_cli
   src/app/main.cpp
   src/app/render_command.cpp
+  src/app/view_command.cpp
 )
 set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
-target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 raycast_warnings raycast_isa)
+target_link_libraries(raycast_cli PRIVATE raycast raycast_viewer CLI11::CLI11 raycast_warnings raycast_isa)
 
 if(RAYCAST_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libfmt-dev libtbb-dev libpng-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
 )
 missing=()
 for p in "${packages[@]}"; do

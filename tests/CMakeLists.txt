@@ -17,11 +17,13 @@ add_executable(raycast_tests
   shading_test.cpp
   render_test.cpp
   cli_test.cpp
+  viewer_test.cpp
+  view_cli_test.cpp
 )
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
   target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
 endforeach()
-target_link_libraries(raycast_tests PRIVATE raycast GTest::gtest raycast_warnings raycast_isa)
+target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest raycast_warnings raycast_isa)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_CLI="$<TARGET_FILE:raycast_cli>")
@@ -32,3 +34,14 @@ gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME InstallExample
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
+
+# The viewer in a real SDL window on a virtual display (tests/view_cli_test.cpp); those tests skip
+# where there is no display, as in the plain run above. A 24-bit screen: xvfb-run's default is 8.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME ViewerUnderXvfb
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=ViewCli.*)
+  set_tests_properties(ViewerUnderXvfb PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "xvfb-run not found: the viewer's window tests will not run (scripts/install-deps.sh installs it)")
+endif()

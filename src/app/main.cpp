@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "app/render_command.h"
+#include "app/view_command.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   raycast render scenes/notes-example.scene -o out.png      render the notes' example
   raycast render scene.scene --width 1920 --height 1080 --spp 16 -o big.png
   raycast render scene.scene --aov normal -o normals.png    debugging channels: normal, depth, id
+  raycast view scenes/notes-example.scene                   explore it in a window; edit the file live
   raycast render SUBCOMMAND --help                          all options of a subcommand
 
 Scene files: see docs/scene-format.md. Errors name file:line:column and exit with status 1.)");
@@ -23,6 +25,8 @@ Scene files: see docs/scene-format.md. Errors name file:line:column and exit wit
 
     raycast::RenderCommand render;
     const CLI::App* renderApp = render.addTo(app);
+    raycast::ViewCommand view;
+    const CLI::App* viewApp = view.addTo(app);
 
     try {
         app.parse(argc, argv);
@@ -31,6 +35,7 @@ Scene files: see docs/scene-format.md. Errors name file:line:column and exit wit
     }
     try {
         if (renderApp->parsed()) return render.run();
+        if (viewApp->parsed()) return view.run();
     } catch (const raycast::Error& e) {
         fmt::print(stderr, "{}\n", e.what());
         return 1;

@@ -1,0 +1,19 @@
+// `raycast view`: the interactive viewer (viewer/viewer.h) behind a subcommand.
+#pragma once
+
+#include "viewer/viewer.h"
+
+namespace CLI {
+class App;
+}
+
+namespace raycast {
+
+struct ViewCommand {
+    ViewerOptions options;
+
+    CLI::App* addTo(CLI::App& app);  // registers the subcommand and its options
+    int run() const { return runViewer(options); }  // throws Error
+};
+
+}  // namespace raycast

@@ -1,0 +1,41 @@
+#include "viewer/live_scene.h"
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "scene/load_scene.h"
+
+namespace raycast {
+namespace {
+
+bool sameCamera(const CameraSettings& a, const CameraSettings& b) {
+    return a.position == b.position && a.lookAt == b.lookAt && a.up == b.up && a.fovY == b.fovY;
+}
+
+}  // namespace
+
+LiveScene::LiveScene(std::string path) : path_(std::move(path)) {
+    CameraSettings unused;
+    reload(unused);
+}
+
+LiveScene::Outcome LiveScene::reload(CameraSettings& camera) {
+    std::unique_ptr<Loaded> next;
+    try {
+        next = std::make_unique<Loaded>(loadSceneFile(path_));
+    } catch (const Error& e) {
+        error_ = e.what();
+        return Outcome::Failed;
+    } catch (const std::exception& e) {  // whatever a loader throws, a bad edit must not end the viewer
+        error_ = fmt::format("{}: error: {}", path_, e.what());
+        return Outcome::Failed;
+    }
+    error_.clear();
+    const bool cameraChanged = !loaded_ || !sameCamera(loaded_->scene.camera, next->scene.camera);
+    loaded_ = std::move(next);
+    if (!cameraChanged) return Outcome::Loaded;
+    camera = loaded_->scene.camera;
+    return Outcome::CameraChanged;
+}
+
+}  // namespace raycast

@@ -1,0 +1,50 @@
+// The scene the viewer shows, reloaded when its files change: the last good scene stays until a
+// new one loads without error, and the user's camera stays unless the file's camera changed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "accel/scene_accel.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+class LiveScene {
+public:
+    // Loads `path`; a scene error does not throw but is kept in error(), for the window to show.
+    explicit LiveScene(std::string path);
+
+    enum class Outcome {
+        Loaded,         // a new scene; the camera is the user's still
+        CameraChanged,  // a new scene whose Camera block differs: `camera` is set to it
+        Failed,         // error() says why; the last good scene stays
+    };
+    // Reads the files again. `camera` is the user's.
+    Outcome reload(CameraSettings& camera);
+
+    bool valid() const { return loaded_ != nullptr; }  // a good scene has loaded at some point
+    const Scene& scene() const { return loaded_->scene; }
+    const SceneAccel& accel() const { return loaded_->accel; }
+    const std::string& error() const { return error_; }  // `file:line:column: error: ...`; empty if none
+    const CameraSettings& fileCamera() const { return loaded_->scene.camera; }
+
+    // The files the scene is read from, to watch for changes. Today the scene file; loaders of
+    // meshes and molecules add the files they read here, so that editing them reloads too.
+    std::vector<std::string> files() const { return {path_}; }
+
+private:
+    // The accel refers to the scene: both live in one heap block that never moves.
+    struct Loaded {
+        Scene scene;
+        SceneAccel accel;
+        explicit Loaded(Scene s) : scene(std::move(s)), accel(scene) {}
+    };
+
+    std::string path_;
+    std::unique_ptr<Loaded> loaded_;
+    std::string error_;
+};
+
+}  // namespace raycast

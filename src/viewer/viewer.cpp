@@ -1,0 +1,301 @@
+#include "viewer/viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "image/write_image.h"
+#include "render/renderer.h"
+#include "viewer/controls.h"
+#include "viewer/event_replay.h"
+#include "viewer/file_watch.h"
+#include "viewer/frame_stats.h"
+#include "viewer/live_scene.h"
+#include "viewer/progressive.h"
+#include "viewer/window.h"
+
+namespace raycast {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double watchInterval = 0.1;   // seconds between polls of the scene's files
+constexpr double titleInterval = 0.25;  // seconds between title updates
+
+// Lines on stdout are the viewer's events (reloads, screenshots, statistics) that tests and
+// scripts wait for: flushed at once, whatever the buffering of a pipe.
+void say(const std::string& line) {
+    fmt::print("{}\n", line);
+    std::fflush(stdout);
+}
+
+void warn(const std::string& line) {
+    fmt::print(stderr, "{}\n", line);
+    std::fflush(stderr);
+}
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& options);
+    int run();
+
+private:
+    double now() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+    int targetSamples() const;
+    void command(Command command, bool& moved);
+    void act(const ReplayStep& step);
+    void reloadIfChanged();
+    void renderStep();
+    void draw(double time, Image* capture = nullptr);
+    void reportRefinement(double time);
+    void saveScreenshot(const std::string& path);
+    std::string nextScreenshotPath();
+    std::string statusLine() const;
+
+    const ViewerOptions& options_;
+    Clock::time_point start_ = Clock::now();
+    LiveScene live_;
+    Window window_;
+    FileWatch watch_;
+    Controls controls_;
+    Refinement refinement_;
+    CameraSettings camera_;
+    Film film_;                     // the full-resolution picture being refined
+    Image picture_;                 // what the window shows: the film, or a preview
+    FrameStats stats_;
+    RenderStats lastPass_;          // the render of the frame about to be shown
+    bool rendered_ = false;         // whether this frame rendered anything
+    std::optional<ReplayPlayer> replay_;
+    int renderWidth_ = 0, renderHeight_ = 0;
+    double lastWatch_ = 0, lastTitle_ = -1, lastMove_ = 0;
+    bool previewShown_ = false;                  // a preview since the last move
+    bool fullShown_ = true, stillShown_ = true;  // reported since the last move
+    int reloads_ = 0, steps_ = 0;
+    bool showHelp_ = false, quit_ = false, dirty_ = true;
+};
+
+Viewer::Viewer(const ViewerOptions& options)
+    : options_(options),
+      live_(options.scene),
+      window_("raycast view: " + std::filesystem::path(options.scene).filename().string(),
+              options.width.value_or(live_.valid() ? live_.scene().image.width : 640),
+              options.height.value_or(live_.valid() ? live_.scene().image.height : 480)),
+      refinement_(targetSamples()) {
+    if (!options.replay.empty()) replay_.emplace(loadReplayFile(options.replay));
+    if (live_.valid()) camera_ = live_.fileCamera();
+    else warn(live_.error());
+    watch_.watch(live_.files());
+}
+
+int Viewer::targetSamples() const {
+    if (options_.samples) return *options_.samples;
+    return std::max(live_.valid() ? live_.scene().image.samples : 1, defaultStillSamples);
+}
+
+int Viewer::run() {
+    double lastFrame = now();
+    while (!quit_) {
+        const double time = now();
+        std::vector<InputEvent> events;
+        window_.poll(events);
+        if (replay_) {
+            ReplayPlayer::Frame frame = replay_->advance({time, refinement_.done(), reloads_});
+            for (const ReplayStep& step : frame.actions) act(step);
+            if (frame.timedOut) {
+                warn(fmt::format("{}:{}: error: replay step timed out after {} s", options_.replay,
+                                 frame.timedOut->line, frame.timedOut->timeout));
+                return 2;
+            }
+            if (quit_) break;
+            events.insert(events.end(), frame.events.begin(), frame.events.end());
+        }
+
+        bool moved = false;
+        for (const InputEvent& event : events) command(controls_.handle(event, camera_, window_.height(), moved), moved);
+        if (quit_) break;
+        // Replays fly at a fixed 30 frames per second, so that they move the camera the same way every run.
+        const double seconds = replay_ ? 1.0 / 30 : std::min(time - lastFrame, 0.1);
+        lastFrame = time;
+        moved = controls_.fly(seconds, camera_) || moved;
+        // A resize is answered like a move: quick previews until the size settles.
+        const bool resized = window_.width() != renderWidth_ || window_.height() != renderHeight_;
+        renderWidth_ = window_.width();
+        renderHeight_ = window_.height();
+        if (moved || resized) {
+            refinement_.restart(true);
+            lastMove_ = time;
+            fullShown_ = stillShown_ = previewShown_ = false;
+        }
+
+        if (time - lastWatch_ >= watchInterval) {
+            lastWatch_ = time;
+            reloadIfChanged();
+        }
+        rendered_ = false;
+        if (live_.valid() && !refinement_.done()) renderStep();
+        if (dirty_ || window_.takeRedraw()) draw(now());
+        if (rendered_) reportRefinement(now());
+
+        if (options_.frames > 0 && (steps_ >= options_.frames || refinement_.done() || !live_.valid())) {
+            if (!live_.valid()) return 1;  // the error is on stderr already
+            if (!options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+            break;
+        }
+        // Nothing to render and nobody moving: sleep until an event or the next look at the files.
+        const bool replayBusy = replay_ && !replay_->finished() && !replay_->waitingForReload();
+        const bool idle = refinement_.done() || !live_.valid();
+        if (idle && events.empty() && !controls_.flying() && !replayBusy)
+            window_.wait(static_cast<int>(watchInterval * 1000));
+    }
+    return 0;
+}
+
+void Viewer::command(Command command, bool& moved) {
+    switch (command) {
+        case Command::None: break;
+        case Command::Reset:
+            if (live_.valid()) camera_ = live_.fileCamera();
+            moved = true;
+            break;
+        case Command::Screenshot: saveScreenshot(options_.screenshot.empty() ? nextScreenshotPath() : options_.screenshot); break;
+        case Command::ToggleHelp:
+            showHelp_ = !showHelp_;
+            dirty_ = true;
+            break;
+        case Command::Quit: quit_ = true; break;
+    }
+}
+
+void Viewer::act(const ReplayStep& step) {
+    switch (step.kind) {
+        case ReplayStep::Kind::Screenshot: saveScreenshot(step.text); break;
+        case ReplayStep::Kind::Capture: {
+            Image shown;
+            draw(now(), &shown);
+            writeImage(shown, step.text, Encoding::Linear);  // already 8-bit screen codes
+            say(fmt::format("capture {}", step.text));
+            break;
+        }
+        case ReplayStep::Kind::Stats: {
+            const FrameStats::Stretch& s = stats_.stretch();
+            say(fmt::format("stats {}: {} frames in {:.3f} s: {:.1f} fps, {:.2f} Mrays/s", step.text, s.frames,
+                            s.last - s.start, s.fps(), s.mraysPerSecond()));
+            stats_.mark(now());
+            break;
+        }
+        case ReplayStep::Kind::Quit: quit_ = true; break;
+        default: break;
+    }
+}
+
+void Viewer::reloadIfChanged() {
+    if (!watch_.changed()) return;
+    const LiveScene::Outcome outcome = live_.reload(camera_);
+    ++reloads_;
+    dirty_ = true;
+    if (outcome == LiveScene::Outcome::Failed) {
+        // The last good picture stays; the window shows the message until a good edit.
+        warn(live_.error());
+        say(fmt::format("reload {} failed", reloads_));
+        return;
+    }
+    say(fmt::format("reload {} {}", reloads_, outcome == LiveScene::Outcome::CameraChanged ? "camera" : "ok"));
+    if (watch_.paths() != live_.files()) watch_.watch(live_.files());
+    refinement_.setTarget(targetSamples());
+    refinement_.restart(false);
+    fullShown_ = stillShown_ = previewShown_ = false;
+    lastMove_ = now();
+}
+
+void Viewer::renderStep() {
+    const Step step = refinement_.next();
+    RenderOptions options;
+    options.threads = options_.threads;
+    if (step.scale == 1) {
+        if (step.firstSample == 0) film_ = Film(renderWidth_, renderHeight_);
+        const View view{camera_, renderWidth_, renderHeight_, refinement_.target()};
+        renderPass(live_.accel(), view, step.firstSample, step.endSample, film_, options, &lastPass_);
+        picture_ = film_.resolve();
+    } else {
+        // One sample at each pixel centre of a smaller picture, stretched to the window.
+        const View view{camera_, std::max(1, static_cast<int>(std::ceil(renderWidth_ / step.scale))),
+                        std::max(1, static_cast<int>(std::ceil(renderHeight_ / step.scale))), 1};
+        Film preview(view.width, view.height);
+        renderPass(live_.accel(), view, 0, 1, preview, options, &lastPass_);
+        picture_ = preview.resolve();
+        previewShown_ = true;
+    }
+    refinement_.finished(step, lastPass_.seconds);
+    ++steps_;
+    rendered_ = true;
+    window_.setPicture(picture_);
+    dirty_ = true;
+}
+
+void Viewer::draw(double time, Image* capture) {
+    std::vector<TextBlock> text;
+    TextBlock status{TextBlock::Place::TopLeft, {statusLine()}};
+    if (showHelp_) status.lines.insert(status.lines.end(), controlsHelp.begin(), controlsHelp.end());
+    text.push_back(std::move(status));
+    if (!live_.error().empty()) text.push_back({TextBlock::Place::BottomLeft, {live_.error()}, 255, 110, 100});
+    window_.draw(text, capture);
+    dirty_ = false;
+    if (rendered_ && !capture) stats_.add({time, lastPass_.seconds, lastPass_.rays});
+    if (time - lastTitle_ >= titleInterval || refinement_.done()) {
+        lastTitle_ = time;
+        window_.setTitle(fmt::format("raycast view: {} | {}", std::filesystem::path(options_.scene).filename().string(),
+                                     statusLine()));
+    }
+}
+
+void Viewer::reportRefinement(double time) {
+    if (!options_.stats) return;
+    // The first full-resolution frame is news only after previews.
+    if (!fullShown_ && previewShown_ && refinement_.samples() > 0) {
+        fullShown_ = true;
+        say(fmt::format("full resolution {}x{} after {:.3f} s", renderWidth_, renderHeight_, time - lastMove_));
+    }
+    if (!stillShown_ && refinement_.done()) {
+        stillShown_ = true;
+        say(fmt::format("still {} spp after {:.3f} s", refinement_.samples(), time - lastMove_));
+    }
+}
+
+void Viewer::saveScreenshot(const std::string& path) {
+    try {
+        writeImage(picture_, path);
+        say(fmt::format("screenshot {} {}x{} {} spp", path, picture_.width, picture_.height, refinement_.samples()));
+    } catch (const Error& e) {
+        warn(e.what());  // a bad screenshot path must not end the session either
+    }
+}
+
+std::string Viewer::nextScreenshotPath() {
+    const std::string stem = std::filesystem::path(options_.scene).stem().string();
+    for (int n = 1;; ++n) {
+        std::string path = fmt::format("{}-view-{}.png", stem, n);
+        if (!std::filesystem::exists(path)) return path;
+    }
+}
+
+std::string Viewer::statusLine() const {
+    return fmt::format("{:.0f} fps  {:.1f} Mrays/s  {}/{} spp  {}x{}  H: help", stats_.fps(), stats_.mraysPerSecond(),
+                       refinement_.samples(), refinement_.target(), renderWidth_, renderHeight_);
+}
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options) {
+    // A missing file is a mistake on the command line, not an edit in progress: fail at once.
+    if (!std::filesystem::is_regular_file(options.scene))
+        throw Error(SourceLocation{options.scene, 0, 0}, "cannot open scene file: no such file");
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+}  // namespace raycast

@@ -1,0 +1,30 @@
+// `raycast view`: the interactive viewer's main loop, tying the window, the controls, the
+// refinement schedule, hot reload and replays together (docs/viewer.md).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace raycast {
+
+// Still pictures accumulate this many samples per pixel unless the scene asks for more or
+// --spp says otherwise: enough to smooth edges, quick enough to arrive within a second.
+inline constexpr int defaultStillSamples = 16;
+
+struct ViewerOptions {
+    std::string        scene;
+    std::optional<int> width, height;  // window size; default the scene's Image size
+    std::optional<int> samples;        // still target; default max(Image.Samples, defaultStillSamples)
+    int                threads = 0;    // 0: every core
+    int                frames  = 0;    // > 0: render this many refinement steps, save, exit
+    std::string        screenshot;     // where --frames and the P key save; default SCENE-view-N.png
+    std::string        replay;         // replay file (viewer/event_replay.h)
+    bool               stats   = false;// print fps, Mrays/s and the time to a full still
+};
+
+// Runs until the user quits, the replay says quit, or --frames is done. Returns the exit status:
+// 0, or 2 when a replay wait timed out. Throws Error when the scene file does not exist or no
+// window can be opened; errors inside the scene are shown, never thrown.
+int runViewer(const ViewerOptions& options);
+
+}  // namespace raycast
