@@ -1,7 +1,9 @@
 #include "app/render_command.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 
@@ -9,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "raycast.h"
+#include "scene/limits.h"
 
 namespace raycast {
 namespace {
@@ -30,6 +33,40 @@ void checkNotScene(const std::string& output, const std::string& scene) {
         throw Error(fmt::format("output '{}' is the scene file itself; choose another name with -o", output));
 }
 
+// Nor any file the scene read (a mesh, a molecule): checked once they are known, before rendering.
+void checkNotInput(const std::string& output, const Scene& scene) {
+    std::error_code ec;
+    for (const std::string& input : scene.inputs)
+        if (std::filesystem::equivalent(output, input, ec))
+            throw Error(fmt::format("output '{}' is '{}', a file the scene reads; choose another name with -o", output,
+                                    input));
+}
+
+// SIGINT and SIGTERM only raise a flag (all a signal handler may safely do): the renderer stops at
+// its next tile, nothing is written, and run() reports it and returns 128 + the signal's number.
+std::atomic<bool> interrupted{false};
+std::atomic<int>  interruptSignal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void onInterrupt(int signal) {
+    interruptSignal.store(signal);
+    interrupted.store(true);
+}
+
+void installInterruptHandlers() {
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+int reportInterrupted(const std::string& out) {
+    fmt::print(stderr, "raycast: interrupted, '{}' left unchanged\n", out);
+    return 128 + interruptSignal.load();
+}
+
 std::string defaultOutput(const std::string& scene) {
     return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
@@ -41,10 +78,12 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     cmd->add_option("scene", scene, "Scene file (the block format of docs/scene-format.md)")->required();
     cmd->add_option("-o,--output", output,
                     "Picture to write: .png, .tga, .ppm or .pfm (default: the scene's name with .png, here)");
-    cmd->add_option("-W,--width", width, "Image width in pixels (overrides Image.Width)")->check(CLI::Range(1, 65536));
-    cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")->check(CLI::Range(1, 65536));
+    cmd->add_option("-W,--width", width, "Image width in pixels (overrides Image.Width)")
+        ->check(CLI::Range(1, maxImageSide));
+    cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")
+        ->check(CLI::Range(1, maxImageSide));
     cmd->add_option("-s,--spp", samples, "Samples per pixel for antialiasing (overrides Image.Samples)")
-        ->check(CLI::Range(1, 65536));
+        ->check(CLI::Range(1, maxSamples));
     cmd->add_option("-t,--threads", threads, "Worker threads (default 0: every core)")->check(CLI::Range(0, 1024));
     cmd->add_option("--encoding", encoding, "How 8-bit outputs store colour: srgb (default) or linear")
         ->check(CLI::IsMember({"srgb", "linear"}));
@@ -61,11 +100,14 @@ int RenderCommand::run() const {
     const std::string out = output.empty() ? defaultOutput(scene) : output;
     checkWritable(out);  // before any work: a bad destination is reported at once
     checkNotScene(out, scene);
+    installInterruptHandlers();
 
     Scene s = loadSceneFile(scene);
+    checkNotInput(out, s);
     if (width) s.image.width = *width;
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
+    if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
     const double loadMs = millisecondsSince(start);
 
     const auto buildStart = Clock::now();
@@ -76,8 +118,17 @@ int RenderCommand::run() const {
     options.threads = threads;
     options.aov = parseAov(aov);
     options.progress = !quiet && isatty(STDERR_FILENO);
+    options.cancel = &interrupted;
     RenderStats renderStats;
-    const Image image = render(accel, options, &renderStats);
+    Image image;
+    try {
+        image = render(accel, options, &renderStats);
+    } catch (const Interrupted&) {
+        return reportInterrupted(out);
+    }
+    // A signal after the last tile still keeps the destination as it was. One during the write
+    // below lets it finish: the write replaces the destination atomically with a complete picture.
+    if (interrupted.load()) return reportInterrupted(out);
 
     const auto writeStart = Clock::now();
     const bool linear = encoding == "linear" || options.aov != Aov::Colour;

@@ -48,7 +48,11 @@ std::string describe(const Token& t) {
 
 class Parser {
 public:
-    Parser(std::string_view text, const SourceLocation& start) : text_(text), start_(start) { tokenize(); }
+    Parser(std::string_view text, const SourceLocation& start) : text_(text), start_(start) {
+        if (text.size() > Expression::maxLength)
+            fail(0, fmt::format("the function is longer than the limit of {} characters", Expression::maxLength));
+        tokenize();
+    }
 
     Expression run() {
         if (tokens_.front().kind == Tok::End) fail(0, "the function is empty");
@@ -199,7 +203,15 @@ private:
             binaryOp(op);
         }
     }
+    // Every nested construct passes through here, so counting here bounds the recursion.
     void unary() {
+        struct Nesting {
+            int& depth;
+            explicit Nesting(int& d) : depth(++d) {}
+            ~Nesting() { --depth; }
+        } nesting(nesting_);
+        if (nesting_ > Expression::maxNesting + 1)  // the function itself is the first level
+            fail(peek().offset, fmt::format("the function is nested more than {} deep", Expression::maxNesting));
         if (peek().kind == Tok::Minus) {
             next();
             unary();
@@ -284,6 +296,7 @@ private:
     std::size_t        pos_ = 0;
     Expression         expr_;
     int                depth_ = 0;
+    int                nesting_ = 0;  // unary() calls in progress
 };
 
 }  // namespace

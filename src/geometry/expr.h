@@ -38,6 +38,8 @@ struct Instruction {
 
 struct Expression {
     static constexpr int maxStack = 64;  // operands pending at once; deeper nesting is an error
+    static constexpr int maxNesting = 64;        // parentheses, calls, signs and powers inside each other
+    static constexpr std::size_t maxLength = 4096;  // characters of the function's text
     std::vector<Instruction> code;       // postfix
     int stackSize = 0;                   // the most operands pending at once
 

@@ -96,6 +96,7 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
             tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
                 std::uint64_t rays = 0;
                 for (int tile = range.begin(); tile != range.end(); ++tile) {
+                    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
                     const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
                     const int x1 = std::min(x0 + tileSize, width), y1 = std::min(y0 + tileSize, height);
                     for (int y = y0; y < y1; ++y) {
@@ -120,6 +121,7 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
             });
         });
     }
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Interrupted();
     film.samples += endSample - firstSample;
     if (stats) {
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,10 +2,12 @@
 // and of the thread that renders it, so any thread count gives the same bytes.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
 #include "accel/scene_accel.h"
+#include "core/error.h"
 #include "image/image.h"
 
 namespace raycast {
@@ -23,6 +25,14 @@ struct RenderOptions {
     int  threads  = 0;     // worker threads; 0 uses every core
     Aov  aov      = Aov::Colour;
     bool progress = false; // draw a progress bar on stderr for renders over a second
+    const std::atomic<bool>* cancel = nullptr;  // when it turns true (e.g. from a signal handler),
+                                                // no further tile starts and the render throws Interrupted
+};
+
+// Thrown by render() and renderPass() when RenderOptions::cancel turned true; the film is then incomplete.
+class Interrupted : public Error {
+public:
+    Interrupted() : Error("the render was interrupted") {}
 };
 
 struct RenderStats {

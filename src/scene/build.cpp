@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "scene/block_reader.h"
+#include "scene/limits.h"
 #include "scene/load_molecule.h"
 #include "scene/suggest.h"
 
@@ -40,6 +41,11 @@ std::string formatVec(const Vec3& v) { return fmt::format("{}, {}, {}", v.x, v.y
 
 void checkPositive(const BlockReader& r, std::string_view key, double value) {
     if (!(value > 0)) r.fail(key, fmt::format("'{}' must be positive, found {}", key, value));
+}
+
+// Limits of scene/limits.h (docs/limits.md): the message names the limit.
+void checkAtMost(const BlockReader& r, std::string_view key, int value, int limit, std::string_view name) {
+    if (value > limit) r.fail(key, fmt::format("'{}' must be at most {} ({}), found {}", key, limit, name, value));
 }
 
 void checkNonNegative(const BlockReader& r, std::string_view key, double value) {
@@ -103,6 +109,7 @@ private:
         }
         if (!type->handler) throw Error(where, fmt::format("'{}' blocks are not supported yet", block.type));
         BlockReader reader(block, document_.file);
+        currentBlock_ = where;
         (this->*type->handler)(reader);
     }
 
@@ -133,6 +140,11 @@ private:
         checkNonNegative(r, "Background", image.background);
         checkPositive(r, "Samples", image.samples);
         checkNonNegative(r, "MaxDepth", image.maxDepth);
+        checkAtMost(r, "Width", image.width, maxImageSide, "the image size limit");
+        checkAtMost(r, "Height", image.height, maxImageSide, "the image size limit");
+        checkAtMost(r, "Samples", image.samples, maxSamples, "the samples limit");
+        checkAtMost(r, "MaxDepth", image.maxDepth, maxReflectionDepth, "the reflection depth limit");
+        if (std::string problem = imageSizeProblem(image); !problem.empty()) r.failAtBlock(problem);
     }
 
     void camera(BlockReader& r) {
@@ -182,6 +194,8 @@ private:
         }
         light.intensity = intensity.value_or(light.intensity);
         checkNonNegative(r, "Intensity", light.intensity);
+        if (scene_.lights.size() == maxLights)
+            r.failAtBlock(fmt::format("too many lights: the limit is {} Light blocks", maxLights));
         scene_.lights.push_back(light);
     }
 
@@ -224,6 +238,8 @@ private:
 
     template <class Shape>
     void addObject(ShapeKind kind, std::vector<Shape>& shapes, const Shape& shape, std::optional<MaterialUse> use) {
+        if (scene_.objects.size() == maxObjects)
+            throw Error(currentBlock_, fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
         scene_.objects.push_back(Object{ShapeRef{kind, static_cast<std::uint32_t>(shapes.size())}, 0});
         shapes.push_back(shape);
         if (use) materialUses_.push_back(std::move(*use));
@@ -322,6 +338,7 @@ private:
             if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
             for (const MoleculeAtom& atom : loadMolecule(path.string(), path.lexically_normal().string()))
                 terms.push_back(atomTerm(atom, T));
+            scene_.inputs.push_back(path.string());
         }
         if (terms.empty()) r.failAtBlock("a Blob needs 'Atom' blocks or a 'File'");
         addObject(ShapeKind::Blob, scene_.blobs, makeBlob(terms, T, colour == "ByElement"), use);
@@ -383,6 +400,7 @@ private:
     };
 
     const ast::Document&        document_;
+    SourceLocation              currentBlock_;  // of the top-level block being built
     std::string                 baseDir_;   // resolves relative File paths
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_;

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "scene/build.h"
+#include "scene/limits.h"
 #include "scene/parser.h"
 
 namespace raycast {
@@ -27,7 +28,13 @@ std::string readFile(const std::string& path) {
     std::string text;
     char buffer[1 << 16];
     std::size_t count;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
+    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+        // Checked while reading, so a pipe or device that never ends is stopped too.
+        if (text.size() + count > maxSceneFileBytes)
+            throw Error(SourceLocation{path, 0, 0},
+                        fmt::format("scene file is larger than the limit of {} MiB", maxSceneFileBytes >> 20));
+        text.append(buffer, count);
+    }
     if (std::ferror(file.get())) failToRead(path, errno);
     return text;
 }

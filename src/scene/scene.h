@@ -58,6 +58,7 @@ struct Object {
 
 struct Scene {
     std::string           file;       // scene file path, for messages
+    std::vector<std::string> inputs;  // files the scene read besides itself (meshes, molecules): never an output
     ImageSettings         image;
     CameraSettings        camera;
     std::vector<Light>    lights;

@@ -1,0 +1,100 @@
+// SIGINT and SIGTERM during a render: the command stops, says so, exits 128 + the signal's
+// number, and the destination keeps its previous contents, with no temporary file left beside it.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace raycast {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readAll(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// True once the process has a handler for both signals (SigCgt in /proc/PID/status), so the
+// signal is not sent before the command could catch it.
+bool catchesSignals(pid_t pid) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.rfind("SigCgt:", 0) != 0) continue;
+        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+        const auto bit = [](int signal) { return 1ULL << (signal - 1); };
+        return (mask & bit(SIGINT)) && (mask & bit(SIGTERM));
+    }
+    return false;
+}
+
+class Interrupt : public testing::TestWithParam<int> {
+protected:
+    void SetUp() override {
+        dir_ = fs::path(testing::TempDir()) / ("raycast-interrupt-" + std::to_string(getpid()) + "-" +
+                                               std::to_string(GetParam()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path dir_;
+};
+
+TEST_P(Interrupt, LeavesTheDestinationUntouched) {
+    const int signal = GetParam();
+    const fs::path out = dir_ / "out.png", log = dir_ / "log.txt";
+    { std::ofstream(out) << "previous picture"; }
+    // Far more work than the test waits for: 1024 x 1024 pixels at 1024 samples each.
+    const std::string scene = std::string(RAYCAST_SOURCE_DIR) + "/scenes/gallery.scene";
+    std::vector<std::string> args = {RAYCAST_CLI, "render", scene, "-o", out.string(), "--width", "1024",
+                                     "--height", "1024", "--spp", "1024", "--quiet"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!catchesSignals(pid) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the render
+    ASSERT_EQ(kill(pid, signal), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+
+    const std::string output = readAll(log);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n" << output;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal) << output;
+    EXPECT_NE(output.find("raycast: interrupted, '" + out.string() + "' left unchanged"), std::string::npos) << output;
+    EXPECT_EQ(readAll(out), "previous picture");
+    std::vector<std::string> left;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir_)) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"log.txt", "out.png"}));  // no temporary file
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
+                         [](const testing::TestParamInfo<int>& info) { return info.param == SIGINT ? "Sigint" : "Sigterm"; });
+
+}  // namespace
+}  // namespace raycast

@@ -1,0 +1,117 @@
+// The limits of scene/limits.h and the expression and block nesting limits: each hostile input
+// gets an error that names the limit (docs/limits.md), at the key or block that exceeds it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "geometry/expr.h"
+#include "scene/limits.h"
+#include "scene/load_scene.h"
+#include "scene/parser.h"
+
+namespace raycast {
+namespace {
+
+std::string errorOf(const std::string& text) {
+    try {
+        loadSceneText(text, "l.scene");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(Limits, ImageSideSamplesAndDepthNameTheirLimit) {
+    EXPECT_EQ(errorOf("Image { Width = 16385; }"),
+              "l.scene:1:17: error: 'Width' must be at most 16384 (the image size limit), found 16385");
+    EXPECT_EQ(errorOf("Image {\n Height = 100000; }"),
+              "l.scene:2:11: error: 'Height' must be at most 16384 (the image size limit), found 100000");
+    EXPECT_EQ(errorOf("Image { Samples = 65537; }"),
+              "l.scene:1:19: error: 'Samples' must be at most 65536 (the samples limit), found 65537");
+    EXPECT_EQ(errorOf("Image { MaxDepth = 65; }"),
+              "l.scene:1:20: error: 'MaxDepth' must be at most 64 (the reflection depth limit), found 65");
+    // At the limits themselves, with a small total, everything is accepted.
+    EXPECT_EQ(errorOf("Image { Width = 16384; Height = 1; Samples = 1; MaxDepth = 64; }"), "no error");
+    EXPECT_EQ(errorOf("Image { Width = 1; Height = 1; Samples = 65536; }"), "no error");
+}
+
+TEST(Limits, PixelsAndSamplesPerImage) {
+    EXPECT_EQ(errorOf("Image { Width = 16384; Height = 16384; }"),
+              "l.scene:1:1: error: an image of 16384 x 16384 = 268435456 pixels exceeds the limit of 67108864 pixels");
+    EXPECT_EQ(errorOf("Image { Width = 4096; Height = 4096; Samples = 512; }"),
+              "l.scene:1:1: error: 16777216 pixels x 512 samples = 8589934592 samples exceeds the limit of 4294967296 "
+              "samples per image");
+    EXPECT_EQ(errorOf("Image { Width = 8192; Height = 8192; Samples = 64; }"), "no error");
+}
+
+TEST(Limits, LightsPerScene) {
+    std::string text;
+    for (std::size_t i = 0; i < maxLights; ++i) text += "Light { Position = 0, 1, 0; }\n";
+    EXPECT_EQ(errorOf(text), "no error");
+    text += "Light { Position = 0, 1, 0; }\n";
+    EXPECT_EQ(errorOf(text), fmt::format("l.scene:{}:1: error: too many lights: the limit is 4096 Light blocks",
+                                         maxLights + 1));
+}
+
+TEST(Limits, ObjectsPerScene) {
+    std::string text;
+    text.reserve(24 * (maxObjects + 1));
+    for (std::size_t i = 0; i <= maxObjects; ++i) text += "Plane{Normal=0,1,0;}\n";
+    EXPECT_EQ(errorOf(text), fmt::format("l.scene:{}:1: error: too many objects: the limit is 100000 objects in a scene",
+                                         maxObjects + 1));
+}
+
+TEST(Limits, BlockNesting) {
+    std::string text;
+    for (std::size_t i = 0; i <= maxBlockDepth; ++i) text += "B {\n";
+    EXPECT_EQ(errorOf(text), "l.scene:65:1: error: blocks nested more than 64 deep");
+}
+
+TEST(Limits, SceneFileSize) {
+    const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / "raycast-limits-big.scene";
+    {
+        std::ofstream out(path, std::ios::binary);
+        const std::string line(1023, ' ');
+        for (std::size_t i = 0; i <= maxSceneFileBytes / 1024; ++i) out << line << '\n';
+    }
+    try {
+        loadSceneFile(path.string());
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), path.string() + ": error: scene file is larger than the limit of 16 MiB");
+    }
+    std::filesystem::remove(path);
+}
+
+std::string exprError(const std::string& text) {
+    try {
+        compileExpression(text, SourceLocation{"f.scene", 3, 10});
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(Limits, ExpressionNestingAndLength) {
+    const std::string deep = std::string(64, '(') + "x" + std::string(64, ')');
+    EXPECT_EQ(exprError(deep), "no error");
+    EXPECT_EQ(exprError("(" + deep + ")"), "f.scene:3:75: error: in Function: the function is nested more than 64 deep");
+    // Signs and powers nest too; a million of them must not overflow the stack.
+    EXPECT_EQ(exprError(std::string(65, '-') + "x"), "f.scene:3:75: error: in Function: the function is nested more than 64 deep");
+    EXPECT_EQ(exprError(std::string(100000, '(')),
+              "f.scene:3:10: error: in Function: the function is longer than the limit of 4096 characters");
+    std::string powers = "x";
+    for (int i = 0; i < 70; ++i) powers += "^x";
+    EXPECT_NE(exprError(powers).find("nested"), std::string::npos);
+    std::string flat = "x";
+    for (int i = 0; i < 1000; ++i) flat += "+x";
+    EXPECT_EQ(exprError(flat), "no error");  // long but flat: within both limits
+}
+
+}  // namespace
+}  // namespace raycast
