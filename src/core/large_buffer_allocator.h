@@ -3,6 +3,10 @@
 // rendering it; buffers of 2 MiB and more are therefore aligned to 2 MiB and marked
 // MADV_HUGEPAGE (transparent huge pages), which cut that to about 9 ms. Smaller buffers, and
 // systems without the hint, get ordinary memory.
+//
+// Elements are default-initialised (`vector(n)` leaves floats unset): the renderer's first pass
+// writes every pixel anyway, from all threads at once, so the page faults happen in parallel
+// instead of in a serial memset. Pass a value (`vector(n, 0.0f)`) for zeros.
 #pragma once
 
 #include <sys/mman.h>
@@ -10,6 +14,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 namespace raycast {
 
@@ -38,6 +44,15 @@ struct LargeBufferAllocator {
             ::operator delete(p);
         else
             std::free(p);
+    }
+
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
 
     template <class U>

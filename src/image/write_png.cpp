@@ -61,32 +61,38 @@ struct Band {
     std::size_t rawSize = 0;
 };
 
-// Filters rows [y0, y1) with the "up" filter and deflates them; the last band finishes the stream.
+// Filters rows [y0, y1) with the "up" filter and deflates them; the last band finishes the
+// stream. Rows are filtered a few at a time into a small buffer and fed to deflate as they come,
+// so no band-sized copy of the pixels is ever touched (first-touch page faults are expensive here).
 void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& band) {
+    constexpr int rowsPerChunk = 8;
     const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-    std::vector<std::uint8_t> previous(stride, 0), current(stride);
+    std::vector<std::uint8_t> previous(stride, 0), current(stride), chunk((stride + 1) * rowsPerChunk);
     if (y0 > 0) encode8Bit(image.pixel(0, y0 - 1), previous.data(), stride, encoding);
-    std::vector<std::uint8_t> raw;
-    raw.reserve((stride + 1) * static_cast<std::size_t>(y1 - y0));
-    for (int y = y0; y < y1; ++y) {
-        encode8Bit(image.pixel(0, y), current.data(), stride, encoding);
-        raw.push_back(filterUp);
-        for (std::size_t i = 0; i < stride; ++i) raw.push_back(static_cast<std::uint8_t>(current[i] - previous[i]));
-        std::swap(previous, current);
-    }
-    band.rawSize = raw.size();
-    band.adler = adler32(1, raw.data(), static_cast<uInt>(raw.size()));
 
     z_stream z{};
     // Raw deflate (negative window bits): the zlib header and checksum are written once for all bands.
     if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw Error("PNG encoder: out of memory");
-    band.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
-    z.next_in = raw.data();
-    z.avail_in = static_cast<uInt>(raw.size());
+    band.rawSize = (stride + 1) * static_cast<std::size_t>(y1 - y0);
+    band.deflated.resize(deflateBound(&z, static_cast<uLong>(band.rawSize)) + 16);
     z.next_out = band.deflated.data();
     z.avail_out = static_cast<uInt>(band.deflated.size());
     const bool last = y1 == image.height;
-    const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+    int status = Z_OK;
+    for (int y = y0; y < y1 && status == Z_OK;) {
+        std::uint8_t* at = chunk.data();
+        for (const int end = std::min(y1, y + rowsPerChunk); y < end; ++y) {
+            encode8Bit(image.pixel(0, y), current.data(), stride, encoding);
+            *at++ = filterUp;
+            for (std::size_t i = 0; i < stride; ++i) *at++ = static_cast<std::uint8_t>(current[i] - previous[i]);
+            std::swap(previous, current);
+        }
+        const auto size = static_cast<uInt>(at - chunk.data());
+        band.adler = adler32(band.adler, chunk.data(), size);
+        z.next_in = chunk.data();
+        z.avail_in = size;
+        status = deflate(&z, y < y1 ? Z_NO_FLUSH : (last ? Z_FINISH : Z_SYNC_FLUSH));
+    }
     band.deflated.resize(band.deflated.size() - z.avail_out);
     deflateEnd(&z);
     if (status != (last ? Z_STREAM_END : Z_OK) || z.avail_in != 0) throw Error("PNG encoder: deflate failed");
@@ -120,9 +126,9 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
     }
     writeChunk(out, "gAMA", gama, 4);
 
-    // A few bands per core: enough to balance the load; each band costs a deflate state
-    // (~300 kB to set up), so no more than that.
-    const int bandCount = std::clamp(image.height / minRowsPerBand, 1, 4 * tbb::this_task_arena::max_concurrency());
+    // Two bands per core balance the load; each band costs a deflate state (~300 kB to set up)
+    // and restarts the compressor's dictionary, so no more than that.
+    const int bandCount = std::clamp(image.height / minRowsPerBand, 1, 2 * tbb::this_task_arena::max_concurrency());
     const int rowsPerBand = (image.height + bandCount - 1) / bandCount;
     std::vector<Band> bands(static_cast<std::size_t>(bandCount));
     tbb::parallel_for(0, bandCount, [&](int b) {

@@ -110,6 +110,7 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
                                                                   : aovValue(accel, ray, options.aov, rays);
                             }
                             float* out = &film.sum[3 * pixel];
+                            if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset
                             out[0] += static_cast<float>(sum.x);
                             out[1] += static_cast<float>(sum.y);
                             out[2] += static_cast<float>(sum.z);
@@ -122,7 +123,7 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
         });
     }
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Interrupted();
-    film.samples += endSample - firstSample;
+    film.samples = (firstSample == 0 ? 0 : film.samples) + endSample - firstSample;
     if (stats) {
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats->rays = rayCount.load();

@@ -60,7 +60,8 @@ struct Film {
     int width   = 0;
     int height  = 0;
     int samples = 0;       // samples summed into every pixel so far
-    Image::Buffer sum;     // width * height * 3 floats, row-major from the top-left pixel
+    Image::Buffer sum;     // width * height * 3 floats, row-major from the top-left pixel; unset
+                           // until the first pass (firstSample 0) writes it
 
     Film() = default;
     Film(int w, int h) : width(w), height(h), sum(static_cast<std::size_t>(w) * h * 3) {}
@@ -69,8 +70,9 @@ struct Film {
 };
 
 // Adds samples [firstSample, endSample) of the view's pattern to every pixel of `film`, which
-// must have the view's size; film.samples grows by endSample - firstSample. Passes must come in
-// order of their sample ranges for the sums to match one render over the whole range.
+// must have the view's size; film.samples grows by endSample - firstSample. A pass from sample 0
+// starts the film afresh. Passes must come in order of their sample ranges for the sums to
+// match one render over the whole range.
 void renderPass(const SceneAccel& accel, const View& view, int firstSample, int endSample, Film& film,
                 const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
