@@ -125,7 +125,7 @@ struct Orbit {
 TEST_F(ViewCli, HelpListsTheControls) {
     std::string out;
     ASSERT_EQ(run("view --help", &out), 0) << out;
-    for (const char* what : {"left drag", "orbit", "right/middle drag", "pan", "wheel", "W A S D Q E", "P or F12",
+    for (const char* what : {"left drag", "orbit", "right/middle drag", "pan", "wheel", "W A S D ", "Q E ", "P or F12",
                              "Esc", "--frames", "--screenshot", "--replay"})
         EXPECT_NE(out.find(what), std::string::npos) << what;
 }

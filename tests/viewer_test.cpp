@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "image/srgb.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
@@ -23,6 +24,7 @@
 #include "viewer/live_scene.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/progressive.h"
+#include "viewer/srgb_decode.h"
 
 namespace raycast {
 namespace {
@@ -183,7 +185,7 @@ TEST(ViewerControls, HeldFlyKeysMoveTheCameraEachFrameUntilReleased) {
     controls.handle(key(Type::KeyDown, Key::W), camera, 360, moved);
     controls.handle(key(Type::KeyDown, Key::E), camera, 360, moved);
     EXPECT_TRUE(controls.flying());
-    EXPECT_TRUE(controls.fly(0.5, camera));
+    EXPECT_TRUE(controls.fly(0.5, camera));  // W forward (+z), E up (+y)
     const double step = 0.5 * flyLookDistancesPerSecond * 60;
     expectNear(camera.position, notesCamera().position + Vec3{0, step, step});
     controls.handle(key(Type::KeyUp, Key::W), camera, 360, moved);
@@ -194,8 +196,9 @@ TEST(ViewerControls, HeldFlyKeysMoveTheCameraEachFrameUntilReleased) {
 TEST(ViewerControls, HelpListsEveryBinding) {
     std::string all;
     for (std::string_view line : controlsHelp) all += std::string(line) + "\n";
-    for (const char* what : {"left drag", "right/middle drag", "wheel", "W A S D Q E", "R ", "P or F12", "H ", "Esc"})
+    for (const char* what : {"left drag", "right/middle drag", "wheel", "W A S D ", "Q E ", "R ", "P or F12", "H ", "Esc"})
         EXPECT_NE(all.find(what), std::string::npos) << what;
+    for (std::string_view line : controlsHelp) EXPECT_LE(line.size(), 50u) << line;
 }
 
 // --- refinement schedule ----------------------------------------------------------------------
@@ -468,7 +471,12 @@ TEST_F(ViewerFiles, ASceneBrokenFromTheStartHasNoSceneButAnError) {
     EXPECT_NE(live.error().find(path("s.scene") + ":1:"), std::string::npos) << live.error();
 }
 
-// --- overlay font and statistics ------------------------------------------------------------
+// --- overlay font, window captures and statistics -------------------------------------------
+
+TEST(ViewerCapture, ScreenCodesDecodeToValuesThatEncodeBackToThemselves) {
+    for (int code = 0; code < 256; ++code)
+        EXPECT_EQ(srgb8FromLinear(linearFromSrgb8(static_cast<std::uint8_t>(code))), code) << code;
+}
 
 TEST(ViewerFont, GlyphsAreLitWhereTheyShouldBe) {
     // 'I' is a vertical bar in the middle column; space is empty; unknown characters show '?'.
@@ -497,8 +505,9 @@ TEST(ViewerStats, FramesPerSecondOverTheLastSecondAndOverAStretch) {
     EXPECT_NEAR(stats.mraysPerSecond(), 10, 1e-9);
     EXPECT_EQ(stats.stretch().frames, 41);
     stats.mark(1.0);
-    for (int i = 1; i <= 10; ++i) stats.add({1.0 + i * 0.05, 0.02, 100000});
+    for (int i = 1; i <= 10; ++i) stats.add({1.0 + i * 0.05, 0.02, 100000, i % 2 ? 1.0 : 0.5});
     EXPECT_EQ(stats.stretch().frames, 10);
+    EXPECT_NEAR(stats.stretch().meanPixelShare(), 0.75, 1e-12);
     EXPECT_NEAR(stats.stretch().fps(), 20, 1e-9);
     EXPECT_NEAR(stats.stretch().mraysPerSecond(), 5, 1e-9);
 }

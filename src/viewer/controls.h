@@ -13,17 +13,19 @@ namespace raycast {
 // What an input asks of the viewer beyond moving the camera.
 enum class Command { None, Reset, Screenshot, ToggleHelp, Quit };
 
-// One line per binding, for `raycast view --help` and the `H` overlay.
-inline constexpr std::array<std::string_view, 9> controlsHelp = {
-    "left drag          orbit around the LookAt point",
+// One line per binding, for `raycast view --help` and the `H` overlay: 50 characters at most,
+// the width of the overlay in a 640-pixel window.
+inline constexpr std::array<std::string_view, 10> controlsHelp = {
+    "left drag          orbit around LookAt",
     "right/middle drag  pan",
-    "wheel              dolly towards / away from LookAt",
-    "W A S D Q E        fly forward, left, back, right, down, up",
-    "R                  reset the camera to the scene file's",
-    "P or F12           save a screenshot (PNG)",
+    "wheel              dolly to / from LookAt",
+    "W A S D            fly forward, left, back, right",
+    "Q E                fly down, up",
+    "R                  reset to the file's camera",
+    "P or F12           screenshot (PNG)",
     "H                  show / hide this help",
     "Esc                quit",
-    "edit the scene file: the view reloads it, keeping your camera",
+    "edit the file: it reloads, your camera stays",
 };
 
 class Controls {

@@ -11,6 +11,7 @@ struct FrameRecord {
     double        time;           // seconds since the viewer started, when the frame was shown
     double        renderSeconds;  // time its render pass took
     std::uint64_t rays;
+    double        pixelShare = 1;  // its pixels over the full picture's: below 1 for previews
 };
 
 class FrameStats {
@@ -21,6 +22,7 @@ public:
         ++stretch_.frames;
         stretch_.renderSeconds += frame.renderSeconds;
         stretch_.rays += frame.rays;
+        stretch_.pixelShare += frame.pixelShare;
         stretch_.last = frame.time;
     }
 
@@ -43,11 +45,13 @@ public:
         double        last          = 0;
         double        renderSeconds = 0;
         std::uint64_t rays          = 0;
+        double        pixelShare    = 0;  // summed over the frames
         double fps() const { return last > start ? frames / (last - start) : 0; }
         double mraysPerSecond() const { return renderSeconds > 0 ? rays / renderSeconds * 1e-6 : 0; }
+        double meanPixelShare() const { return frames > 0 ? pixelShare / frames : 0; }
     };
     const Stretch& stretch() const { return stretch_; }
-    void mark(double now) { stretch_ = Stretch{0, now, now, 0, 0}; }
+    void mark(double now) { stretch_ = Stretch{0, now, now, 0, 0, 0}; }
 
 private:
     std::deque<FrameRecord> recent_;

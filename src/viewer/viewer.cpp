@@ -177,14 +177,15 @@ void Viewer::act(const ReplayStep& step) {
         case ReplayStep::Kind::Capture: {
             Image shown;
             draw(now(), &shown);
-            writeImage(shown, step.text, Encoding::Linear);  // already 8-bit screen codes
+            writeImage(shown, step.text);
             say(fmt::format("capture {}", step.text));
             break;
         }
         case ReplayStep::Kind::Stats: {
             const FrameStats::Stretch& s = stats_.stretch();
-            say(fmt::format("stats {}: {} frames in {:.3f} s: {:.1f} fps, {:.2f} Mrays/s", step.text, s.frames,
-                            s.last - s.start, s.fps(), s.mraysPerSecond()));
+            say(fmt::format("stats {}: {} frames in {:.3f} s: {:.1f} fps, {:.2f} Mrays/s, frames of {:.0f}% of the "
+                            "window's pixels on average", step.text, s.frames, s.last - s.start, s.fps(),
+                            s.mraysPerSecond(), 100 * s.meanPixelShare()));
             stats_.mark(now());
             break;
         }
@@ -245,7 +246,9 @@ void Viewer::draw(double time, Image* capture) {
     if (!live_.error().empty()) text.push_back({TextBlock::Place::BottomLeft, {live_.error()}, 255, 110, 100});
     window_.draw(text, capture);
     dirty_ = false;
-    if (rendered_ && !capture) stats_.add({time, lastPass_.seconds, lastPass_.rays});
+    if (rendered_ && !capture)
+        stats_.add({time, lastPass_.seconds, lastPass_.rays,
+                    static_cast<double>(picture_.width) * picture_.height / (double(renderWidth_) * renderHeight_)});
     if (time - lastTitle_ >= titleInterval || refinement_.done()) {
         lastTitle_ = time;
         window_.setTitle(fmt::format("raycast view: {} | {}", std::filesystem::path(options_.scene).filename().string(),

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "image/srgb.h"
 #include "viewer/bitmap_font.h"
+#include "viewer/srgb_decode.h"
 
 namespace raycast {
 namespace {
@@ -163,7 +164,7 @@ void Window::draw(const std::vector<TextBlock>& text, Image* capture) {
         if (SDL_RenderReadPixels(renderer_, nullptr, SDL_PIXELFORMAT_RGB24, codes.data(), w * 3) != 0)
             failSdl("read the window's pixels");
         *capture = Image(w, h);
-        for (std::size_t i = 0; i < codes.size(); ++i) capture->rgb[i] = codes[i] / 255.0f;
+        for (std::size_t i = 0; i < codes.size(); ++i) capture->rgb[i] = linearFromSrgb8(codes[i]);
     }
     SDL_RenderPresent(renderer_);
 }

@@ -45,7 +45,7 @@ public:
     // The picture to show, linear RGB, sRGB-encoded for the screen; stretched to the window.
     void setPicture(const Image& picture);
     // Draws the picture and the text and shows them; `capture`, when given, receives what was
-    // drawn (8-bit codes / 255, to be written with Encoding::Linear).
+    // drawn, as linear values that writeImage encodes back to the screen's very codes.
     void draw(const std::vector<TextBlock>& text, Image* capture = nullptr);
 
 private:
