@@ -12,8 +12,9 @@ set(RAYCAST_MESH_SOURCES
 )
 set(RAYCAST_MESH_TESTS
   tests/mesh_test.cpp
+  tests/mesh_loader_test.cpp
 )
-set(RAYCAST_MESH_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable
+set(RAYCAST_MESH_BENCH bench/mesh_bench.cpp)  # one executable per file (this one has its own main)
 
 # The watertight triangle test needs every product rounded on its own (no fused multiply-add):
 # see src/geometry/watertight_triangle.h. Only the traversal includes it.

@@ -227,8 +227,8 @@ TEST(SceneBuild, UnknownBlockType) {
               "Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit)");
 }
 
-TEST(SceneBuild, UnsupportedBlockTypes) {
-    EXPECT_EQ(loadError("Mesh { File = \"a.obj\"; }"), "t.scene:1:1: error: 'Mesh' blocks are not supported yet");
+TEST(SceneBuild, MeshFileNotFound) {  // Mesh blocks in full: tests/mesh_loader_test.cpp
+    EXPECT_EQ(loadError("Mesh { File = \"a.obj\"; }"), "t.scene:1:15: error: mesh file 'a.obj' not found");
 }
 
 TEST(SceneBuild, UnknownKey) {

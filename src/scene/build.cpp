@@ -12,6 +12,7 @@
 
 #include "scene/block_reader.h"
 #include "scene/limits.h"
+#include "scene/load_mesh.h"
 #include "scene/load_molecule.h"
 #include "scene/suggest.h"
 
@@ -95,7 +96,7 @@ private:
             {"Image", &Builder::image},       {"Camera", &Builder::camera},     {"Light", &Builder::light},
             {"Material", &Builder::material}, {"Plane", &Builder::plane},       {"Sphere", &Builder::sphere},
             {"Cylinder", &Builder::cylinder}, {"Triangle", &Builder::triangle}, {"Quadric", &Builder::quadric},
-            {"Mesh", nullptr},                {"Blob", &Builder::blob},         {"Implicit", &Builder::implicit},
+            {"Mesh", &Builder::mesh},         {"Blob", &Builder::blob},         {"Implicit", &Builder::implicit},
         };
         SourceLocation where{document_.file, block.pos.line, block.pos.column};
         auto type = std::find_if(std::begin(types), std::end(types),
@@ -319,6 +320,32 @@ private:
         addObject(ShapeKind::Quadric, scene_.quadrics, quadric, use);
     }
 
+    // A triangle mesh file placed by scale, rotation (degrees about x, then y, then z) and
+    // translation (docs/meshes.md). Blocks naming one file share its triangles and their BVH.
+    void mesh(BlockReader& r) {
+        auto file = r.string("File");
+        auto scale = r.scalarOrVec3("Scale");
+        auto rotate = r.vec3("Rotate");
+        auto translate = r.vec3("Translate");
+        auto use = materialUse(r);
+        r.finish();
+        std::filesystem::path path(r.require(file, "File"));
+        if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
+        const std::string name = path.lexically_normal().string();
+        const Vec3 s = scale.value_or(Vec3{1, 1, 1});
+        if (s.x == 0 || s.y == 0 || s.z == 0) r.fail("Scale", fmt::format("'Scale' must not be zero, found {}", formatVec(s)));
+        auto [known, inserted] = meshIndex_.emplace(name, static_cast<std::uint32_t>(scene_.meshData.size()));
+        if (inserted) {
+            if (!std::filesystem::is_regular_file(path)) r.fail("File", fmt::format("mesh file '{}' not found", name));
+            MeshGeometry geometry = loadMeshFile(name);  // errors name the mesh file and its line or byte
+            if (geometry.triangleCount() == 0) r.fail("File", fmt::format("mesh file '{}' has no triangles", name));
+            scene_.meshData.emplace_back(name, std::move(geometry));
+            scene_.inputs.push_back(name);
+        }
+        const Affine worldFromObject = scaleRotateTranslate(s, rotate.value_or(Vec3{}), translate.value_or(Vec3{}));
+        addObject(ShapeKind::Mesh, scene_.meshes, placeMesh(scene_.meshData[known->second], known->second, worldFromObject), use);
+    }
+
     // Gaussian terms from nested Atom blocks and/or a molecule file (docs/implicit-surfaces.md).
     void blob(BlockReader& r) {
         static constexpr std::string_view colourWords[] = {"ByElement", "Material"};
@@ -405,6 +432,7 @@ private:
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
+    std::map<std::string, std::uint32_t> meshIndex_;  // mesh file -> index into Scene::meshData
     std::vector<MaterialUse>    materialUses_;
 };
 

@@ -14,10 +14,10 @@
 namespace raycast {
 namespace {
 
-// Line numbers of the `v` and `f` statements, for messages. tinyobjloader reads a malformed
-// number as 0 without a word, so this pass also checks every `v` line's coordinates itself.
+// Line numbers of the `f` statements, for messages. tinyobjloader reads a malformed number as 0
+// and drops short faces without a word, so this pass also checks `v` coordinates and `f` sizes.
 struct Statements {
-    std::vector<int> vertexLines, faceLines;
+    std::vector<int> faceLines;
 };
 
 Statements scanStatements(const std::string& path, const std::string& text) {
@@ -29,13 +29,16 @@ Statements scanStatements(const std::string& path, const std::string& text) {
         std::string_view keyword;
         f.word(keyword);
         if (keyword == "f") {
+            // tinyobjloader drops faces of fewer than three corners silently.
+            int corners = 0;
+            for (std::string_view corner; f.word(corner);) ++corners;
+            if (corners < 3) failAtLine(path, lines.lineNumber(), fmt::format("a face needs at least 3 vertex indices, found {}", corners));
             s.faceLines.push_back(lines.lineNumber());
         } else if (keyword == "v") {
             double p[3];
             for (double& c : p)
                 if (!f.number(c)) failAtLine(path, lines.lineNumber(), "expected three numbers after 'v'");
             if (std::string bad = badCoordinates(p[0], p[1], p[2]); !bad.empty()) failAtLine(path, lines.lineNumber(), bad);
-            s.vertexLines.push_back(lines.lineNumber());
         }
     }
     return s;

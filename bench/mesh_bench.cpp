@@ -1,0 +1,329 @@
+// Meshes at scale, raycast against Embree 3 (when found) on the same mesh, camera and light:
+// a ~70k-triangle bumpy torus knot and 64 transformed copies of it written as one ~4.5M-triangle
+// file, 1920x1080, 2 threads, one primary ray per pixel and one shadow ray per primary hit.
+// Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side.
+//
+// Each measurement runs in its own child process, so that peak memory is that measurement's
+// alone; the parent only forks and waits. The figure of a measurement is the median of its
+// render passes. Run: build/bench/raycast_mesh_bench [folder for the generated meshes] [passes]
+// Not a Google Benchmark: the fork per measurement does not fit its loop.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#ifdef RAYCAST_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include "accel/scene_accel.h"
+#include "render/camera.h"
+#include "render/shading.h"
+#include "scene/load_mesh.h"
+
+namespace raycast {
+namespace {
+
+constexpr int width = 1920, height = 1080, threads = 2;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// ---- Generated meshes -------------------------------------------------------------------------
+
+// A (2, 3) torus knot tube with bumps: closed, self-occluding, and irregular enough that the
+// BVH has real work, like a scanned model. 875 x 40 x 2 = 70,000 triangles.
+MeshGeometry bumpyKnot() {
+    constexpr int around = 875, tube = 40;
+    auto curve = [](double s) {
+        const double r = 2 + std::cos(3 * s);
+        return Vec3{r * std::cos(2 * s), r * std::sin(2 * s), -std::sin(3 * s)};
+    };
+    MeshGeometry m;
+    for (int i = 0; i < around; ++i) {
+        const double s = 2 * std::numbers::pi * i / around, h = 1e-4;
+        const Vec3 c = curve(s), d1 = (curve(s + h) - curve(s - h)) / (2 * h);
+        const Vec3 d2 = (curve(s + h) - 2.0 * c + curve(s - h)) / (h * h);
+        const Vec3 t = normalize(d1), b = normalize(cross(d1, d2)), n = cross(b, t);  // Frenet frame
+        for (int j = 0; j < tube; ++j) {
+            const double a = 2 * std::numbers::pi * j / tube;
+            const double r = 0.55 * (1 + 0.08 * std::sin(17 * s) * std::sin(5 * a) + 0.04 * std::sin(61 * s + 3 * a));
+            const Vec3 p = c + r * (std::cos(a) * n + std::sin(a) * b);
+            m.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+        }
+    }
+    for (int i = 0; i < around; ++i)
+        for (int j = 0; j < tube; ++j) {
+            const auto at = [&](int a, int b) { return static_cast<std::uint32_t>((a % around) * tube + b % tube); };
+            m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    return m;
+}
+
+// 64 copies on a 4 x 4 x 4 grid, each rotated and scaled a little differently.
+MeshGeometry sixtyFourCopies(const MeshGeometry& one) {
+    MeshGeometry m;
+    m.positions.reserve(64 * one.positions.size());
+    m.indices.reserve(64 * one.indices.size());
+    for (int k = 0; k < 64; ++k) {
+        const Affine place = scaleRotateTranslate(Vec3{1, 1, 1} * (0.8 + 0.01 * k), {17.0 * k, 29.0 * k, 41.0 * k},
+                                                  {8.0 * (k % 4) - 12, 8.0 * (k / 4 % 4) - 12, 8.0 * (k / 16) - 12});
+        const auto base = static_cast<std::uint32_t>(m.positions.size());
+        for (const Float3& p : one.positions) {
+            const Vec3 q = place.point({p.x, p.y, p.z});
+            m.positions.push_back({static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)});
+        }
+        for (std::uint32_t i : one.indices) m.indices.push_back(base + i);
+    }
+    return m;
+}
+
+void writeBinaryPly(const MeshGeometry& m, const std::string& path) {
+    std::ofstream out(path, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\ncomment raycast mesh_bench\n"
+        << "element vertex " << m.positions.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "element face " << m.triangleCount() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    out.write(reinterpret_cast<const char*>(m.positions.data()), static_cast<std::streamsize>(m.positions.size() * sizeof(Float3)));
+    for (std::size_t f = 0; f < m.indices.size(); f += 3) {
+        out.put(3);
+        out.write(reinterpret_cast<const char*>(&m.indices[f]), 3 * sizeof(std::uint32_t));
+    }
+}
+
+// ---- The measured loop --------------------------------------------------------------------------
+
+// Camera and light framing a mesh's bounds the same way whatever its size.
+struct View {
+    CameraSettings camera;
+    Vec3 light;
+};
+View frame(const MeshGeometry& m) {
+    Aabb b;
+    for (const Float3& p : m.positions) b.grow(Vec3{p.x, p.y, p.z});
+    const double radius = 0.5 * length(b.extent());
+    View v;
+    v.camera.lookAt = b.centre();
+    v.camera.position = b.centre() + radius * Vec3{0.35, 0.45, 2.2};
+    v.camera.fovY = 40;
+    v.light = b.centre() + radius * Vec3{-2, 3, 2.5};
+    return v;
+}
+
+struct Figures {
+    double build = 0;        // seconds
+    double mraysPerSecond = 0;
+    double peakMiB = 0;
+    double coverage = 0;     // fraction of primary rays that hit
+    std::size_t triangles = 0;
+};
+
+// Renders `passes` times; `trace(ray, rays, hits)` casts the primary and shadow rays of one pixel.
+template <class Trace>
+double medianMrays(int passes, const CameraSettings& settings, Trace&& trace, double& coverage) {
+    const Camera camera(settings, width, height);
+    std::vector<double> rates;
+    tbb::task_arena arena(threads);
+    for (int pass = 0; pass < passes; ++pass) {
+        std::atomic<std::uint64_t> rayCount{0}, hitCount{0};
+        const auto start = Clock::now();
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range2d<int>(0, height, 16, 0, width, 16), [&](const tbb::blocked_range2d<int>& r) {
+                std::uint64_t rays = 0, hits = 0;
+                for (int y = r.rows().begin(); y != r.rows().end(); ++y)
+                    for (int x = r.cols().begin(); x != r.cols().end(); ++x) trace(camera.pixelCentreRay(y, x), rays, hits);
+                rayCount += rays;
+                hitCount += hits;
+            });
+        });
+        rates.push_back(rayCount.load() * 1e-6 / seconds(start));
+        coverage = static_cast<double>(hitCount.load()) / (width * height);
+    }
+    std::sort(rates.begin(), rates.end());
+    return rates[rates.size() / 2];
+}
+
+double peakMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+Figures measureRaycast(const std::string& file, int passes) {
+    Figures f;
+    MeshGeometry geometry = loadMeshFile(file);
+    const View view = frame(geometry);
+    f.triangles = geometry.triangleCount();
+    Scene scene;
+    tbb::task_arena arena(threads);
+    const auto start = Clock::now();
+    arena.execute([&] { scene.meshData.emplace_back(file, std::move(geometry)); });
+    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
+    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    const SceneAccel accel(scene);
+    f.build = seconds(start);
+    // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
+    f.mraysPerSecond = medianMrays(passes, view.camera, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+        ++rays;
+        Hit hit;
+        if (!accel.intersect(ray, 0, INFINITY, hit)) return;
+        ++hits;
+        const SurfacePoint sp = surfacePoint(scene, ray, hit);
+        const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
+        const Vec3 toLight = view.light - origin;
+        const double distance = length(toLight);
+        ++rays;
+        accel.occluded({origin, toLight / distance}, 0, distance);
+    }, f.coverage);
+    f.peakMiB = peakMiB();
+    return f;
+}
+
+#ifdef RAYCAST_HAVE_EMBREE
+Figures measureEmbree(const std::string& file, int passes) {
+    Figures f;
+    MeshGeometry geometry = loadMeshFile(file);
+    const View view = frame(geometry);
+    f.triangles = geometry.triangleCount();
+    geometry.positions.push_back({0, 0, 0});  // Embree reads vertex buffers 16 bytes at a time: pad the end
+    const auto start = Clock::now();
+    RTCDevice device = rtcNewDevice(fmt::format("threads={}", threads).c_str());
+    RTCScene rtcScene = rtcNewScene(device);
+    RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, geometry.positions.data(), 0,
+                               sizeof(Float3), geometry.positions.size() - 1);
+    rtcSetSharedGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, geometry.indices.data(), 0,
+                               3 * sizeof(std::uint32_t), geometry.triangleCount());
+    rtcCommitGeometry(mesh);
+    rtcAttachGeometry(rtcScene, mesh);
+    rtcReleaseGeometry(mesh);
+    rtcCommitScene(rtcScene);
+    f.build = seconds(start);
+    Aabb b;
+    for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
+    const double offset = 1e-5 * length(b.extent());  // Embree's float hit points need a scene-sized epsilon
+    f.mraysPerSecond = medianMrays(passes, view.camera, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRayHit rh{};
+        rh.ray.org_x = static_cast<float>(ray.origin.x);
+        rh.ray.org_y = static_cast<float>(ray.origin.y);
+        rh.ray.org_z = static_cast<float>(ray.origin.z);
+        rh.ray.dir_x = static_cast<float>(ray.dir.x);
+        rh.ray.dir_y = static_cast<float>(ray.dir.y);
+        rh.ray.dir_z = static_cast<float>(ray.dir.z);
+        rh.ray.tnear = 0;
+        rh.ray.tfar = INFINITY;
+        rh.ray.mask = ~0u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        ++rays;
+        rtcIntersect1(rtcScene, &context, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+        ++hits;
+        Vec3 n = normalize(Vec3{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
+        if (dot(n, ray.dir) > 0) n = -n;
+        const Vec3 origin = ray.at(rh.ray.tfar) + offset * n;
+        const Vec3 toLight = view.light - origin;
+        const double distance = length(toLight);
+        const Vec3 l = toLight / distance;
+        RTCRay shadow{};
+        shadow.org_x = static_cast<float>(origin.x);
+        shadow.org_y = static_cast<float>(origin.y);
+        shadow.org_z = static_cast<float>(origin.z);
+        shadow.dir_x = static_cast<float>(l.x);
+        shadow.dir_y = static_cast<float>(l.y);
+        shadow.dir_z = static_cast<float>(l.z);
+        shadow.tnear = 0;
+        shadow.tfar = static_cast<float>(distance);
+        shadow.mask = ~0u;
+        ++rays;
+        rtcOccluded1(rtcScene, &context, &shadow);
+    }, f.coverage);
+    f.peakMiB = peakMiB();
+    rtcReleaseScene(rtcScene);
+    rtcReleaseDevice(device);
+    return f;
+}
+#endif
+
+// Runs `measure` in a child process and reads its figures back through a pipe.
+template <class Measure>
+Figures inChild(Measure&& measure) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        Figures f;
+        try {
+            f = measure();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            _exit(1);
+        }
+        const ssize_t written = write(fds[1], &f, sizeof f);
+        _exit(written == sizeof f ? 0 : 1);
+    }
+    close(fds[1]);
+    Figures f;
+    const ssize_t got = read(fds[0], &f, sizeof f);
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (got != sizeof f || !WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("measurement failed");
+    return f;
+}
+
+void print(const char* name, const Figures& f) {
+    fmt::print("  {:<8} build {:7.3f} s   {:7.2f} Mrays/s   peak {:7.1f} MiB   coverage {:4.1f}%   {:7.1f} ns/ray\n", name,
+               f.build, f.mraysPerSecond, f.peakMiB, 100 * f.coverage, threads * 1e3 / f.mraysPerSecond);
+}
+
+}  // namespace
+}  // namespace raycast
+
+int main(int argc, char** argv) {
+    using namespace raycast;
+    const std::filesystem::path folder = argc > 1 ? argv[1] : std::filesystem::temp_directory_path() / "raycast-mesh-bench";
+    const int passes = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+    std::filesystem::create_directories(folder);
+    const std::string small = (folder / "knot-70k.ply").string(), large = (folder / "knot-64x.ply").string();
+    if (!std::filesystem::exists(small) || !std::filesystem::exists(large)) {
+        inChild([&] {  // in a child too: the parent stays small and free of threads for the forks below
+            const MeshGeometry one = bumpyKnot();
+            writeBinaryPly(one, small);
+            writeBinaryPly(sixtyFourCopies(one), large);
+            return Figures{};
+        });
+    }
+    fmt::print("{}x{}, {} threads, primary + shadow rays, median of {} passes\n", width, height, threads, passes);
+    Figures ours[2];
+    int k = 0;
+    for (const std::string& file : {small, large}) {
+        ours[k] = inChild([&] { return measureRaycast(file, passes); });
+        fmt::print("{} ({} triangles)\n", file, ours[k].triangles);
+        print("raycast", ours[k]);
+#ifdef RAYCAST_HAVE_EMBREE
+        const Figures embree = inChild([&] { return measureEmbree(file, passes); });
+        print("embree", embree);
+        fmt::print("  raycast / embree: speed {:.2f}x, build time {:.2f}x, peak memory {:.2f}x\n",
+                   ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
+#endif
+        ++k;
+    }
+    fmt::print("time per ray, large / small mesh: {:.2f}x\n", ours[0].mraysPerSecond / ours[1].mraysPerSecond);
+    return 0;
+}
