@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libfmt-dev libtbb-dev libpng-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libtinyobjloader-dev libembree-dev
   libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
 )
 missing=()
