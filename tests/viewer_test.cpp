@@ -449,6 +449,23 @@ TEST_F(ViewerFiles, ReloadKeepsTheUsersCameraUnlessTheFilesCameraChanged) {
     expectNear(camera.position, {20, 20, -80}, 0);
 }
 
+TEST_F(ViewerFiles, TheFilesWatchedAreTheSceneAndTheFilesItReads) {
+    write("water.xyz", "3\nwater\nO 0 0 0\nH 0.7572 0.5865 0\nH -0.7572 0.5865 0\n");
+    write("s.scene", "Blob { File = \"water.xyz\"; Threshold = 0.2; }\n");
+    LiveScene live(path("s.scene"));
+    ASSERT_TRUE(live.valid()) << live.error();
+    const std::vector<std::string> files = live.files();
+    ASSERT_EQ(files.size(), 2u);
+    EXPECT_EQ(files[0], path("s.scene"));
+    EXPECT_TRUE(fs::equivalent(files[1], path("water.xyz"))) << files[1];
+    // A broken molecule is an error like any other, and the molecule stays watched for the fix.
+    CameraSettings camera;
+    write("water.xyz", "3\nwater\nO 0 0 0\n");
+    EXPECT_EQ(live.reload(camera), LiveScene::Outcome::Failed);
+    EXPECT_NE(live.error().find("water.xyz"), std::string::npos) << live.error();
+    EXPECT_EQ(live.files(), files);
+}
+
 TEST_F(ViewerFiles, AnErrorKeepsTheLastGoodSceneAndSaysWhereItIs) {
     write("s.scene", sceneText("1, 1, 0"));
     LiveScene live(path("s.scene"));

@@ -19,6 +19,12 @@ LiveScene::LiveScene(std::string path) : path_(std::move(path)) {
     reload(unused);
 }
 
+std::vector<std::string> LiveScene::files() const {
+    std::vector<std::string> files = {path_};
+    if (loaded_) files.insert(files.end(), loaded_->scene.inputs.begin(), loaded_->scene.inputs.end());
+    return files;
+}
+
 LiveScene::Outcome LiveScene::reload(CameraSettings& camera) {
     std::unique_ptr<Loaded> next;
     try {

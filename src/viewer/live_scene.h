@@ -30,9 +30,9 @@ public:
     const std::string& error() const { return error_; }  // `file:line:column: error: ...`; empty if none
     const CameraSettings& fileCamera() const { return loaded_->scene.camera; }
 
-    // The files the scene is read from, to watch for changes. Today the scene file; loaders of
-    // meshes and molecules add the files they read here, so that editing them reloads too.
-    std::vector<std::string> files() const { return {path_}; }
+    // The files the scene is read from, to watch for changes: the scene file and the files its
+    // blocks read (Scene::inputs: molecules, meshes), those of the last good scene after an error.
+    std::vector<std::string> files() const;
 
 private:
     // The accel refers to the scene: both live in one heap block that never moves.
