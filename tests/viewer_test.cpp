@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <thread>
 
 #include "core/error.h"
 #include "image/srgb.h"
@@ -409,8 +408,7 @@ TEST_F(ViewerFiles, WatchSeesEditsOfTheSameSizeRenamesDeletionAndReappearance) {
     FileWatch watch;
     watch.watch({path("a.scene"), path("missing.obj")});
     EXPECT_FALSE(watch.changed());
-    // Modification times are kept to the nanosecond but the kernel's clock ticks coarser: wait one.
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Saved at once, within one tick of the file clock, with the same size: the inode tells.
     write("a.scene", "two");
     EXPECT_TRUE(watch.changed());
     EXPECT_FALSE(watch.changed());

@@ -1,7 +1,6 @@
 #include "viewer/file_watch.h"
 
-#include <chrono>
-#include <filesystem>
+#include <sys/stat.h>
 
 namespace raycast {
 
@@ -24,12 +23,10 @@ bool FileWatch::changed() {
 }
 
 FileWatch::State FileWatch::stateOf(const std::string& path) {
-    std::error_code ec;
-    const auto modified = std::filesystem::last_write_time(path, ec);
-    if (ec) return {};
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec) return {};
-    return {true, std::chrono::duration_cast<std::chrono::nanoseconds>(modified.time_since_epoch()).count(), size};
+    struct stat info;
+    if (::stat(path.c_str(), &info) != 0) return {};
+    return {true, static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1'000'000'000 + info.st_mtim.tv_nsec,
+            static_cast<std::int64_t>(info.st_size), static_cast<std::uint64_t>(info.st_ino)};
 }
 
 }  // namespace raycast
