@@ -23,10 +23,12 @@ add_executable(raycast_tests
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
   target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
 endforeach()
-# Reliability (docs/reliability.md): limits, interrupted renders.
+# Reliability (docs/reliability.md): limits, interrupted renders, the bad-input catalogue, robustness.
 target_sources(raycast_tests PRIVATE
   limits_test.cpp
   interrupt_test.cpp
+  bad_inputs_test.cpp
+  robustness_test.cpp
 )
 target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest raycast_warnings raycast_isa)
 target_compile_definitions(raycast_tests PRIVATE

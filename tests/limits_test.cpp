@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "geometry/expr.h"
 #include "scene/limits.h"
+#include "scene/load_mesh.h"
+#include "scene/load_molecule.h"
 #include "scene/load_scene.h"
 #include "scene/parser.h"
 
@@ -86,6 +88,30 @@ TEST(Limits, SceneFileSize) {
         EXPECT_EQ(e.what(), path.string() + ": error: scene file is larger than the limit of 16 MiB");
     }
     std::filesystem::remove(path);
+}
+
+// Sparse files: the size is checked before anything is read.
+TEST(Limits, MeshAndMoleculeFileSize) {
+    const std::filesystem::path dir = testing::TempDir();
+    const std::filesystem::path mesh = dir / "raycast-limits-big.ply", molecule = dir / "raycast-limits-big.xyz";
+    std::ofstream(mesh).put('p');
+    std::ofstream(molecule).put('1');
+    std::filesystem::resize_file(mesh, maxMeshFileBytes + 1);
+    std::filesystem::resize_file(molecule, maxMoleculeFileBytes + 1);
+    try {
+        loadMeshFile(mesh.string());
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), mesh.string() + ": error: mesh file is larger than the limit of 1024 MiB");
+    }
+    try {
+        loadMolecule(molecule.string(), "big.xyz");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "big.xyz: error: molecule file is larger than the limit of 256 MiB");
+    }
+    std::filesystem::remove(mesh);
+    std::filesystem::remove(molecule);
 }
 
 std::string exprError(const std::string& text) {

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "scene/limits.h"
 
 namespace raycast {
 namespace {
@@ -166,9 +167,18 @@ std::vector<MoleculeAtom> loadMolecule(const std::string& path, const std::strin
         throw Error(SourceLocation{shownName, 0, 0}, fmt::format("unknown molecule file type '{}' (expected .xyz or .pdb)", extension));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLocation{shownName, 0, 0}, fmt::format("cannot open molecule file '{}'", shownName));
+    // The limits of scene/limits.h (docs/limits.md): the size before reading, the atoms after.
+    std::error_code ec;
+    if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > maxMoleculeFileBytes)
+        throw Error(SourceLocation{shownName, 0, 0},
+                    fmt::format("molecule file is larger than the limit of {} MiB", maxMoleculeFileBytes >> 20));
     std::ostringstream text;
     text << in.rdbuf();
-    return extension == ".xyz" ? parseXyz(text.str(), shownName) : parsePdb(text.str(), shownName);
+    std::vector<MoleculeAtom> atoms = extension == ".xyz" ? parseXyz(text.str(), shownName) : parsePdb(text.str(), shownName);
+    if (atoms.size() > maxAtoms)
+        throw Error(SourceLocation{shownName, 0, 0},
+                    fmt::format("molecule file has {} atoms, more than the limit of {}", atoms.size(), maxAtoms));
+    return atoms;
 }
 
 BlobTerm atomTerm(const MoleculeAtom& atom, double threshold) {
