@@ -15,7 +15,7 @@ CLI::App* ViewCommand::addTo(CLI::App& app) {
     cmd->add_option("-H,--height", options.height, "Window height in pixels (default Image.Height)")
         ->check(CLI::Range(16, 16384));
     cmd->add_option("-s,--spp", options.samples,
-                    "Samples per pixel of the still picture (default: Image.Samples, at least 16)")
+                    "Samples per pixel of the still picture (default: Image.Samples, at least 8)")
         ->check(CLI::Range(1, 65536));
     cmd->add_option("-t,--threads", options.threads, "Worker threads (default 0: every core)")->check(CLI::Range(0, 1024));
     cmd->add_option("--frames", options.frames,
