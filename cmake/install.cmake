@@ -9,7 +9,7 @@ install(TARGETS raycast raycast_warnings raycast_isa EXPORT raycastTargets
 install(TARGETS raycast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Headers keep their folders (core/, scene/, ...) under include/raycast, next to raycast.h.
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycast
-  FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE)
+  FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE PATTERN "viewer" EXCLUDE)
 
 install(EXPORT raycastTargets NAMESPACE raycast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycast)
 configure_package_config_file(cmake/raycastConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/raycastConfig.cmake
