@@ -2,7 +2,8 @@
 // fill nodes from several threads through an atomic cursor and learn the final count only at
 // the end. The capacity is an upper bound (one node per primitive) that is mostly never
 // touched: untouched pages cost address space, not memory, and trim() returns the tail to the
-// system without copying, so the build's peak memory is what it actually wrote.
+// system without copying, so the build's peak memory is what it actually wrote. The builder's
+// temporary primitive references live in one too, for the same huge pages.
 #pragma once
 
 #include <sys/mman.h>
@@ -25,6 +26,9 @@ public:
         if (capacity == 0) return;
         void* p = mmap(nullptr, bytes(capacity), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();
+        // Transparent huge pages: 2 MiB per page fault instead of 4 KiB. Faults were a fifth of
+        // the 5M-triangle build; a hint, whose failure only costs speed.
+        madvise(p, bytes(capacity), MADV_HUGEPAGE);
         data_ = static_cast<T*>(p);
     }
     PageArray(PageArray&& other) noexcept { swap(other); }

@@ -315,7 +315,7 @@ private:
             _mm_store_ps(c, p.centroid2());
             return c[axis];
         };
-        std::nth_element(prims_.begin() + range.begin, prims_.begin() + mid, prims_.begin() + range.end,
+        std::nth_element(&prims_[range.begin], &prims_[mid], &prims_[0] + range.end,
                          [&](const PrimRef& a, const PrimRef& b) { return key(a) < key(b); });
         Range l, r;
         for (std::size_t k = range.begin; k < mid; ++k) {
@@ -336,7 +336,7 @@ private:
     const MeshGeometry& mesh_;
     PageArray<WideNode>& nodes_;
     PageArray<TrianglePack>& packs_;
-    std::vector<PrimRef> prims_;
+    PageArray<PrimRef> prims_;
     std::atomic<std::uint32_t> nextNode_{0};
     std::atomic<std::uint32_t> nextPack_{0};
 };
