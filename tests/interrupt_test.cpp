@@ -96,5 +96,29 @@ TEST_P(Interrupt, LeavesTheDestinationUntouched) {
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
                          [](const testing::TestParamInfo<int>& info) { return info.param == SIGINT ? "Sigint" : "Sigterm"; });
 
+// The output may not be a file the scene reads: a picture name hard-linked to the scene's mesh
+// is refused before rendering, and the mesh keeps its bytes.
+TEST(NothingLost, TheOutputIsNeverAnInputOfTheScene) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-inputs-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    { std::ofstream(dir / "m.obj") << mesh; }
+    { std::ofstream(dir / "s.scene") << "Camera { Position = 0.3, 0.3, -3; LookAt = 0.3, 0.3, 0; }\nMesh { File = \"m.obj\"; }\n"; }
+    fs::create_hard_link(dir / "m.obj", dir / "out.png");
+    const std::string command = std::string(RAYCAST_CLI) + " render " + (dir / "s.scene").string() + " -o " +
+                                (dir / "out.png").string() + " --width 8 --height 8 --quiet 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buffer[4096];
+    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << output;
+    EXPECT_NE(output.find("a file the scene reads"), std::string::npos) << output;
+    EXPECT_EQ(readAll(dir / "m.obj"), mesh);
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace raycast
