@@ -14,4 +14,4 @@ set(RAYCAST_IMPLICIT_TESTS
   tests/blob_test.cpp
   tests/molecule_test.cpp
 )
-set(RAYCAST_IMPLICIT_BENCH)  # bench/*.cpp files, each its own Google Benchmark executable
+set(RAYCAST_IMPLICIT_BENCH bench/implicit_bench.cpp)  # bench/*.cpp files, each its own Google Benchmark executable

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "geometry/blob.h"
+#include "geometry/fast_exp.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
 #include "scene/load_scene.h"
@@ -20,6 +21,12 @@ using test::inf;
 Vec3 randomUnit(std::mt19937& rng) {
     std::normal_distribution<double> n;
     return normalize(Vec3{n(rng), n(rng), n(rng)});
+}
+
+TEST(BlobFastExp, MatchesLibmToAFewUlps) {
+    for (double x = -707.9; x <= 0; x += 0.0137) EXPECT_NEAR(expNonPositive(x) / std::exp(x), 1, 4e-16) << x;
+    EXPECT_EQ(expNonPositive(0.0), 1);
+    EXPECT_GT(expNonPositive(-1e6), 0);
 }
 
 TEST(BlobIntersect, OneTermIsASphereOfRadiusSigmaSqrt2LnAOverT) {
@@ -101,7 +108,7 @@ TEST(BlobIntersect, NegativeStrengthCarves) {
 TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
     const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{5, 0, 0}, {1, 1, 1}, 0.5 * blobCutoff}};
     const Blob blob = makeBlob(terms, 1.0 / 1.5, false);
-    EXPECT_EQ(blob.centre.size(), 1u);
+    EXPECT_EQ(blob.shape.size(), 1u);
     // The support: exp(-r^2 / 2) = blobCutoff T.
     const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
     EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
@@ -219,11 +226,12 @@ TEST(BlobScene, AtomBlocks) {
     ASSERT_EQ(scene.objects.size(), 1u);
     EXPECT_EQ(scene.objects[0].shape.kind, ShapeKind::Blob);
     const Blob& blob = scene.blobs[0];
-    ASSERT_EQ(blob.centre.size(), 2u);
+    ASSERT_EQ(blob.shape.size(), 2u);
     EXPECT_TRUE(blob.anyNegative);
     EXPECT_FALSE(blob.byElement);
-    EXPECT_EQ(blob.strength[1], -0.5);
-    EXPECT_EQ(blob.falloff[1].z, 0.5 / 4);
+    const std::size_t k = blob.strength[0] < 0 ? 0 : 1;  // the terms are in the BVH's order
+    EXPECT_EQ(blob.strength[k], -0.5);
+    EXPECT_EQ(blob.shape[k].falloff.z, 0.5 / 4);
 }
 
 TEST(BlobScene, Errors) {

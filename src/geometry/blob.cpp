@@ -19,12 +19,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/fast_exp.h"
 #include "geometry/root_isolation.h"
 
 namespace raycast {
 namespace {
 
-// Term i along one ray.
+// Term i along one ray, as gathered.
 struct RayTerm {
     double tIn, tOut;  // the support: q_i(t) < cutoff_i for tIn < t < tOut
     double tv;         // closest approach
@@ -36,43 +37,81 @@ struct RayTerm {
 // that f there is positive beyond rounding error and the sign change is seen.
 constexpr double coreMargin = 1e-6;
 
+// The gathered terms sorted by tIn, as structure of arrays in groups of four (Double4) for the
+// evaluation loops; the last group is padded with terms whose support is empty.
+struct RayTerms {
+    std::vector<Double4> tIn, tOut, tv, A, coef;
+
+    void assign(std::vector<RayTerm>& terms) {
+        std::sort(terms.begin(), terms.end(), [](const RayTerm& a, const RayTerm& b) { return a.tIn < b.tIn; });
+        const std::size_t groups = (terms.size() + 3) / 4;
+        for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
+        for (std::size_t k = 0; k < groups * 4; ++k) {
+            const bool real = k < terms.size();
+            const RayTerm c = real ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0};
+            tIn[k / 4][k % 4] = c.tIn;
+            tOut[k / 4][k % 4] = c.tOut;
+            tv[k / 4][k % 4] = c.tv;
+            A[k / 4][k % 4] = c.A;
+            coef[k / 4][k % 4] = c.coef;
+        }
+    }
+};
+
+inline double sum(Double4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
+inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
+
 struct RayFunction {
-    std::span<const RayTerm> terms;  // sorted by tIn
+    const RayTerms& terms;
     double threshold;
 
+    // Per term over [a, b] intersected with its support [lo, hi]: (t - tv)^2 ranges over
+    // [uMin, uMax], so g = coef exp(-A u) over [coef e^(-A uMax), coef e^(-A uMin)] (swapped for
+    // coef < 0), and g' = -2 A (t - tv) g over the product of [-2 A dh, -2 A dl] and g's range.
+    // A support that covers only part of [a, b] adds 0 to both ranges. The two exponentials at
+    // lo and hi give uMin's and uMax's (uMin = 0 needs none) and f(a), f(b) besides.
     RangeSample range(double a, double b) const {
-        Interval f{-threshold}, df{0.0};
-        for (const RayTerm& c : terms) {
-            if (c.tIn > b) break;
-            if (c.tOut < a) continue;
-            const double lo = std::max(a, c.tIn), hi = std::min(b, c.tOut);
-            const double dl = lo - c.tv, dh = hi - c.tv;
-            const double uMin = dl > 0 ? dl * dl : (dh < 0 ? dh * dh : 0.0);
-            const double uMax = std::max(dl * dl, dh * dh);
-            const double gNear = c.coef * std::exp(-c.A * uMin), gFar = c.coef * std::exp(-c.A * uMax);
-            Interval g = c.coef > 0 ? Interval{gFar, gNear} : Interval{gNear, gFar};
-            Interval dg = Interval{-2 * c.A * dh, -2 * c.A * dl} * g;
-            if (lo > a || hi < b) {  // the term is zero on the rest of the piece
-                g = hull(g, Interval{0.0});
-                dg = hull(dg, Interval{0.0});
-            }
-            f += g;
-            df += dg;
+        Double4 fLo{}, fHi{}, dLo{}, dHi{}, fa{}, fb{};
+        for (std::size_t k = 0; k < terms.tIn.size() && terms.tIn[k][0] <= b; ++k) {
+            const Double4 lo = max4(terms.tIn[k], a + Double4{}), hi = min4(terms.tOut[k], b + Double4{});
+            const Double4 dl = lo - terms.tv[k], dh = hi - terms.tv[k];
+            const Double4 el = terms.coef[k] * expNonPositive(-terms.A[k] * (dl * dl));
+            const Double4 eh = terms.coef[k] * expNonPositive(-terms.A[k] * (dh * dh));
+            const Double4 gNear = dl > 0 ? el : (dh < 0 ? eh : terms.coef[k]);
+            const Double4 gFar = dl * dl > dh * dh ? el : eh;
+            Double4 gLo = min4(gNear, gFar), gHi = max4(gNear, gFar);
+            const Double4 sLo = -2 * terms.A[k] * dh, sHi = -2 * terms.A[k] * dl;
+            const Double4 p0 = sLo * gLo, p1 = sLo * gHi, p2 = sHi * gLo, p3 = sHi * gHi;
+            Double4 dgLo = min4(min4(p0, p1), min4(p2, p3)), dgHi = max4(max4(p0, p1), max4(p2, p3));
+            const auto coversA = lo <= a, coversB = hi >= b;
+            const auto partial = ~(coversA & coversB);
+            gLo = partial ? min4(gLo, Double4{}) : gLo;
+            gHi = partial ? max4(gHi, Double4{}) : gHi;
+            dgLo = partial ? min4(dgLo, Double4{}) : dgLo;
+            dgHi = partial ? max4(dgHi, Double4{}) : dgHi;
+            const auto valid = lo <= hi;
+            fLo += valid ? gLo : Double4{};
+            fHi += valid ? gHi : Double4{};
+            dLo += valid ? dgLo : Double4{};
+            dHi += valid ? dgHi : Double4{};
+            fa += valid & coversA ? el : Double4{};
+            fb += valid & coversB ? eh : Double4{};
         }
-        return {f, df};
+        return {Interval{sum(fLo) - threshold, sum(fHi) - threshold}, Interval{sum(dLo), sum(dHi)},
+                sum(fa) - threshold, sum(fb) - threshold};
     }
 
     PointSample at(double t) const {
-        double f = -threshold, df = 0;
-        for (const RayTerm& c : terms) {
-            if (c.tIn > t) break;
-            if (c.tOut < t) continue;
-            const double d = t - c.tv;
-            const double g = c.coef * std::exp(-c.A * d * d);
-            f += g;
-            df -= 2 * c.A * d * g;
+        Double4 f{}, df{};
+        for (std::size_t k = 0; k < terms.tIn.size() && terms.tIn[k][0] <= t; ++k) {
+            const Double4 d = t - terms.tv[k];
+            const Double4 g = terms.coef[k] * expNonPositive(-terms.A[k] * d * d);
+            const auto inside = (terms.tIn[k] <= t) & (t <= terms.tOut[k]);
+            f += inside ? g : Double4{};
+            df += inside ? -2 * terms.A[k] * d * g : Double4{};
         }
-        return {f, df};
+        return {sum(f) - threshold, sum(df)};
     }
 };
 
@@ -96,9 +135,10 @@ void forEachTermAt(const Blob& blob, const Vec3& p, Fn&& fn) {
         }
         for (std::uint32_t k = 0; k < node.count; ++k) {
             const std::uint32_t i = blob.bvh.primitives()[node.offset + k];
-            const Vec3 d = p - blob.centre[i];
-            const double q = dot(blob.falloff[i] * d, d);
-            if (q < blob.cutoff[i]) fn(i, q);
+            const BlobTermShape& s = blob.shape[i];
+            const Vec3 d = p - s.centre;
+            const double q = dot(s.falloff * d, d);
+            if (q < s.cutoff) fn(i, q);
         }
     }
 }
@@ -106,26 +146,37 @@ void forEachTermAt(const Blob& blob, const Vec3& p, Fn&& fn) {
 }  // namespace
 
 Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement) {
+    // The terms that count, with their supports' boxes.
+    std::vector<std::uint32_t> kept;
+    std::vector<Aabb> supports;
+    for (std::uint32_t i = 0; i < terms.size(); ++i) {
+        if (!(std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold)) > 0)) continue;  // below the cut-off everywhere
+        const double cutoff = std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold));
+        const Vec3 half = std::sqrt(2 * cutoff) * terms[i].sigma;  // q = cutoff on the axes
+        kept.push_back(i);
+        supports.push_back({terms[i].centre - half, terms[i].centre + half});
+    }
+    // Built twice: the first BVH's leaf order becomes the terms' order, and the second, over
+    // the terms in that order, keeps each leaf's terms together in memory.
+    const Bvh first(supports);
+    std::vector<Aabb> ordered;
     Blob blob;
     blob.threshold = threshold;
     blob.byElement = byElement;
-    std::vector<Aabb> supports;
-    for (const BlobTerm& term : terms) {
-        const double cutoff = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
-        if (!(cutoff > 0)) continue;  // below the cut-off everywhere
+    for (std::uint32_t slot : first.primitives()) {
+        const BlobTerm& term = terms[kept[slot]];
         const Vec3 s = term.sigma;
-        blob.centre.push_back(term.centre);
-        blob.falloff.push_back({0.5 / (s.x * s.x), 0.5 / (s.y * s.y), 0.5 / (s.z * s.z)});
+        const double cutoff = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
+        const double reach = std::sqrt(2 * cutoff) * maxComponent(s);
+        blob.shape.push_back({term.centre, {0.5 / (s.x * s.x), 0.5 / (s.y * s.y), 0.5 / (s.z * s.z)}, cutoff, reach * reach});
         blob.strength.push_back(term.strength);
-        blob.cutoff.push_back(cutoff);
         blob.core.push_back(term.strength > threshold ? std::log(term.strength / threshold) : 0.0);
         if (byElement) blob.colour.push_back(term.colour);
         blob.anyNegative |= term.strength < 0;
-        const Vec3 half = std::sqrt(2 * cutoff) * s;  // q = cutoff on the axes
-        supports.push_back({term.centre - half, term.centre + half});
-        blob.box.grow(supports.back());
+        ordered.push_back(supports[slot]);
+        blob.box.grow(ordered.back());
     }
-    blob.bvh = Bvh(supports);
+    blob.bvh = Bvh(ordered);
     blob.scale = blob.box.empty() ? 1.0 : length(blob.box.extent());
     return blob;
 }
@@ -134,7 +185,9 @@ Aabb bounds(const Blob& blob) { return blob.box; }
 
 bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
     thread_local std::vector<RayTerm> terms;
+    thread_local RayTerms soa;
     const double scale = blob.scale / length(ray.dir);
+    const double vv = lengthSquared(ray.dir);
     double tStart = tMin;
     // One pass suffices unless the ray starts inside the blob (see step 2); every further pass
     // starts beyond the previous window, so the loop ends.
@@ -142,16 +195,20 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
         terms.clear();
         double tEnd = tMax;
         blob.bvh.intersect(ray, tStart, tEnd, [&](std::uint32_t i, double& tFar) {
-            const Vec3 d = ray.origin - blob.centre[i];
-            const Vec3 kv = blob.falloff[i] * ray.dir;
+            const BlobTermShape& s = blob.shape[i];
+            const Vec3 d = ray.origin - s.centre;
+            // The bounding sphere first: the squared distance of x_i from the line, times |v|^2.
+            const double dv = dot(d, ray.dir);
+            if (lengthSquared(d) * vv - dv * dv >= s.reach2 * vv) return false;
+            const Vec3 kv = s.falloff * ray.dir;
             const double A = dot(kv, ray.dir);
             const double tv = -dot(kv, d) / A;
             const Vec3 e = d + tv * ray.dir;
-            const double qMin = dot(blob.falloff[i] * e, e);
-            if (!(qMin < blob.cutoff[i])) return false;
-            const double w = std::sqrt((blob.cutoff[i] - qMin) / A);
+            const double qMin = dot(s.falloff * e, e);
+            if (!(qMin < s.cutoff)) return false;
+            const double w = std::sqrt((s.cutoff - qMin) / A);
             if (tv + w <= tStart || tv - w >= tFar) return false;
-            terms.push_back({tv - w, tv + w, tv, A, blob.strength[i] * std::exp(-qMin)});
+            terms.push_back({tv - w, tv + w, tv, A, blob.strength[i] * expNonPositive(-qMin)});
             if (blob.anyNegative || !(qMin < blob.core[i])) return false;
             const double wCore = std::sqrt((blob.core[i] - qMin) / A);
             const double entry = tv - wCore + coreMargin * wCore;
@@ -161,12 +218,15 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
         });
         std::erase_if(terms, [&](const RayTerm& c) { return c.tIn >= tEnd; });
         if (terms.empty()) return false;
-        std::sort(terms.begin(), terms.end(), [](const RayTerm& a, const RayTerm& b) { return a.tIn < b.tIn; });
-        double tLast = 0;
-        for (const RayTerm& c : terms) tLast = std::max(tLast, c.tOut);
-        const double t0 = std::max(tStart, terms.front().tIn), t1 = std::min(tEnd, tLast);
+        double tFirst = HUGE_VAL, tLast = -HUGE_VAL;
+        for (const RayTerm& c : terms) {
+            tFirst = std::min(tFirst, c.tIn);
+            tLast = std::max(tLast, c.tOut);
+        }
+        soa.assign(terms);
+        const double t0 = std::max(tStart, tFirst), t1 = std::min(tEnd, tLast);
         double t;
-        if (t0 < t1 && firstRoot(RayFunction{terms, blob.threshold}, t0, t1, blobMinWidth * scale,
+        if (t0 < t1 && firstRoot(RayFunction{soa, blob.threshold}, t0, t1, blobMinWidth * scale,
                                  blobTolerance * scale, t) && t > tMin && t < tMax) {
             hit.t = t;
             hit.part = 0;
@@ -180,7 +240,7 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
 
 double field(const Blob& blob, const Vec3& p) {
     double f = -blob.threshold;
-    forEachTermAt(blob, p, [&](std::uint32_t i, double q) { f += blob.strength[i] * std::exp(-q); });
+    forEachTermAt(blob, p, [&](std::uint32_t i, double q) { f += blob.strength[i] * expNonPositive(-q); });
     return f;
 }
 
@@ -188,7 +248,7 @@ double field(const Blob& blob, const Vec3& p) {
 Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit&) {
     Vec3 g;
     forEachTermAt(blob, p, [&](std::uint32_t i, double q) {
-        g -= (2 * blob.strength[i] * std::exp(-q)) * (blob.falloff[i] * (p - blob.centre[i]));
+        g -= (2 * blob.strength[i] * expNonPositive(-q)) * (blob.shape[i].falloff * (p - blob.shape[i].centre));
     });
     const double len = length(g);
     return len > 0 ? -g / len : Vec3{};
@@ -200,7 +260,7 @@ Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material) {
     double weight = 0;
     forEachTermAt(blob, p, [&](std::uint32_t i, double q) {
         if (blob.strength[i] <= 0) return;
-        const double w = blob.strength[i] * std::exp(-q);
+        const double w = blob.strength[i] * expNonPositive(-q);
         const Colour& c = blob.colour[i];
         sum += w * (c.x < 0 ? material : c);
         weight += w;

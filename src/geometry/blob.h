@@ -35,15 +35,23 @@ struct BlobTerm {
     Colour colour   = {-1, -1, -1};  // for Colour = ByElement; negative: the material's diffuse
 };
 
-// The blob ready for ray casting: terms as structure of arrays, and the BVH over their supports.
+// What the ray-term test reads, packed in one cache line per term.
+struct BlobTermShape {
+    Vec3   centre;   // x_i
+    Vec3   falloff;  // 1 / (2 sigma^2) per axis: q_i(x) = sum_j falloff_j (x_j - x_ij)^2
+    double cutoff;   // q beyond which the term is dropped: ln(|a_i| / (blobCutoff T))
+    double reach2;   // squared radius of a sphere about x_i holding the support
+};
+static_assert(sizeof(BlobTermShape) == 64);
+
+// The blob ready for ray casting: per-term arrays in the BVH's leaf order (so the terms a leaf
+// holds lie together in memory), and the BVH over their supports.
 struct Blob {
     double threshold   = 1;      // T > 0
     bool   byElement   = false;  // diffuse colour blended from the terms' colours
     bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
-    std::vector<Vec3>   centre;
-    std::vector<Vec3>   falloff;   // 1 / (2 sigma^2) per axis
+    std::vector<BlobTermShape> shape;
     std::vector<double> strength;  // a_i
-    std::vector<double> cutoff;    // q beyond which term i is dropped: ln(|a_i| / (blobCutoff T))
     std::vector<double> core;      // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
     std::vector<Colour> colour;    // per term (ByElement only)
     Bvh    bvh;                    // primitive i is term i's support box

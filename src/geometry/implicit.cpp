@@ -26,7 +26,7 @@ struct RayFunction {
     RangeSample range(double a, double b) const {
         const IntervalDual r = f.eval(coordinate(ray.origin.x, ray.dir.x, a, b), coordinate(ray.origin.y, ray.dir.y, a, b),
                                       coordinate(ray.origin.z, ray.dir.z, a, b));
-        return {r.v, r.d[0]};
+        return {r.v, r.d[0], at(a).f, at(b).f};
     }
     PointSample at(double t) const {
         const Vec3 p = ray.at(t);
