@@ -1,7 +1,8 @@
 // Meshes at scale, raycast against Embree 3 (when found) on the same mesh, camera and light:
 // a ~70k-triangle bumpy torus knot and 64 transformed copies of it written as one ~4.5M-triangle
 // file, 1920x1080, 2 threads, one primary ray per pixel and one shadow ray per primary hit.
-// Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side.
+// Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side, and the
+// speed ratio again from passes alternating raycast and Embree in one process (steadier under load).
 //
 // Each measurement runs in its own child process, so that peak memory is that measurement's
 // alone; the parent only forks and waits. The figure of a measurement is the median of its
@@ -162,8 +163,9 @@ double peakMiB() {
     return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-Figures measureRaycast(const std::string& file, int passes) {
-    Figures f;
+// Loads and builds `file` for raycast, then calls use(view, trace) with the per-pixel tracer.
+template <class Use>
+void withRaycast(const std::string& file, Figures& f, Use&& use) {
     MeshGeometry geometry = loadMeshFile(file);
     const View view = frame(geometry);
     f.triangles = geometry.triangleCount();
@@ -176,7 +178,7 @@ Figures measureRaycast(const std::string& file, int passes) {
     const SceneAccel accel(scene);
     f.build = seconds(start);
     // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
-    f.mraysPerSecond = medianMrays(passes, view.camera, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+    use(view, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
         ++rays;
         Hit hit;
         if (!accel.intersect(ray, 0, INFINITY, hit)) return;
@@ -187,14 +189,19 @@ Figures measureRaycast(const std::string& file, int passes) {
         const double distance = length(toLight);
         ++rays;
         accel.occluded({origin, toLight / distance}, 0, distance);
-    }, f.coverage);
+    });
+}
+
+Figures measureRaycast(const std::string& file, int passes) {
+    Figures f;
+    withRaycast(file, f, [&](const View& view, auto&& trace) { f.mraysPerSecond = medianMrays(passes, view.camera, trace, f.coverage); });
     f.peakMiB = peakMiB();
     return f;
 }
 
 #ifdef RAYCAST_HAVE_EMBREE
-Figures measureEmbree(const std::string& file, int passes) {
-    Figures f;
+template <class Use>
+void withEmbree(const std::string& file, Figures& f, Use&& use) {
     MeshGeometry geometry = loadMeshFile(file);
     const View view = frame(geometry);
     f.triangles = geometry.triangleCount();
@@ -215,7 +222,7 @@ Figures measureEmbree(const std::string& file, int passes) {
     Aabb b;
     for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
     const double offset = 1e-5 * length(b.extent());  // Embree's float hit points need a scene-sized epsilon
-    f.mraysPerSecond = medianMrays(passes, view.camera, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+    use(view, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         RTCRayHit rh{};
@@ -251,11 +258,35 @@ Figures measureEmbree(const std::string& file, int passes) {
         shadow.mask = ~0u;
         ++rays;
         rtcOccluded1(rtcScene, &context, &shadow);
-    }, f.coverage);
-    f.peakMiB = peakMiB();
+    });
     rtcReleaseScene(rtcScene);
     rtcReleaseDevice(device);
+}
+
+Figures measureEmbree(const std::string& file, int passes) {
+    Figures f;
+    withEmbree(file, f, [&](const View& view, auto&& trace) { f.mraysPerSecond = medianMrays(passes, view.camera, trace, f.coverage); });
+    f.peakMiB = peakMiB();
     return f;
+}
+
+// Both in one process, passes alternating raycast, Embree, raycast, ...: on a shared machine the
+// load changes from second to second, and the ratio of back-to-back passes is steadier than
+// that of two separate measurements. Returns the median over passes of raycast / Embree.
+double interleavedRatio(const std::string& file, int passes) {
+    Figures fr, fe;
+    std::vector<double> ratios;
+    withRaycast(file, fr, [&](const View& viewR, auto&& traceR) {
+        withEmbree(file, fe, [&](const View& viewE, auto&& traceE) {
+            for (int pass = 0; pass < passes; ++pass) {
+                const double r = medianMrays(1, viewR.camera, traceR, fr.coverage);
+                const double e = medianMrays(1, viewE.camera, traceE, fe.coverage);
+                ratios.push_back(r / e);
+            }
+        });
+    });
+    std::sort(ratios.begin(), ratios.end());
+    return ratios[ratios.size() / 2];
 }
 #endif
 
@@ -321,6 +352,13 @@ int main(int argc, char** argv) {
         print("embree", embree);
         fmt::print("  raycast / embree: speed {:.2f}x, build time {:.2f}x, peak memory {:.2f}x\n",
                    ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
+        Figures ratio;
+        ratio = inChild([&] {
+            Figures r;
+            r.mraysPerSecond = interleavedRatio(file, passes);
+            return r;
+        });
+        fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {})\n", ratio.mraysPerSecond, passes);
 #endif
         ++k;
     }
