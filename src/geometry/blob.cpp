@@ -150,8 +150,8 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
     std::vector<std::uint32_t> kept;
     std::vector<Aabb> supports;
     for (std::uint32_t i = 0; i < terms.size(); ++i) {
-        if (!(std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold)) > 0)) continue;  // below the cut-off everywhere
         const double cutoff = std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold));
+        if (!(cutoff > 0)) continue;  // below the cut-off everywhere
         const Vec3 half = std::sqrt(2 * cutoff) * terms[i].sigma;  // q = cutoff on the axes
         kept.push_back(i);
         supports.push_back({terms[i].centre - half, terms[i].centre + half});
