@@ -3,21 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "error_text.h"
 
 namespace raycast {
 namespace {
 
 std::vector<Token> lex(std::string_view text) { return tokenize(text, "t.scene"); }
 
-// The full message `main` prints: file:line:column: error: text.
-std::string lexError(std::string_view text) {
-    try {
-        lex(text);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+std::string lexError(std::string_view text) { return errorText([&] { lex(text); }); }
 
 TEST(Lexer, PunctuationWordsAndPositions) {
     auto tokens = lex("Sphere {\n  Radius = 2;\n}");

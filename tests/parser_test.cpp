@@ -3,21 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "error_text.h"
 
 namespace raycast {
 namespace {
 
 ast::Document parseScene(std::string_view text) { return parseText(text, "t.scene"); }
 
-// The full message `main` prints: file:line:column: error: text.
-std::string parseError(std::string_view text) {
-    try {
-        parseScene(text);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+std::string parseError(std::string_view text) { return errorText([&] { parseScene(text); }); }
 
 TEST(Parser, NotesExample) {
     auto doc = parseScene(

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "error_text.h"
 #include "scene/load_scene.h"
 #include "scene/suggest.h"
 
@@ -17,15 +18,7 @@ namespace {
 
 Scene load(const std::string& text) { return loadSceneText(text, "t.scene"); }
 
-// The full message `main` prints: file:line:column: error: text.
-std::string loadError(const std::string& text) {
-    try {
-        load(text);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+std::string loadError(const std::string& text) { return errorText([&] { load(text); }); }
 
 void expectVec(const Vec3& actual, const Vec3& expected) {
     EXPECT_DOUBLE_EQ(actual.x, expected.x);
