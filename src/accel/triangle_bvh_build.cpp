@@ -5,7 +5,7 @@
 // four so that the SAH prefers full leaves. A wide node is made by splitting its largest child
 // until it has eight (Embree's BVHBuilderBinnedSAH). Children larger than parallelGrain are
 // built as separate oneTBB tasks, and binning passes over more than parallelBinning references
-// are split across threads too.
+// are split across threads too, and so are partitions of ranges that large.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -280,10 +280,27 @@ private:
     }
 
     // In-place partition that also gathers both halves' bounds; false when one half is empty.
+    // Ranges larger than parallelBinning are partitioned in parallel: otherwise the first
+    // splits of a large mesh, over millions of references each, run on one thread.
     template <class IsLeft>
     bool partition(const Range& range, IsLeft isLeft, Range& left, Range& right) {
         Range l, r;
-        std::size_t i = range.begin, j = range.end;
+        const std::size_t mid = range.count() > parallelBinning ? partitionParallel(range.begin, range.end, isLeft, l, r)
+                                                                : partitionSpan(range.begin, range.end, isLeft, l, r);
+        if (mid == range.begin || mid == range.end) return false;
+        l.begin = range.begin;
+        l.end = r.begin = mid;
+        r.end = range.end;
+        left = l;
+        right = r;
+        return true;
+    }
+
+    // Partitions [begin, end) in place, growing l and r by the two halves; returns where the
+    // right half starts.
+    template <class IsLeft>
+    std::size_t partitionSpan(std::size_t begin, std::size_t end, const IsLeft& isLeft, Range& l, Range& r) {
+        std::size_t i = begin, j = end;
         auto addLeft = [&](const PrimRef& p) { l.bounds.grow(p.negLo, p.hi); l.centroids.growPoint(p.centroid2()); };
         auto addRight = [&](const PrimRef& p) { r.bounds.grow(p.negLo, p.hi); r.centroids.growPoint(p.centroid2()); };
         while (true) {
@@ -294,13 +311,53 @@ private:
             addLeft(prims_[i++]);
             addRight(prims_[--j]);
         }
-        if (i == range.begin || i == range.end) return false;
-        l.begin = range.begin;
-        l.end = r.begin = i;
-        r.end = range.end;
-        left = l;
-        right = r;
-        return true;
+        return i;
+    }
+
+    // A fixed number of chunks (so that the tree does not depend on the thread count), each
+    // partitioned in place in parallel; then the right elements left of the final split point
+    // are swapped, in parallel, with the left elements right of it (equally many).
+    template <class IsLeft>
+    std::size_t partitionParallel(std::size_t begin, std::size_t end, const IsLeft& isLeft, Range& l, Range& r) {
+        constexpr int chunks = 16;
+        std::size_t first[chunks + 1], mid[chunks];
+        Range lc[chunks], rc[chunks];
+        for (int c = 0; c <= chunks; ++c) first[c] = begin + (end - begin) * c / chunks;
+        tbb::parallel_for(0, chunks, [&](int c) { mid[c] = partitionSpan(first[c], first[c + 1], isLeft, lc[c], rc[c]); });
+        std::size_t split = begin;
+        for (int c = 0; c < chunks; ++c) {
+            split += mid[c] - first[c];
+            l.bounds.grow(lc[c].bounds);
+            l.centroids.grow(lc[c].centroids);
+            r.bounds.grow(rc[c].bounds);
+            r.centroids.grow(rc[c].centroids);
+        }
+        // Misplaced runs: right elements in [begin, split), left elements in [split, end).
+        struct Run { std::size_t at, count; };
+        Run wrongRight[chunks], wrongLeft[chunks];
+        int nr = 0, nl = 0;
+        for (int c = 0; c < chunks; ++c) {
+            const std::size_t a = std::max(mid[c], begin), b = std::min(first[c + 1], split);
+            if (a < b) wrongRight[nr++] = {a, b - a};
+            const std::size_t e = std::max(first[c], split), f = std::min(mid[c], end);
+            if (e < f) wrongLeft[nl++] = {e, f - e};
+        }
+        // Pair them up into swaps of equal length (at most nr + nl of them).
+        struct Swap { std::size_t a, b, count; };
+        Swap swaps[2 * chunks];
+        int ns = 0;
+        for (int i = 0, j = 0; i < nr && j < nl;) {
+            const std::size_t n = std::min(wrongRight[i].count, wrongLeft[j].count);
+            swaps[ns++] = {wrongRight[i].at, wrongLeft[j].at, n};
+            wrongRight[i].at += n;
+            wrongLeft[j].at += n;
+            if ((wrongRight[i].count -= n) == 0) ++i;
+            if ((wrongLeft[j].count -= n) == 0) ++j;
+        }
+        tbb::parallel_for(0, ns, [&](int k) {
+            std::swap_ranges(&prims_[swaps[k].a], &prims_[swaps[k].a] + swaps[k].count, &prims_[swaps[k].b]);
+        });
+        return split;
     }
 
     // Object median along the widest centroid axis (and by position in the range when all
