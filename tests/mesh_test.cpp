@@ -201,7 +201,7 @@ TEST(MeshBvh, EveryTriangleIsInOneLeafAndBoxesEncloseThem) {
     const TriangleBvh bvh(g);
     std::vector<int> seen(g.triangleCount(), 0);
     for (std::size_t p = 0; p < bvh.packCount(); ++p) {
-        std::set<std::uint32_t> lanes(bvh.pack(p).id, bvh.pack(p).id + 4);  // padding repeats an id
+        std::set<std::uint32_t> lanes(bvh.pack(p).id, bvh.pack(p).id + TrianglePack::lanes);  // padding repeats an id
         for (std::uint32_t id : lanes) ++seen[id];
     }
     for (int count : seen) ASSERT_EQ(count, 1);
@@ -216,7 +216,7 @@ TEST(MeshBvh, EveryTriangleIsInOneLeafAndBoxesEncloseThem) {
             };
             if (node.child[c] & TriangleBvh::leafBit) {
                 const TrianglePack& pack = bvh.pack(node.child[c] & ~TriangleBvh::leafBit);
-                for (int lane = 0; lane < 4; ++lane)
+                for (int lane = 0; lane < TrianglePack::lanes; ++lane)
                     for (int k = 0; k < 3; ++k)
                         for (int a = 0; a < 3; ++a) inside(a, pack.v[k][a][lane], pack.v[k][a][lane]);
             } else {

@@ -1,5 +1,5 @@
 // The BVH of one mesh's triangles: 8-wide nodes tested with AVX2 and leaves of one
-// TrianglePack (four triangles) tested with the watertight algorithm in SSE
+// TrianglePack (eight triangles) tested with the watertight algorithm in AVX2
 // (geometry/watertight_triangle.h).
 //
 // Why 8-wide: a single ray visits about a third as many nodes as in a binary tree, and one AVX2
@@ -44,7 +44,7 @@ public:
     static constexpr std::uint32_t leafBit = 0x80000000u;
     static constexpr std::uint32_t emptyChild = 0xffffffffu;
     static constexpr int width = 8;
-    static constexpr int leafSize = 4;  // triangles per leaf: one pack
+    static constexpr int leafSize = TrianglePack::lanes;  // triangles per leaf: one pack
 
     TriangleBvh() = default;
     explicit TriangleBvh(const MeshGeometry& mesh);  // built in parallel on oneTBB

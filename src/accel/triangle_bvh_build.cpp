@@ -2,7 +2,7 @@
 //
 // Primitive references are 32-byte float boxes (SSE min/max); a node's split is chosen over 32
 // bins on each of the three axes in one pass (Wald 2007), with leaf costs counted in packs of
-// four so that the SAH prefers full leaves. A wide node is made by splitting its largest child
+// eight so that the SAH prefers full leaves. A wide node is made by splitting its largest child
 // until it has eight (Embree's BVHBuilderBinnedSAH). Children larger than parallelGrain are
 // built as separate oneTBB tasks, and binning passes over more than parallelBinning references
 // are split across threads too, and so are partitions of ranges that large.
@@ -191,7 +191,7 @@ private:
     std::uint32_t makeLeaf(const Range& range) {
         const std::uint32_t index = nextPack_.fetch_add(1);
         TrianglePack& pack = packs_[index];
-        for (int lane = 0; lane < 4; ++lane) {
+        for (int lane = 0; lane < TrianglePack::lanes; ++lane) {
             const std::size_t k = std::min(range.begin + lane, range.end - 1);  // repeat the last triangle
             const std::uint32_t triangle = prims_[k].id();
             pack.id[lane] = triangle;

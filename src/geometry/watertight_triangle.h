@@ -1,5 +1,5 @@
 // Watertight ray/triangle intersection (Woop, Benthin and Wald, "Watertight Ray/Triangle
-// Intersection", JCGT 2(1), 2013), four triangles at a time in SSE, in float.
+// Intersection", JCGT 2(1), 2013), eight triangles at a time in AVX2, in float.
 //
 // The ray is translated to the origin and sheared so that it runs along +z; the 2D edge functions
 // U, V, W of the sheared vertices then decide the hit. Two triangles sharing an edge compute that
@@ -21,13 +21,16 @@
 
 namespace raycast {
 
-// Four triangles as a structure of arrays: coordinate `axis` of vertex `k` of lane i is
+// Eight triangles as a structure of arrays: coordinate `axis` of vertex `k` of lane i is
 // v[k][axis][i]. Lanes past the last triangle repeat it, so they can only hit what it hits.
-struct alignas(16) TrianglePack {
-    float v[3][3][4];
-    std::uint32_t id[4];  // triangle index in the mesh
+// Eight, not four: one AVX2 pass tests eight in about the time SSE tests four, and leaves of
+// up to eight triangles take one level of wide nodes off every path.
+struct alignas(32) TrianglePack {
+    static constexpr int lanes = 8;
+    float v[3][3][lanes];
+    std::uint32_t id[lanes];  // triangle index in the mesh
 };
-static_assert(sizeof(TrianglePack) == 160);
+static_assert(sizeof(TrianglePack) == 320);
 
 // The per-ray part of the test (the paper's section 3): the dominant axis kz of the direction,
 // the two others kx, ky (swapped when dir[kz] < 0 to keep the winding), and the shear.
@@ -59,75 +62,84 @@ struct PackHit {
 
 namespace detail {
 
-// U, V, W, det and T for four triangles, and the lanes whose hit lies within (tMin, tMax):
+// U, V, W, det and T for eight triangles, and the lanes whose hit lies within (tMin, tMax):
 // the paper's algorithm with the distance test done on T and det before any division.
 struct PackEdges {
-    __m128 u, v, w, det, t;  // t is T with det's sign folded in, det is |det|
+    __m256 u, v, w, det, t;  // t is T with det's sign folded in, det is |det|
     int mask;
 };
 
 inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax) {
-    const __m128 ox = _mm_set1_ps(r.origin[r.kx]), oy = _mm_set1_ps(r.origin[r.ky]), oz = _mm_set1_ps(r.origin[r.kz]);
-    const __m128 sx = _mm_set1_ps(r.sx), sy = _mm_set1_ps(r.sy), sz = _mm_set1_ps(r.sz);
+    const __m256 ox = _mm256_set1_ps(r.origin[r.kx]), oy = _mm256_set1_ps(r.origin[r.ky]), oz = _mm256_set1_ps(r.origin[r.kz]);
+    const __m256 sx = _mm256_set1_ps(r.sx), sy = _mm256_set1_ps(r.sy), sz = _mm256_set1_ps(r.sz);
     // Vertex k relative to the origin, sheared: (x - sx z, y - sy z, sz z).
-    __m128 x[3], y[3], z[3];
+    __m256 x[3], y[3], z[3];
     for (int k = 0; k < 3; ++k) {
-        const __m128 az = _mm_sub_ps(_mm_load_ps(p.v[k][r.kz]), oz);
-        x[k] = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p.v[k][r.kx]), ox), _mm_mul_ps(sx, az));
-        y[k] = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(p.v[k][r.ky]), oy), _mm_mul_ps(sy, az));
-        z[k] = _mm_mul_ps(sz, az);
+        const __m256 az = _mm256_sub_ps(_mm256_load_ps(p.v[k][r.kz]), oz);
+        x[k] = _mm256_sub_ps(_mm256_sub_ps(_mm256_load_ps(p.v[k][r.kx]), ox), _mm256_mul_ps(sx, az));
+        y[k] = _mm256_sub_ps(_mm256_sub_ps(_mm256_load_ps(p.v[k][r.ky]), oy), _mm256_mul_ps(sy, az));
+        z[k] = _mm256_mul_ps(sz, az);
     }
-    auto edge = [](__m128 ax, __m128 ay, __m128 bx, __m128 by) {
-        return _mm_sub_ps(_mm_mul_ps(ax, by), _mm_mul_ps(ay, bx));
+    auto edge = [](__m256 ax, __m256 ay, __m256 bx, __m256 by) {
+        return _mm256_sub_ps(_mm256_mul_ps(ax, by), _mm256_mul_ps(ay, bx));
     };
     PackEdges e;
     e.u = edge(x[2], y[2], x[1], y[1]);  // C x B: the edge opposite A
     e.v = edge(x[0], y[0], x[2], y[2]);  // A x C
     e.w = edge(x[1], y[1], x[0], y[0]);  // B x A
-    const __m128 zero = _mm_setzero_ps();
-    const __m128 anyZero = _mm_or_ps(_mm_or_ps(_mm_cmpeq_ps(e.u, zero), _mm_cmpeq_ps(e.v, zero)), _mm_cmpeq_ps(e.w, zero));
-    if (_mm_movemask_ps(anyZero)) {
-        auto edgeDouble = [](__m128 ax, __m128 ay, __m128 bx, __m128 by) {
-            const __m256d p0 = _mm256_mul_pd(_mm256_cvtps_pd(ax), _mm256_cvtps_pd(by));
-            const __m256d p1 = _mm256_mul_pd(_mm256_cvtps_pd(ay), _mm256_cvtps_pd(bx));
-            return _mm256_cvtpd_ps(_mm256_sub_pd(p0, p1));
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 anyZero = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e.u, zero, _CMP_EQ_OQ), _mm256_cmp_ps(e.v, zero, _CMP_EQ_OQ)),
+                                        _mm256_cmp_ps(e.w, zero, _CMP_EQ_OQ));
+    if (_mm256_movemask_ps(anyZero)) {
+        auto half = [](__m256 a, int upper) { return _mm256_cvtps_pd(upper ? _mm256_extractf128_ps(a, 1) : _mm256_castps256_ps128(a)); };
+        auto edgeDouble = [&](__m256 ax, __m256 ay, __m256 bx, __m256 by) {
+            __m128 out[2];
+            for (int h = 0; h < 2; ++h) {
+                const __m256d p0 = _mm256_mul_pd(half(ax, h), half(by, h));
+                const __m256d p1 = _mm256_mul_pd(half(ay, h), half(bx, h));
+                out[h] = _mm256_cvtpd_ps(_mm256_sub_pd(p0, p1));
+            }
+            return _mm256_set_m128(out[1], out[0]);
         };
         e.u = edgeDouble(x[2], y[2], x[1], y[1]);
         e.v = edgeDouble(x[0], y[0], x[2], y[2]);
         e.w = edgeDouble(x[1], y[1], x[0], y[0]);
     }
     // A hit needs U, V, W of one sign (zeros allowed: a ray through an edge hits both sides).
-    const __m128 negative = _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(e.u, zero), _mm_cmplt_ps(e.v, zero)), _mm_cmplt_ps(e.w, zero));
-    const __m128 positive = _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(e.u, zero), _mm_cmpgt_ps(e.v, zero)), _mm_cmpgt_ps(e.w, zero));
-    const __m128 det = _mm_add_ps(_mm_add_ps(e.u, e.v), e.w);
-    const __m128 t = _mm_add_ps(_mm_add_ps(_mm_mul_ps(e.u, z[0]), _mm_mul_ps(e.v, z[1])), _mm_mul_ps(e.w, z[2]));
-    const __m128 signMask = _mm_set1_ps(-0.0f);
-    const __m128 detSign = _mm_and_ps(det, signMask);
-    e.det = _mm_andnot_ps(signMask, det);
-    e.t = _mm_xor_ps(t, detSign);
+    const __m256 negative = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e.u, zero, _CMP_LT_OQ), _mm256_cmp_ps(e.v, zero, _CMP_LT_OQ)),
+                                         _mm256_cmp_ps(e.w, zero, _CMP_LT_OQ));
+    const __m256 positive = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e.u, zero, _CMP_GT_OQ), _mm256_cmp_ps(e.v, zero, _CMP_GT_OQ)),
+                                         _mm256_cmp_ps(e.w, zero, _CMP_GT_OQ));
+    const __m256 det = _mm256_add_ps(_mm256_add_ps(e.u, e.v), e.w);
+    const __m256 t = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(e.u, z[0]), _mm256_mul_ps(e.v, z[1])), _mm256_mul_ps(e.w, z[2]));
+    const __m256 signMask = _mm256_set1_ps(-0.0f);
+    const __m256 detSign = _mm256_and_ps(det, signMask);
+    e.det = _mm256_andnot_ps(signMask, det);
+    e.t = _mm256_xor_ps(t, detSign);
     // tMin < T/det < tMax without dividing; det != 0 rejects degenerate and edge-on triangles.
-    const __m128 inRange = _mm_and_ps(_mm_cmpgt_ps(e.t, _mm_mul_ps(_mm_set1_ps(tMin), e.det)),
-                                      _mm_cmplt_ps(e.t, _mm_mul_ps(_mm_set1_ps(tMax), e.det)));
-    const __m128 valid = _mm_and_ps(_mm_andnot_ps(_mm_and_ps(negative, positive), inRange), _mm_cmpneq_ps(e.det, zero));
-    e.mask = _mm_movemask_ps(valid);
+    const __m256 inRange = _mm256_and_ps(_mm256_cmp_ps(e.t, _mm256_mul_ps(_mm256_set1_ps(tMin), e.det), _CMP_GT_OQ),
+                                         _mm256_cmp_ps(e.t, _mm256_mul_ps(_mm256_set1_ps(tMax), e.det), _CMP_LT_OQ));
+    const __m256 valid = _mm256_and_ps(_mm256_andnot_ps(_mm256_and_ps(negative, positive), inRange),
+                                       _mm256_cmp_ps(e.det, zero, _CMP_NEQ_OQ));
+    e.mask = _mm256_movemask_ps(valid);
     return e;
 }
 
 }  // namespace detail
 
-// Nearest hit with tMin < t < tMax among the pack's four triangles.
+// Nearest hit with tMin < t < tMax among the pack's eight triangles.
 inline bool intersectPack(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax, PackHit& hit) {
     const detail::PackEdges e = detail::packEdges(p, r, tMin, tMax);
     if (!e.mask) return false;
-    alignas(16) float t[4], u[4], v[4], w[4], det[4];
-    _mm_store_ps(t, e.t);
-    _mm_store_ps(u, e.u);
-    _mm_store_ps(v, e.v);
-    _mm_store_ps(w, e.w);
-    _mm_store_ps(det, e.det);
+    alignas(32) float t[8], u[8], v[8], w[8], det[8];
+    _mm256_store_ps(t, e.t);
+    _mm256_store_ps(u, e.u);
+    _mm256_store_ps(v, e.v);
+    _mm256_store_ps(w, e.w);
+    _mm256_store_ps(det, e.det);
     hit.lane = -1;
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(e.mask >> lane & 1)) continue;
+    for (unsigned mask = static_cast<unsigned>(e.mask); mask; mask &= mask - 1) {
+        const int lane = __builtin_ctz(mask);
         const float tl = t[lane] / det[lane];
         if (hit.lane >= 0 && !(tl < hit.t)) continue;
         // U, V, W carry det's sign, so the ratios are the non-negative barycentrics.
