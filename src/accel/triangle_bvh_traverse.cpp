@@ -39,7 +39,7 @@ struct NodeRay {
     }
 
     // Bit i set when the ray meets child i's box within [tMin, tMax]; entry distances in tNear.
-    int hits(const WideNode& node, __m256 tMin, __m256 tMax, __m256& tNear) const {
+    int hits(const WideNode& node, __m256 tMin, __m256 tMax, __m256& tNear, __m256& hit) const {
         __m256 n[3], f[3];
         for (int a = 0; a < 3; ++a) {
             n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
@@ -48,9 +48,35 @@ struct NodeRay {
         tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin)));
         const __m256 boxFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(INFINITY))));
         const __m256 tFar = _mm256_min_ps(_mm256_mul_ps(boxFar, _mm256_set1_ps(robustScale)), tMax);
-        return _mm256_movemask_ps(_mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ));
+        hit = _mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ);
+        return _mm256_movemask_ps(hit);
     }
 };
+
+// One compare-exchange layer of a sorting network on eight int32 lanes: `partner` holds each
+// lane's partner, and lanes set in `upper` keep the larger value.
+template <int upper>
+inline __m256i exchange(__m256i v, __m256i partner) {
+    return _mm256_blend_epi32(_mm256_min_epi32(v, partner), _mm256_max_epi32(v, partner), upper);
+}
+
+// The eight slots ordered by entry distance, hit slots first, as keys whose low three bits are
+// the slot. Distances are >= tMin, and for non-negative floats the bit pattern orders like the
+// value; dropping three mantissa bits only reorders children that enter within 2^-20 of each
+// other, which changes the visiting order, never the result. Batcher's odd-even merge sort:
+// 19 comparators in six layers.
+inline __m256i sortedSlots(__m256 tNear, __m256 hit) {
+    __m256i v = _mm256_or_si256(_mm256_and_si256(_mm256_castps_si256(tNear), _mm256_set1_epi32(~7)),
+                                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    v = _mm256_blendv_epi8(_mm256_set1_epi32(0x7fffffff), v, _mm256_castps_si256(hit));
+    v = exchange<0xaa>(v, _mm256_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1)));
+    v = exchange<0xcc>(v, _mm256_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    v = exchange<0x44>(v, _mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 2, 1, 3, 4, 6, 5, 7)));
+    v = exchange<0xf0>(v, _mm256_permute2x128_si256(v, v, 1));
+    v = exchange<0x30>(v, _mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7)));
+    v = exchange<0x54>(v, _mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 2, 1, 4, 3, 6, 5, 7)));
+    return v;
+}
 
 struct Pending {
     std::uint32_t ref;
@@ -72,8 +98,8 @@ bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMi
     while (true) {
         if (!(ref & leafBit)) {
             const WideNode& node = nodes_[ref];
-            __m256 tNear;
-            unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, _mm256_set1_ps(best.t), tNear));
+            __m256 tNear, hitLanes;
+            unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, _mm256_set1_ps(best.t), tNear, hitLanes));
             if (mask) {
                 const int first = __builtin_ctz(mask);
                 mask &= mask - 1;
@@ -83,17 +109,24 @@ bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMi
                 }
                 alignas(32) float entry[8];
                 _mm256_store_ps(entry, tNear);
-                // Push every hit child, then sort the pushed run so that the nearest is on top.
-                const int base = top;
-                stack[top++] = {node.child[first], entry[first]};
-                for (; mask; mask &= mask - 1) {
-                    const int i = __builtin_ctz(mask);
-                    Pending item{node.child[i], entry[i]};
-                    int k = top++;
-                    for (; k > base && stack[k - 1].entry < item.entry; --k) stack[k] = stack[k - 1];
-                    stack[k] = item;
+                const int second = __builtin_ctz(mask);
+                if (!(mask & (mask - 1))) {  // two children: one comparison, no loop
+                    const bool swap = entry[second] < entry[first];
+                    const int nearSlot = swap ? second : first, farSlot = swap ? first : second;
+                    stack[top++] = {node.child[farSlot], entry[farSlot]};
+                    ref = node.child[nearSlot];
+                    continue;
                 }
-                ref = stack[--top].ref;
+                // Three or more: sort all eight slots at once without branches (keys are the
+                // entry distance with its low bits replaced by the slot, missed slots last),
+                // push all but the nearest, farthest first, and go on with the nearest.
+                alignas(32) std::int32_t sorted[8];
+                _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), sortedSlots(tNear, hitLanes));
+                for (int j = __builtin_popcount(mask); j > 0; --j) {
+                    const int slot = sorted[j] & 7;
+                    stack[top++] = {node.child[slot], entry[slot]};
+                }
+                ref = node.child[sorted[0] & 7];
                 continue;
             }
         } else {
@@ -126,8 +159,8 @@ bool TriangleBvh::occluded(const float origin[3], const float dir[3], float tMin
     while (true) {
         if (!(ref & leafBit)) {
             const WideNode& node = nodes_[ref];
-            __m256 tNear;
-            unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, tMax8, tNear));
+            __m256 tNear, hitLanes;
+            unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, tMax8, tNear, hitLanes));
             if (mask) {
                 ref = node.child[__builtin_ctz(mask)];
                 for (mask &= mask - 1; mask; mask &= mask - 1) stack[top++] = node.child[__builtin_ctz(mask)];
