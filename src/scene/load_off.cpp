@@ -35,7 +35,9 @@ MeshGeometry loadOff(const std::string& path) {
             failAtLine(path, lines.lineNumber(), "expected the vertex and face counts");
     }
     // Each vertex and face needs a line, so counts beyond the file's size are errors, not allocations.
-    if (static_cast<std::size_t>(vertexCount + faceCount) > text.size())
+    // (Compared one at a time: their sum can overflow; fuzz regression off/counts-overflow.)
+    if (static_cast<std::uint64_t>(vertexCount) > text.size() ||
+        static_cast<std::uint64_t>(faceCount) > text.size() - static_cast<std::size_t>(vertexCount))
         failAtLine(path, lines.lineNumber(), "vertex and face counts exceed what the file can hold");
 
     MeshGeometry mesh;
