@@ -10,6 +10,7 @@
 #include "geometry/fast_exp.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
+#include "render/renderer.h"
 #include "scene/load_scene.h"
 
 namespace raycast {
@@ -252,6 +253,45 @@ TEST(BlobScene, Errors) {
               "b.scene:1:20: error: 'Threshold' must be positive, found -1");
     EXPECT_EQ(sceneError("Sphere { Center = 0, 0, 0; Radius = 1; Atom { Center = 0, 0, 0; } }"),
               "b.scene:1:40: error: block 'Sphere' cannot contain blocks");
+}
+
+}  // namespace
+}  // namespace raycast
+
+namespace raycast {
+namespace {
+
+// Shadow rays leaving a blob must not find the root they leave: such self-shadowing shows as
+// isolated dark pixels on a smooth surface. Count pixels far darker than all eight neighbours
+// where the surface is continuous (depth within 1% of the neighbours').
+TEST(BlobShading, NoDarkSpecklesOnTheCaffeineMolecule) {
+    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/caffeine.scene");
+    scene.image.width = 400;
+    scene.image.height = 300;
+    scene.image.samples = 1;
+    const SceneAccel accel(scene);
+    const Image colour = render(accel);
+    RenderOptions depthOnly;
+    depthOnly.aov = Aov::Depth;
+    const Image depth = render(accel, depthOnly);
+    auto luminance = [&](int x, int y) { const Colour c = colour.at(x, y); return c.x + c.y + c.z; };
+    int speckles = 0;
+    for (int y = 1; y + 1 < 300; ++y) {
+        for (int x = 1; x + 1 < 400; ++x) {
+            const double t = depth.pixel(x, y)[0];
+            if (t == 0) continue;
+            double darkestNeighbour = INFINITY;
+            bool continuous = true;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    if (dx == 0 && dy == 0) continue;
+                    continuous &= std::fabs(depth.pixel(x + dx, y + dy)[0] - t) < 0.01 * t;
+                    darkestNeighbour = std::min(darkestNeighbour, luminance(x + dx, y + dy));
+                }
+            speckles += continuous && luminance(x, y) < 0.5 * darkestNeighbour;
+        }
+    }
+    EXPECT_EQ(speckles, 0);
 }
 
 }  // namespace

@@ -59,6 +59,11 @@ struct Blob {
     double scale = 1;              // box diagonal, the length that tolerances are relative to
 };
 
+// How far spawned rays start off the surface: 64 times the root finder's resolution (6.4e-6 of
+// the box diagonal), so a shadow or reflection ray never finds the root it leaves, which shows as
+// a dark speckle; 8 times still left two speckles on the caffeine molecule at 400 x 300.
+inline double spawnOffset(const Blob& blob) { return 64 * blobMinWidth * blob.scale; }
+
 // Terms weaker than blobCutoff * T everywhere are left out.
 Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement);
 

@@ -20,6 +20,10 @@ struct Implicit {
 inline constexpr double implicitMinWidth  = 1e-7;
 inline constexpr double implicitTolerance = 1e-12;
 
+// How far spawned rays start off the surface: 64 times the root finder's resolution, as for
+// blobs (geometry/blob.h), so a shadow or reflection ray never finds the root it leaves.
+inline double spawnOffset(const Implicit& implicit) { return 64 * implicitMinWidth * length(implicit.box.extent()); }
+
 Aabb bounds(const Implicit& implicit);
 bool intersect(const Implicit& implicit, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
 Vec3 normalAt(const Implicit& implicit, const Vec3& p, const SurfaceHit& hit);  // normalize(grad f)

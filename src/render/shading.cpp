@@ -33,6 +33,10 @@ SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
         const Vec3 n = shadingNormalAt(instance, mesh, hit.surface);
         sp.normal = dot(n, sp.spawnNormal) < 0 ? -n : n;
         sp.offset = std::max(sp.offset, spawnOffset(instance, mesh, sp.p, hit.surface));
+    } else if (shape.kind == ShapeKind::Blob) {
+        sp.offset = std::max(sp.offset, spawnOffset(scene.blobs[shape.index]));
+    } else if (shape.kind == ShapeKind::Implicit) {
+        sp.offset = std::max(sp.offset, spawnOffset(scene.implicits[shape.index]));
     }
     return sp;
 }
