@@ -28,25 +28,6 @@ Vec4 apply(const Quadric& m, const Vec3& p, double w) {
 
 double dot(const Vec3& p, double w, const Vec4& q) { return p.x * q.x + p.y * q.y + p.z * q.z + w * q.w; }
 
-// The ray's parameter interval inside the box, by slabs (Kay and Kajiya). A ray parallel to a
-// slab is inside it everywhere or nowhere; testing that case apart avoids 0 * inf = NaN.
-bool clipToBox(const Aabb& box, const Ray& ray, double& tNear, double& tFar) {
-    tNear = -std::numeric_limits<double>::infinity();
-    tFar = std::numeric_limits<double>::infinity();
-    for (int axis = 0; axis < 3; ++axis) {
-        double o = ray.origin[axis], v = ray.dir[axis];
-        if (v == 0) {
-            if (o < box.lo[axis] || o > box.hi[axis]) return false;
-            continue;
-        }
-        double t0 = (box.lo[axis] - o) / v, t1 = (box.hi[axis] - o) / v;
-        if (t0 > t1) std::swap(t0, t1);
-        tNear = std::max(tNear, t0);
-        tFar = std::min(tFar, t1);
-    }
-    return tNear <= tFar;
-}
-
 }  // namespace
 
 Aabb bounds(const Quadric& quadric) {
