@@ -6,6 +6,8 @@
 // spacing 1.5 with a hashed jitter, the n points nearest the centre.
 #include <benchmark/benchmark.h>
 
+#include "render_loop.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -53,25 +55,6 @@ std::vector<Vec3> cluster(int n) {
     std::vector<Vec3> atoms;
     for (int a = 0; a < n; ++a) atoms.push_back(std::get<4>(points[a]));
     return atoms;
-}
-
-void reportRays(benchmark::State& state, std::uint64_t rays, double seconds) {
-    state.counters["Mrays/s"] = benchmark::Counter(static_cast<double>(rays) * 1e-6 / seconds);
-    state.counters["s/frame"] = benchmark::Counter(seconds / static_cast<double>(state.iterations()));
-}
-
-void renderLoop(benchmark::State& state, const Scene& scene) {
-    const SceneAccel accel(scene);
-    std::uint64_t rays = 0;
-    double seconds = 0;
-    for (auto _ : state) {
-        RenderStats stats;
-        Image image = render(accel, {}, &stats);
-        benchmark::DoNotOptimize(image);
-        rays += stats.rays;
-        seconds += stats.seconds;
-    }
-    reportRays(state, rays, seconds);
 }
 
 std::vector<BlobTerm> carbonTerms(int n) {

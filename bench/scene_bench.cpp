@@ -3,6 +3,8 @@
 // Counters: Mrays/s counts every primary, shadow and reflection ray.
 #include <benchmark/benchmark.h>
 
+#include "render_loop.h"
+
 #include <random>
 
 #include "accel/scene_accel.h"
@@ -11,24 +13,6 @@
 
 namespace raycast {
 namespace {
-
-void reportRays(benchmark::State& state, std::uint64_t rays, double seconds) {
-    state.counters["Mrays/s"] = benchmark::Counter(static_cast<double>(rays) * 1e-6 / seconds);
-}
-
-void renderLoop(benchmark::State& state, const Scene& scene) {
-    const SceneAccel accel(scene);
-    std::uint64_t rays = 0;
-    double seconds = 0;
-    for (auto _ : state) {
-        RenderStats stats;
-        Image image = render(accel, {}, &stats);
-        benchmark::DoNotOptimize(image.rgb.data());
-        rays += stats.rays;
-        seconds += stats.seconds;
-    }
-    reportRays(state, rays, seconds);
-}
 
 void NotesExample1080p(benchmark::State& state) {
     Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/notes-example.scene");
