@@ -69,8 +69,8 @@ target_link_libraries(raycast
   PRIVATE TBB::tbb PNG::PNG raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
-# The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here and in the command
-# alone, so the core library and programs linking it stay free of any window system. Only
+# The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here alone, so the core
+# library, the command and programs linking the library stay free of any window system. Only
 # window.cpp includes SDL; the rest is plain logic the unit tests link.
 find_package(SDL2 REQUIRED)
 add_library(raycast_viewer STATIC
@@ -86,13 +86,27 @@ add_library(raycast_viewer STATIC
 )
 target_link_libraries(raycast_viewer PUBLIC raycast PRIVATE SDL2::SDL2 raycast_warnings raycast_isa)
 
+# ... and the command loads it as a module only for `raycast view` (src/viewer/module_entry.cpp
+# says why). --exclude-libs keeps the module's copy of the library to itself.
+add_library(raycast_viewer_module MODULE src/viewer/module_entry.cpp)
+set_target_properties(raycast_viewer_module PROPERTIES
+  OUTPUT_NAME raycast-viewer PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(raycast_viewer_module PRIVATE raycast_viewer raycast_warnings raycast_isa)
+target_link_options(raycast_viewer_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+
 add_executable(raycast_cli
   src/app/main.cpp
   src/app/render_command.cpp
   src/app/view_command.cpp
+  src/app/viewer_module.cpp
 )
 set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
-target_link_libraries(raycast_cli PRIVATE raycast raycast_viewer CLI11::CLI11 raycast_warnings raycast_isa)
+target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 ${CMAKE_DL_LIBS} raycast_warnings raycast_isa)
+add_dependencies(raycast_cli raycast_viewer_module)
+include(GNUInstallDirs)
+file(RELATIVE_PATH viewer_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+  ${CMAKE_INSTALL_FULL_LIBDIR}/raycast/raycast-viewer.so)
+target_compile_definitions(raycast_cli PRIVATE RAYCAST_VIEWER_MODULE_FROM_BIN="${viewer_module_from_bin}")
 
 if(RAYCAST_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@ install(TARGETS raycast raycast_warnings raycast_isa EXPORT raycastTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS raycast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS raycast_viewer_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raycast)
 # Headers keep their folders (core/, scene/, ...) under include/raycast, next to raycast.h.
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycast
   FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE PATTERN "viewer" EXCLUDE)

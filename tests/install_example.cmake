@@ -17,4 +17,11 @@ step("${WORK_DIR}/build/render_from_cpp" "${SOURCE_DIR}/scenes/notes-example.sce
 if(NOT EXISTS "${WORK_DIR}/out.png")
   message(FATAL_ERROR "the example wrote no picture")
 endif()
+# The installed command finds its viewer module: a missing scene is reported by the viewer
+# itself, not as a module that failed to load.
+execute_process(COMMAND "${prefix}/bin/raycast" view "${WORK_DIR}/no-such.scene"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "cannot open scene file")
+  message(FATAL_ERROR "the installed raycast view did not run its module (${rc}):\n${out}")
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")

@@ -1,6 +1,7 @@
 // `raycast view`: the interactive viewer (viewer/viewer.h) behind a subcommand.
 #pragma once
 
+#include "app/viewer_module.h"
 #include "viewer/viewer.h"
 
 namespace CLI {
@@ -13,7 +14,7 @@ struct ViewCommand {
     ViewerOptions options;
 
     CLI::App* addTo(CLI::App& app);  // registers the subcommand and its options
-    int run() const { return runViewer(options); }  // throws Error
+    int run() const { return runViewerModule(options); }  // throws Error
 };
 
 }  // namespace raycast

@@ -1,0 +1,25 @@
+// The viewer as a loadable module (raycast-viewer.so): `raycast view` dlopens it, so that the
+// `raycast` command itself links no window system. SDL2 pulls in about 50 shared libraries
+// (X11, Wayland, PulseAudio, ...), and loading them cost 15 ms of every `raycast render`, a
+// tenth of a whole 1080p render of the notes' example.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "viewer/module_entry.h"
+#include "viewer/viewer.h"
+
+extern "C" int raycast_run_viewer(const raycast::ViewerOptions* options) {
+    // Errors are printed here, as main() prints them, rather than thrown across the module's
+    // boundary: the module holds its own copy of the library and of its exception types.
+    try {
+        return raycast::runViewer(*options);
+    } catch (const raycast::Error& e) {
+        fmt::print(stderr, "{}\n", e.what());
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+    }
+    return 1;
+}
