@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <system_error>
 #include <vector>
 
@@ -55,8 +56,14 @@ void writeChunk(std::FILE* out, const char type[4], const std::uint8_t* data, st
     writeAll(out, trailer, 4);
 }
 
+// A band's deflated bytes, with room in front for the zlib header and behind for the Adler-32
+// trailer, so that the bands go to the file as IDAT chunks with no copy into one stream. The
+// buffer is sized by deflateBound but left uninitialised: a zeroed one cost a memset and a
+// first-touch page fault for every 4 KiB of it, although deflate writes only the first few.
 struct Band {
-    std::vector<std::uint8_t> deflated;
+    static constexpr std::size_t head = 2, tail = 4;
+    std::unique_ptr<std::uint8_t[]> buffer;
+    std::size_t deflatedSize = 0;  // bytes from buffer + head
     uLong adler = 1;
     std::size_t rawSize = 0;
 };
@@ -74,9 +81,10 @@ void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& b
     // Raw deflate (negative window bits): the zlib header and checksum are written once for all bands.
     if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw Error("PNG encoder: out of memory");
     band.rawSize = (stride + 1) * static_cast<std::size_t>(y1 - y0);
-    band.deflated.resize(deflateBound(&z, static_cast<uLong>(band.rawSize)) + 16);
-    z.next_out = band.deflated.data();
-    z.avail_out = static_cast<uInt>(band.deflated.size());
+    const std::size_t capacity = deflateBound(&z, static_cast<uLong>(band.rawSize)) + 16;
+    band.buffer = std::make_unique_for_overwrite<std::uint8_t[]>(Band::head + capacity + Band::tail);
+    z.next_out = band.buffer.get() + Band::head;
+    z.avail_out = static_cast<uInt>(capacity);
     const bool last = y1 == image.height;
     int status = Z_OK;
     for (int y = y0; y < y1 && status == Z_OK;) {
@@ -93,7 +101,7 @@ void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& b
         z.avail_in = size;
         status = deflate(&z, y < y1 ? Z_NO_FLUSH : (last ? Z_FINISH : Z_SYNC_FLUSH));
     }
-    band.deflated.resize(band.deflated.size() - z.avail_out);
+    band.deflatedSize = capacity - z.avail_out;
     deflateEnd(&z);
     if (status != (last ? Z_STREAM_END : Z_OK) || z.avail_in != 0) throw Error("PNG encoder: deflate failed");
 }
@@ -136,19 +144,19 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
         compressBand(image, encoding, b * rowsPerBand, std::min(image.height, (b + 1) * rowsPerBand), bands[b]);
     });
 
-    // One zlib stream: header (deflate, 32 KiB window, fastest), the bands, Adler-32 of all rows.
-    std::vector<std::uint8_t> stream = {0x78, 0x01};
+    // One zlib stream over an IDAT chunk per band: the header (deflate, 32 KiB window, fastest)
+    // in front of the first band, the Adler-32 of all rows after the last.
+    bands.erase(std::remove_if(bands.begin(), bands.end(), [](const Band& b) { return !b.buffer; }), bands.end());
     uLong adler = 1;
-    for (const Band& band : bands) {
-        stream.insert(stream.end(), band.deflated.begin(), band.deflated.end());
-        adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.rawSize));
+    for (const Band& band : bands) adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.rawSize));
+    bands.front().buffer[0] = 0x78;
+    bands.front().buffer[1] = 0x01;
+    putBigEndian(bands.back().buffer.get() + Band::head + bands.back().deflatedSize, static_cast<std::uint32_t>(adler));
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+        const bool first = b == 0, last = b + 1 == bands.size();
+        writeChunk(out, "IDAT", bands[b].buffer.get() + (first ? 0 : Band::head),
+                   bands[b].deflatedSize + (first ? Band::head : 0) + (last ? Band::tail : 0));
     }
-    std::uint8_t check[4];
-    putBigEndian(check, static_cast<std::uint32_t>(adler));
-    stream.insert(stream.end(), check, check + 4);
-    constexpr std::size_t maxChunk = std::size_t{1} << 20;
-    for (std::size_t at = 0; at < stream.size(); at += maxChunk)
-        writeChunk(out, "IDAT", stream.data() + at, std::min(maxChunk, stream.size() - at));
     writeChunk(out, "IEND", nullptr, 0);
 }
 
