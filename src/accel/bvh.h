@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "accel/frustum.h"
 #include "core/aabb.h"
 #include "core/ray.h"
 
@@ -60,11 +61,16 @@ public:
     const std::vector<std::uint32_t>& primitives() const { return primitives_; }
     std::size_t memoryBytes() const { return nodes_.size() * sizeof(BvhNode) + primitives_.size() * sizeof(std::uint32_t); }
 
+    static constexpr std::uint32_t noNode = ~0u;
+    // The deepest node whose subtree holds every node that may overlap `frustum`, or noNode when
+    // none does: rays inside the frustum can start their traversal there (intersect's `start`).
+    std::uint32_t entryFor(const Frustum& frustum) const;
+
     // Nearest hit: `test(prim, tMax)` intersects primitive `prim` and, when it finds a hit closer
     // than tMax, lowers tMax and returns true. Children are visited nearest first, and boxes
-    // beyond the current tMax are skipped.
+    // beyond the current tMax are skipped. Traversal begins at node `start` (noNode: nothing).
     template <class Test>
-    bool intersect(const Ray& ray, double tMin, double& tMax, Test&& test) const;
+    bool intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std::uint32_t start = 0) const;
 
     // Any hit (shadow rays): stops at the first primitive for which `test(prim)` returns true.
     template <class Test>
@@ -81,17 +87,17 @@ inline float upperFloat(double t) { return static_cast<float>(t) * 1.000001f; }
 }  // namespace detail
 
 template <class Test>
-bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test) const {
-    if (nodes_.empty()) return false;
+bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std::uint32_t start) const {
+    if (nodes_.empty() || start == noNode) return false;
     const BoxRay boxRay(ray);
     const float tMinF = static_cast<float>(tMin);
     float entry = 0;
-    if (!boxRay.hits(nodes_[0], tMinF, detail::upperFloat(tMax), entry)) return false;
+    if (!boxRay.hits(nodes_[start], tMinF, detail::upperFloat(tMax), entry)) return false;
 
     struct Pending { std::uint32_t node; float entry; };
     Pending stack[64];
     int top = 0;
-    stack[top++] = {0, entry};
+    stack[top++] = {start, entry};
     bool found = false;
     while (top > 0) {
         const Pending item = stack[--top];

@@ -23,8 +23,15 @@ public:
     const Scene& scene() const { return scene_; }
     const Bvh& bvh() const { return bvh_; }
 
-    // Nearest hit with tMin < t < tMax.
-    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit) const;
+    // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
+    // intersect() for those rays. Bvh::noNode when no bounded object lies in the frustum.
+    std::uint32_t entryFor(const Frustum& frustum) const { return bvh_.entryFor(frustum); }
+    // Whether rays entering at `entry` can hit nothing at all: they see the background.
+    bool nothingAt(std::uint32_t entry) const { return entry == Bvh::noNode && unbounded_.empty(); }
+
+    // Nearest hit with tMin < t < tMax; `entry` as entryFor() gave it for a bundle holding the
+    // ray (0, the root, for any ray).
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t entry = 0) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax) const;
 

@@ -4,6 +4,7 @@
 // cancels in v, so d = 1.
 #pragma once
 
+#include "accel/frustum.h"
 #include "core/ray.h"
 #include "scene/scene.h"
 
@@ -15,13 +16,20 @@ public:
 
     // Ray through the image-plane point (px, py), in pixels from the top-left corner: the centre
     // of pixel row i, column j is (j + 0.5, i + 0.5).
-    Ray rayThrough(double px, double py) const {
-        const Vec3 x = screenCentre_ + (px * invWidth_ - 0.5) * horizontal_ + (0.5 - py * invHeight_) * vertical_;
-        return {origin_, normalize(x - origin_)};
-    }
+    Ray rayThrough(double px, double py) const { return {origin_, normalize(planePoint(px, py) - origin_)}; }
     Ray pixelCentreRay(int row, int column) const { return rayThrough(column + 0.5, row + 0.5); }
 
+    // The pyramid holding every ray through the image-plane rectangle [px0, px1] x [py0, py1].
+    Frustum frustumThrough(double px0, double py0, double px1, double py1) const {
+        const Vec3 corners[4] = {planePoint(px0, py0), planePoint(px1, py0), planePoint(px1, py1), planePoint(px0, py1)};
+        return Frustum(origin_, corners, screenCentre_ - origin_);
+    }
+
 private:
+    Vec3 planePoint(double px, double py) const {  // x[i,j] of the formula above
+        return screenCentre_ + (px * invWidth_ - 0.5) * horizontal_ + (0.5 - py * invHeight_) * vertical_;
+    }
+
     Vec3 origin_;        // o
     Vec3 screenCentre_;  // o + d l
     Vec3 horizontal_;    // w right

@@ -16,10 +16,10 @@ namespace {
 
 constexpr int tileSize = 16;  // 16 x 16 pixels: enough work per task, small enough to balance
 
-Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays) {
+Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, std::uint32_t entry) {
     ++rays;
     Hit hit;
-    if (!accel.intersect(ray, 0.0, INFINITY, hit)) return {};
+    if (!accel.intersect(ray, 0.0, INFINITY, hit, entry)) return {};
     switch (aov) {
         case Aov::Normal: return 0.5 * (surfacePoint(accel.scene(), ray, hit).geometricNormal + Vec3{1, 1, 1});
         case Aov::Depth: return Vec3{1, 1, 1} * hit.surface.t;
@@ -99,15 +99,24 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
                     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
                     const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
                     const int x1 = std::min(x0 + tileSize, width), y1 = std::min(y0 + tileSize, height);
+                    // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane.
+                    const std::uint32_t entry = accel.entryFor(camera.frustumThrough(x0, y0, x1, y1));
+                    const bool empty = accel.nothingAt(entry);
+                    const Colour missed = options.aov == Aov::Colour ? accel.scene().image.background : Colour{};
                     for (int y = y0; y < y1; ++y) {
                         for (int x = x0; x < x1; ++x) {
                             const std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
                             Colour sum;
                             for (int s = firstSample; s < endSample; ++s) {
+                                if (empty) {  // the same sum the rays would give, without casting them
+                                    sum += missed;
+                                    ++rays;
+                                    continue;
+                                }
                                 const PixelOffset at = samplePosition(pixel, s, spp);
                                 const Ray ray = camera.rayThrough(x + at.x, y + at.y);
-                                sum += options.aov == Aov::Colour ? shader.trace(ray, 0, rays)
-                                                                  : aovValue(accel, ray, options.aov, rays);
+                                sum += options.aov == Aov::Colour ? shader.trace(ray, 0, rays, entry)
+                                                                  : aovValue(accel, ray, options.aov, rays, entry);
                             }
                             float* out = &film.sum[3 * pixel];
                             if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset

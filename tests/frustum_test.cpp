@@ -1,0 +1,123 @@
+// Tile frustums (accel/frustum.h, Bvh::entryFor): culling must never drop a box or a primitive
+// that a ray of the tile would hit, or pictures would change.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "accel/bvh.h"
+#include "geometry/sphere.h"
+#include "render/camera.h"
+
+namespace raycast {
+namespace {
+
+CameraSettings lookingDownZ() {
+    CameraSettings s;
+    s.position = {0, 0, 0};
+    s.lookAt = {0, 0, 1};
+    s.up = {0, 1, 0};
+    s.fovY = 60;
+    return s;
+}
+
+bool overlaps(const Frustum& f, const Aabb& b) {
+    const float lo[3] = {float(b.lo.x), float(b.lo.y), float(b.lo.z)};
+    const float hi[3] = {float(b.hi.x), float(b.hi.y), float(b.hi.z)};
+    return f.mayOverlap(lo, hi);
+}
+
+TEST(Frustum, CullsBoxesWhollyOutsideASideOrBehindTheEye) {
+    const Camera camera(lookingDownZ(), 100, 100);
+    const Frustum whole = camera.frustumThrough(0, 0, 100, 100);  // 60 degrees: |x|, |y| < 0.577 z
+    EXPECT_TRUE(overlaps(whole, {{-1, -1, 9}, {1, 1, 11}}));         // straight ahead
+    EXPECT_TRUE(overlaps(whole, {{-100, -100, 5}, {100, 100, 6}}));  // wider than the view
+    EXPECT_FALSE(overlaps(whole, {{7, -1, 9}, {8, 1, 11}}));         // beyond the right side
+    EXPECT_FALSE(overlaps(whole, {{-1, 7, 9}, {1, 8, 11}}));         // above
+    EXPECT_FALSE(overlaps(whole, {{-1, -1, -11}, {1, 1, -9}}));      // behind the eye
+    EXPECT_TRUE(overlaps(whole, {{-1, -1, -1}, {1, 1, 1}}));         // around the eye
+
+    // The top-left quarter of the image. The notes' right = l x u is -x for this camera, so the
+    // quarter looks towards +x, +y.
+    const Frustum quarter = camera.frustumThrough(0, 0, 50, 50);
+    EXPECT_TRUE(overlaps(quarter, {{2, 1, 9}, {3, 2, 11}}));
+    EXPECT_FALSE(overlaps(quarter, {{-3, 1, 9}, {-2, 2, 11}}));
+    EXPECT_FALSE(overlaps(quarter, {{2, -2, 9}, {3, -1, 11}}));
+}
+
+TEST(Frustum, NeverCullsABoxThatARayThroughTheRectangleEnters) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0, 1), pos(-30, 30), size(0.01, 5);
+    CameraSettings settings = lookingDownZ();
+    settings.position = {3, -2, -40};
+    const Camera camera(settings, 640, 480);
+    int entered = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const double x0 = 600 * unit(rng), y0 = 440 * unit(rng);
+        const double x1 = x0 + 40 * unit(rng) + 1e-3, y1 = y0 + 40 * unit(rng) + 1e-3;
+        const Vec3 lo{pos(rng), pos(rng), pos(rng)};
+        const Aabb box{lo, lo + Vec3{size(rng), size(rng), size(rng)}};
+        const Frustum frustum = camera.frustumThrough(x0, y0, x1, y1);
+        // Rays through the rectangle's corners and edges, where culling errors would show first.
+        for (int k = 0; k < 16; ++k) {
+            const double u = k < 8 ? (k & 1) : unit(rng), v = k < 8 ? ((k >> 1) & 1) : unit(rng);
+            const Ray ray = camera.rayThrough(x0 + u * (x1 - x0), y0 + v * (y1 - y0));
+            double tNear = 0, tFar = INFINITY;
+            if (!clipToBox(box, ray, tNear, tFar)) continue;
+            ++entered;
+            ASSERT_TRUE(overlaps(frustum, box)) << "trial " << trial;
+            break;
+        }
+    }
+    EXPECT_GT(entered, 100);  // the trials did reach boxes
+}
+
+TEST(BvhEntry, RaysOfATileFindFromTheEntryNodeWhatTheyFindFromTheRoot) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> pos(-30, 30), rad(0.3, 1.5);
+    std::vector<Sphere> spheres;
+    std::vector<Aabb> boxes;
+    for (int i = 0; i < 150; ++i) {
+        spheres.push_back({{pos(rng), pos(rng), pos(rng) + 60}, rad(rng)});
+        boxes.push_back(bounds(spheres.back()));
+    }
+    const Bvh bvh(boxes);
+    const Camera camera(lookingDownZ(), 320, 320);
+    auto nearest = [&](const Ray& ray, std::uint32_t start, int& which) {
+        double tMax = INFINITY;
+        which = -1;
+        bvh.intersect(ray, 0, tMax, [&](std::uint32_t prim, double& tFar) {
+            SurfaceHit h;
+            if (!intersect(spheres[prim], ray, 0, tFar, h)) return false;
+            tFar = h.t;
+            which = static_cast<int>(prim);
+            return true;
+        }, start);
+        return tMax;
+    };
+    int below = 0, empty = 0, hits = 0;
+    for (int y0 = 0; y0 < 320; y0 += 16) {
+        for (int x0 = 0; x0 < 320; x0 += 16) {
+            const std::uint32_t entry = bvh.entryFor(camera.frustumThrough(x0, y0, x0 + 16, y0 + 16));
+            below += entry != 0 && entry != Bvh::noNode;
+            empty += entry == Bvh::noNode;
+            for (int y = y0; y < y0 + 16; ++y) {
+                for (int x = x0; x < x0 + 16; ++x) {
+                    const Ray ray = camera.rayThrough(x + 0.5, y + 0.5);
+                    int fromRoot, fromEntry;
+                    const double tRoot = nearest(ray, 0, fromRoot);
+                    const double tEntry = nearest(ray, entry, fromEntry);
+                    ASSERT_EQ(fromRoot, fromEntry) << "pixel " << x << "," << y;
+                    ASSERT_EQ(tRoot, tEntry);
+                    hits += fromRoot >= 0;
+                }
+            }
+        }
+    }
+    // The scene exercises all three cases: tiles starting below the root, empty tiles, hits.
+    EXPECT_GT(below, 0);
+    EXPECT_GT(empty, 0);
+    EXPECT_GT(hits, 1000);
+}
+
+}  // namespace
+}  // namespace raycast
