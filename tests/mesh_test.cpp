@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "accel/scene_accel.h"
 #include "geometry/mesh.h"
 #include "geometry/triangle.h"
 #include "mesh_fixtures.h"
@@ -280,6 +281,74 @@ TEST(MeshInstance, TransformedInstanceMatchesTransformedGeometry) {
         }
     }
     EXPECT_GT(hits, 2000);
+}
+
+// The untransformed fast path (MeshInstance::identity) against the full transform: halving
+// the vertices and placing them scaled by 2 changes no rounding anywhere (powers of two scale
+// floats and doubles exactly), so every answer must be bit for bit the same.
+TEST(MeshInstance, IdentityFastPathMatchesTransformedPath) {
+    const MeshGeometry g = test::icosphere(3);
+    MeshGeometry half = g;
+    for (Float3& p : half.positions) p = {p.x / 2, p.y / 2, p.z / 2};
+    const Placed identity(g), scaled(half, scaleRotateTranslate({2, 2, 2}, {0, 0, 0}, {0, 0, 0}));
+    ASSERT_TRUE(identity.instance.identity);
+    ASSERT_FALSE(scaled.instance.identity);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3 origin = 3.0 * Vec3{u(rng), u(rng), u(rng)};
+        const Ray ray{origin, normalize(Vec3{u(rng), u(rng), u(rng)} - origin)};
+        SurfaceHit a, b;
+        const bool ha = identity.hit(ray, a), hb = scaled.hit(ray, b);
+        ASSERT_EQ(ha, hb);
+        EXPECT_EQ(identity.blocked(ray, 2.5), scaled.blocked(ray, 2.5));
+        if (!ha) continue;
+        ++hits;
+        ASSERT_EQ(a.t, b.t);
+        ASSERT_EQ(a.part, b.part);
+        ASSERT_EQ(a.u, b.u);
+        ASSERT_EQ(a.v, b.v);
+        const Vec3 p = ray.at(a.t);
+        EXPECT_EQ(normalAt(identity.instance, identity.mesh, p, a), normalAt(scaled.instance, scaled.mesh, p, b));
+        EXPECT_EQ(spawnOffset(identity.instance, identity.mesh, p, a), spawnOffset(scaled.instance, scaled.mesh, p, b));
+    }
+    EXPECT_GT(hits, 5000);
+}
+
+Scene meshScene() {
+    Scene scene;
+    scene.meshData.emplace_back("test", test::icosphere(3));
+    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, scaleRotateTranslate({1, 2, 1}, {10, 0, 0}, {0, 0, 1})));
+    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    return scene;
+}
+
+// A scene of one bounded object skips the object BVH (SceneAccel): a far sphere added to the
+// scene puts the mesh back behind the BVH, and the mesh's hits must not change.
+TEST(MeshInstance, LoneObjectSceneMatchesSceneWithBvh) {
+    Scene lone = meshScene(), two = meshScene();
+    two.spheres.push_back({{100, 0, 0}, 1});
+    two.objects.push_back({{ShapeKind::Sphere, 0}, 0});
+    const SceneAccel a(lone), b(two);
+    ASSERT_EQ(b.bvh().primitives().size(), 2u);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3 origin = 4.0 * Vec3{u(rng), u(rng), u(rng)};
+        const Ray ray{origin, normalize(2.0 * Vec3{u(rng), u(rng), u(rng)} - origin)};
+        Hit ha, hb;
+        const bool fa = a.intersect(ray, 0, 50, ha), fb = b.intersect(ray, 0, 50, hb);
+        ASSERT_EQ(fa, fb);
+        EXPECT_EQ(a.occluded(ray, 0, 3), b.occluded(ray, 0, 3));
+        if (!fa) continue;
+        ++hits;
+        ASSERT_EQ(ha.object, hb.object);
+        ASSERT_EQ(ha.surface.t, hb.surface.t);
+        ASSERT_EQ(ha.surface.part, hb.surface.part);
+    }
+    EXPECT_GT(hits, 5000);
 }
 
 TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {

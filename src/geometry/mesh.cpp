@@ -31,18 +31,39 @@ float upperFloat(double t) {
 struct ObjectRay {
     Vec3 origin, dir;        // double, in the mesh's space (dir not renormalised: t is the world t)
     float org[3], direction[3];
-};
-ObjectRay objectRay(const MeshInstance& instance, const Ray& ray) {
-    ObjectRay r{instance.objectFromWorld.point(ray.origin), instance.objectFromWorld.vector(ray.dir), {}, {}};
-    for (int a = 0; a < 3; ++a) {
-        r.org[a] = static_cast<float>(r.origin[a]);
-        r.direction[a] = static_cast<float>(r.dir[a]);
+
+    // Multiplying by an exact identity changes no finite value (x * 1 + y * 0 + z * 0 + 0 is x,
+    // up to the sign of a zero, which no test below distinguishes), so an untransformed mesh
+    // skips it: most meshes are placed as they are.
+    ObjectRay(const MeshInstance& instance, const Ray& ray) {
+        if (instance.identity) {
+            origin = ray.origin;
+            dir = ray.dir;
+        } else {
+            origin = instance.objectFromWorld.point(ray.origin);
+            dir = instance.objectFromWorld.vector(ray.dir);
+        }
+        // Converted from the caller's ray, not from the copy just stored: reading that back in
+        // wider loads than it was written with stalled store-to-load forwarding (half of this
+        // function's time).
+        const Vec3& o = instance.identity ? ray.origin : origin;
+        const Vec3& d = instance.identity ? ray.dir : dir;
+        for (int a = 0; a < 3; ++a) {
+            org[a] = static_cast<float>(o[a]);
+            direction[a] = static_cast<float>(d[a]);
+        }
     }
-    return r;
-}
+};
 
 Vec3 worldNormal(const MeshInstance& instance, const Vec3& objectNormal) {
-    return instance.objectFromWorld.transposedVector(objectNormal);
+    return instance.identity ? objectNormal : instance.objectFromWorld.transposedVector(objectNormal);
+}
+
+bool isIdentity(const Affine& a) {
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            if (a.linear[r][c] != (r == c ? 1 : 0)) return false;
+    return a.offset == Vec3{};
 }
 
 }  // namespace
@@ -101,6 +122,7 @@ MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const 
     for (const auto& row : worldFromObject.linear)
         for (double x : row) frobenius += x * x;
     instance.worldScale = std::sqrt(frobenius);
+    instance.identity = isIdentity(worldFromObject);
     for (const Float3& p : mesh.geometry.positions) instance.worldBounds.grow(worldFromObject.point(toVec3(p)));
     return instance;
 }
@@ -109,7 +131,7 @@ Aabb bounds(const MeshInstance& instance) { return instance.worldBounds; }
 
 bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
                SurfaceHit& hit) {
-    const ObjectRay r = objectRay(instance, ray);
+    const ObjectRay r(instance, ray);
     TriangleHit found;
     if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found)) return false;
     double t = found.t;
@@ -130,7 +152,7 @@ bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray
 }
 
 bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax) {
-    const ObjectRay r = objectRay(instance, ray);
+    const ObjectRay r(instance, ray);
     // Rounding tMax up may admit a hit just beyond the light: it lies on the light's own
     // position within float precision, and counting it as a shadow is harmless there.
     return mesh.bvh.occluded(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax));
@@ -156,7 +178,7 @@ Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, con
 
 double spawnOffset(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit) {
     const Corners c = corners(mesh, hit.part);
-    const Vec3 local = instance.objectFromWorld.point(p);
+    const Vec3 local = instance.identity ? p : instance.objectFromWorld.point(p);
     const double magnitude =
         std::max({maxComponent(abs(local)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
     return floatOffset * magnitude * instance.worldScale;

@@ -56,6 +56,7 @@ struct MeshInstance {
     Affine        objectFromWorld;
     double        worldScale = 1;    // Frobenius norm of worldFromObject's linear part (>= its largest stretch)
     Aabb          worldBounds;       // of the transformed vertices
+    bool          identity = false;  // worldFromObject is exactly the identity: rays and normals are used as they are
 };
 
 MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const Affine& worldFromObject);
