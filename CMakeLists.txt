@@ -53,6 +53,7 @@ add_library(raycast
   src/render/renderer.cpp
   src/render/progress.cpp
   src/image/srgb.cpp
+  src/image/rows8.cpp
   src/image/write_image.cpp
   src/image/write_png.cpp
   src/image/write_tga.cpp

@@ -201,6 +201,23 @@ TEST_F(ImageWriteTest, PpmHeaderAndRgbPixels) {
     EXPECT_EQ(slurp(path("a.ppm")), expected);
 }
 
+TEST_F(ImageWriteTest, EightBitPicturesWriteTheSameFilesAsTheirFloats) {
+    for (Encoding encoding : {Encoding::Srgb, Encoding::Linear}) {
+        const Image floats = twoByTwo();
+        Image8 codes(2, 2, encoding);
+        const std::vector<std::uint8_t> encoded = encode8Bit(floats, encoding);
+        std::copy(encoded.begin(), encoded.end(), codes.rgb.begin());
+        for (const char* name : {"a.png", "a.tga", "a.ppm"}) {
+            writeImage(floats, path(std::string("f-") + name), encoding);
+            writeImage(codes, path(std::string("c-") + name));
+            EXPECT_EQ(slurp(path(std::string("f-") + name)), slurp(path(std::string("c-") + name))) << name;
+        }
+    }
+    Image8 codes(2, 2, Encoding::Linear);
+    EXPECT_THROW(writeImage(codes, path("a.pfm")), Error);  // the floats are gone
+    EXPECT_FALSE(fs::exists(path("a.pfm")));
+}
+
 TEST_F(ImageWriteTest, PfmStoresRowsBottomUpAsLittleEndianFloats) {
     Image image(1, 2);
     image.set(0, 0, {1.0, 2.0, 3.0});    // top row
@@ -218,6 +235,23 @@ TEST_F(ImageWriteTest, PfmStoresRowsBottomUpAsLittleEndianFloats) {
                       static_cast<std::uint8_t>(bits >> (8 * b)))
                 << "float " << i << " byte " << b;
     }
+}
+
+TEST_F(ImageWriteTest, PngOfManyBandsReadsBackEveryCode) {
+    // Tall enough for the writer's parallel bands (64 rows and more each): the pieces must join
+    // into one stream whose every code reads back, from floats and from 8-bit codes alike.
+    Image8 codes(203, 611, Encoding::Linear);
+    std::mt19937 rng(9);
+    for (std::size_t i = 0; i < codes.rgb.size(); ++i) codes.rgb[i] = static_cast<std::uint8_t>(i / 600 % 7 * 37 + rng() % 3);
+    Image floats(203, 611);
+    for (std::size_t i = 0; i < codes.rgb.size(); ++i) floats.rgb[i] = codes.rgb[i] / 255.0f;
+    writeImage(codes, path("c.png"));
+    writeImage(floats, path("f.png"), Encoding::Linear);
+    EXPECT_TRUE(slurp(path("c.png")) == slurp(path("f.png")));  // not EXPECT_EQ: no dump of 100 kB
+    const Image back = readImage(path("c.png"));
+    ASSERT_EQ(back.rgb.size(), codes.rgb.size());
+    for (std::size_t i = 0; i < codes.rgb.size(); ++i)
+        ASSERT_EQ(std::lround(back.rgb[i] * 255.0f), codes.rgb[i]) << "value " << i;
 }
 
 TEST_F(ImageWriteTest, PfmRoundTripIsExactAndUnclipped) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -9,6 +10,7 @@
 
 #include "image/psnr.h"
 #include "image/read_image.h"
+#include "image/srgb.h"
 #include "image/write_image.h"
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -166,6 +168,29 @@ TEST(Render, AntialiasingAveragesSamplesAcrossTheEdge) {
     for (float v : renderWith(scene, {}).rgb) partial16 += v > 0.01f && v < 0.99f;
     EXPECT_EQ(partial1, 0);
     EXPECT_GT(partial16, 30);
+}
+
+TEST(Render, EncodedRenderGivesTheCodesOfTheFloatRender) {
+    // renderEncoded must be byte for byte what encoding render()'s floats gives, for one sample
+    // and several (the division by the count), for both encodings and for an AOV.
+    for (int spp : {1, 5}) {
+        Scene scene = smallScene("gallery.scene", 97, 61);  // tiles cut at the edges
+        scene.image.samples = spp;
+        const SceneAccel accel(scene);
+        for (Encoding encoding : {Encoding::Srgb, Encoding::Linear}) {
+            for (Aov aov : {Aov::Colour, Aov::Normal}) {
+                RenderOptions options;
+                options.aov = aov;
+                const Image8 codes = renderEncoded(accel, encoding, options);
+                EXPECT_EQ(codes.width, 97);
+                EXPECT_EQ(codes.height, 61);
+                EXPECT_EQ(codes.encoding, encoding);
+                const std::vector<std::uint8_t> expected = encode8Bit(render(accel, options), encoding);
+                ASSERT_TRUE(std::equal(codes.rgb.begin(), codes.rgb.end(), expected.begin(), expected.end()))
+                    << spp << " spp";
+            }
+        }
+    }
 }
 
 }  // namespace

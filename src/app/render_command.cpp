@@ -120,9 +120,17 @@ int RenderCommand::run() const {
     options.progress = !quiet && isatty(STDERR_FILENO);
     options.cancel = &interrupted;
     RenderStats renderStats;
+    const bool linear = encoding == "linear" || options.aov != Aov::Colour;
+    const Encoding codes = linear ? Encoding::Linear : Encoding::Srgb;
+    // 8-bit formats get the picture straight in 8-bit codes; PFM needs the floats.
+    const bool floats = formatForPath(out) == ImageFormat::Pfm;
     Image image;
+    Image8 image8;
     try {
-        image = render(accel, options, &renderStats);
+        if (floats)
+            image = render(accel, options, &renderStats);
+        else
+            image8 = renderEncoded(accel, codes, options, &renderStats);
     } catch (const Interrupted&) {
         return reportInterrupted(out);
     }
@@ -131,8 +139,10 @@ int RenderCommand::run() const {
     if (interrupted.load()) return reportInterrupted(out);
 
     const auto writeStart = Clock::now();
-    const bool linear = encoding == "linear" || options.aov != Aov::Colour;
-    writeImage(image, out, linear ? Encoding::Linear : Encoding::Srgb);
+    if (floats)
+        writeImage(image, out, codes);
+    else
+        writeImage(image8, out);
     const double writeMs = millisecondsSince(writeStart);
 
     if (stats) {

@@ -7,13 +7,14 @@
 #include <cstdio>
 
 #include "image/image.h"
+#include "image/rows8.h"
 #include "image/write_image.h"
 
 namespace raycast {
 
-void writePng(std::FILE* out, const Image& image, Encoding encoding);
-void writeTga(std::FILE* out, const Image& image, Encoding encoding);
-void writePpm(std::FILE* out, const Image& image, Encoding encoding);
+void writePng(std::FILE* out, const Rows8& rows);
+void writeTga(std::FILE* out, const Rows8& rows);
+void writePpm(std::FILE* out, const Rows8& rows);
 void writePfm(std::FILE* out, const Image& image);  // always linear floats
 
 // fwrite that throws Error carrying strerror(errno) on a short write.

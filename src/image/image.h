@@ -3,12 +3,17 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/large_buffer_allocator.h"
 #include "core/vec.h"
 
 namespace raycast {
+
+// How 8-bit codes store linear values: the sRGB transfer curve (default) or the values as they
+// are. Float outputs (PFM) are always linear.
+enum class Encoding { Srgb, Linear };
 
 struct Image {
     int width = 0;
@@ -31,6 +36,23 @@ struct Image {
         p[1] = static_cast<float>(c.y);
         p[2] = static_cast<float>(c.z);
     }
+};
+
+// A picture already encoded to 8-bit RGB codes (sRGB or linear, image/write_image.h's
+// Encoding), row 0 at the top: what PNG, TGA and PPM store. Rendering straight into one
+// (renderEncoded) touches a quarter of the memory of a float Image.
+struct Image8 {
+    int width = 0;
+    int height = 0;
+    using Buffer = std::vector<std::uint8_t, LargeBufferAllocator<std::uint8_t>>;
+    Encoding encoding = Encoding::Srgb;
+    Buffer rgb;  // width * height * 3 codes, row-major from the top-left pixel
+
+    Image8() = default;
+    Image8(int w, int h, Encoding e)  // codes unset
+        : width(w), height(h), encoding(e), rgb(static_cast<std::size_t>(w) * h * 3) {}
+
+    const std::uint8_t* row(int y) const { return &rgb[static_cast<std::size_t>(y) * width * 3]; }
 };
 
 }  // namespace raycast

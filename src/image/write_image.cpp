@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -135,32 +136,53 @@ void checkWritable(const std::string& path) {
                                 describe(errno)));
 }
 
-void writeImage(const Image& image, const std::string& path, Encoding encoding) {
-    ImageFormat format = formatForPath(path);
-    if (image.width <= 0 || image.height <= 0 ||
-        image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
-        throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path,
-                                image.width, image.height));
+namespace {
+
+// Writes through a temporary file: `encode` fills it, then it is renamed into place.
+template <class Encode>
+void writeThroughTemp(const std::string& path, int width, int height, std::size_t values, std::size_t expected,
+                      Encode&& encode) {
+    if (width <= 0 || height <= 0 || values != expected)
+        throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path, width, height));
     try {
         TempFile temp(path);
-        switch (format) {
-            case ImageFormat::Png:
-                writePng(temp.stream(), image, encoding);
-                break;
-            case ImageFormat::Tga:
-                writeTga(temp.stream(), image, encoding);
-                break;
-            case ImageFormat::Ppm:
-                writePpm(temp.stream(), image, encoding);
-                break;
-            case ImageFormat::Pfm:
-                writePfm(temp.stream(), image);
-                break;
-        }
+        encode(temp.stream());
         temp.commit(path);
     } catch (const Error& e) {
         throw Error(fmt::format("cannot write '{}': {}", path, e.message()));
     }
+}
+
+void write8Bit(std::FILE* out, ImageFormat format, const Rows8& rows) {
+    switch (format) {
+        case ImageFormat::Png: writePng(out, rows); break;
+        case ImageFormat::Tga: writeTga(out, rows); break;
+        case ImageFormat::Ppm: writePpm(out, rows); break;
+        case ImageFormat::Pfm: break;  // never 8-bit
+    }
+}
+
+std::size_t valuesOf(int width, int height) { return static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0) * 3; }
+
+}  // namespace
+
+void writeImage(const Image& image, const std::string& path, Encoding encoding) {
+    const ImageFormat format = formatForPath(path);
+    writeThroughTemp(path, image.width, image.height, image.rgb.size(), valuesOf(image.width, image.height),
+                     [&](std::FILE* out) {
+                         if (format == ImageFormat::Pfm)
+                             writePfm(out, image);
+                         else
+                             write8Bit(out, format, Rows8(image, encoding));
+                     });
+}
+
+void writeImage(const Image8& image, const std::string& path) {
+    const ImageFormat format = formatForPath(path);
+    if (format == ImageFormat::Pfm)
+        throw Error(fmt::format("cannot write '{}': PFM stores floats, and this picture holds 8-bit codes", path));
+    writeThroughTemp(path, image.width, image.height, image.rgb.size(), valuesOf(image.width, image.height),
+                     [&](std::FILE* out) { write8Bit(out, format, Rows8(image)); });
 }
 
 }  // namespace raycast

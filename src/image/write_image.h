@@ -7,10 +7,6 @@
 
 namespace raycast {
 
-// How 8-bit outputs store linear values: sRGB transfer curve (default) or the values as they are.
-// Float outputs (PFM) are always linear.
-enum class Encoding { Srgb, Linear };
-
 enum class ImageFormat { Png, Tga, Ppm, Pfm };
 
 // The format for a path's extension (.png, .tga, .ppm, .pfm, case-insensitive); throws Error
@@ -24,5 +20,8 @@ void checkWritable(const std::string& path);
 // Writes `image` to `path` through a temporary file in the same folder, renamed into place only
 // once complete, so a failed or interrupted write never leaves a half-written file.
 void writeImage(const Image& image, const std::string& path, Encoding encoding = Encoding::Srgb);
+// The same for a picture already in 8-bit codes (its own encoding): PNG, TGA or PPM; a .pfm
+// path is an Error, since the codes cannot give back the floats.
+void writeImage(const Image8& image, const std::string& path);
 
 }  // namespace raycast

@@ -22,7 +22,6 @@
 
 #include "core/error.h"
 #include "image/encoders.h"
-#include "image/srgb.h"
 
 namespace raycast {
 namespace {
@@ -71,11 +70,14 @@ struct Band {
 // Filters rows [y0, y1) with the "up" filter and deflates them; the last band finishes the
 // stream. Rows are filtered a few at a time into a small buffer and fed to deflate as they come,
 // so no band-sized copy of the pixels is ever touched (first-touch page faults are expensive here).
-void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& band) {
+void compressBand(const Rows8& rows, int y0, int y1, Band& band) {
     constexpr int rowsPerChunk = 8;
-    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-    std::vector<std::uint8_t> previous(stride, 0), current(stride), chunk((stride + 1) * rowsPerChunk);
-    if (y0 > 0) encode8Bit(image.pixel(0, y0 - 1), previous.data(), stride, encoding);
+    const std::size_t stride = static_cast<std::size_t>(rows.width()) * 3;
+    // Two scratch rows for a float picture's codes, used in turn: the row above stays valid.
+    std::vector<std::uint8_t> zeros(stride, 0), scratch[2] = {std::vector<std::uint8_t>(stride), std::vector<std::uint8_t>(stride)};
+    std::vector<std::uint8_t> chunk((stride + 1) * rowsPerChunk);
+    const std::uint8_t* previous = y0 > 0 ? rows.row(y0 - 1, scratch[1].data()) : zeros.data();
+    int slot = 0;  // the scratch row the next row may go to: never the one `previous` is in
 
     z_stream z{};
     // Raw deflate (negative window bits): the zlib header and checksum are written once for all bands.
@@ -85,15 +87,16 @@ void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& b
     band.buffer = std::make_unique_for_overwrite<std::uint8_t[]>(Band::head + capacity + Band::tail);
     z.next_out = band.buffer.get() + Band::head;
     z.avail_out = static_cast<uInt>(capacity);
-    const bool last = y1 == image.height;
+    const bool last = y1 == rows.height();
     int status = Z_OK;
     for (int y = y0; y < y1 && status == Z_OK;) {
         std::uint8_t* at = chunk.data();
         for (const int end = std::min(y1, y + rowsPerChunk); y < end; ++y) {
-            encode8Bit(image.pixel(0, y), current.data(), stride, encoding);
+            const std::uint8_t* current = rows.row(y, scratch[slot].data());
             *at++ = filterUp;
             for (std::size_t i = 0; i < stride; ++i) *at++ = static_cast<std::uint8_t>(current[i] - previous[i]);
-            std::swap(previous, current);
+            previous = current;
+            slot ^= 1;
         }
         const auto size = static_cast<uInt>(at - chunk.data());
         band.adler = adler32(band.adler, chunk.data(), size);
@@ -108,13 +111,13 @@ void compressBand(const Image& image, Encoding encoding, int y0, int y1, Band& b
 
 }  // namespace
 
-void writePng(std::FILE* out, const Image& image, Encoding encoding) {
+void writePng(std::FILE* out, const Rows8& rows) {
     static constexpr std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     writeAll(out, signature, 8);
 
     std::uint8_t ihdr[13];
-    putBigEndian(ihdr, static_cast<std::uint32_t>(image.width));
-    putBigEndian(ihdr + 4, static_cast<std::uint32_t>(image.height));
+    putBigEndian(ihdr, static_cast<std::uint32_t>(rows.width()));
+    putBigEndian(ihdr + 4, static_cast<std::uint32_t>(rows.height()));
     ihdr[8] = 8;   // bits per channel
     ihdr[9] = 2;   // colour type: RGB
     ihdr[10] = 0;  // deflate
@@ -125,7 +128,7 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
     // Tag what the bytes mean, so viewers display linear outputs correctly too: sRGB with the
     // gAMA value the PNG specification recommends beside it, or gamma 1.0.
     std::uint8_t gama[4];
-    if (encoding == Encoding::Srgb) {
+    if (rows.encoding() == Encoding::Srgb) {
         const std::uint8_t intent = 0;  // perceptual
         writeChunk(out, "sRGB", &intent, 1);
         putBigEndian(gama, 45455);
@@ -136,12 +139,13 @@ void writePng(std::FILE* out, const Image& image, Encoding encoding) {
 
     // Two bands per core balance the load; each band costs a deflate state (~300 kB to set up)
     // and restarts the compressor's dictionary, so no more than that.
-    const int bandCount = std::clamp(image.height / minRowsPerBand, 1, 2 * tbb::this_task_arena::max_concurrency());
-    const int rowsPerBand = (image.height + bandCount - 1) / bandCount;
+    const int height = rows.height();
+    const int bandCount = std::clamp(height / minRowsPerBand, 1, 2 * tbb::this_task_arena::max_concurrency());
+    const int rowsPerBand = (height + bandCount - 1) / bandCount;
     std::vector<Band> bands(static_cast<std::size_t>(bandCount));
     tbb::parallel_for(0, bandCount, [&](int b) {
-        if (b * rowsPerBand >= image.height) return;
-        compressBand(image, encoding, b * rowsPerBand, std::min(image.height, (b + 1) * rowsPerBand), bands[b]);
+        if (b * rowsPerBand >= height) return;
+        compressBand(rows, b * rowsPerBand, std::min(height, (b + 1) * rowsPerBand), bands[b]);
     });
 
     // One zlib stream over an IDAT chunk per band: the header (deflate, 32 KiB window, fastest)

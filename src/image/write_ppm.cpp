@@ -2,17 +2,17 @@
 #include <fmt/core.h>
 
 #include <string>
+#include <vector>
 
 #include "image/encoders.h"
-#include "image/srgb.h"
 
 namespace raycast {
 
-void writePpm(std::FILE* out, const Image& image, Encoding encoding) {
-    std::string header = fmt::format("P6\n{} {}\n255\n", image.width, image.height);
+void writePpm(std::FILE* out, const Rows8& rows) {
+    std::string header = fmt::format("P6\n{} {}\n255\n", rows.width(), rows.height());
     writeBytes(out, header.data(), header.size());
-    std::vector<std::uint8_t> rgb = encode8Bit(image, encoding);
-    writeBytes(out, rgb.data(), rgb.size());
+    std::vector<std::uint8_t> scratch(static_cast<std::size_t>(rows.width()) * 3);
+    for (int y = 0; y < rows.height(); ++y) writeBytes(out, rows.row(y, scratch.data()), scratch.size());
 }
 
 }  // namespace raycast

@@ -4,11 +4,10 @@
 
 #include <array>
 #include <cstddef>
-#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "image/encoders.h"
-#include "image/srgb.h"
 
 namespace raycast {
 namespace {
@@ -22,21 +21,29 @@ void putLe16(std::uint8_t* at, int value) {
 
 }  // namespace
 
-void writeTga(std::FILE* out, const Image& image, Encoding encoding) {
-    if (image.width > kMaxSide || image.height > kMaxSide)
+void writeTga(std::FILE* out, const Rows8& rows) {
+    if (rows.width() > kMaxSide || rows.height() > kMaxSide)
         throw Error(fmt::format("TGA cannot hold a {}x{} image (at most {} pixels a side)",
-                                image.width, image.height, kMaxSide));
+                                rows.width(), rows.height(), kMaxSide));
     std::array<std::uint8_t, 18> header{};
     header[2] = 2;  // uncompressed true-colour; no ID field, no colour map
-    putLe16(&header[12], image.width);
-    putLe16(&header[14], image.height);
+    putLe16(&header[12], rows.width());
+    putLe16(&header[14], rows.height());
     header[16] = 24;    // bits per pixel
     header[17] = 0x20;  // bit 5: origin at the top-left; no alpha bits
     writeBytes(out, header.data(), header.size());
 
-    std::vector<std::uint8_t> bgr = encode8Bit(image, encoding);
-    for (std::size_t i = 0; i < bgr.size(); i += 3) std::swap(bgr[i], bgr[i + 2]);
-    writeBytes(out, bgr.data(), bgr.size());
+    const std::size_t stride = static_cast<std::size_t>(rows.width()) * 3;
+    std::vector<std::uint8_t> scratch(stride), bgr(stride);
+    for (int y = 0; y < rows.height(); ++y) {
+        const std::uint8_t* rgb = rows.row(y, scratch.data());
+        for (std::size_t i = 0; i < stride; i += 3) {
+            bgr[i] = rgb[i + 2];
+            bgr[i + 1] = rgb[i + 1];
+            bgr[i + 2] = rgb[i];
+        }
+        writeBytes(out, bgr.data(), stride);
+    }
 }
 
 }  // namespace raycast

@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "image/srgb.h"
 #include "render/camera.h"
 #include "render/progress.h"
 #include "render/sampler.h"
@@ -79,8 +80,14 @@ Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats*
     return std::move(film).release();
 }
 
-void renderPass(const SceneAccel& accel, const View& view, int firstSample, int endSample, Film& film,
-                const RenderOptions& options, RenderStats* stats) {
+namespace {
+
+// The tile loop both films share: calls store(pixel, sums, n) with the sums of samples
+// [firstSample, endSample) of pixels pixel ... pixel + n - 1 of one row (a tile's width), each
+// pixel from one thread.
+template <class Store>
+void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int endSample,
+                 const RenderOptions& options, RenderStats* stats, Store&& store) {
     const int width = view.width, height = view.height, spp = view.samplesPerPixel;
     const Camera camera(view.camera, width, height);
     const Shader shader(accel);
@@ -104,9 +111,10 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
                     const bool empty = accel.nothingAt(entry);
                     const Colour missed = options.aov == Aov::Colour ? accel.scene().image.background : Colour{};
                     for (int y = y0; y < y1; ++y) {
+                        Colour sums[tileSize];
                         for (int x = x0; x < x1; ++x) {
                             const std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
-                            Colour sum;
+                            Colour& sum = sums[x - x0];
                             for (int s = firstSample; s < endSample; ++s) {
                                 if (empty) {  // the same sum the rays would give, without casting them
                                     sum += missed;
@@ -118,12 +126,8 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
                                 sum += options.aov == Aov::Colour ? shader.trace(ray, 0, rays, entry)
                                                                   : aovValue(accel, ray, options.aov, rays, entry);
                             }
-                            float* out = &film.sum[3 * pixel];
-                            if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset
-                            out[0] += static_cast<float>(sum.x);
-                            out[1] += static_cast<float>(sum.y);
-                            out[2] += static_cast<float>(sum.z);
                         }
+                        store(static_cast<std::uint64_t>(y) * width + x0, sums, x1 - x0);
                     }
                     progress.advance(1);
                 }
@@ -132,11 +136,47 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
         });
     }
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Interrupted();
-    film.samples = (firstSample == 0 ? 0 : film.samples) + endSample - firstSample;
     if (stats) {
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats->rays = rayCount.load();
     }
+}
+
+}  // namespace
+
+void renderPass(const SceneAccel& accel, const View& view, int firstSample, int endSample, Film& film,
+                const RenderOptions& options, RenderStats* stats) {
+    renderTiles(accel, view, firstSample, endSample, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+        float* out = &film.sum[3 * pixel];
+        for (int i = 0; i < n; ++i, out += 3) {
+            if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset
+            out[0] += static_cast<float>(sums[i].x);
+            out[1] += static_cast<float>(sums[i].y);
+            out[2] += static_cast<float>(sums[i].z);
+        }
+    });
+    film.samples = (firstSample == 0 ? 0 : film.samples) + endSample - firstSample;
+}
+
+Image8 renderEncoded(const SceneAccel& accel, Encoding encoding, const RenderOptions& options, RenderStats* stats) {
+    View view = sceneView(accel.scene());
+    if (options.aov != Aov::Colour) view.samplesPerPixel = 1;
+    const int spp = view.samplesPerPixel;
+    Image8 image(view.width, view.height, encoding);
+    // The float operations of Film::release() and writeImage, so that the codes are the same.
+    const float scale = 1.0f / static_cast<float>(spp);
+    renderTiles(accel, view, 0, spp, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+        float mean[3 * tileSize];
+        for (int i = 0; i < n; ++i) {
+            mean[3 * i] = static_cast<float>(sums[i].x);
+            mean[3 * i + 1] = static_cast<float>(sums[i].y);
+            mean[3 * i + 2] = static_cast<float>(sums[i].z);
+        }
+        if (spp > 1)
+            for (float& v : mean) v *= scale;
+        encode8Bit(mean, &image.rgb[3 * pixel], 3 * static_cast<std::size_t>(n), encoding);
+    });
+    return image;
 }
 
 }  // namespace raycast

@@ -43,6 +43,12 @@ struct RenderStats {
 // Renders at scene.image's width, height and samples.
 Image render(const SceneAccel& accel, const RenderOptions& options = {}, RenderStats* stats = nullptr);
 
+// The same picture straight in 8-bit codes: the bytes encode8Bit(render(...), encoding) gives,
+// for a quarter of the memory. For 8-bit outputs, whose whole-process time is dominated on
+// this VM by first touches of fresh memory (about 2 ms of CPU per MiB).
+Image8 renderEncoded(const SceneAccel& accel, Encoding encoding, const RenderOptions& options = {},
+                     RenderStats* stats = nullptr);
+
 // What one pass looks through. render() uses the scene's own camera and image; the viewer moves
 // the camera and renders small previews while it moves.
 struct View {
