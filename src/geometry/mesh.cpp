@@ -1,5 +1,7 @@
 #include "geometry/mesh.h"
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -28,31 +30,35 @@ float upperFloat(double t) {
     return static_cast<double>(f) < t ? std::nextafter(f, INFINITY) : f;
 }
 
-struct ObjectRay {
-    Vec3 origin, dir;        // double, in the mesh's space (dir not renormalised: t is the world t)
-    float org[3], direction[3];
+// A double converted to float from memory by one 8-byte load. Written out because GCC would
+// otherwise gather the three components of a point with one wide load: a ray the caller has
+// just stored with narrower writes (a camera ray: 16 + 8 bytes) then waits for the stores to
+// retire instead of being forwarded from them, 10 to 15 ns per ray.
+float floatAt(const double& x) { return _mm_cvtss_f32(_mm_cvtsd_ss(_mm_setzero_ps(), _mm_load_sd(&x))); }
 
-    // Multiplying by an exact identity changes no finite value (x * 1 + y * 0 + z * 0 + 0 is x,
-    // up to the sign of a zero, which no test below distinguishes), so an untransformed mesh
-    // skips it: most meshes are placed as they are.
-    ObjectRay(const MeshInstance& instance, const Ray& ray) {
-        if (instance.identity) {
-            origin = ray.origin;
-            dir = ray.dir;
-        } else {
-            origin = instance.objectFromWorld.point(ray.origin);
-            dir = instance.objectFromWorld.vector(ray.dir);
-        }
-        // Converted from the caller's ray, not from the copy just stored: reading that back in
-        // wider loads than it was written with stalled store-to-load forwarding (half of this
-        // function's time).
-        const Vec3& o = instance.identity ? ray.origin : origin;
-        const Vec3& d = instance.identity ? ray.dir : dir;
+// The ray in the mesh's coordinates. Multiplying by an exact identity changes no finite value
+// (x * 1 + y * 0 + z * 0 + 0 is x, up to the sign of a zero, which no test below tells apart),
+// so an untransformed mesh uses the caller's ray as it is: most meshes are placed that way.
+class ObjectRay {
+public:
+    ObjectRay(const MeshInstance& instance, const Ray& ray)
+        : local_(instance.identity ? Ray{} : Ray{instance.objectFromWorld.point(ray.origin), instance.objectFromWorld.vector(ray.dir)}),
+          ray_(instance.identity ? ray : local_) {
         for (int a = 0; a < 3; ++a) {
-            org[a] = static_cast<float>(o[a]);
-            direction[a] = static_cast<float>(d[a]);
+            org[a] = floatAt((&ray_.origin.x)[a]);
+            direction[a] = floatAt((&ray_.dir.x)[a]);
         }
     }
+    ObjectRay(const ObjectRay&) = delete;  // ray_ may refer to local_
+
+    const Vec3& origin() const { return ray_.origin; }  // double (dir not renormalised: t is the world t)
+    const Vec3& dir() const { return ray_.dir; }
+
+    float org[3], direction[3];
+
+private:
+    Ray local_;
+    const Ray& ray_;
 };
 
 Vec3 worldNormal(const MeshInstance& instance, const Vec3& objectNormal) {
@@ -138,9 +144,9 @@ bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray
     // Refine t on the plane of the float triangle, in double: t = ((v0 - o) . n) / (d . n).
     const Corners c = corners(mesh, found.triangle);
     const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
-    const double dn = dot(r.dir, n);
+    const double dn = dot(r.dir(), n);
     if (dn != 0) {
-        const double refined = dot(c.v0 - r.origin, n) / dn;
+        const double refined = dot(c.v0 - r.origin(), n) / dn;
         if (refined > tMin && refined < tMax) t = refined;
     }
     if (!(t > tMin && t < tMax)) return false;
