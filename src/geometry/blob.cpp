@@ -244,28 +244,29 @@ double field(const Blob& blob, const Vec3& p) {
     return f;
 }
 
-// grad f = sum_i a_i exp(-q_i) (-2 k_i * (p - x_i)), k_i the falloff per axis.
-Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit&) {
+// grad f = sum_i a_i exp(-q_i) (-2 k_i * (p - x_i)), k_i the falloff per axis; the colour is
+// the terms' colours weighted by a_i exp(-q_i) over the positive terms.
+BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
     Vec3 g;
-    forEachTermAt(blob, p, [&](std::uint32_t i, double q) {
-        g -= (2 * blob.strength[i] * expNonPositive(-q)) * (blob.shape[i].falloff * (p - blob.shape[i].centre));
-    });
-    const double len = length(g);
-    return len > 0 ? -g / len : Vec3{};
-}
-
-Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material) {
-    if (!blob.byElement) return material;
     Colour sum;
     double weight = 0;
     forEachTermAt(blob, p, [&](std::uint32_t i, double q) {
-        if (blob.strength[i] <= 0) return;
         const double w = blob.strength[i] * expNonPositive(-q);
+        g -= (2 * w) * (blob.shape[i].falloff * (p - blob.shape[i].centre));
+        if (!blob.byElement || w <= 0) return;
         const Colour& c = blob.colour[i];
         sum += w * (c.x < 0 ? material : c);
         weight += w;
     });
-    return weight > 0 ? sum / weight : material;
+    const double len = length(g);
+    return {len > 0 ? -g / len : Vec3{}, weight > 0 ? sum / weight : material};
+}
+
+Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit&) { return shadingAt(blob, p, {}).normal; }
+
+Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material) {
+    if (!blob.byElement) return material;
+    return shadingAt(blob, p, material).diffuse;
 }
 
 }  // namespace raycast

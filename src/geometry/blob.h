@@ -72,6 +72,14 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
 // The outward normal -grad f / |grad f| (f grows inwards).
 Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit& hit);
 
+// normalAt and diffuseAt (below) from one pass over the terms at p: the shading needs both,
+// and finding the terms costs more than evaluating them.
+struct BlobShading {
+    Vec3   normal;
+    Colour diffuse;
+};
+BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material);
+
 // f(p), cut-off terms included as the intersection sees them.
 double field(const Blob& blob, const Vec3& p);
 // Diffuse colour at p for Colour = ByElement: the terms' colours weighted by a_i exp(-q_i(p))

@@ -21,7 +21,14 @@ SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
     SurfacePoint sp;
     const ShapeRef shape = scene.objects[hit.object].shape;
     sp.p = ray.at(hit.surface.t);
-    sp.geometricNormal = shapeNormal(scene, shape, sp.p, hit.surface);
+    sp.diffuse = scene.materials[scene.objects[hit.object].material].diffuse;
+    if (shape.kind == ShapeKind::Blob) {
+        const BlobShading shading = shadingAt(scene.blobs[shape.index], sp.p, sp.diffuse);
+        sp.geometricNormal = shading.normal;
+        sp.diffuse = shading.diffuse;
+    } else {
+        sp.geometricNormal = shapeNormal(scene, shape, sp.p, hit.surface);
+    }
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
     sp.normal = sp.spawnNormal;
     sp.offset = relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir));
@@ -53,7 +60,6 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     const SurfacePoint sp = surfacePoint(scene_, ray, hit);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
-    const Colour diffuse = shapeDiffuse(scene_, scene_.objects[hit.object].shape, sp.p, m.diffuse);
 
     Colour colour = m.ambient;
     for (const Light& light : scene_.lights) {
@@ -71,7 +77,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
         if (nDotL <= 0) continue;  // the light is behind the surface: the surface itself shadows it
         ++rays;
         if (accel_.occluded({origin, L}, 0.0, distance)) continue;
-        colour += diffuse * light.intensity * nDotL;
+        colour += sp.diffuse * light.intensity * nDotL;
         if (m.specular != Colour{}) {
             const Vec3 R = 2.0 * nDotL * sp.normal - L;
             const double rDotV = dot(R, V);

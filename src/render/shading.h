@@ -18,6 +18,8 @@ struct SurfacePoint {
     Vec3 geometricNormal;    // unit normal as the surface defines it (for --aov normal)
     Vec3 spawnNormal;        // unit geometric normal turned to face the incoming ray (`normal` may be smoothed)
     double offset;           // how far to move spawned rays off the surface along `spawnNormal`
+    Colour diffuse;          // the material's diffuse colour, or the surface's own at p (a blob
+                             // with Colour = ByElement)
 };
 
 SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit);

@@ -50,13 +50,6 @@ inline Vec3 shapeNormal(const Scene& scene, ShapeRef s, const Vec3& p, const Sur
     return {0, 0, 1};
 }
 
-// The diffuse colour at a hit: the material's, unless the surface colours itself per point
-// (a blob with Colour = ByElement).
-inline Colour shapeDiffuse(const Scene& scene, ShapeRef s, const Vec3& p, const Colour& material) {
-    if (s.kind == ShapeKind::Blob) return diffuseAt(scene.blobs[s.index], p, material);
-    return material;
-}
-
 // Whether the shape blocks the ray within tMin < t < tMax (shadow rays): meshes stop at the
 // first triangle found instead of searching for the nearest.
 inline bool occludedShape(const Scene& scene, ShapeRef s, const Ray& ray, double tMin, double tMax) {
