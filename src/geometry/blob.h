@@ -23,9 +23,11 @@ namespace raycast {
 inline constexpr double blobCutoff = 1e-3;  // a term counts where |a| exp(-q) >= blobCutoff * T
 
 // Pieces of a ray narrower than this fraction of the blob's box diagonal are not subdivided
-// further (geometry/root_isolation.h); roots are refined to the second fraction.
+// further (geometry/root_isolation.h); roots are refined to the second fraction, still 6,400
+// times finer than spawnOffset below. At 1e-12, refinement took 6.2 evaluations of f per ray
+// on the 10,000-atom cluster, at 1e-9 2.1, for the same picture within one 8-bit code.
 inline constexpr double blobMinWidth  = 1e-7;
-inline constexpr double blobTolerance = 1e-12;
+inline constexpr double blobTolerance = 1e-9;
 
 // One Gaussian as the scene describes it.
 struct BlobTerm {
