@@ -10,9 +10,12 @@
 namespace raycast {
 namespace {
 
-// Ize 2013: widening the slab test's exit distances by 1 + 2 gamma(3) (gamma(n) = n eps / (1 - n eps),
-// eps = 2^-24) covers the rounding of (bound - origin) * (1 / dir).
-constexpr float robustScale = 1.0f + 2.0f * (3.0f * 0x1.0p-24f / (1.0f - 3.0f * 0x1.0p-24f));
+// Ize 2013 widens the slab test's exit distances by 1 + 2 gamma(3) (gamma(n) = n eps / (1 - n eps),
+// eps = 2^-24) to cover the rounding of (bound - origin) * (1 / dir). Here the widening is folded
+// into the reciprocal used for the exit planes, which rounds once more: 1 + 2 gamma(4) covers the
+// four roundings of an exit distance against the three of an entry distance
+// ((1 + eps)^3 / (1 - eps)^4 < 1 + 2 gamma(4)), and the per-node multiply leaves the critical path.
+constexpr float robustScale = 1.0f + 2.0f * (4.0f * 0x1.0p-24f / (1.0f - 4.0f * 0x1.0p-24f));
 
 // Nodes along one path push at most 7 children each; the builder bounds the depth well below
 // stackSize / 7 (maxSahDepth plus a median-split tail).
@@ -25,13 +28,14 @@ constexpr int stackSize = 512;
 // first operand, so the NaN drops out (maxps and minps return the second operand) and the
 // slab does not cull: a ray along a face or an edge of a box still enters it.
 struct NodeRay {
-    __m256 origin[3], invDir[3];
+    __m256 origin[3], invDir[3], invDirFar[3];  // invDirFar: invDir widened by robustScale
     int nearRow[3], farRow[3];
 
     explicit NodeRay(const float org[3], const float dir[3]) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = _mm256_set1_ps(org[a]);
             invDir[a] = _mm256_set1_ps(1.0f / dir[a]);
+            invDirFar[a] = _mm256_set1_ps(1.0f / dir[a] * robustScale);
             const bool negative = std::signbit(dir[a]);  // -0 too, whose reciprocal is -inf
             nearRow[a] = 2 * a + negative;
             farRow[a] = 2 * a + !negative;
@@ -43,11 +47,10 @@ struct NodeRay {
         __m256 n[3], f[3];
         for (int a = 0; a < 3; ++a) {
             n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
-            f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDir[a]);
+            f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
         }
         tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin)));
-        const __m256 boxFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(INFINITY))));
-        const __m256 tFar = _mm256_min_ps(_mm256_mul_ps(boxFar, _mm256_set1_ps(robustScale)), tMax);
+        const __m256 tFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], tMax)));
         hit = _mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ);
         return _mm256_movemask_ps(hit);
     }
