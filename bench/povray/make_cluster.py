@@ -14,6 +14,11 @@ radius r_s (the same support, so both renderers sum the same number of terms) an
 with threshold (1 - (1.7 / r_s)^2)^2, so that an atom alone is the same sphere there too.
 
 usage: bench/povray/make_cluster.py [N ...]      (default 10000)
+       bench/povray/make_cluster.py --pov-radius R --pov-out FILE [N]
+The second form writes only a POV-Ray twin, its components of radius R (> 1.7) instead of r_s,
+the threshold again chosen so that an atom alone is its van der Waals sphere: a smaller radius
+sums fewer components per point, so POV-Ray renders it faster (docs/implicit-surfaces.md uses
+R = 1.9 and 2.4 beside the default).
 """
 import math
 import os
@@ -55,9 +60,35 @@ def camera(n):
     return (0.3 * d, 0.4 * d, -d * math.sqrt(1 - 0.25))
 
 
+def write_pov(path, name, n, atoms, radius):
+    eye = camera(n)
+    pov_threshold = (1 - (RADIUS / radius) ** 2) ** 2
+    # POV-Ray is left-handed: z is negated to see the same picture. Its `angle` is the
+    # horizontal field of view: 2 atan(tan(40 / 2) * 16 / 9).
+    angle = math.degrees(2 * math.atan(math.tan(math.radians(20)) * 16 / 9))
+    with open(path, "w") as f:
+        f.write(f"// Twin of scenes/{name}.scene (written by make_cluster.py): {n} carbon atoms as a blob.\n"
+                "#version 3.7;\n"
+                "global_settings { assumed_gamma 1.0 }\n"
+                "background { rgb <0.05, 0.07, 0.15> }\n"
+                f"camera {{ location <{eye[0]:.9g}, {eye[1]:.9g}, {-eye[2]:.9g}> look_at <0, 0, 0> "
+                f"right x * image_width / image_height angle {angle:.9g} }}\n"
+                "light_source { <1000000, 1000000, 1000000> rgb 1 parallel point_at <0, 0, 0> }\n"
+                f"blob {{\n  threshold {pov_threshold:.9g}\n")
+        for p in atoms:
+            f.write(f"  sphere {{ <{p[0]:.6f}, {p[1]:.6f}, {-p[2]:.6f}>, {radius:.9g}, 1 }}\n")
+        f.write("  pigment { rgb <0.216, 0.216, 0.216> }\n  finish { ambient 0 diffuse 1 }\n}\n")
+
+
 def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    for n in [int(a) for a in sys.argv[1:]] or [10000]:
+    args = sys.argv[1:]
+    if args[:1] == ["--pov-radius"]:
+        radius, out, rest = float(args[1]), args[3], args[4:]
+        n = int(rest[0]) if rest else 10000
+        write_pov(out, f"cluster-{n}", n, cluster(n), radius)
+        return
+    for n in [int(a) for a in args] or [10000]:
         atoms = cluster(n)
         name = f"cluster-{n}"
         with open(os.path.join(root, "scenes", "molecules", name + ".xyz"), "w") as f:
@@ -74,23 +105,7 @@ def main():
                     f"Blob {{ File = \"molecules/{name}.xyz\"; Threshold = {THRESHOLD}; Colour = ByElement; }}\n")
         sigma = RADIUS / math.sqrt(2 * math.log(1 / THRESHOLD))
         support = sigma * math.sqrt(2 * math.log(1 / (CUTOFF * THRESHOLD)))
-        pov_threshold = (1 - (RADIUS / support) ** 2) ** 2
-        # POV-Ray is left-handed: z is negated to see the same picture. Its `angle` is the
-        # horizontal field of view: 2 atan(tan(40 / 2) * 16 / 9).
-        angle = math.degrees(2 * math.atan(math.tan(math.radians(20)) * 16 / 9))
-        with open(os.path.join(root, "bench", "povray", name + ".pov"), "w") as f:
-            f.write(f"// Twin of scenes/{name}.scene (written by make_cluster.py): {n} carbon atoms as a blob.\n"
-                    "#version 3.7;\n"
-                    "global_settings { assumed_gamma 1.0 }\n"
-                    "background { rgb <0.05, 0.07, 0.15> }\n"
-                    f"camera {{ location <{eye[0]:.9g}, {eye[1]:.9g}, {-eye[2]:.9g}> look_at <0, 0, 0> "
-                    f"right x * image_width / image_height angle {angle:.9g} }}\n"
-                    "light_source { <1000000, 1000000, 1000000> rgb 1 parallel point_at <0, 0, 0> }\n"
-                    f"blob {{\n  threshold {pov_threshold:.9g}\n")
-            for p in atoms:
-                f.write(f"  sphere {{ <{p[0]:.6f}, {p[1]:.6f}, {-p[2]:.6f}>, {support:.9g}, 1 }}\n")
-            f.write("  pigment { rgb <0.216, 0.216, 0.216> }\n  finish { ambient 0 diffuse 1 }\n}\n")
-
+        write_pov(os.path.join(root, "bench", "povray", name + ".pov"), name, n, atoms, support)
 
 if __name__ == "__main__":
     main()
