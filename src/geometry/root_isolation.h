@@ -47,19 +47,33 @@ inline double clearance(double f0, double slope) {
 }  // namespace detail
 
 // Safeguarded Newton on a bracket [a, b] with signChange(fa, fb), from the secant's root: a Newton step where it stays
-// inside the bracket and shrinks the step, bisection otherwise, until the bracket or the step
-// is below `tolerance` or the doubles run out between its ends.
+// inside the bracket and shrinks the step, a false-position step (Illinois) otherwise, until the
+// bracket or the step is below `tolerance` or the doubles run out between its ends. Every step
+// stays inside the bracket, which keeps the sign change, so the root is never lost.
 template <class Fn>
 double refineRoot(const Fn& fn, double a, double b, double fa, double fb, double tolerance) {
     const bool aInside = fa >= 0;
     // Start at the secant's root (regula falsi), far better than the midpoint for a smooth f.
     const double secant = a - fa * (b - a) / (fb - fa);
     double x = secant > a && secant < b ? secant : 0.5 * (a + b), previousStep = b - a;
+    int replaced = 0;  // the end the last sample replaced: -1 for a, +1 for b, 0 for none yet
     for (int iteration = 0; iteration < 100; ++iteration) {
         const PointSample s = fn.at(x);
         if (s.f == 0) return x;
-        if ((s.f >= 0) == aInside) a = x;
-        else b = x;
+        // The Illinois modification of regula falsi (Dowell and Jarratt 1971): an end kept
+        // twice in a row has its value halved, so the false position moves off it instead of
+        // creeping towards the root from one side.
+        if ((s.f >= 0) == aInside) {
+            a = x;
+            fa = s.f;
+            if (replaced == -1) fb *= 0.5;
+            replaced = -1;
+        } else {
+            b = x;
+            fb = s.f;
+            if (replaced == 1) fa *= 0.5;
+            replaced = 1;
+        }
         const double newton = x - s.f / s.df;
         const double step = std::fabs(newton - x);
         double next;
@@ -68,7 +82,8 @@ double refineRoot(const Fn& fn, double a, double b, double fa, double fb, double
             previousStep = step;
             if (step <= tolerance) return next;
         } else {
-            next = 0.5 * (a + b);
+            const double falsePosition = a - fa * (b - a) / (fb - fa);
+            next = falsePosition > a && falsePosition < b ? falsePosition : 0.5 * (a + b);
             previousStep = b - a;
         }
         if (b - a <= tolerance || next <= a || next >= b) return 0.5 * (a + b);
