@@ -24,6 +24,7 @@ constexpr int binCount = 32;
 constexpr int maxSahDepth = 40;                   // wide levels; deeper nodes split at the median so the traversal stack suffices
 constexpr std::size_t parallelGrain = 8192;       // subtrees larger than this become separate tasks
 constexpr std::size_t parallelBinning = 1 << 17;  // binning passes larger than this use several threads
+constexpr std::size_t twoBinSets = 128;            // serial binning passes this large use two bin sets (see bin)
 
 // Box with the w lanes ignored. lo is kept negated, so that growing is two max operations.
 struct Box {
@@ -204,16 +205,30 @@ private:
     }
 
     Bins bin(const Range& range, const BinMap& map) const {
-        auto binSome = [&](std::size_t begin, std::size_t end, Bins& bins) {
+        auto binOne = [&](const PrimRef& p, Bins& bins) {
             alignas(16) std::int32_t b[4];
-            for (std::size_t k = begin; k < end; ++k) {
-                const PrimRef& p = prims_[k];
-                _mm_store_si128(reinterpret_cast<__m128i*>(b), map.bins(p.centroid2()));
-                for (int a = 0; a < 3; ++a) {
-                    bins.box[a][b[a]].grow(p.negLo, p.hi);
-                    ++bins.count[a][b[a]];
-                }
+            _mm_store_si128(reinterpret_cast<__m128i*>(b), map.bins(p.centroid2()));
+            for (int a = 0; a < 3; ++a) {
+                bins.box[a][b[a]].grow(p.negLo, p.hi);
+                ++bins.count[a][b[a]];
             }
+        };
+        // Neighbouring references mostly fall in the same bin (the partitions sort them in
+        // space), and each update then waits for the previous one's store: two bin sets, for
+        // even and odd references, make two independent chains.
+        auto binSome = [&](std::size_t begin, std::size_t end, Bins& bins) {
+            if (end - begin < twoBinSets) {
+                for (std::size_t k = begin; k < end; ++k) binOne(prims_[k], bins);
+                return;
+            }
+            Bins odd;
+            std::size_t k = begin;
+            for (; k + 1 < end; k += 2) {
+                binOne(prims_[k], bins);
+                binOne(prims_[k + 1], odd);
+            }
+            if (k < end) binOne(prims_[k], bins);
+            bins.merge(odd);
         };
         if (range.count() <= parallelBinning) {
             Bins bins;
