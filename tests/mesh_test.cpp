@@ -361,8 +361,8 @@ TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
         ASSERT_TRUE(placed.hit({{0, 0, 0}, d}, h));
         // The vertex normals of a sphere are its positions, so the interpolated normal is close
         // to the radial direction, much closer than the facet normal.
-        const Vec3 smooth = shadingNormalAt(placed.instance, placed.mesh, h);
         const Vec3 flat = normalAt(placed.instance, placed.mesh, {}, h);
+        const Vec3 smooth = shadingNormalAt(placed.instance, placed.mesh, h, flat);
         EXPECT_NEAR(length(smooth), 1, 1e-12);
         EXPECT_LE(length(smooth - d), length(flat - d) + 1e-9);
         EXPECT_LT(length(smooth - d), 0.05);
@@ -371,7 +371,8 @@ TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
     const Placed flatMesh(test::icosphere(2));
     SurfaceHit h;
     ASSERT_TRUE(flatMesh.hit({{0, 0, 0}, {0.6, 0.8, 0}}, h));
-    EXPECT_EQ(shadingNormalAt(flatMesh.instance, flatMesh.mesh, h), normalAt(flatMesh.instance, flatMesh.mesh, {}, h));
+    const Vec3 flat = normalAt(flatMesh.instance, flatMesh.mesh, {}, h);
+    EXPECT_EQ(shadingNormalAt(flatMesh.instance, flatMesh.mesh, h, flat), flat);
 }
 
 TEST(MeshShading, SpawnedRaysLeaveWithoutRehitAtAnyScale) {

@@ -169,16 +169,16 @@ Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3
     return normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
 }
 
-Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit) {
+Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
     const MeshGeometry& g = mesh.geometry;
-    if (g.normals.empty()) return normalAt(instance, mesh, {}, hit);
+    if (g.normals.empty()) return flat;
     const std::uint32_t* idx = &g.indices[3 * std::size_t{hit.part}];
     const Vec3 n = (1 - hit.u - hit.v) * toVec3(g.normals[idx[0]]) + hit.u * toVec3(g.normals[idx[1]]) +
                    hit.v * toVec3(g.normals[idx[2]]);
     const Vec3 world = worldNormal(instance, n);
     const double len = length(world);
     // Opposite normals at the corners can cancel: fall back to the flat normal there.
-    if (!(len > 0) || !std::isfinite(len)) return normalAt(instance, mesh, {}, hit);
+    if (!(len > 0) || !std::isfinite(len)) return flat;
     return world / len;
 }
 

@@ -72,8 +72,9 @@ bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray&
 // The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed.
 Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit);
 // The file's vertex normals interpolated with the barycentrics (smooth shading), or the
-// triangle's normal when the file has none; unit length, world space, not turned to the ray.
-Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit);
+// triangle's normal `flat` (normalAt's, which the caller has already) when the file has none;
+// unit length, world space, not turned to the ray.
+Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat);
 // How far a ray spawned at the hit must start off the triangle's plane, in world units, so that
 // the float test cannot find the triangle again: a few float ulps of the coordinates it works
 // with (the hit point's and the vertices', in the mesh's space), stretched by the transform.

@@ -37,7 +37,7 @@ SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
         // rays still leave along the triangle's own normal, by the float test's margin.
         const MeshInstance& instance = scene.meshes[shape.index];
         const TriangleMesh& mesh = scene.meshData[instance.mesh];
-        const Vec3 n = shadingNormalAt(instance, mesh, hit.surface);
+        const Vec3 n = shadingNormalAt(instance, mesh, hit.surface, sp.geometricNormal);
         sp.normal = dot(n, sp.spawnNormal) < 0 ? -n : n;
         sp.offset = std::max(sp.offset, spawnOffset(instance, mesh, sp.p, hit.surface));
     } else if (shape.kind == ShapeKind::Blob) {
