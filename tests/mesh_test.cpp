@@ -351,6 +351,29 @@ TEST(MeshInstance, LoneObjectSceneMatchesSceneWithBvh) {
     EXPECT_GT(hits, 5000);
 }
 
+// Hits name the BVH leaf lane that holds their triangle's vertices (SurfaceHit::leaf), which
+// the normal and the spawn offset read instead of the index array: the same floats.
+TEST(MeshShading, LeafVerticesMatchTheIndexedOnes) {
+    const Placed placed(test::icosphere(3), scaleRotateTranslate({2, 1, 3}, {10, 20, 30}, {1, 2, 3}));
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const Vec3 origin = Vec3{1, 2, 3} + 8.0 * Vec3{u(rng), u(rng), u(rng)};
+        const Ray ray{origin, normalize(Vec3{1, 2, 3} + Vec3{u(rng), u(rng), u(rng)} - origin)};
+        SurfaceHit h;
+        if (!placed.hit(ray, h)) continue;
+        ++hits;
+        ASSERT_GT(h.leaf, 0u);
+        SurfaceHit indexed = h;
+        indexed.leaf = 0;
+        const Vec3 p = ray.at(h.t);
+        EXPECT_EQ(normalAt(placed.instance, placed.mesh, p, h), normalAt(placed.instance, placed.mesh, p, indexed));
+        EXPECT_EQ(spawnOffset(placed.instance, placed.mesh, p, h), spawnOffset(placed.instance, placed.mesh, p, indexed));
+    }
+    EXPECT_GT(hits, 1000);
+}
+
 TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
     const Placed placed(test::icosphere(2, true), scaleRotateTranslate({2, 2, 2}, {0, 0, 0}, {0, 0, 0}));
     std::mt19937 rng(2);

@@ -37,6 +37,7 @@ struct TriangleHit {
     float t;
     float u, v;               // barycentric weights of the triangle's vertices 1 and 2
     std::uint32_t triangle;   // index into the mesh's triangles
+    std::uint32_t slot;       // pack index * TrianglePack::lanes + lane: where the leaf holds its vertices
 };
 
 class TriangleBvh {

@@ -147,7 +147,8 @@ bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMi
         ref = stack[--top].ref;
     }
     if (best.lane < 0) return false;
-    hit = {best.t, best.u, best.v, packs_[bestPack].id[best.lane]};
+    hit = {best.t, best.u, best.v, packs_[bestPack].id[best.lane],
+           bestPack * TrianglePack::lanes + static_cast<std::uint32_t>(best.lane)};
     return true;
 }
 

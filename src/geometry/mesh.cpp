@@ -18,11 +18,22 @@ Vec3 toVec3(const Float3& p) { return {p.x, p.y, p.z}; }
 struct Corners {
     Vec3 v0, v1, v2;
 };
-Corners corners(const TriangleMesh& mesh, std::uint32_t triangle) {
+// The vertices from the BVH leaf that held the hit (the same floats as the position array, and
+// in cache since the traversal has just read them), or through the index array when the hit
+// does not say (SurfaceHit::leaf 0). On the 4.5M-triangle mesh the index and position look-ups
+// were two dependent cache misses per hit.
+Corners corners(const TriangleMesh& mesh, std::uint32_t triangle, std::uint32_t slot) {
+    if (slot > 0) {
+        const TrianglePack& p = mesh.bvh.pack((slot - 1) / TrianglePack::lanes);
+        const std::uint32_t lane = (slot - 1) % TrianglePack::lanes;
+        auto vertex = [&](int k) { return Vec3{p.v[k][0][lane], p.v[k][1][lane], p.v[k][2][lane]}; };
+        return {vertex(0), vertex(1), vertex(2)};
+    }
     const std::uint32_t* idx = &mesh.geometry.indices[3 * std::size_t{triangle}];
     return {toVec3(mesh.geometry.positions[idx[0]]), toVec3(mesh.geometry.positions[idx[1]]),
             toVec3(mesh.geometry.positions[idx[2]])};
 }
+Corners corners(const TriangleMesh& mesh, const SurfaceHit& hit) { return corners(mesh, hit.part, hit.leaf); }
 
 // float(t) rounded up, so that a float test bounded by it never misses a hit below t.
 float upperFloat(double t) {
@@ -142,7 +153,7 @@ bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray
     if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found)) return false;
     double t = found.t;
     // Refine t on the plane of the float triangle, in double: t = ((v0 - o) . n) / (d . n).
-    const Corners c = corners(mesh, found.triangle);
+    const Corners c = corners(mesh, found.triangle, found.slot + 1);
     const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
     const double dn = dot(r.dir(), n);
     if (dn != 0) {
@@ -152,6 +163,7 @@ bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray
     if (!(t > tMin && t < tMax)) return false;
     hit.t = t;
     hit.part = found.triangle;
+    hit.leaf = found.slot + 1;
     hit.u = found.u;
     hit.v = found.v;
     return true;
@@ -165,7 +177,7 @@ bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray&
 }
 
 Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3&, const SurfaceHit& hit) {
-    const Corners c = corners(mesh, hit.part);
+    const Corners c = corners(mesh, hit);
     return normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
 }
 
@@ -183,7 +195,7 @@ Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, con
 }
 
 double spawnOffset(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit) {
-    const Corners c = corners(mesh, hit.part);
+    const Corners c = corners(mesh, hit);
     const Vec3 local = instance.identity ? p : instance.objectFromWorld.point(p);
     const double magnitude =
         std::max({maxComponent(abs(local)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});

@@ -31,6 +31,7 @@ struct ShapeRef {
 struct SurfaceHit {
     double t = std::numeric_limits<double>::infinity();
     std::uint32_t part = 0;
+    std::uint32_t leaf = 0;  // meshes: 1 + the triangle's place in its BVH leaf (0: not known), see mesh.cpp
     double u = 0, v = 0;
 };
 
