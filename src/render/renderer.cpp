@@ -173,7 +173,7 @@ Image8 renderEncoded(const SceneAccel& accel, Encoding encoding, const RenderOpt
             mean[3 * i + 2] = static_cast<float>(sums[i].z);
         }
         if (spp > 1)
-            for (float& v : mean) v *= scale;
+            for (int i = 0; i < 3 * n; ++i) mean[i] *= scale;
         encode8Bit(mean, &image.rgb[3 * pixel], 3 * static_cast<std::size_t>(n), encoding);
     });
     return image;
