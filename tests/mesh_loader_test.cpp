@@ -134,6 +134,11 @@ TEST(MeshLoader, ReadsNormalsAndSkipsWhatItDoesNotUse) {
     EXPECT_EQ(obj.positions.size(), 6u);
     ASSERT_EQ(obj.normals.size(), 6u);
     EXPECT_EQ(obj.normals[5].z, -1.0f);
+    // tinyobjloader's own `vw` (skinning weights) is ignored, even with a joint id no int holds
+    // (tinyobjloader alone converts it with undefined behaviour; found by fuzz_obj).
+    const MeshGeometry weighted = loadMeshFile(dir.write("w.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\n  vw 0 99999999999999999999999999999999999990 -1\rvw\t1 5e15 0.5\nf 1 2 3\n"));
+    EXPECT_EQ(weighted.triangleCount(), 1u);
     const MeshGeometry off = loadMeshFile(dir.write("n.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2 255 0 0\n"));
     ASSERT_EQ(off.normals.size(), 3u);
     EXPECT_EQ(off.indices, (std::vector<std::uint32_t>{0, 1, 2}));
