@@ -5,7 +5,6 @@
 
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -138,11 +137,11 @@ void checkWritable(const std::string& path) {
 
 namespace {
 
-// Writes through a temporary file: `encode` fills it, then it is renamed into place.
+// Writes a width x height picture of `values` channel values through a temporary file:
+// `encode` fills it, then it is renamed into place.
 template <class Encode>
-void writeThroughTemp(const std::string& path, int width, int height, std::size_t values, std::size_t expected,
-                      Encode&& encode) {
-    if (width <= 0 || height <= 0 || values != expected)
+void writeThroughTemp(const std::string& path, int width, int height, std::size_t values, Encode&& encode) {
+    if (width <= 0 || height <= 0 || values != static_cast<std::size_t>(width) * height * 3)
         throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path, width, height));
     try {
         TempFile temp(path);
@@ -162,13 +161,11 @@ void write8Bit(std::FILE* out, ImageFormat format, const Rows8& rows) {
     }
 }
 
-std::size_t valuesOf(int width, int height) { return static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0) * 3; }
-
 }  // namespace
 
 void writeImage(const Image& image, const std::string& path, Encoding encoding) {
     const ImageFormat format = formatForPath(path);
-    writeThroughTemp(path, image.width, image.height, image.rgb.size(), valuesOf(image.width, image.height),
+    writeThroughTemp(path, image.width, image.height, image.rgb.size(),
                      [&](std::FILE* out) {
                          if (format == ImageFormat::Pfm)
                              writePfm(out, image);
@@ -181,7 +178,7 @@ void writeImage(const Image8& image, const std::string& path) {
     const ImageFormat format = formatForPath(path);
     if (format == ImageFormat::Pfm)
         throw Error(fmt::format("cannot write '{}': PFM stores floats, and this picture holds 8-bit codes", path));
-    writeThroughTemp(path, image.width, image.height, image.rgb.size(), valuesOf(image.width, image.height),
+    writeThroughTemp(path, image.width, image.height, image.rgb.size(),
                      [&](std::FILE* out) { write8Bit(out, format, Rows8(image)); });
 }
 

@@ -52,6 +52,17 @@ View sceneView(const Scene& scene) {
 
 namespace {
 
+// What render() and renderEncoded() look through: the scene's view, one sample for an AOV.
+View renderedView(const Scene& scene, Aov aov) {
+    View view = sceneView(scene);
+    if (aov != Aov::Colour) view.samplesPerPixel = 1;
+    return view;
+}
+
+}  // namespace
+
+namespace {
+
 Image averaged(int width, int height, int samples, Image::Buffer sum) {
     Image image;
     image.width = width;
@@ -73,8 +84,7 @@ Image Film::resolve() const { return averaged(width, height, samples, sum); }
 Image Film::release() && { return averaged(width, height, samples, std::move(sum)); }
 
 Image render(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {
-    View view = sceneView(accel.scene());
-    if (options.aov != Aov::Colour) view.samplesPerPixel = 1;
+    const View view = renderedView(accel.scene(), options.aov);
     Film film(view.width, view.height);
     renderPass(accel, view, 0, view.samplesPerPixel, film, options, stats);
     return std::move(film).release();
@@ -159,8 +169,7 @@ void renderPass(const SceneAccel& accel, const View& view, int firstSample, int 
 }
 
 Image8 renderEncoded(const SceneAccel& accel, Encoding encoding, const RenderOptions& options, RenderStats* stats) {
-    View view = sceneView(accel.scene());
-    if (options.aov != Aov::Colour) view.samplesPerPixel = 1;
+    const View view = renderedView(accel.scene(), options.aov);
     const int spp = view.samplesPerPixel;
     Image8 image(view.width, view.height, encoding);
     // The float operations of Film::release() and writeImage, so that the codes are the same.
