@@ -6,4 +6,5 @@ foreach(bench IN ITEMS bench/scene_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IM
   add_executable(raycast_${name} ${PROJECT_SOURCE_DIR}/${bench})
   target_link_libraries(raycast_${name} PRIVATE raycast benchmark::benchmark raycast_warnings raycast_isa)
   target_compile_definitions(raycast_${name} PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(raycast_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shipped_scene.h
 endforeach()

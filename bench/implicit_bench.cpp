@@ -16,7 +16,6 @@
 #include "accel/scene_accel.h"
 #include "render/renderer.h"
 #include "scene/load_molecule.h"
-#include "scene/load_scene.h"
 
 namespace raycast {
 namespace {
@@ -94,10 +93,7 @@ BENCHMARK(BlobClusterBuild)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(
 
 // scenes/torus.scene, the twin of bench/povray/torus.pov.
 void TorusRender(benchmark::State& state) {
-    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/torus.scene");
-    scene.image.width = 1920;
-    scene.image.height = 1080;
-    renderLoop(state, scene);
+    renderLoop(state, shippedScene("torus.scene", 1920, 1080));
 }
 BENCHMARK(TorusRender)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -6,6 +6,7 @@
 
 #include "accel/scene_accel.h"
 #include "render/renderer.h"
+#include "shipped_scene.h"  // tests/: scenes/NAME at a given size, for benchmarks too
 
 namespace raycast {
 

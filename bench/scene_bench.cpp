@@ -9,16 +9,12 @@
 
 #include "accel/scene_accel.h"
 #include "render/renderer.h"
-#include "scene/load_scene.h"
 
 namespace raycast {
 namespace {
 
 void NotesExample1080p(benchmark::State& state) {
-    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/notes-example.scene");
-    scene.image.width = 1920;
-    scene.image.height = 1080;
-    renderLoop(state, scene);
+    renderLoop(state, shippedScene("notes-example.scene", 1920, 1080));
 }
 BENCHMARK(NotesExample1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -12,6 +12,7 @@
 #include "geometry_expect.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "shipped_scene.h"
 
 namespace raycast {
 namespace {
@@ -265,9 +266,7 @@ namespace {
 // isolated dark pixels on a smooth surface. Count pixels far darker than all eight neighbours
 // where the surface is continuous (depth within 1% of the neighbours').
 TEST(BlobShading, NoDarkSpecklesOnTheCaffeineMolecule) {
-    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/caffeine.scene");
-    scene.image.width = 400;
-    scene.image.height = 300;
+    Scene scene = shippedScene("caffeine.scene", 400, 300);
     scene.image.samples = 1;
     const SceneAccel accel(scene);
     const Image colour = render(accel);

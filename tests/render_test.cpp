@@ -15,18 +15,12 @@
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "shipped_scene.h"
 
 namespace raycast {
 namespace {
 
 const std::string sourceDir = RAYCAST_SOURCE_DIR;
-
-Scene smallScene(const std::string& name, int width, int height) {
-    Scene scene = loadSceneFile(sourceDir + "/scenes/" + name);
-    scene.image.width = width;
-    scene.image.height = height;
-    return scene;
-}
 
 Image renderWith(const Scene& scene, RenderOptions options) {
     const SceneAccel accel(scene);
@@ -34,7 +28,7 @@ Image renderWith(const Scene& scene, RenderOptions options) {
 }
 
 TEST(Render, ThreadCountDoesNotChangeASingleByte) {
-    const Scene scene = smallScene("gallery.scene", 120, 68);
+    const Scene scene = shippedScene("gallery.scene", 120, 68);
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
@@ -45,7 +39,7 @@ TEST(Render, ThreadCountDoesNotChangeASingleByte) {
 
 TEST(Render, EveryPixelOfTheTestScenesIsFinite) {
     for (const char* name : {"notes-example.scene", "gallery.scene"}) {
-        const Image image = renderWith(smallScene(name, 80, 60), {});
+        const Image image = renderWith(shippedScene(name, 80, 60), {});
         for (float v : image.rgb) ASSERT_TRUE(std::isfinite(v)) << name;
     }
 }
@@ -56,7 +50,7 @@ class Golden : public testing::TestWithParam<const char*> {};
 
 TEST_P(Golden, MatchesTheStoredPicture) {
     const std::string name = GetParam();
-    const Image image = renderWith(smallScene(name + ".scene", 96, 72), {});
+    const Image image = renderWith(shippedScene(name + ".scene", 96, 72), {});
     const std::string golden = sourceDir + "/tests/golden/" + name + ".png";
     if (std::getenv("RAYCAST_UPDATE_GOLDEN")) writeImage(image, golden);
     const std::string fresh = testing::TempDir() + "golden-" + name + ".png";
@@ -174,7 +168,7 @@ TEST(Render, EncodedRenderGivesTheCodesOfTheFloatRender) {
     // renderEncoded must be byte for byte what encoding render()'s floats gives, for one sample
     // and several (the division by the count), for both encodings and for an AOV.
     for (int spp : {1, 5}) {
-        Scene scene = smallScene("gallery.scene", 97, 61);  // tiles cut at the edges
+        Scene scene = shippedScene("gallery.scene", 97, 61);  // tiles cut at the edges
         scene.image.samples = spp;
         const SceneAccel accel(scene);
         for (Encoding encoding : {Encoding::Srgb, Encoding::Linear}) {

@@ -14,7 +14,7 @@
 #include "image/srgb.h"
 #include "render/camera.h"
 #include "render/renderer.h"
-#include "scene/load_scene.h"
+#include "shipped_scene.h"
 #include "viewer/bitmap_font.h"
 #include "viewer/controls.h"
 #include "viewer/event_replay.h"
@@ -50,9 +50,7 @@ CameraSettings notesCamera() {
 
 // The film sums in float, pass by pass: the same as one render but for rounding.
 TEST(ViewerFilm, PassesOverSampleRangesAddUpToTheRender) {
-    Scene scene = loadSceneFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/gallery.scene");
-    scene.image.width = 64;
-    scene.image.height = 36;
+    Scene scene = shippedScene("gallery.scene", 64, 36);
     scene.image.samples = 6;
     const SceneAccel accel(scene);
     const Image whole = render(accel);
