@@ -1,5 +1,5 @@
 // Speed of the foundation: the notes' example at 1920x1080, and the object BVH from 100 to
-// 100,000 spheres (build time and Mrays/s). Run: build/bench/raycast_bench
+// 100,000 spheres (build time and Mrays/s). Run: build/bench/raycast_scene_bench
 // Counters: Mrays/s counts every primary, shadow and reflection ray.
 #include <benchmark/benchmark.h>
 
