@@ -20,10 +20,12 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
-#include <tbb/blocked_range2d.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -129,12 +131,17 @@ struct Figures {
     double mraysPerSecond = 0;
     double peakMiB = 0;
     double coverage = 0;     // fraction of primary rays that hit
+    double everyRay = 0;     // interleaved speed ratio with every ray cast from the root
     std::size_t triangles = 0;
 };
 
-// Renders `passes` times; `trace(ray, rays, hits)` casts the primary and shadow rays of one pixel.
-template <class Trace>
-double medianMrays(int passes, const CameraSettings& settings, Trace&& trace, double& coverage) {
+// Renders `passes` times in the renderer's tiles of 16 x 16 pixels (render/renderer.cpp):
+// `enter(frustum)` says where a tile's primary rays enter the acceleration structure, and a tile
+// that meets nothing (Bvh::noNode) has its rays counted, not cast, as the renderer does;
+// `trace(ray, entry, rays, hits)` casts the primary and shadow rays of one pixel.
+template <class Enter, class Trace>
+double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Trace&& trace, double& coverage) {
+    constexpr int tile = 16, tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
     const Camera camera(settings, width, height);
     std::vector<double> rates;
     tbb::task_arena arena(threads);
@@ -142,10 +149,19 @@ double medianMrays(int passes, const CameraSettings& settings, Trace&& trace, do
         std::atomic<std::uint64_t> rayCount{0}, hitCount{0};
         const auto start = Clock::now();
         arena.execute([&] {
-            tbb::parallel_for(tbb::blocked_range2d<int>(0, height, 16, 0, width, 16), [&](const tbb::blocked_range2d<int>& r) {
+            tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& r) {
                 std::uint64_t rays = 0, hits = 0;
-                for (int y = r.rows().begin(); y != r.rows().end(); ++y)
-                    for (int x = r.cols().begin(); x != r.cols().end(); ++x) trace(camera.pixelCentreRay(y, x), rays, hits);
+                for (int t = r.begin(); t != r.end(); ++t) {
+                    const int x0 = t % tilesX * tile, y0 = t / tilesX * tile;
+                    const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
+                    const std::uint32_t entry = enter(camera.frustumThrough(x0, y0, x1, y1));
+                    if (entry == Bvh::noNode) {
+                        rays += static_cast<std::uint64_t>(x1 - x0) * (y1 - y0);
+                        continue;
+                    }
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) trace(camera.pixelCentreRay(y, x), entry, rays, hits);
+                }
                 rayCount += rays;
                 hitCount += hits;
             });
@@ -157,13 +173,17 @@ double medianMrays(int passes, const CameraSettings& settings, Trace&& trace, do
     return rates[rates.size() / 2];
 }
 
+// Every ray cast, from the root: no tile entry.
+constexpr auto fromRoot = [](const Frustum&) { return std::uint32_t{0}; };
+
 double peakMiB() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-// Loads and builds `file` for raycast, then calls use(view, trace) with the per-pixel tracer.
+// Loads and builds `file` for raycast, then calls use(view, enter, trace) with the tiles' entry
+// (SceneAccel::entryFor) and the per-pixel tracer.
 template <class Use>
 void withRaycast(const std::string& file, Figures& f, Use&& use) {
     MeshGeometry geometry = loadMeshFile(file);
@@ -178,10 +198,14 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     const SceneAccel accel(scene);
     f.build = seconds(start);
     // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
-    use(view, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+    const auto enter = [&](const Frustum& frustum) {
+        const std::uint32_t entry = accel.entryFor(frustum);
+        return accel.nothingAt(entry) ? Bvh::noNode : entry;
+    };
+    use(view, enter, [&](const Ray& ray, std::uint32_t entry, std::uint64_t& rays, std::uint64_t& hits) {
         ++rays;
         Hit hit;
-        if (!accel.intersect(ray, 0, INFINITY, hit)) return;
+        if (!accel.intersect(ray, 0, INFINITY, hit, entry)) return;
         ++hits;
         const SurfacePoint sp = surfacePoint(scene, ray, hit);
         const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
@@ -194,7 +218,9 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
 
 Figures measureRaycast(const std::string& file, int passes) {
     Figures f;
-    withRaycast(file, f, [&](const View& view, auto&& trace) { f.mraysPerSecond = medianMrays(passes, view.camera, trace, f.coverage); });
+    withRaycast(file, f, [&](const View& view, auto&& enter, auto&& trace) {
+        f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
+    });
     f.peakMiB = peakMiB();
     return f;
 }
@@ -222,7 +248,7 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
     Aabb b;
     for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
     const double offset = 1e-5 * length(b.extent());  // Embree's float hit points need a scene-sized epsilon
-    use(view, [&](const Ray& ray, std::uint64_t& rays, std::uint64_t& hits) {
+    use(view, fromRoot, [&](const Ray& ray, std::uint32_t, std::uint64_t& rays, std::uint64_t& hits) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         RTCRayHit rh{};
@@ -265,28 +291,35 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
 
 Figures measureEmbree(const std::string& file, int passes) {
     Figures f;
-    withEmbree(file, f, [&](const View& view, auto&& trace) { f.mraysPerSecond = medianMrays(passes, view.camera, trace, f.coverage); });
+    withEmbree(file, f, [&](const View& view, auto&& enter, auto&& trace) {
+        f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
+    });
     f.peakMiB = peakMiB();
     return f;
 }
 
 // Both in one process, passes alternating raycast, Embree, raycast, ...: on a shared machine the
 // load changes from second to second, and the ratio of back-to-back passes is steadier than
-// that of two separate measurements. Returns the median over passes of raycast / Embree.
-double interleavedRatio(const std::string& file, int passes) {
+// that of two separate measurements. Raycast runs twice per round: in tiles as the renderer
+// does (the figure), and with every ray cast from the root, as Embree's are (for comparison).
+// Returns the medians over rounds of raycast / Embree, as {tiles, every ray}.
+std::pair<double, double> interleavedRatio(const std::string& file, int passes) {
     Figures fr, fe;
-    std::vector<double> ratios;
-    withRaycast(file, fr, [&](const View& viewR, auto&& traceR) {
-        withEmbree(file, fe, [&](const View& viewE, auto&& traceE) {
+    std::vector<double> ratios, everyRay;
+    withRaycast(file, fr, [&](const View& viewR, auto&& enterR, auto&& traceR) {
+        withEmbree(file, fe, [&](const View& viewE, auto&& enterE, auto&& traceE) {
             for (int pass = 0; pass < passes; ++pass) {
-                const double r = medianMrays(1, viewR.camera, traceR, fr.coverage);
-                const double e = medianMrays(1, viewE.camera, traceE, fe.coverage);
+                const double r = medianMrays(1, viewR.camera, enterR, traceR, fr.coverage);
+                const double e = medianMrays(1, viewE.camera, enterE, traceE, fe.coverage);
+                const double r1 = medianMrays(1, viewR.camera, fromRoot, traceR, fr.coverage);
                 ratios.push_back(r / e);
+                everyRay.push_back(r1 / e);
             }
         });
     });
     std::sort(ratios.begin(), ratios.end());
-    return ratios[ratios.size() / 2];
+    std::sort(everyRay.begin(), everyRay.end());
+    return {ratios[ratios.size() / 2], everyRay[everyRay.size() / 2]};
 }
 #endif
 
@@ -352,13 +385,13 @@ int main(int argc, char** argv) {
         print("embree", embree);
         fmt::print("  raycast / embree: speed {:.2f}x, build time {:.2f}x, peak memory {:.2f}x\n",
                    ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
-        Figures ratio;
-        ratio = inChild([&] {
+        const Figures ratio = inChild([&] {
             Figures r;
-            r.mraysPerSecond = interleavedRatio(file, passes);
+            std::tie(r.mraysPerSecond, r.everyRay) = interleavedRatio(file, passes);
             return r;
         });
-        fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {})\n", ratio.mraysPerSecond, passes);
+        fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {}; every ray from the root: {:.2f}x)\n",
+                   ratio.mraysPerSecond, passes, ratio.everyRay);
 #endif
         ++k;
     }

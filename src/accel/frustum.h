@@ -40,6 +40,8 @@ public:
         return true;
     }
 
+    const Vec3& eye() const { return eye_; }
+
 private:
     Vec3 eye_;
     Vec3 planes_[5];  // unit outward normals of planes through the eye: four sides, then the back

@@ -18,6 +18,20 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene) {
     bvh_ = Bvh(boxes);
 }
 
+// A scene of one bounded object skips its BVH (see occluded); for a mesh the entry is then
+// where the tile's rays enter the mesh's own BVH (TriangleBvh::entryFor, whose emptyChild is
+// Bvh::noNode), 0 standing for its root as it does for the scene's.
+static_assert(TriangleBvh::emptyChild == Bvh::noNode);
+
+std::uint32_t SceneAccel::entryFor(const Frustum& frustum) const {
+    const std::uint32_t entry = bvh_.entryFor(frustum);
+    if (entry == Bvh::noNode || bounded_.size() != 1) return entry;
+    const ShapeRef shape = scene_.objects[bounded_[0]].shape;
+    if (shape.kind != ShapeKind::Mesh) return entry;
+    const std::uint32_t start = raycast::entryFor(scene_.meshes[shape.index], meshOf(scene_, shape), frustum);
+    return start == meshOf(scene_, shape).bvh.root() ? 0 : start;
+}
+
 bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t entry) const {
     bool found = false;
     for (std::uint32_t object : unbounded_) {
@@ -27,10 +41,16 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, s
             found = true;
         }
     }
-    if (bounded_.size() == 1) {  // see occluded
+    if (bounded_.size() == 1) {  // see occluded and entryFor
+        if (entry == Bvh::noNode) return found;
+        const ShapeRef shape = scene_.objects[bounded_[0]].shape;
         SurfaceHit candidate;
-        if (entry == Bvh::noNode || !intersectShape(scene_, scene_.objects[bounded_[0]].shape, ray, tMin, tMax, candidate))
-            return found;
+        const bool hitOne =
+            shape.kind == ShapeKind::Mesh
+                ? raycast::intersect(scene_.meshes[shape.index], meshOf(scene_, shape), ray, tMin, tMax, candidate,
+                                     entry == 0 ? meshOf(scene_, shape).bvh.root() : entry)
+                : intersectShape(scene_, shape, ray, tMin, tMax, candidate);
+        if (!hitOne) return found;
         hit.surface = candidate;
         hit.object = bounded_[0];
         return true;

@@ -24,8 +24,9 @@ public:
     const Bvh& bvh() const { return bvh_; }
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
-    // intersect() for those rays. Bvh::noNode when no bounded object lies in the frustum.
-    std::uint32_t entryFor(const Frustum& frustum) const { return bvh_.entryFor(frustum); }
+    // intersect() for those rays. Bvh::noNode when no bounded object lies in the frustum. In a
+    // scene of one mesh, which has no BVH of its own, it is where they enter the mesh's BVH.
+    std::uint32_t entryFor(const Frustum& frustum) const;
     // Whether rays entering at `entry` can hit nothing at all: they see the background.
     bool nothingAt(std::uint32_t entry) const { return entry == Bvh::noNode && unbounded_.empty(); }
 

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 
+#include "accel/frustum.h"
 #include "accel/page_array.h"
 #include "geometry/mesh_geometry.h"
 #include "geometry/watertight_triangle.h"
@@ -51,7 +52,12 @@ public:
     explicit TriangleBvh(const MeshGeometry& mesh);  // built in parallel on oneTBB
 
     // Nearest triangle hit with tMin < t < tMax, in the mesh's coordinates; `dir` need not be unit.
-    bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit) const;
+    // `start` is where the traversal begins: root(), or entryFor's answer for a bundle holding the ray.
+    bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
+                   std::uint32_t start) const;
+    // The deepest node (or leaf) whose subtree holds every box that the rays inside `frustum`,
+    // given in the mesh's coordinates and rounded to float, may meet; emptyChild when none.
+    std::uint32_t entryFor(const Frustum& frustum) const;
     // Whether any triangle lies on the ray with tMin < t < tMax; stops at the first found.
     bool occluded(const float origin[3], const float dir[3], float tMin, float tMax) const;
 

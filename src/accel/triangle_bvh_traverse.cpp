@@ -88,14 +88,15 @@ struct Pending {
 
 }  // namespace
 
-bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit) const {
-    if (root_ == emptyChild) return false;
+bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
+                            std::uint32_t start) const {
+    if (start == emptyChild) return false;
     const NodeRay nodeRay(origin, dir);
     const WatertightRay triRay(origin, dir);
     const __m256 tMin8 = _mm256_set1_ps(tMin);
     Pending stack[stackSize];
     int top = 0;
-    std::uint32_t ref = root_;
+    std::uint32_t ref = start;
     std::uint32_t bestPack = 0;
     PackHit best{-1, tMax, 0, 0};
     while (true) {

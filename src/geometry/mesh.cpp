@@ -147,10 +147,10 @@ MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const 
 Aabb bounds(const MeshInstance& instance) { return instance.worldBounds; }
 
 bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-               SurfaceHit& hit) {
+               SurfaceHit& hit, std::uint32_t start) {
     const ObjectRay r(instance, ray);
     TriangleHit found;
-    if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found)) return false;
+    if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, start)) return false;
     double t = found.t;
     // Refine t on the plane of the float triangle, in double: t = ((v0 - o) . n) / (d . n).
     const Corners c = corners(mesh, found.triangle, found.slot + 1);
@@ -167,6 +167,10 @@ bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray
     hit.u = found.u;
     hit.v = found.v;
     return true;
+}
+
+std::uint32_t entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum) {
+    return instance.identity ? mesh.bvh.entryFor(frustum) : mesh.bvh.root();
 }
 
 bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax) {
