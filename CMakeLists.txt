@@ -45,6 +45,7 @@ add_library(raycast
   src/geometry/triangle.cpp
   src/geometry/quadric.cpp
   src/accel/bvh_build.cpp
+  src/accel/wide_bvh.cpp
   src/accel/bvh_entry.cpp
   src/accel/scene_accel.cpp
   src/render/camera.cpp

@@ -110,7 +110,7 @@ TEST(BlobIntersect, NegativeStrengthCarves) {
 TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
     const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{5, 0, 0}, {1, 1, 1}, 0.5 * blobCutoff}};
     const Blob blob = makeBlob(terms, 1.0 / 1.5, false);
-    EXPECT_EQ(blob.shape.size(), 1u);
+    EXPECT_EQ(blob.termCount, 1u);
     // The support: exp(-r^2 / 2) = blobCutoff T.
     const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
     EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
@@ -228,12 +228,19 @@ TEST(BlobScene, AtomBlocks) {
     ASSERT_EQ(scene.objects.size(), 1u);
     EXPECT_EQ(scene.objects[0].shape.kind, ShapeKind::Blob);
     const Blob& blob = scene.blobs[0];
-    ASSERT_EQ(blob.shape.size(), 2u);
+    ASSERT_EQ(blob.termCount, 2u);
     EXPECT_TRUE(blob.anyNegative);
     EXPECT_FALSE(blob.byElement);
-    const std::size_t k = blob.strength[0] < 0 ? 0 : 1;  // the terms are in the BVH's order
-    EXPECT_EQ(blob.strength[k], -0.5);
-    EXPECT_EQ(blob.shape[k].falloff.z, 0.5 / 4);
+    // The terms are in the BVH's order: find the negative one among the slots.
+    int negative = 0;
+    for (const BlobTermGroup& g : blob.groups)
+        for (int lane = 0; lane < 4; ++lane)
+            if (g.strength[lane] < 0) {
+                ++negative;
+                EXPECT_EQ(g.strength[lane], -0.5);
+                EXPECT_EQ(g.kz[lane], 0.5 / 4);
+            }
+    EXPECT_EQ(negative, 1);
 }
 
 TEST(BlobScene, Errors) {

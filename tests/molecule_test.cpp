@@ -134,7 +134,7 @@ TEST(MoleculeScene, BlobFromFileColouredByElement) {
                                       "m.scene", molecules);
     ASSERT_EQ(scene.blobs.size(), 1u);
     const Blob& blob = scene.blobs[0];
-    EXPECT_EQ(blob.shape.size(), 24u);
+    EXPECT_EQ(blob.termCount, 24u);
     EXPECT_TRUE(blob.byElement);
     // At an oxygen's centre its own red dominates.
     const Colour c = diffuseAt(blob, {0.4700, 2.5688, 0.0006}, {0, 1, 0});

@@ -4,7 +4,8 @@
 //    written q_i(t) = A_i (t - tv_i)^2 + qmin_i (A_i = sum_j k_j v_j^2, tv_i the closest
 //    approach in the term's metric, qmin_i computed there directly rather than as the small
 //    difference of large numbers). The term's support is the ray segment where
-//    q_i(t) < cutoff_i. The BVH over the supports' boxes visits them nearest first.
+//    q_i(t) < cutoff_i. The BVH over the supports' boxes visits them nearest first, and the
+//    terms of a leaf are tested four at once.
 // 2. Window. When no strength is negative, f >= a_i exp(-q_i) - T >= 0 inside term i's core
 //    (q_i <= ln(a_i / T)), so the first root lies before the first core the ray enters: the BVH's
 //    tMax is lowered to that entry as soon as it is found, and terms beyond it are never
@@ -15,6 +16,8 @@
 //    is monotone in it, and the derivative -2 A (t - tv) a exp(-q) is bounded by the product of
 //    the two ranges. No sign change is skipped, so two close atoms never leave a crack.
 #include "geometry/blob.h"
+
+#include <immintrin.h>
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +62,10 @@ struct RayTerms {
 };
 
 inline double sum(Double4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline Double4 sqrt4(Double4 v) { return (Double4)_mm256_sqrt_pd((__m256d)v); }
+inline Double4 splat(double v) { return v + Double4{}; }
+// Bit k set where lane k of a comparison's result is true.
+inline unsigned lanes(Int4 mask) { return static_cast<unsigned>(_mm256_movemask_pd((__m256d)mask)); }
 inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
 inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
 
@@ -115,32 +122,17 @@ struct RayFunction {
     }
 };
 
-// Calls fn(i, q) for every term whose support holds p, q being q_i(p).
+// Calls fn(group, q, in) for every group of terms that may hold p in its supports: q_i(p) per
+// lane, and `in` true in the lanes whose support holds p.
 template <class Fn>
-void forEachTermAt(const Blob& blob, const Vec3& p, Fn&& fn) {
-    const auto& nodes = blob.bvh.nodes();
-    if (nodes.empty()) return;
-    std::uint32_t stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const BvhNode& node = nodes[stack[--top]];
-        bool inside = true;
-        for (int a = 0; a < 3; ++a) inside &= node.lo[a] <= p[a] && p[a] <= node.hi[a];
-        if (!inside) continue;
-        if (node.count == 0) {
-            stack[top++] = node.offset;
-            stack[top++] = node.offset + 1;
-            continue;
-        }
-        for (std::uint32_t k = 0; k < node.count; ++k) {
-            const std::uint32_t i = blob.bvh.primitives()[node.offset + k];
-            const BlobTermShape& s = blob.shape[i];
-            const Vec3 d = p - s.centre;
-            const double q = dot(s.falloff * d, d);
-            if (q < s.cutoff) fn(i, q);
-        }
-    }
+void forEachGroupAt(const Blob& blob, const Vec3& p, Fn&& fn) {
+    blob.bvh.forEachAt(p, [&](std::uint32_t g) {
+        const BlobTermGroup& t = blob.groups[g];
+        const Double4 dx = p.x - t.cx, dy = p.y - t.cy, dz = p.z - t.cz;
+        const Double4 q = t.kx * dx * dx + t.ky * dy * dy + t.kz * dz * dz;
+        const Int4 in = q < t.cutoff;
+        if (lanes(in)) fn(g, q, in);
+    });
 }
 
 }  // namespace
@@ -156,27 +148,37 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         kept.push_back(i);
         supports.push_back({terms[i].centre - half, terms[i].centre + half});
     }
-    // Built twice: the first BVH's leaf order becomes the terms' order, and the second, over
-    // the terms in that order, keeps each leaf's terms together in memory.
-    const Bvh first(supports);
-    std::vector<Aabb> ordered;
     Blob blob;
     blob.threshold = threshold;
     blob.byElement = byElement;
-    for (std::uint32_t slot : first.primitives()) {
-        const BlobTerm& term = terms[kept[slot]];
+    blob.bvh = WideBvh(Bvh(supports));
+    const auto slots = blob.bvh.slots();
+    blob.groups.resize(blob.bvh.groupCount());
+    if (byElement) blob.colour.assign(slots.size(), Colour{-1, -1, -1});
+    for (std::size_t slot = 0; slot < slots.size(); ++slot) {
+        BlobTermGroup& g = blob.groups[slot / WideBvh::groupSize];
+        const std::size_t lane = slot % WideBvh::groupSize;
+        if (slots[slot] == WideBvh::noItem) {  // k = 1 keeps the unused lane's arithmetic finite
+            g.kx[lane] = g.ky[lane] = g.kz[lane] = 1;
+            g.cutoff[lane] = -INFINITY;
+            continue;
+        }
+        const BlobTerm& term = terms[kept[slots[slot]]];
         const Vec3 s = term.sigma;
-        const double cutoff = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
-        const double reach = std::sqrt(2 * cutoff) * maxComponent(s);
-        blob.shape.push_back({term.centre, {0.5 / (s.x * s.x), 0.5 / (s.y * s.y), 0.5 / (s.z * s.z)}, cutoff, reach * reach});
-        blob.strength.push_back(term.strength);
-        blob.core.push_back(term.strength > threshold ? std::log(term.strength / threshold) : 0.0);
-        if (byElement) blob.colour.push_back(term.colour);
+        g.cx[lane] = term.centre.x;
+        g.cy[lane] = term.centre.y;
+        g.cz[lane] = term.centre.z;
+        g.kx[lane] = 0.5 / (s.x * s.x);
+        g.ky[lane] = 0.5 / (s.y * s.y);
+        g.kz[lane] = 0.5 / (s.z * s.z);
+        g.cutoff[lane] = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
+        g.core[lane] = term.strength > threshold ? std::log(term.strength / threshold) : 0.0;
+        g.strength[lane] = term.strength;
+        if (byElement) blob.colour[slot] = term.colour;
         blob.anyNegative |= term.strength < 0;
-        ordered.push_back(supports[slot]);
-        blob.box.grow(ordered.back());
+        blob.box.grow(supports[slots[slot]]);
+        ++blob.termCount;
     }
-    blob.bvh = Bvh(ordered);
     blob.scale = blob.box.empty() ? 1.0 : length(blob.box.extent());
     return blob;
 }
@@ -187,34 +189,41 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
     thread_local std::vector<RayTerm> terms;
     thread_local RayTerms soa;
     const double scale = blob.scale / length(ray.dir);
-    const double vv = lengthSquared(ray.dir);
+    const Double4 ox = splat(ray.origin.x), oy = splat(ray.origin.y), oz = splat(ray.origin.z);
+    const Double4 vx = splat(ray.dir.x), vy = splat(ray.dir.y), vz = splat(ray.dir.z);
     double tStart = tMin;
     // One pass suffices unless the ray starts inside the blob (see step 2); every further pass
     // starts beyond the previous window, so the loop ends.
     while (tStart < tMax) {
         terms.clear();
         double tEnd = tMax;
-        blob.bvh.intersect(ray, tStart, tEnd, [&](std::uint32_t i, double& tFar) {
-            const BlobTermShape& s = blob.shape[i];
-            const Vec3 d = ray.origin - s.centre;
-            // The bounding sphere first: the squared distance of x_i from the line, times |v|^2.
-            const double dv = dot(d, ray.dir);
-            if (lengthSquared(d) * vv - dv * dv >= s.reach2 * vv) return false;
-            const Vec3 kv = s.falloff * ray.dir;
-            const double A = dot(kv, ray.dir);
-            const double tv = -dot(kv, d) / A;
-            const Vec3 e = d + tv * ray.dir;
-            const double qMin = dot(s.falloff * e, e);
-            if (!(qMin < s.cutoff)) return false;
-            const double w = std::sqrt((s.cutoff - qMin) / A);
-            if (tv + w <= tStart || tv - w >= tFar) return false;
-            terms.push_back({tv - w, tv + w, tv, A, blob.strength[i] * expNonPositive(-qMin)});
-            if (blob.anyNegative || !(qMin < blob.core[i])) return false;
-            const double wCore = std::sqrt((blob.core[i] - qMin) / A);
-            const double entry = tv - wCore + coreMargin * wCore;
-            if (!(entry > tStart && entry < tFar)) return false;
-            tFar = entry;
-            return true;
+        blob.bvh.gather(ray, tStart, tEnd, [&](std::uint32_t group, double& tFar) {
+            const BlobTermGroup& g = blob.groups[group];
+            const Double4 dx = ox - g.cx, dy = oy - g.cy, dz = oz - g.cz;
+            const Double4 kvx = g.kx * vx, kvy = g.ky * vy, kvz = g.kz * vz;
+            const Double4 A = kvx * vx + kvy * vy + kvz * vz;
+            const Double4 tv = -(kvx * dx + kvy * dy + kvz * dz) / A;
+            const Double4 ex = dx + tv * vx, ey = dy + tv * vy, ez = dz + tv * vz;
+            const Double4 qMin = g.kx * ex * ex + g.ky * ey * ey + g.kz * ez * ez;
+            const Int4 crosses = qMin < g.cutoff;
+            if (!lanes(crosses)) return;
+            const Double4 w = sqrt4(max4(g.cutoff - qMin, Double4{}) / A);
+            const unsigned keep = lanes(crosses & (tv + w > tStart) & (tv - w < tFar));
+            if (!keep) return;
+            const Double4 coef = g.strength * expNonPositive(-qMin);
+            for (unsigned k = keep; k; k &= k - 1) {
+                const int lane = __builtin_ctz(k);
+                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane]});
+            }
+            if (blob.anyNegative) return;
+            const unsigned cored = keep & lanes(qMin < g.core);
+            if (!cored) return;
+            const Double4 wCore = sqrt4(max4(g.core - qMin, Double4{}) / A);
+            const Double4 entry = tv - wCore + coreMargin * wCore;
+            for (unsigned k = cored; k; k &= k - 1) {
+                const int lane = __builtin_ctz(k);
+                if (entry[lane] > tStart && entry[lane] < tFar) tFar = entry[lane];
+            }
         });
         std::erase_if(terms, [&](const RayTerm& c) { return c.tIn >= tEnd; });
         if (terms.empty()) return false;
@@ -239,25 +248,35 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
 }
 
 double field(const Blob& blob, const Vec3& p) {
-    double f = -blob.threshold;
-    forEachTermAt(blob, p, [&](std::uint32_t i, double q) { f += blob.strength[i] * expNonPositive(-q); });
-    return f;
+    Double4 f{};
+    forEachGroupAt(blob, p, [&](std::uint32_t g, Double4 q, Int4 in) {
+        f += in ? blob.groups[g].strength * expNonPositive(-q) : Double4{};
+    });
+    return sum(f) - blob.threshold;
 }
 
 // grad f = sum_i a_i exp(-q_i) (-2 k_i * (p - x_i)), k_i the falloff per axis; the colour is
 // the terms' colours weighted by a_i exp(-q_i) over the positive terms.
 BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
-    Vec3 g;
+    Double4 gx{}, gy{}, gz{};
     Colour sum;
     double weight = 0;
-    forEachTermAt(blob, p, [&](std::uint32_t i, double q) {
-        const double w = blob.strength[i] * expNonPositive(-q);
-        g -= (2 * w) * (blob.shape[i].falloff * (p - blob.shape[i].centre));
-        if (!blob.byElement || w <= 0) return;
-        const Colour& c = blob.colour[i];
-        sum += w * (c.x < 0 ? material : c);
-        weight += w;
+    forEachGroupAt(blob, p, [&](std::uint32_t group, Double4 q, Int4 in) {
+        const BlobTermGroup& t = blob.groups[group];
+        const Double4 w2 = in ? -2 * t.strength * expNonPositive(-q) : Double4{};
+        gx += w2 * t.kx * (p.x - t.cx);
+        gy += w2 * t.ky * (p.y - t.cy);
+        gz += w2 * t.kz * (p.z - t.cz);
+        if (!blob.byElement) return;
+        for (unsigned k = lanes(in & (w2 < 0)); k; k &= k - 1) {
+            const int lane = __builtin_ctz(k);
+            const double w = -0.5 * w2[lane];
+            const Colour& c = blob.colour[WideBvh::groupSize * group + static_cast<unsigned>(lane)];
+            sum += w * (c.x < 0 ? material : c);
+            weight += w;
+        }
     });
+    const Vec3 g{raycast::sum(gx), raycast::sum(gy), raycast::sum(gz)};
     const double len = length(g);
     return {len > 0 ? -g / len : Vec3{}, weight > 0 ? sum / weight : material};
 }

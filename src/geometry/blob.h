@@ -13,9 +13,10 @@
 #include <span>
 #include <vector>
 
-#include "accel/bvh.h"
+#include "accel/wide_bvh.h"
 #include "core/aabb.h"
 #include "core/ray.h"
+#include "geometry/fast_exp.h"
 #include "geometry/shape.h"
 
 namespace raycast {
@@ -37,26 +38,26 @@ struct BlobTerm {
     Colour colour   = {-1, -1, -1};  // for Colour = ByElement; negative: the material's diffuse
 };
 
-// What the ray-term test reads, packed in one cache line per term.
-struct BlobTermShape {
-    Vec3   centre;   // x_i
-    Vec3   falloff;  // 1 / (2 sigma^2) per axis: q_i(x) = sum_j falloff_j (x_j - x_ij)^2
-    double cutoff;   // q beyond which the term is dropped: ln(|a_i| / (blobCutoff T))
-    double reach2;   // squared radius of a sphere about x_i holding the support
+// Four terms side by side, one WideBvh group, for the ray and point tests (AVX2 on Double4).
+// Unused lanes have cutoff -inf, which no q passes, and strength 0.
+struct BlobTermGroup {
+    Double4 cx, cy, cz;  // centre x_i
+    Double4 kx, ky, kz;  // falloff 1 / (2 sigma^2) per axis: q_i(x) = sum_j k_j (x_j - x_ij)^2
+    Double4 cutoff;      // q beyond which the term is dropped: ln(|a_i| / (blobCutoff T))
+    Double4 core;        // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
+    Double4 strength;    // a_i
 };
-static_assert(sizeof(BlobTermShape) == 64);
 
-// The blob ready for ray casting: per-term arrays in the BVH's leaf order (so the terms a leaf
-// holds lie together in memory), and the BVH over their supports.
+// The blob ready for ray casting: the terms in groups of four in the BVH's leaf order (so the
+// terms a leaf holds lie together in memory), and the 8-wide BVH over their supports.
 struct Blob {
     double threshold   = 1;      // T > 0
     bool   byElement   = false;  // diffuse colour blended from the terms' colours
     bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
-    std::vector<BlobTermShape> shape;
-    std::vector<double> strength;  // a_i
-    std::vector<double> core;      // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
-    std::vector<Colour> colour;    // per term (ByElement only)
-    Bvh    bvh;                    // primitive i is term i's support box
+    std::size_t termCount = 0;   // terms kept (the weaker ones are dropped)
+    std::vector<BlobTermGroup> groups;  // term slot s is lane s % 4 of group s / 4
+    std::vector<Colour> colour;    // per slot (ByElement only)
+    WideBvh bvh;                   // group g is groups[g]
     Aabb   box;                    // union of the supports
     double scale = 1;              // box diagonal, the length that tolerances are relative to
 };

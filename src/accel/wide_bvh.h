@@ -1,0 +1,164 @@
+// An 8-wide BVH whose leaves are groups of four items, for callers that test four items at once
+// (a blob's terms, geometry/blob.cpp). Two queries: the groups along a ray, nearest box first,
+// while the caller lowers the ray's end; and the groups whose box holds a point.
+//
+// Why not the binary Bvh: a blob's supports overlap heavily (a carbon atom's support reaches
+// 3.4 A, its neighbours sit 1.5 A away), so a ray crosses many boxes. On the 10,000-atom
+// cluster the binary tree visited 55 nodes (110 box tests) and tested 66 terms one by one for
+// a hit ray, keeping 14. Eight-wide nodes test eight boxes in one AVX2 slab test (Wald et al.
+// 2008, "Getting Rid of Packets"; Dammertz et al. 2008, "Shallow Bounding Volume
+// Hierarchies"): 13 node visits for that ray, and its terms are tested four at a time.
+//
+// The tree is the binary Bvh's, collapsed: each wide node takes a binary node's two children
+// and opens its largest-area inner child until it has eight, so the binary tree's SAH choices
+// are kept. A binary leaf (up to Bvh::maxLeafSize items) becomes consecutive groups; `slots()`
+// says which binary primitive each group lane holds, so the caller can lay its per-item data
+// out in the same order. The slab test is the triangle BVH's: conservative, with boxes rounded
+// outwards by the binary build and exit distances widened as Ize 2013 does.
+#pragma once
+
+#include <immintrin.h>
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "core/ray.h"
+
+namespace raycast {
+
+class WideBvh {
+public:
+    static constexpr std::uint32_t groupSize = 4;
+    static constexpr std::uint32_t noItem = ~0u;  // an unused lane in slots()
+
+    struct alignas(64) Node {
+        float bounds[6][8];      // children's boxes as rows lo x, hi x, lo y, hi y, lo z, hi z; empty: +inf, -inf
+        std::uint32_t child[8];  // inner node index, or leafBit | (groups - 1) << groupShift | first group
+    };
+
+    WideBvh() = default;
+    explicit WideBvh(const Bvh& binary);
+
+    bool empty() const { return nodes_.empty(); }
+    std::size_t groupCount() const { return slots_.size() / groupSize; }
+    // slots()[groupSize * g + lane]: the binary primitive in lane `lane` of group g, or noItem.
+    std::span<const std::uint32_t> slots() const { return slots_; }
+
+    // Calls test(group, tMax) for every group in a leaf whose box the ray enters within
+    // [tMin, tMax], nearest box first; test may lower tMax, and boxes beyond it are skipped.
+    template <class Test>
+    void gather(const Ray& ray, double tMin, double& tMax, Test&& test) const;
+
+    // Calls fn(group) for every group in a leaf whose box holds p (or nearly does).
+    template <class Fn>
+    void forEachAt(const Vec3& p, Fn&& fn) const;
+
+    static constexpr std::uint32_t leafBit = 0x80000000u;
+    static constexpr int groupShift = 28;  // a leaf of Bvh::maxLeafSize items spans two groups
+    static constexpr std::uint32_t firstMask = (1u << groupShift) - 1;
+
+private:
+    // A path pushes at most seven children per wide level; collapsing never deepens the binary
+    // tree, whose depth Bvh bounds by 48 SAH levels plus a median-split tail.
+    static constexpr int stackSize = 7 * 96 + 1;
+
+    template <class Fn>
+    static void forGroups(std::uint32_t leaf, Fn&& fn) {
+        const std::uint32_t first = leaf & firstMask;
+        const std::uint32_t count = ((leaf & ~leafBit) >> groupShift) + 1;
+        for (std::uint32_t g = first; g < first + count; ++g) fn(g);
+    }
+
+    std::vector<Node> nodes_;
+    std::vector<std::uint32_t> slots_;
+};
+
+namespace detail {
+// As in the triangle BVH (triangle_bvh_traverse.cpp): exit distances widened by 1 + 2 gamma(4)
+// through a second reciprocal; a zero direction component's NaN slab drops out of min/max.
+constexpr float wideBvhRobustScale = 1.0f + 2.0f * (4.0f * 0x1.0p-24f / (1.0f - 4.0f * 0x1.0p-24f));
+}  // namespace detail
+
+template <class Test>
+void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) const {
+    if (nodes_.empty()) return;
+    __m256 origin[3], invDir[3], invDirFar[3];
+    int nearRow[3], farRow[3];
+    for (int a = 0; a < 3; ++a) {
+        const float d = static_cast<float>(ray.dir[a]);
+        origin[a] = _mm256_set1_ps(static_cast<float>(ray.origin[a]));
+        invDir[a] = _mm256_set1_ps(1.0f / d);
+        invDirFar[a] = _mm256_set1_ps(1.0f / d * detail::wideBvhRobustScale);
+        nearRow[a] = 2 * a + std::signbit(d);
+        farRow[a] = 2 * a + !std::signbit(d);
+    }
+    const __m256 tMin8 = _mm256_set1_ps(static_cast<float>(tMin));
+
+    struct Pending { std::uint32_t ref; float entry; };
+    Pending stack[stackSize];
+    int top = 0;
+    stack[top++] = {0, -INFINITY};
+    while (top > 0) {
+        const Pending item = stack[--top];
+        if (item.entry > detail::upperFloat(tMax)) continue;  // a lower tMax was found meanwhile
+        if (item.ref & leafBit) {
+            forGroups(item.ref, [&](std::uint32_t g) { test(g, tMax); });
+            continue;
+        }
+        const Node& node = nodes_[item.ref];
+        __m256 n[3], f[3];
+        for (int a = 0; a < 3; ++a) {
+            n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
+            f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
+        }
+        const __m256 tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin8)));
+        const __m256 tFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(detail::upperFloat(tMax)))));
+        unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ)));
+        if (!mask) continue;
+        alignas(32) float entry[8];
+        _mm256_store_ps(entry, tNear);
+        // Push the hit children so that the nearest is on top (insertion sort: usually 1 to 3).
+        const int base = top;
+        for (; mask; mask &= mask - 1) {
+            const int slot = __builtin_ctz(mask);
+            const Pending child{node.child[slot], entry[slot]};
+            int j = top++;
+            while (j > base && stack[j - 1].entry < child.entry) {
+                stack[j] = stack[j - 1];
+                --j;
+            }
+            stack[j] = child;
+        }
+    }
+}
+
+template <class Fn>
+void WideBvh::forEachAt(const Vec3& p, Fn&& fn) const {
+    if (nodes_.empty()) return;
+    // float(p) is within 2^-24 |p| of p, inside the 4e-7 relative margin the boxes were rounded out by.
+    const __m256 px = _mm256_set1_ps(static_cast<float>(p.x)), py = _mm256_set1_ps(static_cast<float>(p.y)),
+                 pz = _mm256_set1_ps(static_cast<float>(p.z));
+    std::uint32_t stack[stackSize];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t ref = stack[--top];
+        if (ref & leafBit) {
+            forGroups(ref, fn);
+            continue;
+        }
+        const Node& node = nodes_[ref];
+        const auto within = [&](int row, __m256 v) {
+            return _mm256_and_ps(_mm256_cmp_ps(_mm256_load_ps(node.bounds[row]), v, _CMP_LE_OQ),
+                                 _mm256_cmp_ps(v, _mm256_load_ps(node.bounds[row + 1]), _CMP_LE_OQ));
+        };
+        const __m256 inside = _mm256_and_ps(_mm256_and_ps(within(0, px), within(2, py)), within(4, pz));
+        for (unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(inside)); mask; mask &= mask - 1)
+            stack[top++] = node.child[__builtin_ctz(mask)];
+    }
+}
+
+}  // namespace raycast
