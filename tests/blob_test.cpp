@@ -139,6 +139,33 @@ TEST(BlobNormal, AgreesWithFiniteDifferencesOfTheField) {
     }
 }
 
+TEST(BlobShading, AtAHitEqualsTheShadingLookedUpAfresh) {
+    // shadingAt a point the last intersection hit reuses that intersection's terms; after
+    // another hit it looks them up in the BVH. Both must give the same normal and colour.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3, 3);
+    std::vector<BlobTerm> terms;
+    for (int i = 0; i < 60; ++i) terms.push_back({{u(rng), u(rng), u(rng)}, {0.7, 0.7, 0.7}, 1, {u(rng), 0.5, 0.25}});
+    const Blob blob = makeBlob(terms, 0.3, true);
+    const Colour material{0.2, 0.4, 0.6};
+    int hits = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Ray ray{12 * randomUnit(rng), {}};
+        const Ray aimed{ray.origin, normalize(Vec3{u(rng), u(rng), u(rng)} / 3 - ray.origin)};
+        SurfaceHit hit;
+        if (!intersect(blob, aimed, 0, inf, hit)) continue;
+        ++hits;
+        const Vec3 p = aimed.at(hit.t);
+        const BlobShading reused = shadingAt(blob, p, material);
+        SurfaceHit other;
+        ASSERT_TRUE(intersect(blob, Ray{{0, 0, -20}, {0, 0, 1}}, 0, inf, other));  // the cluster's centre is hit
+        const BlobShading fresh = shadingAt(blob, p, material);
+        expectNear(reused.normal, fresh.normal, 1e-12);
+        expectNear(reused.diffuse, fresh.diffuse, 1e-12);
+    }
+    EXPECT_GT(hits, 100);
+}
+
 TEST(BlobColour, ByElementBlendsByContribution) {
     const BlobTerm terms[] = {{{-1, 0, 0}, {1, 1, 1}, 1, {1, 0, 0}}, {{1, 0, 0}, {1, 1, 1}, 1, {0, 0, 1}},
                               {{0, 10, 0}, {1, 1, 1}, 1}};

@@ -46,6 +46,7 @@ struct BlobTermGroup {
     Double4 cutoff;      // q beyond which the term is dropped: ln(|a_i| / (blobCutoff T))
     Double4 core;        // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
     Double4 strength;    // a_i
+    Double4 inverseK;    // 2 sx^2 = 1 / kx, used where the blob is isotropic
 };
 
 // The blob ready for ray casting: the terms in groups of four in the BVH's leaf order (so the
@@ -54,6 +55,7 @@ struct Blob {
     double threshold   = 1;      // T > 0
     bool   byElement   = false;  // diffuse colour blended from the terms' colours
     bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
+    bool   isotropic   = true;   // every term has sx = sy = sz (molecules): the ray test needs no division
     std::size_t termCount = 0;   // terms kept (the weaker ones are dropped)
     std::vector<BlobTermGroup> groups;  // term slot s is lane s % 4 of group s / 4
     std::vector<Colour> colour;    // per slot (ByElement only)
