@@ -52,15 +52,24 @@ thread_local HitTerms lastHit;
 // that f there is positive beyond rounding error and the sign change is seen.
 constexpr double coreMargin = 1e-6;
 
+inline double sum(Double4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline Double4 sqrt4(Double4 v) { return (Double4)_mm256_sqrt_pd((__m256d)v); }
+inline Double4 splat(double v) { return v + Double4{}; }
+// Bit k set where lane k of a comparison's result is true.
+inline unsigned lanes(Int4 mask) { return static_cast<unsigned>(_mm256_movemask_pd((__m256d)mask)); }
+inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
+inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
+
 // The gathered terms sorted by tIn, as structure of arrays in groups of four (Double4) for the
 // evaluation loops; the last group is padded with terms whose support is empty.
 struct RayTerms {
     std::vector<Double4> tIn, tOut, tv, A, coef;
+    std::vector<Double4> uPeak, slopePeak;  // g' is extreme at t - tv = -+uPeak, where it is +-slopePeak
 
     void assign(std::vector<RayTerm>& terms) {
         std::sort(terms.begin(), terms.end(), [](const RayTerm& a, const RayTerm& b) { return a.tIn < b.tIn; });
         const std::size_t groups = (terms.size() + 3) / 4;
-        for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
+        for (auto* v : {&tIn, &tOut, &tv, &A, &coef, &uPeak, &slopePeak}) v->resize(groups);
         for (std::size_t k = 0; k < groups * 4; ++k) {
             const bool real = k < terms.size();
             const RayTerm c = real ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0};
@@ -70,16 +79,15 @@ struct RayTerms {
             A[k / 4][k % 4] = c.A;
             coef[k / 4][k % 4] = c.coef;
         }
+        // g' = -2 A u coef exp(-A u^2) (u = t - tv) peaks at u = -+1 / sqrt(2 A) with the value
+        // +-coef sqrt(2 A) exp(-1/2).
+        for (std::size_t k = 0; k < groups; ++k) {
+            const Double4 root2A = sqrt4(2 * A[k]);
+            uPeak[k] = 1 / root2A;
+            slopePeak[k] = coef[k] * root2A * 0.60653065971263342;  // exp(-1/2)
+        }
     }
 };
-
-inline double sum(Double4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
-inline Double4 sqrt4(Double4 v) { return (Double4)_mm256_sqrt_pd((__m256d)v); }
-inline Double4 splat(double v) { return v + Double4{}; }
-// Bit k set where lane k of a comparison's result is true.
-inline unsigned lanes(Int4 mask) { return static_cast<unsigned>(_mm256_movemask_pd((__m256d)mask)); }
-inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
-inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
 
 struct RayFunction {
     const RayTerms& terms;
@@ -87,9 +95,11 @@ struct RayFunction {
 
     // Per term over [a, b] intersected with its support [lo, hi]: (t - tv)^2 ranges over
     // [uMin, uMax], so g = coef exp(-A u) over [coef e^(-A uMax), coef e^(-A uMin)] (swapped for
-    // coef < 0), and g' = -2 A (t - tv) g over the product of [-2 A dh, -2 A dl] and g's range.
-    // A support that covers only part of [a, b] adds 0 to both ranges. The two exponentials at
-    // lo and hi give uMin's and uMax's (uMin = 0 needs none) and f(a), f(b) besides.
+    // coef < 0). g' is exact too: its values at lo and hi, and its peaks where they lie within
+    // (the product of g's range and the slope's, the bound before, was so loose that most
+    // windows had to be halved before a root could be isolated). A support that covers only part
+    // of [a, b] adds 0 to both ranges. The two exponentials at lo and hi give uMin's and uMax's
+    // (uMin = 0 needs none) and f(a), f(b) besides.
     RangeSample range(double a, double b) const {
         Double4 fLo{}, fHi{}, dLo{}, dHi{}, fa{}, fb{};
         for (std::size_t k = 0; k < terms.tIn.size() && terms.tIn[k][0] <= b; ++k) {
@@ -100,9 +110,14 @@ struct RayFunction {
             const Double4 gNear = dl > 0 ? el : (dh < 0 ? eh : terms.coef[k]);
             const Double4 gFar = dl * dl > dh * dh ? el : eh;
             Double4 gLo = min4(gNear, gFar), gHi = max4(gNear, gFar);
-            const Double4 sLo = -2 * terms.A[k] * dh, sHi = -2 * terms.A[k] * dl;
-            const Double4 p0 = sLo * gLo, p1 = sLo * gHi, p2 = sHi * gLo, p3 = sHi * gHi;
-            Double4 dgLo = min4(min4(p0, p1), min4(p2, p3)), dgHi = max4(max4(p0, p1), max4(p2, p3));
+            const Double4 hl = -2 * terms.A[k] * dl * el, hh = -2 * terms.A[k] * dh * eh;
+            Double4 dgLo = min4(hl, hh), dgHi = max4(hl, hh);
+            const Double4 up = terms.uPeak[k], peak = terms.slopePeak[k];
+            const auto risingPeak = (dl <= -up) & (-up <= dh), fallingPeak = (dl <= up) & (up <= dh);
+            dgLo = risingPeak ? min4(dgLo, peak) : dgLo;
+            dgHi = risingPeak ? max4(dgHi, peak) : dgHi;
+            dgLo = fallingPeak ? min4(dgLo, -peak) : dgLo;
+            dgHi = fallingPeak ? max4(dgHi, -peak) : dgHi;
             const auto coversA = lo <= a, coversB = hi >= b;
             const auto partial = ~(coversA & coversB);
             gLo = partial ? min4(gLo, Double4{}) : gLo;
