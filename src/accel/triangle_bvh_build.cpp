@@ -95,6 +95,21 @@ struct BinMap {
     }
 };
 
+// Which side of a SAH split (axis, last bin of the left half) a reference falls on, as a mask in
+// all four lanes: the compare of all three bins against the last left one, its `axis` lane
+// broadcast. No scalar round trip, and the mask selects without branches (partitionSpan).
+struct SplitTest {
+    BinMap map;
+    __m128i lastLeft, axisLane;
+
+    SplitTest(const Box& centroids, int axis, int lastLeftBin)
+        : map(centroids), lastLeft(_mm_set1_epi32(lastLeftBin)), axisLane(_mm_set1_epi32(axis)) {}
+    __m128 right(const PrimRef& p) const {
+        return _mm_permutevar_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(map.bins(p.centroid2()), lastLeft)), axisLane);
+    }
+    bool isLeft(const PrimRef& p) const { return _mm_movemask_ps(right(p)) == 0; }
+};
+
 std::uint32_t packCost(std::size_t n) { return static_cast<std::uint32_t>((n + TriangleBvh::leafSize - 1) / TriangleBvh::leafSize); }
 
 class Builder {
@@ -251,15 +266,7 @@ private:
     void split(Range range, bool median, Range& left, Range& right) {
         int axis = -1, lastLeftBin = 0;
         if (!median) findSahSplit(range, axis, lastLeftBin);
-        if (axis >= 0) {
-            const BinMap map(range.centroids);
-            if (partition(range, [&](const PrimRef& p) {
-                    alignas(16) std::int32_t b[4];
-                    _mm_store_si128(reinterpret_cast<__m128i*>(b), map.bins(p.centroid2()));
-                    return b[axis] <= lastLeftBin;
-                }, left, right))
-                return;
-        }
+        if (axis >= 0 && partition(range, SplitTest(range.centroids, axis, lastLeftBin), left, right)) return;
         medianSplit(range, left, right);
     }
 
@@ -297,8 +304,7 @@ private:
     // In-place partition that also gathers both halves' bounds; false when one half is empty.
     // Ranges larger than parallelBinning are partitioned in parallel: otherwise the first
     // splits of a large mesh, over millions of references each, run on one thread.
-    template <class IsLeft>
-    bool partition(const Range& range, IsLeft isLeft, Range& left, Range& right) {
+    bool partition(const Range& range, const SplitTest& isLeft, Range& left, Range& right) {
         Range l, r;
         const std::size_t mid = range.count() > parallelBinning ? partitionParallel(range.begin, range.end, isLeft, l, r)
                                                                 : partitionSpan(range.begin, range.end, isLeft, l, r);
@@ -312,15 +318,64 @@ private:
     }
 
     // Partitions [begin, end) in place, growing l and r by the two halves; returns where the
-    // right half starts.
-    template <class IsLeft>
-    std::size_t partitionSpan(std::size_t begin, std::size_t end, const IsLeft& isLeft, Range& l, Range& r) {
+    // right half starts. Block partitioning (Edelkamp and Weiss, "BlockQuicksort", 2016): a
+    // block of references at each end is classified without branches, the offsets of those on
+    // the wrong side noted, and the noted pairs swapped. The classic loop's exits hang on each
+    // reference's side, close to random between neighbours; this took about 15% off the build's
+    // CPU time on the 4.5M-triangle mesh. Each reference grows its side's boxes when classified
+    // (selected by mask); what is left in the middle, under two blocks, goes through the classic
+    // loop, which grows some boxes by references already counted: harmless, growing is a maximum.
+    std::size_t partitionSpan(std::size_t begin, std::size_t end, const SplitTest& test, Range& l, Range& r) {
+        constexpr int block = 64;
         std::size_t i = begin, j = end;
+        if (j - i >= 2 * block) {
+            const __m128 none = _mm_set1_ps(-INFINITY);
+            Box lb, lc, rb, rc;  // bounds and doubled centroids of both sides
+            auto classify = [&](const PrimRef& p) {
+                const __m128 right = test.right(p);
+                const __m128 c = p.centroid2(), negC = _mm_sub_ps(_mm_setzero_ps(), c);
+                lb.grow(_mm_blendv_ps(p.negLo, none, right), _mm_blendv_ps(p.hi, none, right));
+                lc.grow(_mm_blendv_ps(negC, none, right), _mm_blendv_ps(c, none, right));
+                rb.grow(_mm_blendv_ps(none, p.negLo, right), _mm_blendv_ps(none, p.hi, right));
+                rc.grow(_mm_blendv_ps(none, negC, right), _mm_blendv_ps(none, c, right));
+                return _mm_movemask_ps(right) & 1;
+            };
+            std::uint8_t wrongLeft[block], wrongRight[block];  // offsets in the blocks [i, i + block) and (j - block, j]
+            int nl = 0, nr = 0, sl = 0, sr = 0;
+            while (j - i >= 2 * block) {
+                if (nl == 0) {
+                    sl = 0;
+                    for (int k = 0; k < block; ++k) {
+                        wrongLeft[nl] = static_cast<std::uint8_t>(k);
+                        nl += classify(prims_[i + k]);
+                    }
+                }
+                if (nr == 0) {
+                    sr = 0;
+                    for (int k = 0; k < block; ++k) {
+                        wrongRight[nr] = static_cast<std::uint8_t>(k);
+                        nr += 1 - classify(prims_[j - 1 - k]);
+                    }
+                }
+                const int n = std::min(nl, nr);
+                for (int m = 0; m < n; ++m) std::swap(prims_[i + wrongLeft[sl + m]], prims_[j - 1 - wrongRight[sr + m]]);
+                nl -= n;
+                nr -= n;
+                sl += n;
+                sr += n;
+                if (nl == 0) i += block;
+                if (nr == 0) j -= block;
+            }
+            l.bounds.grow(lb);
+            l.centroids.grow(lc);
+            r.bounds.grow(rb);
+            r.centroids.grow(rc);
+        }
         auto addLeft = [&](const PrimRef& p) { l.bounds.grow(p.negLo, p.hi); l.centroids.growPoint(p.centroid2()); };
         auto addRight = [&](const PrimRef& p) { r.bounds.grow(p.negLo, p.hi); r.centroids.growPoint(p.centroid2()); };
         while (true) {
-            while (i < j && isLeft(prims_[i])) addLeft(prims_[i++]);
-            while (i < j && !isLeft(prims_[j - 1])) addRight(prims_[--j]);
+            while (i < j && test.isLeft(prims_[i])) addLeft(prims_[i++]);
+            while (i < j && !test.isLeft(prims_[j - 1])) addRight(prims_[--j]);
             if (i >= j) break;
             std::swap(prims_[i], prims_[j - 1]);
             addLeft(prims_[i++]);
@@ -332,8 +387,7 @@ private:
     // A fixed number of chunks (so that the tree does not depend on the thread count), each
     // partitioned in place in parallel; then the right elements left of the final split point
     // are swapped, in parallel, with the left elements right of it (equally many).
-    template <class IsLeft>
-    std::size_t partitionParallel(std::size_t begin, std::size_t end, const IsLeft& isLeft, Range& l, Range& r) {
+    std::size_t partitionParallel(std::size_t begin, std::size_t end, const SplitTest& isLeft, Range& l, Range& r) {
         constexpr int chunks = 16;
         std::size_t first[chunks + 1], mid[chunks];
         Range lc[chunks], rc[chunks];
