@@ -166,6 +166,26 @@ TEST(BlobShading, AtAHitEqualsTheShadingLookedUpAfresh) {
     EXPECT_GT(hits, 100);
 }
 
+TEST(BlobShading, ANewBlobInTheSameVariableDoesNotReuseTheOldOnesTerms) {
+    // A blob built where the last hit's blob lived (same address) must not take its terms.
+    const BlobTerm one[] = {{{0, 0, 0}, {1, 1, 1}, 1}};
+    Blob blob = makeBlob(one, 0.5, false);
+    SurfaceHit hit;
+    const Ray ray{{0, 0, -5}, {0, 0, 1}};
+    ASSERT_TRUE(intersect(blob, ray, 0, inf, hit));
+    const Vec3 p = ray.at(hit.t);
+    const BlobTerm shifted[] = {{{0.3, 0, 0}, {1, 1, 1}, 1}, {{-0.2, 0.4, 0}, {1, 1, 1}, 1}};
+    blob = makeBlob(shifted, 0.5, false);
+    Vec3 g;  // -grad f by central differences
+    for (int k = 0; k < 3; ++k) {
+        Vec3 a = p, b = p;
+        a[k] -= 1e-6;
+        b[k] += 1e-6;
+        g[k] = (field(blob, a) - field(blob, b)) / 2e-6;
+    }
+    expectNear(shadingAt(blob, p, {}).normal, normalize(g), 1e-6);
+}
+
 TEST(BlobColour, ByElementBlendsByContribution) {
     const BlobTerm terms[] = {{{-1, 0, 0}, {1, 1, 1}, 1, {1, 0, 0}}, {{1, 0, 0}, {1, 1, 1}, 1, {0, 0, 1}},
                               {{0, 10, 0}, {1, 1, 1}, 1}};

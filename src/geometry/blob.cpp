@@ -20,6 +20,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "geometry/fast_exp.h"
@@ -39,10 +40,10 @@ struct RayTerm {
 
 // The terms at the last hit point this thread found, for the shading that follows: the gather
 // has just found every term whose support holds the hit point, and finding them again in the
-// BVH cost 9% of a 10,000-atom render. Keyed by the blob and the exact point, so a stale entry
-// is never used for another point.
+// BVH cost 9% of a 10,000-atom render. Keyed by the blob's id (not its address, which a later
+// blob may reuse) and the exact point, so a stale entry is never used for another point.
 struct HitTerms {
-    const Blob* blob = nullptr;
+    std::uint64_t blob = 0;
     Vec3 p;
     std::vector<std::uint32_t> slots;
 };
@@ -175,7 +176,9 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         kept.push_back(i);
         supports.push_back({terms[i].centre - half, terms[i].centre + half});
     }
+    static std::atomic<std::uint64_t> blobs{0};
     Blob blob;
+    blob.id = ++blobs;
     blob.threshold = threshold;
     blob.byElement = byElement;
     blob.bvh = WideBvh(Bvh(supports));
@@ -278,7 +281,7 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
                                  blobTolerance * scale, t) && t > tMin && t < tMax) {
             hit.t = t;
             hit.part = 0;
-            lastHit.blob = &blob;
+            lastHit.blob = blob.id;
             lastHit.p = ray.at(t);
             lastHit.slots.clear();
             for (const RayTerm& c : terms)
@@ -313,7 +316,7 @@ BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
         sum += w * (c.x < 0 ? material : c);
         weight += w;
     };
-    if (lastHit.blob == &blob && lastHit.p == p) {
+    if (lastHit.blob == blob.id && lastHit.p == p) {
         for (const std::uint32_t slot : lastHit.slots) {
             const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
             const std::uint32_t lane = slot % WideBvh::groupSize;

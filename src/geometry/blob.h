@@ -57,6 +57,7 @@ struct Blob {
     bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
     bool   isotropic   = true;   // every term has sx = sy = sz (molecules): the ray test needs no division
     std::size_t termCount = 0;   // terms kept (the weaker ones are dropped)
+    std::uint64_t id = 0;        // unique per makeBlob (copies share it): keys the shading's reuse of a hit's terms
     std::vector<BlobTermGroup> groups;  // term slot s is lane s % 4 of group s / 4
     std::vector<Colour> colour;    // per slot (ByElement only)
     WideBvh bvh;                   // group g is groups[g]
