@@ -163,6 +163,10 @@ TEST(MeshLoader, MalformedFilesAreErrorsNamingFileAndPlace) {
         {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 9\n", ":5:", "out of range"},
         {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", ":2:", "finite"},
         {"text.obj", "v 0 zero 0\n", ":1:", "three numbers"},
+        // Lines ending at a lone '\r' (old Mac files), as tinyobjloader reads them; "\r\n" is one end.
+        {"missing-cr.obj", "v 0 0 0\rv 1 0 0\r\nv 0 1 0\rf 1 2\r", ":4:", "at least 3"},
+        {"nan-cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\r\nv 0 0 nan\rf 1 2 3\rf 1 2 4\r", ":4:", "finite"},
+        {"range-cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r\nf 1 2 9\r", ":5:", "out of range"},
         {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "zero.obj", "OBJ"},
         {"missing.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", ":6:", "3 vertex indices"},
         {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", ":6:", "out of range"},

@@ -42,7 +42,7 @@ void commentOutWeights(std::string& text) {
 
 Statements scanStatements(const std::string& path, const std::string& text) {
     Statements s;
-    LineReader lines(text, '#');
+    LineReader lines(text, '#', LineEnds::AsTinyObj);
     std::string_view line;
     while (lines.next(line)) {
         Fields f(line);

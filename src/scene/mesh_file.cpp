@@ -55,9 +55,10 @@ constexpr std::string_view blanks = " \t\r\v\f";
 
 bool LineReader::next(std::string_view& line) {
     while (!rest_.empty()) {
-        const std::size_t end = rest_.find('\n');
+        const std::size_t end = ends_ == LineEnds::Newline ? rest_.find('\n') : rest_.find_first_of("\r\n");
         line = rest_.substr(0, end);
-        rest_ = end == std::string_view::npos ? std::string_view{} : rest_.substr(end + 1);
+        const std::size_t width = end != std::string_view::npos && rest_.substr(end, 2) == "\r\n" ? 2 : 1;
+        rest_ = end == std::string_view::npos ? std::string_view{} : rest_.substr(end + width);
         ++line_;
         if (comment_) line = line.substr(0, line.find(comment_));
         const std::size_t first = line.find_first_not_of(blanks);

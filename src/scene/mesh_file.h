@@ -27,10 +27,15 @@ std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertex
 std::string badCoordinates(double x, double y, double z);
 
 // The lines of a text, with what follows `comment` (when not 0) and surrounding blanks removed;
-// lines left empty are skipped.
+// lines left empty are skipped. Lines end at '\n'; with `LineEnds::AsTinyObj` also at a lone
+// '\r' ("\r\n" still one end), as tinyobjloader splits them, so that a scan of an OBJ file sees
+// the statements tinyobjloader will parse.
+enum class LineEnds { Newline, AsTinyObj };
+
 class LineReader {
 public:
-    explicit LineReader(std::string_view text, char comment = 0) : rest_(text), comment_(comment) {}
+    explicit LineReader(std::string_view text, char comment = 0, LineEnds ends = LineEnds::Newline)
+        : rest_(text), comment_(comment), ends_(ends) {}
 
     bool next(std::string_view& line);  // false at the end of the text
     int lineNumber() const { return line_; }  // 1-based number of the line last returned
@@ -39,6 +44,7 @@ public:
 private:
     std::string_view rest_;
     char comment_;
+    LineEnds ends_;
     int line_ = 0;
 };
 
