@@ -114,6 +114,9 @@ TEST_F(Cli, HelpTeachesTheSubcommandsAndOptions) {
     EXPECT_EQ(sub.status, 0);
     for (const char* option : {"--width", "--height", "--spp", "--threads", "--encoding", "--aov", "--stats", "--quiet"})
         EXPECT_NE(sub.output.find(option), std::string::npos) << option;
+    // The subcommand's own examples, not the top level's (which show `raycast view`).
+    EXPECT_NE(sub.output.find("--aov normal"), std::string::npos) << sub.output;
+    EXPECT_EQ(sub.output.find("raycast view"), std::string::npos) << sub.output;
 }
 
 TEST_F(Cli, BadOptionValuesAreRejected) {

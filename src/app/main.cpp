@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   raycast render scene.scene --width 1920 --height 1080 --spp 16 -o big.png
   raycast render scene.scene --aov normal -o normals.png    debugging channels: normal, depth, id
   raycast view scenes/notes-example.scene                   explore it in a window; edit the file live
-  raycast render SUBCOMMAND --help                          all options of a subcommand
+  raycast SUBCOMMAND --help                                 all options of a subcommand
 
 Scene files: see docs/scene-format.md. Errors name file:line:column and exit with status 1.)");
     app.set_version_flag("--version", "raycast 0.1.0");

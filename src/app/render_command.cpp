@@ -92,6 +92,15 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
         ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
     cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
+    cmd->footer(R"(Examples:
+  raycast render scenes/notes-example.scene                     writes notes-example.png here
+  raycast render scene.scene -o big.png -W 1920 -H 1080 -s 16   16 samples per pixel
+  raycast render scene.scene -o linear.png --encoding linear    no sRGB curve (POV-Ray's File_Gamma=1.0)
+  raycast render scene.scene -o normals.png --aov normal        normals as colours; also depth, id
+  raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
+
+The output is written to a temporary file and renamed into place, so an interrupted render
+(Ctrl-C) leaves no half-written picture. Scene files: docs/scene-format.md.)");
     return cmd;
 }
 
