@@ -83,6 +83,9 @@ def write_pov(path, name, n, atoms, radius):
 def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     args = sys.argv[1:]
+    if args[:1] in (["-h"], ["--help"]):
+        print(__doc__)
+        return
     if args[:1] == ["--pov-radius"]:
         radius, out, rest = float(args[1]), args[3], args[4:]
         n = int(rest[0]) if rest else 10000
