@@ -100,38 +100,51 @@ void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) con
     struct Pending { std::uint32_t ref; float entry; };
     Pending stack[stackSize];
     int top = 0;
-    stack[top++] = {0, -INFINITY};
-    while (top > 0) {
-        const Pending item = stack[--top];
-        if (item.entry > detail::upperFloat(tMax)) continue;  // a lower tMax was found meanwhile
-        if (item.ref & leafBit) {
-            forGroups(item.ref, [&](std::uint32_t g) { test(g, tMax); });
-            continue;
-        }
-        const Node& node = nodes_[item.ref];
-        __m256 n[3], f[3];
-        for (int a = 0; a < 3; ++a) {
-            n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
-            f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
-        }
-        const __m256 tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin8)));
-        const __m256 tFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(detail::upperFloat(tMax)))));
-        unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ)));
-        if (!mask) continue;
-        alignas(32) float entry[8];
-        _mm256_store_ps(entry, tNear);
-        // Push the hit children so that the nearest is on top (insertion sort: usually 1 to 3).
-        const int base = top;
-        for (; mask; mask &= mask - 1) {
-            const int slot = __builtin_ctz(mask);
-            const Pending child{node.child[slot], entry[slot]};
-            int j = top++;
-            while (j > base && stack[j - 1].entry < child.entry) {
-                stack[j] = stack[j - 1];
-                --j;
+    std::uint32_t ref = 0;
+    while (true) {
+        if (ref & leafBit) {
+            forGroups(ref, [&](std::uint32_t g) { test(g, tMax); });
+        } else {
+            const Node& node = nodes_[ref];
+            __m256 n[3], f[3];
+            for (int a = 0; a < 3; ++a) {
+                n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
+                f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
             }
-            stack[j] = child;
+            const __m256 tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin8)));
+            const __m256 tFar =
+                _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(detail::upperFloat(tMax)))));
+            unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ)));
+            if (mask) {
+                const int first = __builtin_ctz(mask);
+                if (!(mask & (mask - 1))) {  // one child: on to it, no stack traffic
+                    ref = node.child[first];
+                    continue;
+                }
+                // Push the hit children so that the nearest is on top (insertion sort: usually
+                // two or three), then go on with the nearest.
+                alignas(32) float entry[8];
+                _mm256_store_ps(entry, tNear);
+                const int base = top;
+                for (; mask; mask &= mask - 1) {
+                    const int slot = __builtin_ctz(mask);
+                    const Pending child{node.child[slot], entry[slot]};
+                    int j = top++;
+                    while (j > base && stack[j - 1].entry < child.entry) {
+                        stack[j] = stack[j - 1];
+                        --j;
+                    }
+                    stack[j] = child;
+                }
+                ref = stack[--top].ref;
+                continue;
+            }
         }
+        // The nearest pending child whose box starts before the (possibly lowered) end.
+        const float cull = detail::upperFloat(tMax);
+        while (top > 0 && stack[top - 1].entry > cull) --top;
+        if (top == 0) return;
+        ref = stack[--top].ref;
     }
 }
 
