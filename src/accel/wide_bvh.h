@@ -121,10 +121,18 @@ void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) con
                     ref = node.child[first];
                     continue;
                 }
-                // Push the hit children so that the nearest is on top (insertion sort: usually
-                // two or three), then go on with the nearest.
                 alignas(32) float entry[8];
                 _mm256_store_ps(entry, tNear);
+                const unsigned rest = mask & (mask - 1);
+                if (!(rest & (rest - 1))) {  // two children: one comparison
+                    const int second = __builtin_ctz(rest);
+                    const bool swap = entry[second] < entry[first];
+                    const int nearSlot = swap ? second : first, farSlot = swap ? first : second;
+                    stack[top++] = {node.child[farSlot], entry[farSlot]};
+                    ref = node.child[nearSlot];
+                    continue;
+                }
+                // More: push them so that the nearest is on top (insertion sort), go on with it.
                 const int base = top;
                 for (; mask; mask &= mask - 1) {
                     const int slot = __builtin_ctz(mask);
