@@ -28,13 +28,16 @@ Image renderWith(const Scene& scene, RenderOptions options) {
 }
 
 TEST(Render, ThreadCountDoesNotChangeASingleByte) {
-    const Scene scene = shippedScene("gallery.scene", 120, 68);
-    RenderOptions one, two;
-    one.threads = 1;
-    two.threads = 2;
-    const Image a = renderWith(scene, one), b = renderWith(scene, two);
-    ASSERT_EQ(a.rgb.size(), b.rgb.size());
-    EXPECT_TRUE(a.rgb == b.rgb);
+    // The caffeine molecule too: its blob keeps per-thread state (the last hit's terms).
+    for (const char* name : {"gallery.scene", "caffeine.scene"}) {
+        const Scene scene = shippedScene(name, 120, 68);
+        RenderOptions one, two;
+        one.threads = 1;
+        two.threads = 2;
+        const Image a = renderWith(scene, one), b = renderWith(scene, two);
+        ASSERT_EQ(a.rgb.size(), b.rgb.size());
+        EXPECT_TRUE(a.rgb == b.rgb) << name;
+    }
 }
 
 TEST(Render, EveryPixelOfTheTestScenesIsFinite) {
