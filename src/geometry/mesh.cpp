@@ -185,9 +185,8 @@ Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3
     return normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
 }
 
-Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
+Vec3 smoothNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
     const MeshGeometry& g = mesh.geometry;
-    if (g.normals.empty()) return flat;
     const std::uint32_t* idx = &g.indices[3 * std::size_t{hit.part}];
     const Vec3 n = (1 - hit.u - hit.v) * toVec3(g.normals[idx[0]]) + hit.u * toVec3(g.normals[idx[1]]) +
                    hit.v * toVec3(g.normals[idx[2]]);

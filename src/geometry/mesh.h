@@ -85,7 +85,11 @@ Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3
 // The file's vertex normals interpolated with the barycentrics (smooth shading), or the
 // triangle's normal `flat` (normalAt's, which the caller has already) when the file has none;
 // unit length, world space, not turned to the ray.
-Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat);
+// Inline for the flat case, which needs nothing but the check: the call cost 2 ns per pixel.
+Vec3 smoothNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat);
+inline Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
+    return mesh.geometry.normals.empty() ? flat : smoothNormalAt(instance, mesh, hit, flat);
+}
 // How far a ray spawned at the hit must start off the triangle's plane, in world units, so that
 // the float test cannot find the triangle again: a few float ulps of the coordinates it works
 // with (the hit point's and the vertices', in the mesh's space), stretched by the transform.
