@@ -13,8 +13,9 @@
 //    not all the atoms behind it, and the cost hardly grows with the atom count.
 // 3. Roots. f over the window is searched by geometry/root_isolation.h with exact interval
 //    bounds per term: over a piece [a, b], (t - tv)^2 ranges over a known interval, exp(-A u)
-//    is monotone in it, and the derivative -2 A (t - tv) a exp(-q) is bounded by the product of
-//    the two ranges. No sign change is skipped, so two close atoms never leave a crack.
+//    is monotone in it, and the derivative -2 A (t - tv) a exp(-q) is bounded by its values at
+//    the piece's ends and its peaks (RayFunction::range). No sign change is skipped, so two close
+//    atoms never leave a crack.
 #include "geometry/blob.h"
 
 #include <immintrin.h>
@@ -35,7 +36,7 @@ struct RayTerm {
     double tv;         // closest approach
     double A;          // q_i(t) = A (t - tv)^2 + qmin
     double coef;       // a_i exp(-qmin)
-    std::uint32_t slot;
+    std::uint32_t slot;  // the term's slot in Blob::groups (group * 4 + lane)
 };
 
 // The terms at the last hit point this thread found, for the shading that follows: the gather
@@ -168,12 +169,14 @@ void forEachGroupAt(const Blob& blob, const Vec3& p, Fn&& fn) {
 Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement) {
     // The terms that count, with their supports' boxes.
     std::vector<std::uint32_t> kept;
+    std::vector<double> cutoffs;
     std::vector<Aabb> supports;
     for (std::uint32_t i = 0; i < terms.size(); ++i) {
         const double cutoff = std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold));
         if (!(cutoff > 0)) continue;  // below the cut-off everywhere
         const Vec3 half = std::sqrt(2 * cutoff) * terms[i].sigma;  // q = cutoff on the axes
         kept.push_back(i);
+        cutoffs.push_back(cutoff);
         supports.push_back({terms[i].centre - half, terms[i].centre + half});
     }
     static std::atomic<std::uint64_t> blobs{0};
@@ -193,7 +196,8 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
             g.cutoff[lane] = -INFINITY;
             continue;
         }
-        const BlobTerm& term = terms[kept[slots[slot]]];
+        const std::uint32_t k = slots[slot];
+        const BlobTerm& term = terms[kept[k]];
         const Vec3 s = term.sigma;
         g.cx[lane] = term.centre.x;
         g.cy[lane] = term.centre.y;
@@ -201,14 +205,14 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         g.kx[lane] = 0.5 / (s.x * s.x);
         g.ky[lane] = 0.5 / (s.y * s.y);
         g.kz[lane] = 0.5 / (s.z * s.z);
-        g.cutoff[lane] = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
+        g.inverseK[lane] = 2 * s.x * s.x;
+        g.cutoff[lane] = cutoffs[k];
         g.core[lane] = term.strength > threshold ? std::log(term.strength / threshold) : 0.0;
         g.strength[lane] = term.strength;
         if (byElement) blob.colour[slot] = term.colour;
         blob.anyNegative |= term.strength < 0;
-        blob.box.grow(supports[slots[slot]]);
-        g.inverseK[lane] = 2 * s.x * s.x;
         blob.isotropic &= s.x == s.y && s.y == s.z;
+        blob.box.grow(supports[k]);
         ++blob.termCount;
     }
     blob.scale = blob.box.empty() ? 1.0 : length(blob.box.extent());
@@ -308,9 +312,11 @@ BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
     Vec3 g;
     Colour sum;
     double weight = 0;
-    const auto add = [&](std::uint32_t slot, double q, double strength, const Vec3& k, const Vec3& centre) {
-        const double w = strength * expNonPositive(-q);
-        g -= (2 * w) * (k * (p - centre));
+    const auto add = [&](std::uint32_t slot, double q) {
+        const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
+        const std::uint32_t lane = slot % WideBvh::groupSize;
+        const double w = t.strength[lane] * expNonPositive(-q);
+        g -= (2 * w) * (Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * (p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]}));
         if (!blob.byElement || w <= 0) return;
         const Colour& c = blob.colour[slot];
         sum += w * (c.x < 0 ? material : c);
@@ -320,18 +326,15 @@ BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
         for (const std::uint32_t slot : lastHit.slots) {
             const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
             const std::uint32_t lane = slot % WideBvh::groupSize;
-            const Vec3 k{t.kx[lane], t.ky[lane], t.kz[lane]}, centre{t.cx[lane], t.cy[lane], t.cz[lane]};
-            const Vec3 d = p - centre;
-            const double q = dot(k * d, d);
-            if (q < t.cutoff[lane]) add(slot, q, t.strength[lane], k, centre);
+            const Vec3 d = p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]};
+            const double q = dot(Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * d, d);
+            if (q < t.cutoff[lane]) add(slot, q);
         }
     } else {
         forEachGroupAt(blob, p, [&](std::uint32_t group, Double4 q, Int4 in) {
-            const BlobTermGroup& t = blob.groups[group];
             for (unsigned m = lanes(in); m; m &= m - 1) {
                 const auto lane = static_cast<std::uint32_t>(__builtin_ctz(m));
-                add(WideBvh::groupSize * group + lane, q[lane], t.strength[lane], {t.kx[lane], t.ky[lane], t.kz[lane]},
-                    {t.cx[lane], t.cy[lane], t.cz[lane]});
+                add(WideBvh::groupSize * group + lane, q[lane]);
             }
         });
     }
