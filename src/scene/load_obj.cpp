@@ -20,27 +20,12 @@ struct Statements {
     std::vector<int> faceLines;
 };
 
-// tinyobjloader's own `vw` statement (skinning weights) converts joint ids to int without a range
-// check: undefined behaviour for an id such as 1e97 (found by fuzz_obj). raycast does not use the
-// weights, so each `vw` statement is commented out before tinyobjloader reads the text. Found as
-// tinyobjloader finds them: lines end at '\n', '\r' or "\r\n" (its safeGetline), and a statement
-// starts after spaces and tabs with `vw` and a space or tab.
-void commentOutWeights(std::string& text) {
-    bool lineStart = true;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c == '\n' || c == '\r') {
-            lineStart = true;
-        } else if (lineStart && c != ' ' && c != '\t') {
-            lineStart = false;
-            if (c == 'v' && i + 2 < text.size() && text[i + 1] == 'w' && (text[i + 2] == ' ' || text[i + 2] == '\t')) {
-                text[i] = '#';
-            }
-        }
-    }
-}
-
-Statements scanStatements(const std::string& path, const std::string& text) {
+// Also comments out every `vw` statement: tinyobjloader's own reading of them (skinning weights)
+// converts joint ids to int without a range check, undefined behaviour for an id such as 1e97
+// (found by fuzz_obj), and raycast does not use the weights. The scan sees the lines and
+// statements tinyobjloader will parse (LineEnds::AsTinyObj; a statement starts after blanks),
+// so every `vw` it would read is found.
+Statements scanStatements(const std::string& path, std::string& text) {
     Statements s;
     LineReader lines(text, '#', LineEnds::AsTinyObj);
     std::string_view line;
@@ -59,6 +44,8 @@ Statements scanStatements(const std::string& path, const std::string& text) {
             for (double& c : p)
                 if (!f.number(c)) failAtLine(path, lines.lineNumber(), "expected three numbers after 'v'");
             if (std::string bad = badCoordinates(p[0], p[1], p[2]); !bad.empty()) failAtLine(path, lines.lineNumber(), bad);
+        } else if (keyword == "vw") {
+            text[static_cast<std::size_t>(keyword.data() - text.data())] = '#';
         }
     }
     return s;
@@ -74,7 +61,6 @@ MeshGeometry loadObj(const std::string& path) {
     config.triangulate = false;  // fans are made below, where each face's line is known
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    commentOutWeights(text);
     if (!reader.ParseFromString(text, "", config)) {
         std::string message = reader.Error();
         while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
