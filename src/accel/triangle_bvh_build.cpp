@@ -304,10 +304,10 @@ private:
     // In-place partition that also gathers both halves' bounds; false when one half is empty.
     // Ranges larger than parallelBinning are partitioned in parallel: otherwise the first
     // splits of a large mesh, over millions of references each, run on one thread.
-    bool partition(const Range& range, const SplitTest& isLeft, Range& left, Range& right) {
+    bool partition(const Range& range, const SplitTest& test, Range& left, Range& right) {
         Range l, r;
-        const std::size_t mid = range.count() > parallelBinning ? partitionParallel(range.begin, range.end, isLeft, l, r)
-                                                                : partitionSpan(range.begin, range.end, isLeft, l, r);
+        const std::size_t mid = range.count() > parallelBinning ? partitionParallel(range.begin, range.end, test, l, r)
+                                                                : partitionSpan(range.begin, range.end, test, l, r);
         if (mid == range.begin || mid == range.end) return false;
         l.begin = range.begin;
         l.end = r.begin = mid;
@@ -321,8 +321,8 @@ private:
     // right half starts. Block partitioning (Edelkamp and Weiss, "BlockQuicksort", 2016): a
     // block of references at each end is classified without branches, the offsets of those on
     // the wrong side noted, and the noted pairs swapped. The classic loop's exits hang on each
-    // reference's side, close to random between neighbours; this took about 15% off the build's
-    // CPU time on the 4.5M-triangle mesh. Each reference grows its side's boxes when classified
+    // reference's side, close to random between neighbours; this took 0 to 15% off the build's
+    // single-threaded CPU time on the 4.5M-triangle mesh (docs/meshes.md). Each reference grows its side's boxes when classified
     // (selected by mask); what is left in the middle, under two blocks, goes through the classic
     // loop, which grows some boxes by references already counted: harmless, growing is a maximum.
     std::size_t partitionSpan(std::size_t begin, std::size_t end, const SplitTest& test, Range& l, Range& r) {
@@ -387,12 +387,12 @@ private:
     // A fixed number of chunks (so that the tree does not depend on the thread count), each
     // partitioned in place in parallel; then the right elements left of the final split point
     // are swapped, in parallel, with the left elements right of it (equally many).
-    std::size_t partitionParallel(std::size_t begin, std::size_t end, const SplitTest& isLeft, Range& l, Range& r) {
+    std::size_t partitionParallel(std::size_t begin, std::size_t end, const SplitTest& test, Range& l, Range& r) {
         constexpr int chunks = 16;
         std::size_t first[chunks + 1], mid[chunks];
         Range lc[chunks], rc[chunks];
         for (int c = 0; c <= chunks; ++c) first[c] = begin + (end - begin) * c / chunks;
-        tbb::parallel_for(0, chunks, [&](int c) { mid[c] = partitionSpan(first[c], first[c + 1], isLeft, lc[c], rc[c]); });
+        tbb::parallel_for(0, chunks, [&](int c) { mid[c] = partitionSpan(first[c], first[c + 1], test, lc[c], rc[c]); });
         std::size_t split = begin;
         for (int c = 0; c < chunks; ++c) {
             split += mid[c] - first[c];

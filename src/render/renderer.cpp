@@ -59,10 +59,6 @@ View renderedView(const Scene& scene, Aov aov) {
     return view;
 }
 
-}  // namespace
-
-namespace {
-
 Image averaged(int width, int height, int samples, Image::Buffer sum) {
     Image image;
     image.width = width;
