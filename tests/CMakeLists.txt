@@ -50,13 +50,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME ViewerUnderXvfb
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=ViewCli.*)
-  # Under the asan preset: SDL unloads X11 extension libraries (libXi, libXcursor, ...) at quit,
-  # and LeakSanitizer then reports what those libraries keep until exit as "<unknown module>",
-  # with the frame-pointer unwinder's two-frame stacks that no suppression (lsan.supp) can name
-  # (seen once in three CI runs). Full stacks reach the still-loaded SDL or X11 callers, which
-  # lsan.supp does name; raycast's own leaks are reported as before.
-  set_tests_properties(ViewerUnderXvfb PROPERTIES TIMEOUT 300
-    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+  set_tests_properties(ViewerUnderXvfb PROPERTIES TIMEOUT 300)
 else()
   message(WARNING "xvfb-run not found: the viewer's window tests will not run (scripts/install-deps.sh installs it)")
 endif()
