@@ -4,7 +4,9 @@
 #include <utility>
 
 #include <SDL.h>
+#include <dlfcn.h>
 #include <fmt/core.h>
+#include <link.h>
 
 #include "core/error.h"
 #include "image/srgb.h"
@@ -54,6 +56,26 @@ std::vector<std::string> wrap(const std::string& line, int columns) {
     return out;
 }
 
+// Under AddressSanitizer (the asan preset's tests), every library loaded when the window closes
+// is kept loaded until exit. SDL_DestroyWindow and SDL_Quit unload some (the GL driver, X11
+// extensions) after they allocated what they keep until exit; LeakSanitizer reports those
+// blocks at exit, when frames in an unloaded library read `<unknown module>`, which
+// tests/sanitizers/lsan.supp cannot name (it flaked the viewer's tests in CI). dlopen with
+// RTLD_NOLOAD | RTLD_NODELETE loads nothing: it marks a loaded library never to be unloaded.
+// The names are gathered first, as dl_iterate_phdr holds the loader's lock while it calls back.
+void keepLibrariesLoaded() {
+#if defined(__SANITIZE_ADDRESS__)
+    std::vector<std::string> loaded;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void* names) {
+            if (info->dlpi_name && info->dlpi_name[0]) static_cast<std::vector<std::string>*>(names)->push_back(info->dlpi_name);
+            return 0;
+        },
+        &loaded);
+    for (const std::string& name : loaded) dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
+}
+
 }  // namespace
 
 Window::Window(const std::string& title, int width, int height) {
@@ -63,12 +85,14 @@ Window::Window(const std::string& title, int width, int height) {
     window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height,
                                SDL_WINDOW_RESIZABLE);
     if (!window_) {
+        keepLibrariesLoaded();
         SDL_Quit();
         failSdl("open a window");
     }
     // No vsync: the frame rate is the renderer's, which is what the viewer's statistics measure.
     renderer_ = SDL_CreateRenderer(window_, -1, 0);
     if (!renderer_) {
+        keepLibrariesLoaded();
         SDL_DestroyWindow(window_);
         SDL_Quit();
         failSdl("create an SDL renderer");
@@ -77,6 +101,7 @@ Window::Window(const std::string& title, int width, int height) {
 }
 
 Window::~Window() {
+    keepLibrariesLoaded();
     if (texture_) SDL_DestroyTexture(texture_);
     SDL_DestroyRenderer(renderer_);
     SDL_DestroyWindow(window_);
