@@ -137,7 +137,7 @@ struct Figures {
 
 // Renders `passes` times in the renderer's tiles of 16 x 16 pixels (render/renderer.cpp):
 // `enter(frustum)` says where a tile's primary rays enter the acceleration structure, and a tile
-// that meets nothing (Bvh::noNode) has its rays counted, not cast, as the renderer does;
+// that meets nothing (TileEntry::nothing) has its rays counted, not cast, as the renderer does;
 // `trace(ray, entry, rays, hits)` casts the primary and shadow rays of one pixel.
 template <class Enter, class Trace>
 double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Trace&& trace, double& coverage) {
@@ -154,8 +154,8 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
                 for (int t = r.begin(); t != r.end(); ++t) {
                     const int x0 = t % tilesX * tile, y0 = t / tilesX * tile;
                     const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
-                    const std::uint32_t entry = enter(camera.frustumThrough(x0, y0, x1, y1));
-                    if (entry == Bvh::noNode) {
+                    const TileEntry& entry = enter(camera.frustumThrough(x0, y0, x1, y1));
+                    if (entry.ref == TileEntry::nothing) {
                         rays += static_cast<std::uint64_t>(x1 - x0) * (y1 - y0);
                         continue;
                     }
@@ -174,7 +174,7 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
 }
 
 // Every ray cast, from the root: no tile entry.
-constexpr auto fromRoot = [](const Frustum&) { return std::uint32_t{0}; };
+constexpr auto fromRoot = [](const Frustum&) -> const TileEntry& { return rootEntry; };
 
 double peakMiB() {
     rusage usage{};
@@ -199,10 +199,11 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     f.build = seconds(start);
     // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
     const auto enter = [&](const Frustum& frustum) {
-        const std::uint32_t entry = accel.entryFor(frustum);
-        return accel.nothingAt(entry) ? Bvh::noNode : entry;
+        TileEntry entry = accel.entryFor(frustum);
+        if (accel.nothingAt(entry)) entry.ref = TileEntry::nothing;
+        return entry;
     };
-    use(view, enter, [&](const Ray& ray, std::uint32_t entry, std::uint64_t& rays, std::uint64_t& hits) {
+    use(view, enter, [&](const Ray& ray, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
         ++rays;
         Hit hit;
         if (!accel.intersect(ray, 0, INFINITY, hit, entry)) return;
@@ -248,7 +249,7 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
     Aabb b;
     for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
     const double offset = 1e-5 * length(b.extent());  // Embree's float hit points need a scene-sized epsilon
-    use(view, fromRoot, [&](const Ray& ray, std::uint32_t, std::uint64_t& rays, std::uint64_t& hits) {
+    use(view, fromRoot, [&](const Ray& ray, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         RTCRayHit rh{};

@@ -244,7 +244,11 @@ TEST(MeshBvh, DegenerateInputsBuildAndTrace) {
     const TriangleBvh empty(MeshGeometry{});
     const float o[3] = {0, 0, 0}, d[3] = {0, 0, 1};
     TriangleHit th;
-    EXPECT_FALSE(empty.intersect(o, d, 0, INFINITY, th, empty.root()));
+    EXPECT_FALSE(empty.intersect(o, d, 0, INFINITY, th));
+    const Frustum frustum({0, 0, -1}, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {0, 0, 1});
+    const TileEntry nowhere = empty.entryFor(frustum);
+    EXPECT_EQ(nowhere.ref, TriangleBvh::emptyChild);
+    EXPECT_FALSE(empty.intersect(o, d, 0, INFINITY, th, nowhere));
     EXPECT_FALSE(empty.occluded(o, d, 0, INFINITY));
 }
 
@@ -353,49 +357,60 @@ TEST(MeshInstance, LoneObjectSceneMatchesSceneWithBvh) {
 }
 
 // A tile's primary rays may start where its frustum enters the mesh's BVH (TriangleBvh::entryFor,
-// through SceneAccel::entryFor in a scene of one mesh), or skip the mesh when it meets none of
-// it: every ray of the tile, samples on the tile's border included, must find what it finds
-// from the root. Cameras inside the soup, outside it, and far from the origin (where the float
-// rounding of the ray's origin is largest).
+// through SceneAccel::entryFor in a scene of one mesh): at a synthetic node holding up to eight
+// subtrees, at the one leaf the frustum meets, or nowhere when it meets none of it. Every ray of
+// the tile, samples on the tile's border included, must find what it finds from the root, t
+// and triangle. Cameras inside the soup, outside it, far from the origin (where the float
+// rounding of the ray's origin is largest), and facing a cluster of a few triangles away from
+// the soup, which one leaf holds.
 TEST(MeshBvh, TileEntryChangesNoHit) {
+    MeshGeometry soup = randomSoup(20000, 12);
+    for (int i = 0; i < 6; ++i) {
+        const auto first = static_cast<std::uint32_t>(soup.positions.size());
+        const float x = 60.0f + 0.25f * static_cast<float>(i);
+        soup.positions.insert(soup.positions.end(), {{x, -0.5f, 0}, {x + 0.2f, 0.5f, 0.1f}, {x - 0.2f, 0.3f, -0.1f}});
+        soup.indices.insert(soup.indices.end(), {first, first + 1, first + 2});
+    }
     Scene scene;
-    scene.meshData.emplace_back("soup", randomSoup(20000, 12));
+    scene.meshData.emplace_back("soup", soup);
     scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
     scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
     const SceneAccel accel(scene);
     Scene moved;  // transformed: the entry is the root or nothing
-    moved.meshData.emplace_back("soup", randomSoup(20000, 12));
+    moved.meshData.emplace_back("soup", soup);
     moved.meshes.push_back(placeMesh(moved.meshData[0], 0, scaleRotateTranslate({1, 1, 1}, {0, 0, 0}, {0.5, 0, 0})));
     moved.objects.push_back({{ShapeKind::Mesh, 0}, 0});
     const SceneAccel movedAccel(moved);
     constexpr int width = 96, height = 64, tile = 8;
     std::mt19937 rng(13);
     std::uniform_real_distribution<double> u(0, 1);
-    int belowRoot = 0, empty = 0, hits = 0;
+    int synthetic = 0, single = 0, empty = 0, hits = 0;
     for (const auto& [eye, at] : {std::pair<Vec3, Vec3>{{0, 0, -60}, {0, 0, 0}}, {{3, 2, 1}, {10, -5, 4}},
-                                  {{-45, 30, 50}, {5, 0, 0}}, {{1e4, 0, 0}, {0, 0, 0}}}) {
+                                  {{-45, 30, 50}, {5, 0, 0}}, {{1e4, 0, 0}, {0, 0, 0}},
+                                  {{60.6, 0, -3}, {60.6, 0, 0}}}) {
         CameraSettings settings;
         settings.position = eye;
         settings.lookAt = at;
-        settings.fovY = eye.x > 1e3 ? 0.3 : 50;
+        settings.fovY = eye.x > 1e3 ? 0.3 : eye.x > 50 ? 20 : 50;
         const Camera camera(settings, width, height);
         for (int y0 = 0; y0 < height; y0 += tile)
             for (int x0 = 0; x0 < width; x0 += tile) {
                 const Frustum frustum = camera.frustumThrough(x0, y0, x0 + tile, y0 + tile);
-                const std::uint32_t entry = accel.entryFor(frustum), movedEntry = movedAccel.entryFor(frustum);
-                belowRoot += entry != 0 && entry != Bvh::noNode;
-                empty += entry == Bvh::noNode;
-                EXPECT_TRUE(movedEntry == 0 || movedEntry == Bvh::noNode);
+                const TileEntry entry = accel.entryFor(frustum), movedEntry = movedAccel.entryFor(frustum);
+                synthetic += entry.ref == TileEntry::synthetic;
+                single += entry.ref != 0 && entry.ref != TileEntry::nothing && entry.ref != TileEntry::synthetic;
+                empty += entry.ref == TileEntry::nothing;
+                EXPECT_TRUE(movedEntry.ref == 0 || movedEntry.ref == TileEntry::nothing);
                 for (int k = 0; k < 24; ++k) {
                     // Corners and edges of the tile, then points inside it.
                     const double px = x0 + (k < 4 ? tile * (k & 1) : k < 8 ? tile * u(rng) : tile * u(rng));
                     const double py = y0 + (k < 4 ? tile * (k >> 1) : k < 8 ? tile * (k & 1) : tile * u(rng));
                     const Ray ray = camera.rayThrough(px, py);
                     for (const SceneAccel* a : {&accel, &movedAccel}) {
-                        const std::uint32_t e = a == &accel ? entry : movedEntry;
+                        const TileEntry& e = a == &accel ? entry : movedEntry;
                         Hit fromRoot, fromEntry;
                         const bool found = a->intersect(ray, 0, inf, fromRoot);
-                        ASSERT_EQ(e != Bvh::noNode && a->intersect(ray, 0, inf, fromEntry, e), found);
+                        ASSERT_EQ(e.ref != TileEntry::nothing && a->intersect(ray, 0, inf, fromEntry, e), found);
                         if (!found) continue;
                         ++hits;
                         ASSERT_EQ(fromEntry.surface.t, fromRoot.surface.t);
@@ -404,7 +419,9 @@ TEST(MeshBvh, TileEntryChangesNoHit) {
                 }
             }
     }
-    EXPECT_GT(belowRoot, 10);  // of 384 tiles: 17 below the root, 89 empty, 11,182 hits
+    // Of 480 tiles: 294 synthetic, 99 at one leaf, 87 empty; 13,442 hits.
+    EXPECT_GT(synthetic, 100);
+    EXPECT_GT(single, 10);
     EXPECT_GT(empty, 50);
     EXPECT_GT(hits, 5000);
 }

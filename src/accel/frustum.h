@@ -29,8 +29,8 @@ public:
     // `margin` seen from the eye: far beyond the rounding of any ray computed in the rectangle
     // (~1e-16 relative) and of the primitive tests, so a ray of the bundle can hit nothing in
     // such a box, and skipping the box changes no pixel.
+    static constexpr double margin = 0x1.0p-24;
     bool mayOverlap(const float lo[3], const float hi[3]) const {
-        constexpr double margin = 0x1.0p-24;
         for (const Vec3& n : planes_) {
             // The box corner deepest on the inner side of the plane (the "n-vertex").
             const Vec3 v{n.x > 0 ? lo[0] : hi[0], n.y > 0 ? lo[1] : hi[1], n.z > 0 ? lo[2] : hi[2]};
@@ -41,10 +41,13 @@ public:
     }
 
     const Vec3& eye() const { return eye_; }
+    static constexpr int planeCount = 5;
+    // Unit outward normals of the planes through the eye: four sides, then the back.
+    const Vec3 (&planes() const)[planeCount] { return planes_; }
 
 private:
     Vec3 eye_;
-    Vec3 planes_[5];  // unit outward normals of planes through the eye: four sides, then the back
+    Vec3 planes_[planeCount];
 };
 
 }  // namespace raycast

@@ -20,19 +20,21 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene) {
 
 // A scene of one bounded object skips its BVH (see occluded); for a mesh the entry is then
 // where the tile's rays enter the mesh's own BVH (TriangleBvh::entryFor, whose emptyChild is
-// Bvh::noNode), 0 standing for its root as it does for the scene's.
-static_assert(TriangleBvh::emptyChild == Bvh::noNode);
+// TileEntry::nothing, as Bvh::noNode is), 0 standing for its root as it does for the scene's.
+static_assert(TileEntry::nothing == Bvh::noNode);
 
-std::uint32_t SceneAccel::entryFor(const Frustum& frustum) const {
-    const std::uint32_t entry = bvh_.entryFor(frustum);
-    if (entry == Bvh::noNode || bounded_.size() != 1) return entry;
+TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
+    TileEntry entry;
+    entry.ref = bvh_.entryFor(frustum);
+    if (entry.ref == Bvh::noNode || bounded_.size() != 1) return entry;
     const ShapeRef shape = scene_.objects[bounded_[0]].shape;
     if (shape.kind != ShapeKind::Mesh) return entry;
-    const std::uint32_t start = raycast::entryFor(scene_.meshes[shape.index], meshOf(scene_, shape), frustum);
-    return start == meshOf(scene_, shape).bvh.root() ? 0 : start;
+    entry = raycast::entryFor(scene_.meshes[shape.index], meshOf(scene_, shape), frustum);
+    if (entry.ref == meshOf(scene_, shape).bvh.root()) entry.ref = 0;
+    return entry;
 }
 
-bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t entry) const {
+bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry) const {
     bool found = false;
     for (std::uint32_t object : unbounded_) {
         if (intersectShape(scene_, scene_.objects[object].shape, ray, tMin, tMax, hit.surface)) {
@@ -42,14 +44,18 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, s
         }
     }
     if (bounded_.size() == 1) {  // see occluded and entryFor
-        if (entry == Bvh::noNode) return found;
+        if (entry.ref == TileEntry::nothing) return found;
         const ShapeRef shape = scene_.objects[bounded_[0]].shape;
         SurfaceHit candidate;
-        const bool hitOne =
-            shape.kind == ShapeKind::Mesh
-                ? raycast::intersect(scene_.meshes[shape.index], meshOf(scene_, shape), ray, tMin, tMax, candidate,
-                                     entry == 0 ? meshOf(scene_, shape).bvh.root() : entry)
-                : intersectShape(scene_, shape, ray, tMin, tMax, candidate);
+        bool hitOne;
+        if (shape.kind != ShapeKind::Mesh) {
+            hitOne = intersectShape(scene_, shape, ray, tMin, tMax, candidate);
+        } else {
+            const MeshInstance& instance = scene_.meshes[shape.index];
+            const TriangleMesh& mesh = meshOf(scene_, shape);
+            hitOne = entry.ref == 0 ? raycast::intersect(instance, mesh, ray, tMin, tMax, candidate)
+                                    : raycast::intersect(instance, mesh, ray, tMin, tMax, candidate, entry);
+        }
         if (!hitOne) return found;
         hit.surface = candidate;
         hit.object = bounded_[0];
@@ -63,7 +69,7 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, s
         hit.surface = candidate;
         hit.object = object;
         return true;
-    }, entry);
+    }, entry.ref);
     return found;
 }
 

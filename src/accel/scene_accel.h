@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/tile_entry.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -24,15 +25,16 @@ public:
     const Bvh& bvh() const { return bvh_; }
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
-    // intersect() for those rays. Bvh::noNode when no bounded object lies in the frustum. In a
-    // scene of one mesh, which has no BVH of its own, it is where they enter the mesh's BVH.
-    std::uint32_t entryFor(const Frustum& frustum) const;
+    // intersect() for those rays. Its ref is a node of the BVH, or TileEntry::nothing when no
+    // bounded object lies in the frustum. In a scene of one mesh, which has no BVH of its own,
+    // it is where they enter the mesh's BVH, possibly a synthetic node (TriangleBvh::entryFor).
+    TileEntry entryFor(const Frustum& frustum) const;
     // Whether rays entering at `entry` can hit nothing at all: they see the background.
-    bool nothingAt(std::uint32_t entry) const { return entry == Bvh::noNode && unbounded_.empty(); }
+    bool nothingAt(const TileEntry& entry) const { return entry.ref == TileEntry::nothing && unbounded_.empty(); }
 
     // Nearest hit with tMin < t < tMax; `entry` as entryFor() gave it for a bundle holding the
-    // ray (0, the root, for any ray).
-    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t entry = 0) const;
+    // ray (rootEntry for any ray).
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax) const;
 

@@ -21,18 +21,11 @@
 
 #include "accel/frustum.h"
 #include "accel/page_array.h"
+#include "accel/tile_entry.h"
 #include "geometry/mesh_geometry.h"
 #include "geometry/watertight_triangle.h"
 
 namespace raycast {
-
-// Eight children's boxes as rows lo x, hi x, lo y, hi y, lo z, hi z; empty slots have lo = +inf
-// and hi = -inf, which every ray misses. 256 bytes: four cache lines.
-struct alignas(64) WideNode {
-    float bounds[6][8];
-    std::uint32_t child[8];  // inner node index, leafBit | pack index, or emptyChild
-};
-static_assert(sizeof(WideNode) == 256);
 
 struct TriangleHit {
     float t;
@@ -52,12 +45,15 @@ public:
     explicit TriangleBvh(const MeshGeometry& mesh);  // built in parallel on oneTBB
 
     // Nearest triangle hit with tMin < t < tMax, in the mesh's coordinates; `dir` need not be unit.
-    // `start` is where the traversal begins: root(), or entryFor's answer for a bundle holding the ray.
+    // From the root, or from entryFor's answer for a bundle holding the ray.
+    bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit) const;
     bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
-                   std::uint32_t start) const;
-    // The deepest node (or leaf) whose subtree holds every box that the rays inside `frustum`,
-    // given in the mesh's coordinates and rounded to float, may meet; emptyChild when none.
-    std::uint32_t entryFor(const Frustum& frustum) const;
+                   const TileEntry& start) const;
+    // Up to eight subtrees that together hold every box the rays inside `frustum`, given in the
+    // mesh's coordinates and rounded to float, may meet (accel/triangle_bvh_entry.cpp): ref is
+    // emptyChild when there are none, the leaf when there is one (root() when the tree is one
+    // leaf), else TileEntry::synthetic with a node whose slots hold them.
+    TileEntry entryFor(const Frustum& frustum) const;
     // Whether any triangle lies on the ray with tMin < t < tMax; stops at the first found.
     bool occluded(const float origin[3], const float dir[3], float tMin, float tMax) const;
 
@@ -69,6 +65,14 @@ public:
     std::uint32_t root() const { return root_; }
 
 private:
+    // A tile's entry names this tree's references; `synthetic` is leafBit | 2^31 - 2, a pack
+    // index no mesh reaches (its packs would fill 640 GiB).
+    static_assert(TileEntry::nothing == emptyChild && (TileEntry::synthetic & leafBit));
+
+    // The traversal, beginning with `entryNode` when given, else at `start`.
+    bool intersectFrom(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
+                       const WideNode* entryNode, std::uint32_t start) const;
+
     PageArray<WideNode> nodes_;
     PageArray<TrianglePack> packs_;
     std::uint32_t root_ = emptyChild;

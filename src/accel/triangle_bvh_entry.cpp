@@ -1,9 +1,16 @@
 // Entry-point search in the triangle BVH for a bundle of rays (accel/frustum.h; Reshetov,
-// Soupikov and Hurley 2005): walk down from the root while at most one child may meet the
-// frustum. A tile's primary rays then start below the levels every one of them would test, or
-// are not traced at all. In a 8-wide tree a tile of 16 x 16 pixels mostly sees one child of
-// the top one or two levels.
-#include <algorithm>
+// Soupikov and Hurley 2005): the tile's entry is a frontier of at most eight subtrees that
+// together hold every box the frustum may meet. A tile's primary rays then begin with one node
+// test of the frontier's boxes instead of the levels above them, or are not traced at all.
+//
+// The frontier starts as the root alone; an inner node of it is replaced by those of its
+// children whose boxes may meet the frustum, for as long as the frontier keeps to eight
+// entries. A node meeting none or one child is always replaced (the frontier shrinks or keeps
+// its size); of the others, the one with the largest box goes first, since the most of the
+// tile's rays would test it. Leaves stay. On the bench's 4.5M mesh this took the wide nodes a
+// primary ray tests from 3.85 (from a single entry node) to 2.18, the synthetic node counted.
+#include <immintrin.h>
+
 #include <cmath>
 
 #include "accel/triangle_bvh.h"
@@ -16,38 +23,109 @@ namespace {
 // coordinate. Boxes are grown by 2^-20 of that before the test, sixteen times the rounding.
 constexpr double floatSlack = 0x1.0p-20;
 
-bool mayOverlap(const Frustum& frustum, const WideNode& node, int slot, double eyeMagnitude) {
-    double magnitude = eyeMagnitude;
-    for (int row = 0; row < 6; ++row) magnitude = std::max(magnitude, std::fabs(static_cast<double>(node.bounds[row][slot])));
-    const double slack = floatSlack * magnitude;
-    float lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-        lo[a] = static_cast<float>(node.bounds[2 * a][slot] - slack);  // rounding moves it by far less than slack
-        hi[a] = static_cast<float>(node.bounds[2 * a + 1][slot] + slack);
+// Which of the node's children may meet the frustum, as a mask: Frustum::mayOverlap's test of
+// each child's box grown by the slack, in double, four boxes to an AVX2 vector (the scalar
+// test of eight children was most of the search's time, 2.5 us a tile on the 4.5M mesh).
+int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitude) {
+    const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    const Vec3& eye = frustum.eye();
+    const __m256d eyeAt[3] = {_mm256_set1_pd(eye.x), _mm256_set1_pd(eye.y), _mm256_set1_pd(eye.z)};
+    int mask = 0;
+    for (int half = 0; half < 2; ++half) {
+        __m256d bound[6];
+        __m256d magnitude = _mm256_set1_pd(eyeMagnitude);
+        for (int row = 0; row < 6; ++row) {
+            bound[row] = _mm256_cvtps_pd(_mm_load_ps(&node.bounds[row][4 * half]));
+            magnitude = _mm256_max_pd(magnitude, _mm256_and_pd(bound[row], absMask));
+        }
+        const __m256d slack = _mm256_mul_pd(magnitude, _mm256_set1_pd(floatSlack));
+        __m256d lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = _mm256_sub_pd(_mm256_sub_pd(bound[2 * a], slack), eyeAt[a]);
+            hi[a] = _mm256_sub_pd(_mm256_add_pd(bound[2 * a + 1], slack), eyeAt[a]);
+        }
+        __m256d outside = _mm256_setzero_pd();
+        for (const Vec3& n : frustum.planes()) {
+            // The corner deepest on the inner side of the plane, from the eye.
+            const __m256d dx = n.x > 0 ? lo[0] : hi[0], dy = n.y > 0 ? lo[1] : hi[1], dz = n.z > 0 ? lo[2] : hi[2];
+            const __m256d depth = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(n.x), dx),
+                                                              _mm256_mul_pd(_mm256_set1_pd(n.y), dy)),
+                                                _mm256_mul_pd(_mm256_set1_pd(n.z), dz));
+            const __m256d length = _mm256_sqrt_pd(
+                _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
+            const __m256d allowed = _mm256_mul_pd(_mm256_set1_pd(Frustum::margin), length);
+            outside = _mm256_or_pd(outside, _mm256_cmp_pd(depth, allowed, _CMP_GT_OQ));
+        }
+        mask |= (~_mm256_movemask_pd(outside) & 0xf) << (4 * half);
     }
-    return frustum.mayOverlap(lo, hi);
+    for (int slot = 0; slot < TriangleBvh::width; ++slot)
+        if (node.child[slot] == TriangleBvh::emptyChild) mask &= ~(1 << slot);
+    return mask;
+}
+
+// One subtree of the frontier: its reference, its box as its parent stores it (exact floats,
+// which the synthetic node's slot copies), and, for an inner node once tested, which of its
+// children may meet the frustum.
+struct Member {
+    std::uint32_t ref;
+    const WideNode* parent;  // null for the root
+    int slot;                // in the parent
+    int meets = -1;          // mask of the node's children that may meet; -1 until tested
+    double area;             // half the surface of the box: the root's counts as infinite
+};
+
+double halfArea(const WideNode& node, int slot) {
+    const double x = node.bounds[1][slot] - node.bounds[0][slot], y = node.bounds[3][slot] - node.bounds[2][slot],
+                 z = node.bounds[5][slot] - node.bounds[4][slot];
+    return x * y + y * z + z * x;
 }
 
 }  // namespace
 
-std::uint32_t TriangleBvh::entryFor(const Frustum& frustum) const {
-    if (root_ == emptyChild) return emptyChild;
+TileEntry TriangleBvh::entryFor(const Frustum& frustum) const {
+    TileEntry entry;
+    entry.ref = root_;
+    if (root_ == emptyChild || (root_ & leafBit)) return entry;
     const double eyeMagnitude = maxComponent(abs(frustum.eye()));
-    std::uint32_t ref = root_;
-    while (!(ref & leafBit)) {
-        const WideNode& node = nodes_[ref];
-        std::uint32_t only = emptyChild;
-        int seen = 0;
-        for (int slot = 0; slot < width && seen < 2; ++slot) {
-            if (node.child[slot] == emptyChild || !mayOverlap(frustum, node, slot, eyeMagnitude)) continue;
-            only = node.child[slot];
-            ++seen;
+    Member frontier[width];
+    int size = 1;
+    frontier[0] = {root_, nullptr, 0, -1, INFINITY};
+    while (true) {
+        int chosen = -1;
+        for (int i = 0; i < size; ++i) {
+            Member& m = frontier[i];
+            if (m.ref & leafBit) continue;
+            if (m.meets < 0) m.meets = overlapMask(frustum, nodes_[m.ref], eyeMagnitude);
+            const int count = __builtin_popcount(static_cast<unsigned>(m.meets));
+            if (count <= 1) {  // shrinks the frontier or keeps its size: always
+                chosen = i;
+                break;
+            }
+            if (size - 1 + count <= width && (chosen < 0 || m.area > frontier[chosen].area)) chosen = i;
         }
-        if (seen == 0) return emptyChild;
-        if (seen == 2) break;
-        ref = only;
+        if (chosen < 0) break;
+        const Member opened = frontier[chosen];
+        frontier[chosen] = frontier[--size];
+        const WideNode& node = nodes_[opened.ref];
+        for (unsigned mask = static_cast<unsigned>(opened.meets); mask; mask &= mask - 1) {
+            const int slot = __builtin_ctz(mask);
+            frontier[size++] = {node.child[slot], &node, slot, -1, halfArea(node, slot)};
+        }
     }
-    return ref;
+    if (size == 0) {
+        entry.ref = emptyChild;
+    } else if (size == 1) {
+        entry.ref = frontier[0].ref;
+    } else {
+        entry.ref = TileEntry::synthetic;
+        for (int slot = 0; slot < width; ++slot) {
+            entry.node.child[slot] = slot < size ? frontier[slot].ref : emptyChild;
+            for (int row = 0; row < 6; ++row)
+                entry.node.bounds[row][slot] = slot < size ? frontier[slot].parent->bounds[row][frontier[slot].slot]
+                                                           : (row % 2 ? -INFINITY : INFINITY);
+        }
+    }
+    return entry;
 }
 
 }  // namespace raycast

@@ -88,9 +88,19 @@ struct Pending {
 
 }  // namespace
 
+bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit) const {
+    return intersectFrom(origin, dir, tMin, tMax, hit, nullptr, root_);
+}
+
 bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
-                            std::uint32_t start) const {
-    if (start == emptyChild) return false;
+                            const TileEntry& start) const {
+    return start.ref == TileEntry::synthetic ? intersectFrom(origin, dir, tMin, tMax, hit, &start.node, emptyChild)
+                                             : intersectFrom(origin, dir, tMin, tMax, hit, nullptr, start.ref);
+}
+
+bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
+                                const WideNode* entryNode, std::uint32_t start) const {
+    if (!entryNode && start == emptyChild) return false;
     const NodeRay nodeRay(origin, dir);
     const WatertightRay triRay(origin, dir);
     const __m256 tMin8 = _mm256_set1_ps(tMin);
@@ -99,40 +109,45 @@ bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMi
     std::uint32_t ref = start;
     std::uint32_t bestPack = 0;
     PackHit best{-1, tMax, 0, 0};
+    // Goes on to the nearest of the node's children the ray meets, pushing the others with their
+    // entry distances; false when it meets none.
+    const auto open = [&](const WideNode& node) {
+        __m256 tNear, hitLanes;
+        unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, _mm256_set1_ps(best.t), tNear, hitLanes));
+        if (!mask) return false;
+        const int first = __builtin_ctz(mask);
+        mask &= mask - 1;
+        if (!mask) {  // one child: no stack traffic
+            ref = node.child[first];
+            return true;
+        }
+        alignas(32) float entry[8];
+        _mm256_store_ps(entry, tNear);
+        const int second = __builtin_ctz(mask);
+        if (!(mask & (mask - 1))) {  // two children: one comparison, no loop
+            const bool swap = entry[second] < entry[first];
+            const int nearSlot = swap ? second : first, farSlot = swap ? first : second;
+            stack[top++] = {node.child[farSlot], entry[farSlot]};
+            ref = node.child[nearSlot];
+            return true;
+        }
+        // Three or more: sort all eight slots at once without branches (keys are the entry
+        // distance with its low bits replaced by the slot, missed slots last), push all but the
+        // nearest, farthest first, and go on with the nearest.
+        alignas(32) std::int32_t sorted[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), sortedSlots(tNear, hitLanes));
+        for (int j = __builtin_popcount(mask); j > 0; --j) {
+            const int slot = sorted[j] & 7;
+            stack[top++] = {node.child[slot], entry[slot]};
+        }
+        ref = node.child[sorted[0] & 7];
+        return true;
+    };
+    // A tile's synthetic entry node is tested like any other, but only by the first step.
+    if (entryNode && !open(*entryNode)) return false;
     while (true) {
         if (!(ref & leafBit)) {
-            const WideNode& node = nodes_[ref];
-            __m256 tNear, hitLanes;
-            unsigned mask = static_cast<unsigned>(nodeRay.hits(node, tMin8, _mm256_set1_ps(best.t), tNear, hitLanes));
-            if (mask) {
-                const int first = __builtin_ctz(mask);
-                mask &= mask - 1;
-                if (!mask) {  // one child: no stack traffic
-                    ref = node.child[first];
-                    continue;
-                }
-                alignas(32) float entry[8];
-                _mm256_store_ps(entry, tNear);
-                const int second = __builtin_ctz(mask);
-                if (!(mask & (mask - 1))) {  // two children: one comparison, no loop
-                    const bool swap = entry[second] < entry[first];
-                    const int nearSlot = swap ? second : first, farSlot = swap ? first : second;
-                    stack[top++] = {node.child[farSlot], entry[farSlot]};
-                    ref = node.child[nearSlot];
-                    continue;
-                }
-                // Three or more: sort all eight slots at once without branches (keys are the
-                // entry distance with its low bits replaced by the slot, missed slots last),
-                // push all but the nearest, farthest first, and go on with the nearest.
-                alignas(32) std::int32_t sorted[8];
-                _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), sortedSlots(tNear, hitLanes));
-                for (int j = __builtin_popcount(mask); j > 0; --j) {
-                    const int slot = sorted[j] & 7;
-                    stack[top++] = {node.child[slot], entry[slot]};
-                }
-                ref = node.child[sorted[0] & 7];
-                continue;
-            }
+            if (open(nodes_[ref])) continue;
         } else {
             PackHit candidate{-1, 0, 0, 0};
             const std::uint32_t p = ref & ~leafBit;

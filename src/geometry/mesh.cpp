@@ -83,6 +83,27 @@ bool isIdentity(const Affine& a) {
     return a.offset == Vec3{};
 }
 
+// The hit the float traversal found, with t refined on the plane of the float triangle, in
+// double: t = ((v0 - o) . n) / (d . n).
+bool refine(const TriangleMesh& mesh, const ObjectRay& r, double tMin, double tMax, const TriangleHit& found,
+            SurfaceHit& hit) {
+    double t = found.t;
+    const Corners c = corners(mesh, found.triangle, found.slot + 1);
+    const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
+    const double dn = dot(r.dir(), n);
+    if (dn != 0) {
+        const double refined = dot(c.v0 - r.origin(), n) / dn;
+        if (refined > tMin && refined < tMax) t = refined;
+    }
+    if (!(t > tMin && t < tMax)) return false;
+    hit.t = t;
+    hit.part = found.triangle;
+    hit.leaf = found.slot + 1;
+    hit.u = found.u;
+    hit.v = found.v;
+    return true;
+}
+
 }  // namespace
 
 Affine inverse(const Affine& a) {
@@ -147,30 +168,26 @@ MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const 
 Aabb bounds(const MeshInstance& instance) { return instance.worldBounds; }
 
 bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-               SurfaceHit& hit, std::uint32_t start) {
+               SurfaceHit& hit, const TileEntry& start) {
     const ObjectRay r(instance, ray);
     TriangleHit found;
-    if (!mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, start)) return false;
-    double t = found.t;
-    // Refine t on the plane of the float triangle, in double: t = ((v0 - o) . n) / (d . n).
-    const Corners c = corners(mesh, found.triangle, found.slot + 1);
-    const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
-    const double dn = dot(r.dir(), n);
-    if (dn != 0) {
-        const double refined = dot(c.v0 - r.origin(), n) / dn;
-        if (refined > tMin && refined < tMax) t = refined;
-    }
-    if (!(t > tMin && t < tMax)) return false;
-    hit.t = t;
-    hit.part = found.triangle;
-    hit.leaf = found.slot + 1;
-    hit.u = found.u;
-    hit.v = found.v;
-    return true;
+    return mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, start) &&
+           refine(mesh, r, tMin, tMax, found, hit);
 }
 
-std::uint32_t entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum) {
-    return instance.identity ? mesh.bvh.entryFor(frustum) : mesh.bvh.root();
+bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
+               SurfaceHit& hit) {
+    const ObjectRay r(instance, ray);
+    TriangleHit found;
+    return mesh.bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found) &&
+           refine(mesh, r, tMin, tMax, found, hit);
+}
+
+TileEntry entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum) {
+    if (instance.identity) return mesh.bvh.entryFor(frustum);
+    TileEntry entry;
+    entry.ref = mesh.bvh.root();
+    return entry;
 }
 
 bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax) {

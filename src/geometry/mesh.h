@@ -69,15 +69,13 @@ Aabb bounds(const MeshInstance& instance);
 // `start` is where the traversal of the mesh's BVH begins: entryFor's answer for a bundle of rays
 // holding `ray`, or the root (the overload without it).
 bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-               SurfaceHit& hit, std::uint32_t start);
-inline bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-                      SurfaceHit& hit) {
-    return intersect(instance, mesh, ray, tMin, tMax, hit, mesh.bvh.root());
-}
+               SurfaceHit& hit, const TileEntry& start);
+bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
+               SurfaceHit& hit);
 // Where the rays inside `frustum` (world space) enter the mesh's BVH (TriangleBvh::entryFor;
-// TriangleBvh::emptyChild when they meet none of it). A transformed instance answers the
+// ref TriangleBvh::emptyChild when they meet none of it). A transformed instance answers the
 // root: its frustum would have to be taken into the mesh's space first.
-std::uint32_t entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum);
+TileEntry entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum);
 // Any triangle with tMin < t < tMax (shadow rays).
 bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax);
 // The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed.

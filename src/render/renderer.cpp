@@ -17,7 +17,7 @@ namespace {
 
 constexpr int tileSize = 16;  // 16 x 16 pixels: enough work per task, small enough to balance
 
-Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, std::uint32_t entry) {
+Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, const TileEntry& entry) {
     ++rays;
     Hit hit;
     if (!accel.intersect(ray, 0.0, INFINITY, hit, entry)) return {};
@@ -113,7 +113,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
                     const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
                     const int x1 = std::min(x0 + tileSize, width), y1 = std::min(y0 + tileSize, height);
                     // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane.
-                    const std::uint32_t entry = accel.entryFor(camera.frustumThrough(x0, y0, x1, y1));
+                    const TileEntry entry = accel.entryFor(camera.frustumThrough(x0, y0, x1, y1));
                     const bool empty = accel.nothingAt(entry);
                     const Colour missed = options.aov == Aov::Colour ? accel.scene().image.background : Colour{};
                     for (int y = y0; y < y1; ++y) {

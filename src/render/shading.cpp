@@ -48,7 +48,7 @@ SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
     return sp;
 }
 
-Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t entry) const {
+Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry) const {
     ++rays;
     Hit hit;
     if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry)) return scene_.image.background;

@@ -29,8 +29,8 @@ public:
     explicit Shader(const SceneAccel& accel) : accel_(accel), scene_(accel.scene()) {}
 
     // Radiance along `ray`; `depth` counts reflections so far; `rays` counts every ray cast;
-    // `entry` is where the ray enters the scene's BVH (SceneAccel::entryFor; 0 for any ray).
-    Colour trace(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t entry = 0) const;
+    // `entry` is where the ray enters the scene's BVH (SceneAccel::entryFor; rootEntry for any ray).
+    Colour trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry = rootEntry) const;
 
     // The shading at a known hit (exposed for tests of each term).
     Colour shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const;
