@@ -2,7 +2,8 @@
 // a ~70k-triangle bumpy torus knot and 64 transformed copies of it written as one ~4.5M-triangle
 // file, 1920x1080, 2 threads, one primary ray per pixel and one shadow ray per primary hit.
 // Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side, and the
-// speed ratio again from passes alternating raycast and Embree in one process (steadier under load).
+// speed and build-time ratios again from passes and builds alternating raycast and Embree in one
+// process (steadier under load).
 //
 // Each measurement runs in its own child process, so that peak memory is that measurement's
 // alone; the parent only forks and waits. The figure of a measurement is the median of its
@@ -182,6 +183,14 @@ double peakMiB() {
     return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+// A scene of the one mesh, its BVH built on `threads` threads.
+void buildScene(Scene& scene, const std::string& file, MeshGeometry geometry) {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { scene.meshData.emplace_back(file, std::move(geometry)); });
+    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
+    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+}
+
 // Loads and builds `file` for raycast, then calls use(view, enter, trace) with the tiles' entry
 // (SceneAccel::entryFor) and the per-pixel tracer.
 template <class Use>
@@ -190,11 +199,8 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     const View view = frame(geometry);
     f.triangles = geometry.triangleCount();
     Scene scene;
-    tbb::task_arena arena(threads);
     const auto start = Clock::now();
-    arena.execute([&] { scene.meshData.emplace_back(file, std::move(geometry)); });
-    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
-    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    buildScene(scene, file, std::move(geometry));
     const SceneAccel accel(scene);
     f.build = seconds(start);
     // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
@@ -227,13 +233,10 @@ Figures measureRaycast(const std::string& file, int passes) {
 }
 
 #ifdef RAYCAST_HAVE_EMBREE
-template <class Use>
-void withEmbree(const std::string& file, Figures& f, Use&& use) {
-    MeshGeometry geometry = loadMeshFile(file);
-    const View view = frame(geometry);
-    f.triangles = geometry.triangleCount();
-    geometry.positions.push_back({0, 0, 0});  // Embree reads vertex buffers 16 bytes at a time: pad the end
-    const auto start = Clock::now();
+// Embree's device on `threads` threads and its scene of the mesh, committed (built). The
+// geometry's positions must end with one padding vertex: Embree reads vertex buffers 16 bytes
+// at a time.
+std::pair<RTCDevice, RTCScene> buildEmbree(const MeshGeometry& geometry) {
     RTCDevice device = rtcNewDevice(fmt::format("threads={}", threads).c_str());
     RTCScene rtcScene = rtcNewScene(device);
     RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -245,6 +248,17 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
     rtcAttachGeometry(rtcScene, mesh);
     rtcReleaseGeometry(mesh);
     rtcCommitScene(rtcScene);
+    return {device, rtcScene};
+}
+
+template <class Use>
+void withEmbree(const std::string& file, Figures& f, Use&& use) {
+    MeshGeometry geometry = loadMeshFile(file);
+    const View view = frame(geometry);
+    f.triangles = geometry.triangleCount();
+    geometry.positions.push_back({0, 0, 0});
+    const auto start = Clock::now();
+    const auto [device, rtcScene] = buildEmbree(geometry);
     f.build = seconds(start);
     Aabb b;
     for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
@@ -322,6 +336,33 @@ std::pair<double, double> interleavedRatio(const std::string& file, int passes) 
     std::sort(everyRay.begin(), everyRay.end());
     return {ratios[ratios.size() / 2], everyRay[everyRay.size() / 2]};
 }
+
+// Builds alternating raycast, Embree, raycast, ... in one process, for the same reason;
+// returns the median of raycast / Embree build seconds over the rounds.
+double interleavedBuildRatio(const std::string& file, int rounds) {
+    MeshGeometry geometry = loadMeshFile(file);
+    MeshGeometry padded = geometry;
+    padded.positions.push_back({0, 0, 0});
+    std::vector<double> ratios;
+    for (int round = 0; round < rounds; ++round) {
+        MeshGeometry copy = geometry;  // buildScene takes its geometry; the copy is not timed
+        auto start = Clock::now();
+        {
+            Scene scene;
+            buildScene(scene, file, std::move(copy));
+            const SceneAccel accel(scene);
+        }
+        const double r = seconds(start);
+        start = Clock::now();
+        const auto [device, rtcScene] = buildEmbree(padded);
+        const double e = seconds(start);
+        rtcReleaseScene(rtcScene);
+        rtcReleaseDevice(device);
+        ratios.push_back(r / e);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    return ratios[ratios.size() / 2];
+}
 #endif
 
 // Runs `measure` in a child process and reads its figures back through a pipe.
@@ -393,6 +434,12 @@ int main(int argc, char** argv) {
         });
         fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {}; every ray from the root: {:.2f}x)\n",
                    ratio.mraysPerSecond, passes, ratio.everyRay);
+        const Figures build = inChild([&] {
+            Figures r;
+            r.build = interleavedBuildRatio(file, passes);
+            return r;
+        });
+        fmt::print("  raycast / embree, builds alternating in one process: build time {:.2f}x (median of {})\n", build.build, passes);
 #endif
         ++k;
     }
