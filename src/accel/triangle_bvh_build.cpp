@@ -3,10 +3,11 @@
 // Primitive references are 32-byte float boxes (SSE min/max); a node's split is chosen over up
 // to 32 bins on each of the three axes in one pass (Wald 2007), with leaf costs counted in packs
 // of eight so that the SAH prefers full leaves; the partition then only sorts the references
-// and gathers the halves' centroid bounds, their bounds being unions of bins. A wide node is made by splitting its largest child
-// until it has eight (Embree's BVHBuilderBinnedSAH). Children larger than parallelGrain are
-// built as separate oneTBB tasks, and binning passes over more than parallelBinning references
-// are split across threads too, and so are partitions of ranges that large.
+// and gathers the halves' centroid bounds, their bounds being unions of bins. A wide node is
+// made by splitting its largest child until it has eight (Embree's BVHBuilderBinnedSAH).
+// Children larger than parallelGrain are built as separate oneTBB tasks, and binning passes
+// over more than parallelBinning references are split across threads too, and so are
+// partitions of ranges that large.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
