@@ -68,7 +68,8 @@ void keepLibrariesLoaded() {
     std::vector<std::string> loaded;
     dl_iterate_phdr(
         [](dl_phdr_info* info, std::size_t, void* names) {
-            if (info->dlpi_name && info->dlpi_name[0]) static_cast<std::vector<std::string>*>(names)->push_back(info->dlpi_name);
+            auto& list = *static_cast<std::vector<std::string>*>(names);
+            if (info->dlpi_name && info->dlpi_name[0]) list.push_back(info->dlpi_name);
             return 0;
         },
         &loaded);
