@@ -71,6 +71,38 @@ TEST(Frustum, NeverCullsABoxThatARayThroughTheRectangleEnters) {
     EXPECT_GT(entered, 100);  // the trials did reach boxes
 }
 
+TEST(Frustum, TheFourBoxTestAgreesWithTheOneBoxTest) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(0, 1), pos(-30, 30), size(0.01, 20);
+    CameraSettings settings = lookingDownZ();
+    settings.position = {3, -2, -40};
+    const Camera camera(settings, 640, 480);
+    int kept = 0, culled = 0;
+    for (int trial = 0; trial < 5000; ++trial) {
+        const double x0 = 600 * unit(rng), y0 = 440 * unit(rng);
+        const Frustum frustum = camera.frustumThrough(x0, y0, x0 + 40 * unit(rng) + 1e-3, y0 + 40 * unit(rng) + 1e-3);
+        alignas(32) double lo[3][4], hi[3][4];
+        int expected = 0;
+        for (int box = 0; box < 4; ++box) {
+            float l[3], h[3];
+            for (int a = 0; a < 3; ++a) {
+                l[a] = static_cast<float>(pos(rng));
+                h[a] = static_cast<float>(l[a] + size(rng));
+                lo[a][box] = l[a];
+                hi[a][box] = h[a];
+            }
+            expected |= frustum.mayOverlap(l, h) << box;
+        }
+        const __m256d loV[3] = {_mm256_load_pd(lo[0]), _mm256_load_pd(lo[1]), _mm256_load_pd(lo[2])};
+        const __m256d hiV[3] = {_mm256_load_pd(hi[0]), _mm256_load_pd(hi[1]), _mm256_load_pd(hi[2])};
+        ASSERT_EQ(frustum.mayOverlap4(loV, hiV), expected) << "trial " << trial;
+        kept += __builtin_popcount(static_cast<unsigned>(expected));
+        culled += 4 - __builtin_popcount(static_cast<unsigned>(expected));
+    }
+    EXPECT_GT(kept, 100);  // both answers occurred
+    EXPECT_GT(culled, 100);
+}
+
 TEST(BvhEntry, RaysOfATileFindFromTheEntryNodeWhatTheyFindFromTheRoot) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> pos(-30, 30), rad(0.3, 1.5);

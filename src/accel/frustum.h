@@ -4,6 +4,8 @@
 // start below the root, or not be traced at all when nothing lies in the pyramid.
 #pragma once
 
+#include <immintrin.h>
+
 #include <cmath>
 
 #include "core/vec.h"
@@ -29,7 +31,6 @@ public:
     // `margin` seen from the eye: far beyond the rounding of any ray computed in the rectangle
     // (~1e-16 relative) and of the primitive tests, so a ray of the bundle can hit nothing in
     // such a box, and skipping the box changes no pixel.
-    static constexpr double margin = 0x1.0p-24;
     bool mayOverlap(const float lo[3], const float hi[3]) const {
         for (const Vec3& n : planes_) {
             // The box corner deepest on the inner side of the plane (the "n-vertex").
@@ -40,14 +41,36 @@ public:
         return true;
     }
 
+    // The same test for four boxes at once, given as their corners' coordinates (lo[a], hi[a]:
+    // axis a of the four boxes) in double: bit i set when box i may meet the frustum. A wide
+    // BVH node's children are tested this way (triangle_bvh_entry.cpp).
+    int mayOverlap4(const __m256d lo[3], const __m256d hi[3]) const {
+        __m256d from[2][3];  // lo and hi relative to the eye
+        for (int a = 0; a < 3; ++a) {
+            const __m256d e = _mm256_set1_pd(eye_[a]);
+            from[0][a] = _mm256_sub_pd(lo[a], e);
+            from[1][a] = _mm256_sub_pd(hi[a], e);
+        }
+        __m256d outside = _mm256_setzero_pd();
+        for (const Vec3& n : planes_) {
+            const __m256d dx = from[n.x > 0 ? 0 : 1][0], dy = from[n.y > 0 ? 0 : 1][1], dz = from[n.z > 0 ? 0 : 1][2];
+            const __m256d depth = _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(n.x), dx), _mm256_mul_pd(_mm256_set1_pd(n.y), dy)),
+                _mm256_mul_pd(_mm256_set1_pd(n.z), dz));
+            const __m256d length = _mm256_sqrt_pd(
+                _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
+            outside = _mm256_or_pd(outside, _mm256_cmp_pd(depth, _mm256_mul_pd(_mm256_set1_pd(margin), length), _CMP_GT_OQ));
+        }
+        return ~_mm256_movemask_pd(outside) & 0xf;
+    }
+
     const Vec3& eye() const { return eye_; }
-    static constexpr int planeCount = 5;
-    // Unit outward normals of the planes through the eye: four sides, then the back.
-    const Vec3 (&planes() const)[planeCount] { return planes_; }
 
 private:
+    static constexpr double margin = 0x1.0p-24;  // see mayOverlap
+
     Vec3 eye_;
-    Vec3 planes_[planeCount];
+    Vec3 planes_[5];  // unit outward normals of planes through the eye: four sides, then the back
 };
 
 }  // namespace raycast

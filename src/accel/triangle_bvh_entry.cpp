@@ -23,13 +23,11 @@ namespace {
 // coordinate. Boxes are grown by 2^-20 of that before the test, sixteen times the rounding.
 constexpr double floatSlack = 0x1.0p-20;
 
-// Which of the node's children may meet the frustum, as a mask: Frustum::mayOverlap's test of
-// each child's box grown by the slack, in double, four boxes to an AVX2 vector (the scalar
-// test of eight children was most of the search's time, 2.5 us a tile on the 4.5M mesh).
+// Which of the node's children may meet the frustum, as a mask: each child's box grown by the
+// slack, four to a Frustum::mayOverlap4 test in double (the scalar test of eight children was
+// most of the search's time, 2.5 us a tile on the 4.5M mesh).
 int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitude) {
     const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
-    const Vec3& eye = frustum.eye();
-    const __m256d eyeAt[3] = {_mm256_set1_pd(eye.x), _mm256_set1_pd(eye.y), _mm256_set1_pd(eye.z)};
     int mask = 0;
     for (int half = 0; half < 2; ++half) {
         __m256d bound[6];
@@ -41,22 +39,10 @@ int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitud
         const __m256d slack = _mm256_mul_pd(magnitude, _mm256_set1_pd(floatSlack));
         __m256d lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
-            lo[a] = _mm256_sub_pd(_mm256_sub_pd(bound[2 * a], slack), eyeAt[a]);
-            hi[a] = _mm256_sub_pd(_mm256_add_pd(bound[2 * a + 1], slack), eyeAt[a]);
+            lo[a] = _mm256_sub_pd(bound[2 * a], slack);
+            hi[a] = _mm256_add_pd(bound[2 * a + 1], slack);
         }
-        __m256d outside = _mm256_setzero_pd();
-        for (const Vec3& n : frustum.planes()) {
-            // The corner deepest on the inner side of the plane, from the eye.
-            const __m256d dx = n.x > 0 ? lo[0] : hi[0], dy = n.y > 0 ? lo[1] : hi[1], dz = n.z > 0 ? lo[2] : hi[2];
-            const __m256d depth = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(n.x), dx),
-                                                              _mm256_mul_pd(_mm256_set1_pd(n.y), dy)),
-                                                _mm256_mul_pd(_mm256_set1_pd(n.z), dz));
-            const __m256d length = _mm256_sqrt_pd(
-                _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
-            const __m256d allowed = _mm256_mul_pd(_mm256_set1_pd(Frustum::margin), length);
-            outside = _mm256_or_pd(outside, _mm256_cmp_pd(depth, allowed, _CMP_GT_OQ));
-        }
-        mask |= (~_mm256_movemask_pd(outside) & 0xf) << (4 * half);
+        mask |= frustum.mayOverlap4(lo, hi) << (4 * half);
     }
     for (int slot = 0; slot < TriangleBvh::width; ++slot)
         if (node.child[slot] == TriangleBvh::emptyChild) mask &= ~(1 << slot);
