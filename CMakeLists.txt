@@ -17,14 +17,20 @@ find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Flags as INTERFACE targets (pbrt's habit): warnings for our own code; the instruction set is
-# fixed at x86-64-v3 (AVX2, FMA) so a binary built here runs on any such machine.
+# Flags as INTERFACE targets (pbrt's habit): warnings for our own code, and the instruction set.
+# The BVH traversals, the triangle test and the blob's sums are written in AVX2 intrinsics
+# (<immintrin.h>) with no portable fallback, so raycast builds for x86-64 only, with the
+# instruction set fixed at x86-64-v3 (AVX2, FMA): a binary built here runs on any such machine
+# and on no older one.
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  message(FATAL_ERROR "raycast needs an x86-64 target with AVX2 and FMA (x86-64-v3): its BVH traversals "
+                      "and intersection kernels are AVX2 intrinsics without a portable fallback, so "
+                      "'${CMAKE_SYSTEM_PROCESSOR}' is not supported")
+endif()
 add_library(raycast_warnings INTERFACE)
 target_compile_options(raycast_warnings INTERFACE -Wall -Wextra)
 add_library(raycast_isa INTERFACE)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
-endif()
+target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
 
 include(cmake/sources_mesh.cmake)
 include(cmake/sources_implicit.cmake)
@@ -39,6 +45,7 @@ add_library(raycast
   src/scene/block_reader.cpp
   src/scene/build.cpp
   src/scene/load_scene.cpp
+  src/scene/read_file.cpp
   src/geometry/plane.cpp
   src/geometry/sphere.cpp
   src/geometry/cylinder.cpp

@@ -1,4 +1,4 @@
-// Camera rays against the formula of SCENE_FORMAT.md, written out independently here.
+// Camera rays against the formula of docs/scene-format.md ("Camera"), written out independently here.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -81,10 +81,11 @@ private:
     std::vector<std::uint32_t> primitives_;
 };
 
-namespace detail {
-// float(t) rounded up, so that culling against it is conservative.
-inline float upperFloat(double t) { return static_cast<float>(t) * 1.000001f; }
-}  // namespace detail
+// The float distance beyond which a traversal culls boxes, for a hit limit t in double: float(t)
+// widened by 1e-6 of itself (about eight float ulps), more than the rounding of a float slab
+// test's entry distance, so a box the ray enters before t is never culled. (A float primitive
+// test bounded by t needs no margin, only the rounding up of core/float_round.h's upperFloat.)
+inline float cullDistance(double t) { return static_cast<float>(t) * 1.000001f; }
 
 template <class Test>
 bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std::uint32_t start) const {
@@ -92,7 +93,7 @@ bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std:
     const BoxRay boxRay(ray);
     const float tMinF = static_cast<float>(tMin);
     float entry = 0;
-    if (!boxRay.hits(nodes_[start], tMinF, detail::upperFloat(tMax), entry)) return false;
+    if (!boxRay.hits(nodes_[start], tMinF, cullDistance(tMax), entry)) return false;
 
     struct Pending { std::uint32_t node; float entry; };
     Pending stack[64];
@@ -101,7 +102,7 @@ bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std:
     bool found = false;
     while (top > 0) {
         const Pending item = stack[--top];
-        if (item.entry > detail::upperFloat(tMax)) continue;  // a closer hit was found meanwhile
+        if (item.entry > cullDistance(tMax)) continue;  // a closer hit was found meanwhile
         const BvhNode* node = &nodes_[item.node];
         while (true) {
             if (node->count > 0) {
@@ -109,7 +110,7 @@ bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std:
                     found |= test(primitives_[node->offset + k], tMax);
                 break;
             }
-            const float tFar = detail::upperFloat(tMax);
+            const float tFar = cullDistance(tMax);
             float e0 = 0, e1 = 0;
             const std::uint32_t left = node->offset;
             const bool h0 = boxRay.hits(nodes_[left], tMinF, tFar, e0);
@@ -135,7 +136,7 @@ bool Bvh::occluded(const Ray& ray, double tMin, double tMax, Test&& test) const 
     if (nodes_.empty()) return false;
     const BoxRay boxRay(ray);
     const float tMinF = static_cast<float>(tMin);
-    const float tMaxF = detail::upperFloat(tMax);
+    const float tMaxF = cullDistance(tMax);
     std::uint32_t stack[64];
     int top = 0;
     stack[top++] = 0;

@@ -26,8 +26,9 @@ public:
         if (capacity == 0) return;
         void* p = mmap(nullptr, bytes(capacity), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();
-        // Transparent huge pages: 2 MiB per page fault instead of 4 KiB. Faults were a fifth of
-        // the 5M-triangle build; a hint, whose failure only costs speed.
+        // Transparent huge pages: 2 MiB per page fault instead of 4 KiB, for builds of millions
+        // of triangles whose time went largely to faults (docs/speed.md); a hint, whose
+        // failure only costs speed.
         madvise(p, bytes(capacity), MADV_HUGEPAGE);
         data_ = static_cast<T*>(p);
     }

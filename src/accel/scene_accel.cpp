@@ -77,7 +77,7 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
     for (std::uint32_t object : unbounded_)
         if (occludedShape(scene_, scene_.objects[object].shape, ray, tMin, tMax)) return true;
     // A lone object (a scene of one mesh) goes straight to its own test: the BVH's box test
-    // would only repeat the object's first cull, and it cost a sixth of a mesh ray's time.
+    // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return occludedShape(scene_, scene_.objects[bounded_[0]].shape, ray, tMin, tMax);
     return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) {
         return occludedShape(scene_, scene_.objects[bounded_[prim]].shape, ray, tMin, tMax);

@@ -73,7 +73,7 @@ private:
     bool intersectFrom(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
                        const WideNode* entryNode, std::uint32_t start) const;
 
-    PageArray<WideNode> nodes_;
+    PageArray<WideNode> nodes_;  // a child is an inner node index, leafBit | pack index, or emptyChild
     PageArray<TrianglePack> packs_;
     std::uint32_t root_ = emptyChild;
 };

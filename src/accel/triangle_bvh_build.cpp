@@ -115,8 +115,8 @@ struct SplitTest {
 
 // Fewer bins for small ranges, whose SAH sweep (over every bin of three axes) otherwise costs
 // more than binning their references. Embree uses 4 + n / 20 (heuristic_binning.h), which made
-// 10% more packs here; 8 + n / 8 gives trees of the same SAH cost (within 0.1% on the 4.5M-
-// triangle bench mesh, 2.6% more packs) for a sixth fewer build instructions than 32 bins.
+// more packs here; 8 + n / 8 gives trees of the same SAH cost for fewer build instructions than
+// 32 bins (docs/meshes.md, "BVH").
 int binsFor(std::size_t n) { return static_cast<int>(std::min<std::size_t>(binCount, 8 + n / 8)); }
 
 std::uint32_t packCost(std::size_t n) { return static_cast<std::uint32_t>((n + TriangleBvh::leafSize - 1) / TriangleBvh::leafSize); }
@@ -352,11 +352,10 @@ private:
     // partitioning (Edelkamp and Weiss, "BlockQuicksort", 2016): a block of references at each
     // end is classified without branches, the offsets of those on the wrong side noted, and the
     // noted pairs swapped. The classic loop's exits hang on each reference's side, close to
-    // random between neighbours; this took 0 to 15% off the build's single-threaded CPU time on
-    // the 4.5M-triangle mesh (docs/meshes.md). Each reference grows its side's centroid box when
-    // classified (selected by mask); what is left in the middle, under two blocks, goes through
-    // the classic loop, which grows some boxes by references already counted: harmless, growing
-    // is a maximum.
+    // random between neighbours (the gain on the bench's largest mesh: docs/meshes.md, "BVH").
+    // Each reference grows its side's centroid box when classified (selected by mask); what is
+    // left in the middle, under two blocks, goes through the classic loop, which grows some boxes
+    // by references already counted: harmless, growing is a maximum.
     std::size_t partitionSpan(std::size_t begin, std::size_t end, const SplitTest& test, Range& l, Range& r) {
         constexpr int block = 64;
         std::size_t i = begin, j = end;

@@ -7,8 +7,8 @@
 // children whose boxes may meet the frustum, for as long as the frontier keeps to eight
 // entries. A node meeting none or one child is always replaced (the frontier shrinks or keeps
 // its size); of the others, the one with the largest box goes first, since the most of the
-// tile's rays would test it. Leaves stay. On the bench's 4.5M mesh this took the wide nodes a
-// primary ray tests from 3.85 (from a single entry node) to 2.18, the synthetic node counted.
+// tile's rays would test it. Leaves stay. On the bench's meshes this nearly halves the wide
+// nodes a primary ray tests against a single entry node (docs/meshes.md, "BVH").
 #include <immintrin.h>
 
 #include <cmath>
@@ -25,7 +25,7 @@ constexpr double floatSlack = 0x1.0p-20;
 
 // Which of the node's children may meet the frustum, as a mask: each child's box grown by the
 // slack, four to a Frustum::mayOverlap4 test in double (the scalar test of eight children was
-// most of the search's time, 2.5 us a tile on the 4.5M mesh).
+// most of the search's time, docs/meshes.md).
 int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitude) {
     const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
     int mask = 0;

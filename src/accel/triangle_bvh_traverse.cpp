@@ -1,6 +1,6 @@
-// Single-ray traversal of the 8-wide triangle BVH: one AVX2 slab test for all eight children,
-// hit children visited nearest first (closest hits) or in any order (shadow rays, which stop at
-// the first triangle found). Compiled with -ffp-contract=off, as the watertight test requires.
+// Single-ray traversal of the 8-wide triangle BVH: one AVX2 slab test for all eight children
+// (accel/wide_node.h), hit children visited nearest first (closest hits) or in any order (shadow
+// rays, which stop at the first triangle found). Compiled with -ffp-contract=off, as the watertight test requires.
 #include <immintrin.h>
 
 #include <cmath>
@@ -10,51 +10,9 @@
 namespace raycast {
 namespace {
 
-// Ize 2013 widens the slab test's exit distances by 1 + 2 gamma(3) (gamma(n) = n eps / (1 - n eps),
-// eps = 2^-24) to cover the rounding of (bound - origin) * (1 / dir). Here the widening is folded
-// into the reciprocal used for the exit planes, which rounds once more: 1 + 2 gamma(4) covers the
-// four roundings of an exit distance against the three of an entry distance
-// ((1 + eps)^3 / (1 - eps)^4 < 1 + 2 gamma(4)), and the per-node multiply leaves the critical path.
-constexpr float robustScale = 1.0f + 2.0f * (4.0f * 0x1.0p-24f / (1.0f - 4.0f * 0x1.0p-24f));
-
 // Nodes along one path push at most 7 children each; the builder bounds the depth well below
 // stackSize / 7 (maxSahDepth plus a median-split tail).
 constexpr int stackSize = 512;
-
-// The ray as eight-wide broadcasts, and for each axis which bound row the ray meets first
-// (Williams et al. 2005): with that choice an empty slot (lo = +inf, hi = -inf) is always missed.
-// A zero direction component gives an infinite reciprocal; a ray lying in a box's face plane
-// then forms 0 * inf = NaN for that slab, and the min/max below take the slab value as their
-// first operand, so the NaN drops out (maxps and minps return the second operand) and the
-// slab does not cull: a ray along a face or an edge of a box still enters it.
-struct NodeRay {
-    __m256 origin[3], invDir[3], invDirFar[3];  // invDirFar: invDir widened by robustScale
-    int nearRow[3], farRow[3];
-
-    explicit NodeRay(const float org[3], const float dir[3]) {
-        for (int a = 0; a < 3; ++a) {
-            origin[a] = _mm256_set1_ps(org[a]);
-            invDir[a] = _mm256_set1_ps(1.0f / dir[a]);
-            invDirFar[a] = _mm256_set1_ps(1.0f / dir[a] * robustScale);
-            const bool negative = std::signbit(dir[a]);  // -0 too, whose reciprocal is -inf
-            nearRow[a] = 2 * a + negative;
-            farRow[a] = 2 * a + !negative;
-        }
-    }
-
-    // Bit i set when the ray meets child i's box within [tMin, tMax]; entry distances in tNear.
-    int hits(const WideNode& node, __m256 tMin, __m256 tMax, __m256& tNear, __m256& hit) const {
-        __m256 n[3], f[3];
-        for (int a = 0; a < 3; ++a) {
-            n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
-            f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
-        }
-        tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin)));
-        const __m256 tFar = _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], tMax)));
-        hit = _mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ);
-        return _mm256_movemask_ps(hit);
-    }
-};
 
 // One compare-exchange layer of a sorting network on eight int32 lanes: `partner` holds each
 // lane's partner, and lanes set in `upper` keep the larger value.
@@ -101,7 +59,7 @@ bool TriangleBvh::intersect(const float origin[3], const float dir[3], float tMi
 bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
                                 const WideNode* entryNode, std::uint32_t start) const {
     if (!entryNode && start == emptyChild) return false;
-    const NodeRay nodeRay(origin, dir);
+    const WideRay nodeRay(origin, dir);
     const WatertightRay triRay(origin, dir);
     const __m256 tMin8 = _mm256_set1_ps(tMin);
     Pending stack[stackSize];
@@ -157,7 +115,7 @@ bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float
             }
         }
         // Pop the nearest pending child that may still hold a closer hit.
-        const float cull = best.t * robustScale;
+        const float cull = best.t * wideRobustScale;
         while (top > 0 && stack[top - 1].entry > cull) --top;
         if (top == 0) break;
         ref = stack[--top].ref;
@@ -170,7 +128,7 @@ bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float
 
 bool TriangleBvh::occluded(const float origin[3], const float dir[3], float tMin, float tMax) const {
     if (root_ == emptyChild) return false;
-    const NodeRay nodeRay(origin, dir);
+    const WideRay nodeRay(origin, dir);
     const WatertightRay triRay(origin, dir);
     const __m256 tMin8 = _mm256_set1_ps(tMin), tMax8 = _mm256_set1_ps(tMax);
     std::uint32_t stack[stackSize];

@@ -14,7 +14,7 @@ float halfArea(const BvhNode& n) {
 struct Collapser {
     const std::vector<BvhNode>& binary;
     std::span<const std::uint32_t> primitives;
-    std::vector<WideBvh::Node>& nodes;
+    std::vector<WideNode>& nodes;
     std::vector<std::uint32_t>& slots;
 
     // The groups of binary leaf `b`, appended to slots; returns the leaf reference.
@@ -52,7 +52,7 @@ struct Collapser {
         for (std::size_t slot = 0; slot < open.size(); ++slot) {
             const BvhNode& c = binary[open[slot]];
             const std::uint32_t ref = c.count > 0 ? leaf(c) : node(open[slot]);
-            WideBvh::Node& n = nodes[index];  // node() may have moved the vector
+            WideNode& n = nodes[index];  // node() may have moved the vector
             for (int a = 0; a < 3; ++a) {
                 n.bounds[2 * a][slot] = c.lo[a];
                 n.bounds[2 * a + 1][slot] = c.hi[a];

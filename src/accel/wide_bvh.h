@@ -13,8 +13,9 @@
 // and opens its largest-area inner child until it has eight, so the binary tree's SAH choices
 // are kept. A binary leaf (up to Bvh::maxLeafSize items) becomes consecutive groups; `slots()`
 // says which binary primitive each group lane holds, so the caller can lay its per-item data
-// out in the same order. The slab test is the triangle BVH's: conservative, with boxes rounded
-// outwards by the binary build and exit distances widened as Ize 2013 does.
+// out in the same order. The node and its slab test are the triangle BVH's (accel/wide_node.h):
+// conservative, with boxes rounded outwards by the binary build and exit distances widened as
+// Ize 2013 does.
 #pragma once
 
 #include <immintrin.h>
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/wide_node.h"
 #include "core/ray.h"
 
 namespace raycast {
@@ -33,11 +35,6 @@ class WideBvh {
 public:
     static constexpr std::uint32_t groupSize = 4;
     static constexpr std::uint32_t noItem = ~0u;  // an unused lane in slots()
-
-    struct alignas(64) Node {
-        float bounds[6][8];      // children's boxes as rows lo x, hi x, lo y, hi y, lo z, hi z; empty: +inf, -inf
-        std::uint32_t child[8];  // inner node index, or leafBit | (groups - 1) << groupShift | first group
-    };
 
     WideBvh() = default;
     explicit WideBvh(const Bvh& binary);
@@ -72,29 +69,20 @@ private:
         for (std::uint32_t g = first; g < first + count; ++g) fn(g);
     }
 
-    std::vector<Node> nodes_;
+    // A node's child is an inner node's index, or leafBit | (groups - 1) << groupShift | first group.
+    std::vector<WideNode> nodes_;
     std::vector<std::uint32_t> slots_;
 };
-
-namespace detail {
-// As in the triangle BVH (triangle_bvh_traverse.cpp): exit distances widened by 1 + 2 gamma(4)
-// through a second reciprocal; a zero direction component's NaN slab drops out of min/max.
-constexpr float wideBvhRobustScale = 1.0f + 2.0f * (4.0f * 0x1.0p-24f / (1.0f - 4.0f * 0x1.0p-24f));
-}  // namespace detail
 
 template <class Test>
 void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) const {
     if (nodes_.empty()) return;
-    __m256 origin[3], invDir[3], invDirFar[3];
-    int nearRow[3], farRow[3];
+    float org[3], dir[3];
     for (int a = 0; a < 3; ++a) {
-        const float d = static_cast<float>(ray.dir[a]);
-        origin[a] = _mm256_set1_ps(static_cast<float>(ray.origin[a]));
-        invDir[a] = _mm256_set1_ps(1.0f / d);
-        invDirFar[a] = _mm256_set1_ps(1.0f / d * detail::wideBvhRobustScale);
-        nearRow[a] = 2 * a + std::signbit(d);
-        farRow[a] = 2 * a + !std::signbit(d);
+        org[a] = static_cast<float>(ray.origin[a]);
+        dir[a] = static_cast<float>(ray.dir[a]);
     }
+    const WideRay wideRay(org, dir);
     const __m256 tMin8 = _mm256_set1_ps(static_cast<float>(tMin));
 
     struct Pending { std::uint32_t ref; float entry; };
@@ -105,16 +93,10 @@ void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) con
         if (ref & leafBit) {
             forGroups(ref, [&](std::uint32_t g) { test(g, tMax); });
         } else {
-            const Node& node = nodes_[ref];
-            __m256 n[3], f[3];
-            for (int a = 0; a < 3; ++a) {
-                n[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[nearRow[a]]), origin[a]), invDir[a]);
-                f[a] = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[farRow[a]]), origin[a]), invDirFar[a]);
-            }
-            const __m256 tNear = _mm256_max_ps(n[0], _mm256_max_ps(n[1], _mm256_max_ps(n[2], tMin8)));
-            const __m256 tFar =
-                _mm256_min_ps(f[0], _mm256_min_ps(f[1], _mm256_min_ps(f[2], _mm256_set1_ps(detail::upperFloat(tMax)))));
-            unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tNear, tFar, _CMP_LE_OQ)));
+            const WideNode& node = nodes_[ref];
+            __m256 tNear, hitLanes;
+            unsigned mask =
+                static_cast<unsigned>(wideRay.hits(node, tMin8, _mm256_set1_ps(cullDistance(tMax)), tNear, hitLanes));
             if (mask) {
                 const int first = __builtin_ctz(mask);
                 if (!(mask & (mask - 1))) {  // one child: on to it, no stack traffic
@@ -149,7 +131,7 @@ void WideBvh::gather(const Ray& ray, double tMin, double& tMax, Test&& test) con
             }
         }
         // The nearest pending child whose box starts before the (possibly lowered) end.
-        const float cull = detail::upperFloat(tMax);
+        const float cull = cullDistance(tMax);
         while (top > 0 && stack[top - 1].entry > cull) --top;
         if (top == 0) return;
         ref = stack[--top].ref;
@@ -171,7 +153,7 @@ void WideBvh::forEachAt(const Vec3& p, Fn&& fn) const {
             forGroups(ref, fn);
             continue;
         }
-        const Node& node = nodes_[ref];
+        const WideNode& node = nodes_[ref];
         const auto within = [&](int row, __m256 v) {
             return _mm256_and_ps(_mm256_cmp_ps(_mm256_load_ps(node.bounds[row]), v, _CMP_LE_OQ),
                                  _mm256_cmp_ps(v, _mm256_load_ps(node.bounds[row + 1]), _CMP_LE_OQ));

@@ -162,6 +162,9 @@ int RenderCommand::run() const {
         fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
                    renderStats.seconds > 0 ? renderStats.rays / renderStats.seconds * 1e-6 : 0.0);
+        if (renderStats.background > 0)
+            fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
+                       renderStats.background);
         fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
     }
     return 0;

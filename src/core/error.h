@@ -1,6 +1,6 @@
-// The one error path of the library (DESIGN.md, pattern 7): every user-facing failure is an
-// `Error`, optionally carrying the source location; `main` prints it as
-// `file:line:column: error: message` and exits 1. Library code never calls exit().
+// The one error path of the library: every user-facing failure is an `Error`, optionally
+// carrying the source location; `main` prints it as `file:line:column: error: message` and exits
+// 1. Library code never calls exit().
 #pragma once
 
 #include <stdexcept>

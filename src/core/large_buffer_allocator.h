@@ -1,8 +1,8 @@
-// Allocator for large pixel buffers. On this kind of virtual machine every first touch of a
-// 4 KiB page costs about 10 us, so zeroing a 1920x1080 float image took 68 ms, more than
-// rendering it; buffers of 2 MiB and more are therefore aligned to 2 MiB and marked
-// MADV_HUGEPAGE (transparent huge pages), which cut that to about 9 ms. Smaller buffers, and
-// systems without the hint, get ordinary memory.
+// Allocator for large pixel buffers. On this kind of virtual machine the first touch of each
+// 4 KiB page is slow enough that zeroing a 1920x1080 float image took longer than rendering it
+// (docs/speed.md, "First touches of fresh memory"); buffers of 2 MiB and more are therefore
+// aligned to 2 MiB and marked MADV_HUGEPAGE (transparent huge pages), one fault per 2 MiB.
+// Smaller buffers, and systems without the hint, get ordinary memory.
 //
 // Elements are default-initialised (`vector(n)` leaves floats unset): the renderer's first pass
 // writes every pixel anyway, from all threads at once, so the page faults happen in parallel

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/float_round.h"
+
 namespace raycast {
 namespace {
 
@@ -35,16 +37,10 @@ Corners corners(const TriangleMesh& mesh, std::uint32_t triangle, std::uint32_t 
 }
 Corners corners(const TriangleMesh& mesh, const SurfaceHit& hit) { return corners(mesh, hit.part, hit.leaf); }
 
-// float(t) rounded up, so that a float test bounded by it never misses a hit below t.
-float upperFloat(double t) {
-    const float f = static_cast<float>(t);
-    return static_cast<double>(f) < t ? std::nextafter(f, INFINITY) : f;
-}
-
 // A double converted to float from memory by one 8-byte load. Written out because GCC would
 // otherwise gather the three components of a point with one wide load: a ray the caller has
 // just stored with narrower writes (a camera ray: 16 + 8 bytes) then waits for the stores to
-// retire instead of being forwarded from them, 10 to 15 ns per ray.
+// retire instead of being forwarded from them (docs/meshes.md, "Data and instancing").
 float floatAt(const double& x) { return _mm_cvtss_f32(_mm_cvtsd_ss(_mm_setzero_ps(), _mm_load_sd(&x))); }
 
 // The ray in the mesh's coordinates. Multiplying by an exact identity changes no finite value

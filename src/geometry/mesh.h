@@ -83,7 +83,8 @@ Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3
 // The file's vertex normals interpolated with the barycentrics (smooth shading), or the
 // triangle's normal `flat` (normalAt's, which the caller has already) when the file has none;
 // unit length, world space, not turned to the ray.
-// Inline for the flat case, which needs nothing but the check: the call cost 2 ns per pixel.
+// Inline for the flat case, which needs nothing but the check: the call showed in the 4.5M
+// mesh's time per pixel (docs/meshes.md).
 Vec3 smoothNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat);
 inline Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
     return mesh.geometry.normals.empty() ? flat : smoothNormalAt(instance, mesh, hit, flat);

@@ -1,8 +1,9 @@
 // What every surface kind answers, and the handle that names one surface of a scene.
 //
 // The set of kinds is closed, so a scene stores one flat array per kind and an object is a
-// (kind, index) handle into them (DESIGN.md, pattern 2): no per-ray virtual calls, plain data
-// that can later be copied to a GPU. Each kind's header (plane.h, sphere.h, ...) provides:
+// (kind, index) handle into them (pbrt-v4's tagged pointer, without the pointer tricks): no
+// per-ray virtual calls, plain data that can later be copied to a GPU. Each kind's header
+// (plane.h, sphere.h, ...) provides:
 //
 //   Aabb bounds(const Kind&);                       // infinite for unbounded surfaces
 //   bool intersect(const Kind&, const Ray&, double tMin, double tMax, SurfaceHit&);

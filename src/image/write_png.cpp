@@ -3,8 +3,9 @@
 // is filtered and deflated on its own (raw deflate ending in a sync flush, so the pieces
 // concatenate into one valid zlib stream), and the Adler-32 checksums are joined with
 // adler32_combine. Whole-process render time is benchmarked, so the settings favour speed:
-// zlib level 1 and the "up" filter on every row. libpng alone, single-threaded with the same
-// settings, took 21-32 ms for a 1920x1080 render; its per-row filter search 52-72 ms.
+// zlib level 1 and the "up" filter on every row. libpng alone, single-threaded, was slower with
+// the same settings and slower still with its per-row filter search (docs/speed.md, "Encoding
+// the PNG").
 // Reading PNGs (read_image.cpp) still goes through libpng, which also checks these files in the tests.
 #include <zlib.h>
 

@@ -1,4 +1,4 @@
-// The notes' pinhole camera (SCENE_FORMAT.md, "Coordinates and camera"):
+// The notes' pinhole camera (docs/scene-format.md, "Camera"):
 //   x[i,j] = o + d l + ((j + 0.5)/W - 0.5) w right + (0.5 - (i + 0.5)/H) h up,  v = normalize(x - o)
 // with right = normalize(l x u), up = right x l, h = 2 d tan(theta), w = h W / H. The distance d
 // cancels in v, so d = 1.

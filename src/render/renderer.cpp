@@ -99,7 +99,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
     const Shader shader(accel);
 
     const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
-    std::atomic<std::uint64_t> rayCount{0};
+    std::atomic<std::uint64_t> rayCount{0}, backgroundCount{0};
     const auto start = std::chrono::steady_clock::now();
     {
         Progress progress(static_cast<std::uint64_t>(tilesX) * tilesY, options.progress);
@@ -107,7 +107,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
         tbb::task_arena arena(threads);
         arena.execute([&] {
             tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY), [&](const tbb::blocked_range<int>& range) {
-                std::uint64_t rays = 0;
+                std::uint64_t rays = 0, background = 0;
                 for (int tile = range.begin(); tile != range.end(); ++tile) {
                     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
                     const int x0 = (tile % tilesX) * tileSize, y0 = (tile / tilesX) * tileSize;
@@ -124,7 +124,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
                             for (int s = firstSample; s < endSample; ++s) {
                                 if (empty) {  // the same sum the rays would give, without casting them
                                     sum += missed;
-                                    ++rays;
+                                    ++background;
                                     continue;
                                 }
                                 const PixelOffset at = samplePosition(pixel, s, spp);
@@ -138,6 +138,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
                     progress.advance(1);
                 }
                 rayCount.fetch_add(rays, std::memory_order_relaxed);
+                backgroundCount.fetch_add(background, std::memory_order_relaxed);
             });
         });
     }
@@ -145,6 +146,7 @@ void renderTiles(const SceneAccel& accel, const View& view, int firstSample, int
     if (stats) {
         stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         stats->rays = rayCount.load();
+        stats->background = backgroundCount.load();
     }
 }
 

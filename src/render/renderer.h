@@ -36,8 +36,10 @@ public:
 };
 
 struct RenderStats {
-    double        seconds = 0;  // wall-clock render time
-    std::uint64_t rays    = 0;  // primary, shadow and reflection rays cast
+    double        seconds    = 0;  // wall-clock render time
+    std::uint64_t rays       = 0;  // primary, shadow and reflection rays cast
+    std::uint64_t background = 0;  // primary rays not cast: their tile's frustum meets nothing, so
+                                   // their pixels took the background straight away
 };
 
 // Renders at scene.image's width, height and samples.
@@ -45,7 +47,7 @@ Image render(const SceneAccel& accel, const RenderOptions& options = {}, RenderS
 
 // The same picture straight in 8-bit codes: the bytes encode8Bit(render(...), encoding) gives,
 // for a quarter of the memory. For 8-bit outputs, whose whole-process time is dominated on
-// this VM by first touches of fresh memory (about 2 ms of CPU per MiB).
+// this VM by first touches of fresh memory (docs/speed.md).
 Image8 renderEncoded(const SceneAccel& accel, Encoding encoding, const RenderOptions& options = {},
                      RenderStats* stats = nullptr);
 
@@ -61,7 +63,7 @@ View sceneView(const Scene& scene);
 
 // Per-pixel sums of samples, for the viewer's progressive refinement: passes over consecutive
 // sample ranges accumulate into one film. Sums are floats in a huge-page buffer (a double film
-// of a 1080p picture cost 50 MB of first-touch page faults, more than the render itself).
+// doubled the first touches of fresh memory, which cost more than the render itself).
 struct Film {
     int width   = 0;
     int height  = 0;

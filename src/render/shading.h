@@ -1,4 +1,4 @@
-// The shading model of SCENE_FORMAT.md ("Shading (exact)"):
+// The shading model of the scene format (docs/scene-format.md, "Shading"):
 //   colour = m.Ambient
 //          + sum over visible lights of  m.Diffuse * I * max(0, N.L) + m.Specular * I * max(0, R.V)^m.Shininess
 //          + m.Reflection * trace(p, reflect(v, N))     while depth < MaxDepth

@@ -1,6 +1,7 @@
-// Typed getters over one AST block (DESIGN.md, pattern 6). Every getter records the key it was
-// asked for, given or not, so after the builder has asked for all the keys a block type knows,
-// finish() can report every other key as unknown, with the nearest known key as a suggestion.
+// Typed getters over one AST block, for the parser's validation stage. Every getter records the
+// key it was asked for, given or not, so after the builder has asked for all the keys a block
+// type knows, finish() can report every other key as unknown, with the nearest known key as a
+// suggestion.
 // Keys given twice are rejected on construction; wrong types and vector lengths by the getters.
 #pragma once
 

@@ -1,6 +1,6 @@
-// AST -> validated Scene: gives the blocks of scene/ast.h their meaning (SCENE_FORMAT.md and
-// docs/scene-format.md). Throws Error at the first invalid block, key or value; material ids
-// are resolved after all blocks are read, so materials may follow the objects that use them.
+// AST -> validated Scene: gives the blocks of scene/ast.h their meaning (docs/scene-format.md).
+// Throws Error at the first invalid block, key or value; material ids are resolved after all
+// blocks are read, so materials may follow the objects that use them.
 #pragma once
 
 #include <string>

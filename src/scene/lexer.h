@@ -1,4 +1,4 @@
-// Scene text -> tokens (DESIGN.md, pattern 6). Hand-written so every token knows the line and
+// Scene text -> tokens, the parser's first stage. Hand-written so every token knows the line and
 // column it starts at, and so every malformed number or string is reported where it begins.
 #pragma once
 

@@ -9,13 +9,12 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "scene/limits.h"
+#include "scene/read_file.h"
 
 namespace raycast {
 namespace {
@@ -165,16 +164,14 @@ std::vector<MoleculeAtom> loadMolecule(const std::string& path, const std::strin
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (extension != ".xyz" && extension != ".pdb")
         throw Error(SourceLocation{shownName, 0, 0}, fmt::format("unknown molecule file type '{}' (expected .xyz or .pdb)", extension));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{shownName, 0, 0}, fmt::format("cannot open molecule file '{}'", shownName));
-    // The limits of scene/limits.h (docs/limits.md): the size before reading, the atoms after.
-    std::error_code ec;
-    if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > maxMoleculeFileBytes)
+    // The limits of scene/limits.h (docs/limits.md): the size while reading, the atoms after.
+    FileBytes file = readFile(path, maxMoleculeFileBytes);
+    if (file.problem == FileBytes::Problem::TooLarge)
         throw Error(SourceLocation{shownName, 0, 0},
                     fmt::format("molecule file is larger than the limit of {} MiB", maxMoleculeFileBytes >> 20));
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::vector<MoleculeAtom> atoms = extension == ".xyz" ? parseXyz(text.str(), shownName) : parsePdb(text.str(), shownName);
+    if (file.problem != FileBytes::Problem::None)
+        throw Error(SourceLocation{shownName, 0, 0}, fmt::format("cannot open molecule file '{}'", shownName));
+    std::vector<MoleculeAtom> atoms = extension == ".xyz" ? parseXyz(file.bytes, shownName) : parsePdb(file.bytes, shownName);
     if (atoms.size() > maxAtoms)
         throw Error(SourceLocation{shownName, 0, 0},
                     fmt::format("molecule file has {} atoms, more than the limit of {}", atoms.size(), maxAtoms));

@@ -1,25 +1,28 @@
 #include "scene/mesh_file.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
+#include <system_error>
 
 #include <fmt/format.h>
+
+#include "scene/limits.h"
+#include "scene/read_file.h"
 
 namespace raycast {
 
 std::string readWholeFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(SourceLocation{path, 0, 0}, fmt::format("cannot open mesh file: {}", std::strerror(errno)));
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    in.seekg(0, std::ios::beg);
-    std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
-    if (size < 0 || !in.read(bytes.data(), size))
-        throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
-    return bytes;
+    FileBytes file = readFile(path, maxMeshFileBytes);
+    const SourceLocation at{path, 0, 0};
+    switch (file.problem) {
+        case FileBytes::Problem::None: break;
+        case FileBytes::Problem::TooLarge:
+            throw Error(at, fmt::format("mesh file is larger than the limit of {} MiB", maxMeshFileBytes >> 20));
+        case FileBytes::Problem::CannotOpen:
+            throw Error(at, fmt::format("cannot open mesh file: {}", std::generic_category().message(file.error)));
+        case FileBytes::Problem::CannotRead: throw Error(at, "cannot read mesh file");
+    }
+    return std::move(file.bytes);
 }
 
 void failAtLine(const std::string& path, int line, const std::string& message) {

@@ -1,4 +1,5 @@
-// Tokens -> AST (DESIGN.md, pattern 6). The grammar:
+// Tokens -> AST, the parser's middle stage (lexer, parser, then validation by the scene builder,
+// as pbrt and Mitsuba parse). The grammar:
 //
 //   document := block* end
 //   block    := word '{' item* '}'

@@ -1,7 +1,7 @@
 // The viewer as a loadable module (raycast-viewer.so): `raycast view` dlopens it, so that the
 // `raycast` command itself links no window system. SDL2 pulls in about 50 shared libraries
-// (X11, Wayland, PulseAudio, ...), and loading them cost 15 ms of every `raycast render`, a
-// tenth of a whole 1080p render of the notes' example.
+// (X11, Wayland, PulseAudio, ...), whose loading would slow every `raycast render` (docs/viewer.md,
+// "A module loaded on demand").
 #include <cstdio>
 #include <exception>
 

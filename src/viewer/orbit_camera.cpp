@@ -81,7 +81,7 @@ CameraSettings fly(const CameraSettings& camera, double forward, double right, d
 }
 
 double worldUnitsPerPixel(const CameraSettings& camera, int height) {
-    // The image plane at the LookAt distance d is 2 d tan(theta) tall (SCENE_FORMAT.md).
+    // The image plane at the LookAt distance d is 2 d tan(theta) tall (docs/scene-format.md, "Camera").
     const double distance = length(camera.lookAt - camera.position);
     return 2 * distance * std::tan(0.5 * camera.fovY * std::numbers::pi / 180) / height;
 }

@@ -24,9 +24,9 @@ struct Step {
 
 class Refinement {
 public:
-    // Seconds a moving frame may render. Uploading and drawing take another 6-7 ms under Xvfb,
-    // and on a shared machine a frame often renders twice as slowly as the last one did: the
-    // margin keeps such frames inside 1/30 s.
+    // Seconds a moving frame may render. Uploading and drawing take a few milliseconds more
+    // (docs/speed.md), and on a shared machine a frame often renders twice as
+    // slowly as the last one did: the margin keeps such frames inside 1/30 s.
     static constexpr double movingBudget = 1.0 / 70;
     static constexpr double stillBudget  = 1.0 / 15;  // seconds a still pass may render: short
                                                       // enough that a new drag is answered at once

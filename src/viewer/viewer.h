@@ -10,7 +10,7 @@ namespace raycast {
 // Still pictures accumulate this many samples per pixel unless the scene asks for more or
 // --spp says otherwise: enough to smooth edges, and quick enough that the notes' example at
 // 640x360 is complete within a second of releasing the mouse on a loaded 2-core machine, where
-// 16 samples took 0.8 to 1.2 s (docs/viewer.md, "Benchmark").
+// 16 samples were not (docs/viewer.md, "Benchmark").
 inline constexpr int defaultStillSamples = 8;
 
 struct ViewerOptions {

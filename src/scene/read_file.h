@@ -1,0 +1,23 @@
+// Reading a whole input file (a scene, a mesh, a molecule) into memory: the one reader the
+// loaders share. Each loader words its own errors (they name the kind of file and its limit).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace raycast {
+
+struct FileBytes {
+    enum class Problem { None, CannotOpen, CannotRead, TooLarge };
+    std::string bytes;
+    Problem     problem = Problem::None;
+    int         error   = 0;  // errno of CannotOpen and CannotRead
+};
+
+// The bytes of the file at `path`, or why not. C stdio rather than iostreams: its errno says why
+// a read failed (a directory opens, then reads fail). A regular file's size is checked against
+// `maxBytes` before reading, and the bytes while reading, so a pipe or a device that never ends
+// is stopped too.
+FileBytes readFile(const std::string& path, std::uintmax_t maxBytes);
+
+}  // namespace raycast
