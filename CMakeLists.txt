@@ -44,6 +44,12 @@ add_library(raycast
   src/scene/suggest.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
+  src/scene/block_checks.cpp
+  src/scene/blocks/plane.cpp
+  src/scene/blocks/sphere.cpp
+  src/scene/blocks/cylinder.cpp
+  src/scene/blocks/triangle.cpp
+  src/scene/blocks/quadric.cpp
   src/scene/load_scene.cpp
   src/scene/read_file.cpp
   src/geometry/plane.cpp

@@ -214,7 +214,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         Hit hit;
         if (!accel.intersect(ray, 0, INFINITY, hit, entry)) return;
         ++hits;
-        const SurfacePoint sp = surfacePoint(scene, ray, hit);
+        const SurfacePoint sp = surfacePoint(accel, ray, hit);
         const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
         const Vec3 toLight = view.light - origin;
         const double distance = length(toLight);

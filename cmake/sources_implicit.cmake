@@ -5,6 +5,8 @@ set(RAYCAST_IMPLICIT_SOURCES
   src/geometry/expr.cpp
   src/geometry/implicit.cpp
   src/geometry/blob.cpp
+  src/scene/blocks/blob.cpp
+  src/scene/blocks/implicit.cpp
   src/scene/elements.cpp
   src/scene/load_molecule.cpp
 )

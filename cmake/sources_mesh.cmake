@@ -2,6 +2,8 @@
 # project root: RAYCAST_MESH_SOURCES go into the library, RAYCAST_MESH_TESTS into raycast_tests.
 set(RAYCAST_MESH_SOURCES
   src/geometry/mesh.cpp
+  src/scene/blocks/mesh.cpp
+  src/accel/mesh_accel.cpp
   src/accel/triangle_bvh_build.cpp
   src/accel/triangle_bvh_traverse.cpp
   src/accel/triangle_bvh_entry.cpp

@@ -1,11 +1,14 @@
 // Ray queries against a whole scene: a BVH over the objects with finite bounds, plus a short
-// list of unbounded ones (planes, unclipped quadrics) tested for every ray.
+// list of unbounded ones (planes, unclipped quadrics) tested for every ray. Each object is asked
+// through the registry of kinds (geometry/registry.h): its geometry functions, or, for a kind
+// with an inner structure of its own, the structure built here for it (accel/inner_structures.h).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/inner_structures.h"
 #include "accel/tile_entry.h"
 #include "scene/scene.h"
 
@@ -26,8 +29,9 @@ public:
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
     // intersect() for those rays. Its ref is a node of the BVH, or TileEntry::nothing when no
-    // bounded object lies in the frustum. In a scene of one mesh, which has no BVH of its own,
-    // it is where they enter the mesh's BVH, possibly a synthetic node (TriangleBvh::entryFor).
+    // bounded object lies in the frustum. In a scene of one object, which needs no BVH, it is
+    // where they enter that object's inner structure when its kind has one (a mesh's BVH,
+    // possibly a synthetic node: TriangleBvh::entryFor).
     TileEntry entryFor(const Frustum& frustum) const;
     // Whether rays entering at `entry` can hit nothing at all: they see the background.
     bool nothingAt(const TileEntry& entry) const { return entry.ref == TileEntry::nothing && unbounded_.empty(); }
@@ -37,9 +41,13 @@ public:
     bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax) const;
+    // The surface of the object hit at p (the hit's point on its ray): normals, the least
+    // spawn offset, the diffuse colour (the object's material's, unless the surface has its own).
+    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const;
 
 private:
     const Scene& scene_;
+    InnerStructures inner_;
     Bvh bvh_;                           // primitive i is object bounded_[i]
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;

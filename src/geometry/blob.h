@@ -85,6 +85,10 @@ struct BlobShading {
     Colour diffuse;
 };
 BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material);
+inline SurfaceDetail surfaceAt(const Blob& blob, const Vec3& p, const SurfaceHit&, const Colour& material) {
+    const BlobShading shading = shadingAt(blob, p, material);
+    return {shading.normal, shading.normal, spawnOffset(blob), shading.diffuse};
+}
 
 // f(p), cut-off terms included as the intersection sees them.
 double field(const Blob& blob, const Vec3& p);

@@ -62,6 +62,10 @@ struct MeshInstance {
 
 MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const Affine& worldFromObject);
 
+// A mesh's triangles are reached through their BVH (accel/mesh_accel.h).
+template <>
+inline constexpr bool hasInnerStructure<MeshInstance> = true;
+
 Aabb bounds(const MeshInstance& instance);
 // Nearest triangle with tMin < t < tMax. The float watertight test picks the triangle; t is then
 // recomputed in double from that triangle's plane, so the hit point is accurate to double

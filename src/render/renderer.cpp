@@ -22,7 +22,7 @@ Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t&
     Hit hit;
     if (!accel.intersect(ray, 0.0, INFINITY, hit, entry)) return {};
     switch (aov) {
-        case Aov::Normal: return 0.5 * (surfacePoint(accel.scene(), ray, hit).geometricNormal + Vec3{1, 1, 1});
+        case Aov::Normal: return 0.5 * (surfacePoint(accel, ray, hit).geometricNormal + Vec3{1, 1, 1});
         case Aov::Depth: return Vec3{1, 1, 1} * hit.surface.t;
         case Aov::Id: return objectIdColour(hit.object);
         case Aov::Colour: break;

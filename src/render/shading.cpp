@@ -1,8 +1,7 @@
 #include "render/shading.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "scene/shape_dispatch.h"
 
 namespace raycast {
 namespace {
@@ -17,34 +16,18 @@ constexpr double relativeOffset = 0x1.0p-28;
 
 }  // namespace
 
-SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
+SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit) {
     SurfacePoint sp;
-    const ShapeRef shape = scene.objects[hit.object].shape;
     sp.p = ray.at(hit.surface.t);
-    sp.diffuse = scene.materials[scene.objects[hit.object].material].diffuse;
-    if (shape.kind == ShapeKind::Blob) {
-        const BlobShading shading = shadingAt(scene.blobs[shape.index], sp.p, sp.diffuse);
-        sp.geometricNormal = shading.normal;
-        sp.diffuse = shading.diffuse;
-    } else {
-        sp.geometricNormal = shapeNormal(scene, shape, sp.p, hit.surface);
-    }
+    const SurfaceDetail surface = accel.surfaceAt(hit, sp.p);
+    sp.geometricNormal = surface.normal;
+    sp.diffuse = surface.diffuse;
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
-    sp.normal = sp.spawnNormal;
-    sp.offset = relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir));
-    if (shape.kind == ShapeKind::Mesh) {
-        // Smooth shading from the file's vertex normals, on the side the ray came from; spawned
-        // rays still leave along the triangle's own normal, by the float test's margin.
-        const MeshInstance& instance = scene.meshes[shape.index];
-        const TriangleMesh& mesh = scene.meshData[instance.mesh];
-        const Vec3 n = shadingNormalAt(instance, mesh, hit.surface, sp.geometricNormal);
-        sp.normal = dot(n, sp.spawnNormal) < 0 ? -n : n;
-        sp.offset = std::max(sp.offset, spawnOffset(instance, mesh, sp.p, hit.surface));
-    } else if (shape.kind == ShapeKind::Blob) {
-        sp.offset = std::max(sp.offset, spawnOffset(scene.blobs[shape.index]));
-    } else if (shape.kind == ShapeKind::Implicit) {
-        sp.offset = std::max(sp.offset, spawnOffset(scene.implicits[shape.index]));
-    }
+    // The shading normal (smooth, for a mesh with vertex normals) on the side the ray came from;
+    // spawned rays still leave along the geometric normal.
+    sp.normal = dot(surface.shadingNormal, sp.spawnNormal) < 0 ? -surface.shadingNormal : surface.shadingNormal;
+    sp.offset = std::max(relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir)),
+                         surface.offset);
     return sp;
 }
 
@@ -57,7 +40,7 @@ Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileE
 
 Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const {
     const Material& m = scene_.materials[scene_.objects[hit.object].material];
-    const SurfacePoint sp = surfacePoint(scene_, ray, hit);
+    const SurfacePoint sp = surfacePoint(accel_, ray, hit);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
 

@@ -22,7 +22,7 @@ struct SurfacePoint {
                              // with Colour = ByElement)
 };
 
-SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit);
+SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit);
 
 class Shader {
 public:

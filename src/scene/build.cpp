@@ -1,19 +1,16 @@
 #include "scene/build.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <optional>
-#include <span>
 
 #include <fmt/format.h>
 
+#include "scene/block_checks.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
-#include "scene/load_mesh.h"
-#include "scene/load_molecule.h"
+#include "scene/shape_block.h"
 #include "scene/suggest.h"
 
 namespace raycast {
@@ -21,49 +18,6 @@ namespace {
 
 // sin of the smallest angle between Up and the view direction that still gives a usable camera basis.
 constexpr double minUpSine = 1e-6;
-
-// The unit vector along v and |v|, or nullopt for a zero vector. Dividing by the largest
-// component first keeps |v| from overflowing or underflowing for huge or tiny inputs; the
-// division is per component because Vec3's `/` multiplies by 1/scale, which overflows for
-// subnormal scales.
-struct UnitAndLength {
-    Vec3   unit;
-    double length;
-};
-std::optional<UnitAndLength> unitVector(const Vec3& v) {
-    double scale = maxComponent(abs(v));
-    if (!(scale > 0)) return std::nullopt;
-    Vec3 scaled{v.x / scale, v.y / scale, v.z / scale};
-    double scaledLength = length(scaled);
-    return UnitAndLength{scaled / scaledLength, scale * scaledLength};
-}
-
-std::string formatVec(const Vec3& v) { return fmt::format("{}, {}, {}", v.x, v.y, v.z); }
-
-void checkPositive(const BlockReader& r, std::string_view key, double value) {
-    if (!(value > 0)) r.fail(key, fmt::format("'{}' must be positive, found {}", key, value));
-}
-
-// Limits of scene/limits.h (docs/limits.md): the message names the limit.
-void checkAtMost(const BlockReader& r, std::string_view key, int value, int limit, std::string_view name) {
-    if (value > limit) r.fail(key, fmt::format("'{}' must be at most {} ({}), found {}", key, limit, name, value));
-}
-
-void checkNonNegative(const BlockReader& r, std::string_view key, double value) {
-    if (value < 0) r.fail(key, fmt::format("'{}' must not be negative, found {}", key, value));
-}
-
-void checkNonNegative(const BlockReader& r, std::string_view key, const Colour& c) {
-    if (c.x < 0 || c.y < 0 || c.z < 0)
-        r.fail(key, fmt::format("'{}' must not be negative, found {}", key, formatVec(c)));
-}
-
-void checkBounds(const BlockReader& r, const Vec3& boundsMin, const Vec3& boundsMax) {
-    for (int axis = 0; axis < 3; ++axis)
-        if (boundsMin[axis] > boundsMax[axis])
-            r.fail("BoundsMin", fmt::format("'BoundsMin' must not exceed 'BoundsMax' ({}: {} > {})", "xyz"[axis],
-                                            boundsMin[axis], boundsMax[axis]));
-}
 
 // An object's `Material.Id`, kept until every Material block has been read.
 struct MaterialUse {
@@ -93,10 +47,13 @@ private:
 
     void dispatch(const ast::Block& block) {
         static constexpr BlockType types[] = {
-            {"Image", &Builder::image},       {"Camera", &Builder::camera},     {"Light", &Builder::light},
-            {"Material", &Builder::material}, {"Plane", &Builder::plane},       {"Sphere", &Builder::sphere},
-            {"Cylinder", &Builder::cylinder}, {"Triangle", &Builder::triangle}, {"Quadric", &Builder::quadric},
-            {"Mesh", &Builder::mesh},         {"Blob", &Builder::blob},         {"Implicit", &Builder::implicit},
+            {"Image", &Builder::image},
+            {"Camera", &Builder::camera},
+            {"Light", &Builder::light},
+            {"Material", &Builder::material},
+#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) {#Kind, &Builder::object<Type, &read##Kind##Block>},
+            RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)  // the object blocks: one per kind (geometry/registry.h)
+#undef RAYCAST_OBJECT_BLOCK
         };
         SourceLocation where{document_.file, block.pos.line, block.pos.column};
         auto type = std::find_if(std::begin(types), std::end(types),
@@ -230,171 +187,18 @@ private:
         scene_.materials.push_back(m);
     }
 
-    // Every object block reads its `Material.Id` with this, before BlockReader::finish().
-    std::optional<MaterialUse> materialUse(BlockReader& r) {
-        auto id = r.integer("Material.Id");
-        if (!id) return std::nullopt;
-        return MaterialUse{scene_.objects.size(), *id, r.locationOf("Material.Id")};
-    }
-
-    template <class Shape>
-    void addObject(ShapeKind kind, std::vector<Shape>& shapes, const Shape& shape, std::optional<MaterialUse> use) {
+    // An object block: its kind's reader (scene/shape_block.h) gives the shape, which becomes
+    // the scene's next object.
+    template <class Shape, Shape (*read)(ShapeBlock&)>
+    void object(BlockReader& r) {
+        ShapeBlock block(r, scene_, baseDir_, document_.file, meshFiles_);
+        Shape shape = read(block);
         if (scene_.objects.size() == maxObjects)
             throw Error(currentBlock_, fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
-        scene_.objects.push_back(Object{ShapeRef{kind, static_cast<std::uint32_t>(shapes.size())}, 0});
-        shapes.push_back(shape);
-        if (use) materialUses_.push_back(std::move(*use));
-    }
-
-    void plane(BlockReader& r) {
-        auto normal = r.vec3("Normal");
-        auto distance = r.number("Distance");
-        auto use = materialUse(r);
-        r.finish();
-        auto unit = unitVector(r.require(normal, "Normal"));
-        if (!unit) r.fail("Normal", "'Normal' must not be zero-length");
-        // n . x + d = 0 keeps its solutions when both sides are divided by |n|.
-        addObject(ShapeKind::Plane, scene_.planes, Plane{unit->unit, distance.value_or(0) / unit->length}, use);
-    }
-
-    void sphere(BlockReader& r) {
-        auto centre = r.vec3("Center");
-        auto radius = r.number("Radius");
-        auto use = materialUse(r);
-        r.finish();
-        Sphere sphere{r.require(centre, "Center"), r.require(radius, "Radius")};
-        checkPositive(r, "Radius", sphere.radius);
-        addObject(ShapeKind::Sphere, scene_.spheres, sphere, use);
-    }
-
-    void cylinder(BlockReader& r) {
-        auto start = r.vec3("Start");
-        auto end = r.vec3("End");
-        auto radius = r.number("Radius");
-        auto capped = r.boolean("Capped");
-        auto use = materialUse(r);
-        r.finish();
-        Cylinder cylinder{r.require(start, "Start"), r.require(end, "End"), r.require(radius, "Radius"),
-                          capped.value_or(true)};
-        if (cylinder.start == cylinder.end) r.fail("End", "'End' must differ from 'Start'");
-        checkPositive(r, "Radius", cylinder.radius);
-        addObject(ShapeKind::Cylinder, scene_.cylinders, cylinder, use);
-    }
-
-    void triangle(BlockReader& r) {
-        auto v0 = r.vec3("V0");
-        auto v1 = r.vec3("V1");
-        auto v2 = r.vec3("V2");
-        auto use = materialUse(r);
-        r.finish();
-        Triangle triangle{r.require(v0, "V0"), r.require(v1, "V1"), r.require(v2, "V2")};
-        // Zero area relative to the edge lengths (|e1 x e2| = |e1| |e2| sin angle), so the
-        // test does not depend on the scene's scale.
-        auto e1 = unitVector(triangle.v1 - triangle.v0);
-        auto e2 = unitVector(triangle.v2 - triangle.v0);
-        if (!e1 || !e2 || length(cross(e1->unit, e2->unit)) < 1e-12)
-            r.failAtBlock("triangle has zero area ('V0', 'V1' and 'V2' lie on one line)");
-        addObject(ShapeKind::Triangle, scene_.triangles, triangle, use);
-    }
-
-    void quadric(BlockReader& r) {
-        auto coefficients = r.numbers("Coefficients", 10);
-        auto boundsMin = r.vec3("BoundsMin");
-        auto boundsMax = r.vec3("BoundsMax");
-        auto use = materialUse(r);
-        r.finish();
-        const std::vector<double>& k = r.require(coefficients, "Coefficients");
-        if (std::all_of(k.begin(), k.end(), [](double x) { return x == 0; }))
-            r.fail("Coefficients", "'Coefficients' must not all be zero");
-        Quadric quadric{k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], k[8], k[9], false, Aabb{}};
-        if (boundsMin.has_value() != boundsMax.has_value()) {
-            std::string_view given = boundsMin ? "BoundsMin" : "BoundsMax";
-            std::string_view other = boundsMin ? "BoundsMax" : "BoundsMin";
-            r.fail(given, fmt::format("'{}' needs '{}' too", given, other));
-        }
-        if (boundsMin) {
-            checkBounds(r, *boundsMin, *boundsMax);
-            quadric.clipped = true;
-            quadric.box = Aabb{*boundsMin, *boundsMax};
-        }
-        addObject(ShapeKind::Quadric, scene_.quadrics, quadric, use);
-    }
-
-    // A triangle mesh file placed by scale, rotation (degrees about x, then y, then z) and
-    // translation (docs/meshes.md). Blocks naming one file share its triangles and their BVH.
-    void mesh(BlockReader& r) {
-        auto file = r.string("File");
-        auto scale = r.scalarOrVec3("Scale");
-        auto rotate = r.vec3("Rotate");
-        auto translate = r.vec3("Translate");
-        auto use = materialUse(r);
-        r.finish();
-        std::filesystem::path path(r.require(file, "File"));
-        if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
-        const std::string name = path.lexically_normal().string();
-        const Vec3 s = scale.value_or(Vec3{1, 1, 1});
-        if (s.x == 0 || s.y == 0 || s.z == 0) r.fail("Scale", fmt::format("'Scale' must not be zero, found {}", formatVec(s)));
-        auto [known, inserted] = meshIndex_.emplace(name, static_cast<std::uint32_t>(scene_.meshData.size()));
-        if (inserted) {
-            if (!std::filesystem::is_regular_file(path)) r.fail("File", fmt::format("mesh file '{}' not found", name));
-            MeshGeometry geometry = loadMeshFile(name);  // errors name the mesh file and its line or byte
-            if (geometry.triangleCount() == 0) r.fail("File", fmt::format("mesh file '{}' has no triangles", name));
-            scene_.meshData.emplace_back(name, std::move(geometry));
-            scene_.inputs.push_back(name);
-        }
-        const Affine worldFromObject = scaleRotateTranslate(s, rotate.value_or(Vec3{}), translate.value_or(Vec3{}));
-        addObject(ShapeKind::Mesh, scene_.meshes, placeMesh(scene_.meshData[known->second], known->second, worldFromObject), use);
-    }
-
-    // Gaussian terms from nested Atom blocks and/or a molecule file (docs/implicit-surfaces.md).
-    void blob(BlockReader& r) {
-        static constexpr std::string_view colourWords[] = {"ByElement", "Material"};
-        auto threshold = r.number("Threshold");
-        auto file = r.string("File");
-        auto colour = r.word("Colour", colourWords);
-        auto use = materialUse(r);
-        auto atoms = r.children("Atom");
-        r.finish();
-        const double T = r.require(threshold, "Threshold");
-        checkPositive(r, "Threshold", T);
-        std::vector<BlobTerm> terms;
-        for (const ast::Block* atom : atoms) terms.push_back(blobAtom(BlockReader(*atom, document_.file)));
-        if (file) {
-            if (!(T < 1)) r.fail("Threshold", fmt::format("'Threshold' must be below 1 with 'File' (each atom has strength 1), found {}", T));
-            std::filesystem::path path(*file);
-            if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
-            for (const MoleculeAtom& atom : loadMolecule(path.string(), path.lexically_normal().string()))
-                terms.push_back(atomTerm(atom, T));
-            scene_.inputs.push_back(path.string());
-        }
-        if (terms.empty()) r.failAtBlock("a Blob needs 'Atom' blocks or a 'File'");
-        addObject(ShapeKind::Blob, scene_.blobs, makeBlob(terms, T, colour == "ByElement"), use);
-    }
-
-    BlobTerm blobAtom(BlockReader&& r) {
-        auto centre = r.vec3("Center");
-        auto strength = r.number("Strength");
-        auto sigma = r.scalarOrVec3("Sigma");
-        r.finish();
-        BlobTerm term{r.require(centre, "Center"), r.require(sigma, "Sigma"), strength.value_or(1.0)};
-        if (!(term.sigma.x > 0 && term.sigma.y > 0 && term.sigma.z > 0))
-            r.fail("Sigma", fmt::format("'Sigma' must be positive, found {}", formatVec(term.sigma)));
-        if (term.strength == 0) r.fail("Strength", "'Strength' must not be zero");
-        return term;
-    }
-
-    void implicit(BlockReader& r) {
-        auto function = r.string("Function");
-        auto boundsMin = r.vec3("BoundsMin");
-        auto boundsMax = r.vec3("BoundsMax");
-        auto use = materialUse(r);
-        r.finish();
-        const std::string& text = r.require(function, "Function");
-        const Aabb box{r.require(boundsMin, "BoundsMin"), r.require(boundsMax, "BoundsMax")};
-        checkBounds(r, box.lo, box.hi);
-        SourceLocation start = r.locationOf("Function");
-        start.column += 1;  // the string's first character, past the opening quote
-        addObject(ShapeKind::Implicit, scene_.implicits, Implicit{compileExpression(text, start), box}, use);
+        std::vector<Shape>& shapes = scene_.of<Shape>();
+        if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
+        scene_.objects.push_back(Object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0});
+        shapes.push_back(std::move(shape));
     }
 
     // Known ids to list after "unknown material id": all of them, or the nearest few.
@@ -432,7 +236,7 @@ private:
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
-    std::map<std::string, std::uint32_t> meshIndex_;  // mesh file -> index into Scene::meshData
+    std::map<std::string, std::uint32_t> meshFiles_;  // mesh file -> index into Scene::meshData
     std::vector<MaterialUse>    materialUses_;
 };
 

@@ -7,15 +7,7 @@
 #include <vector>
 
 #include "core/vec.h"
-#include "geometry/blob.h"
-#include "geometry/cylinder.h"
-#include "geometry/implicit.h"
-#include "geometry/mesh.h"
-#include "geometry/plane.h"
-#include "geometry/quadric.h"
-#include "geometry/shape.h"
-#include "geometry/sphere.h"
-#include "geometry/triangle.h"
+#include "geometry/registry.h"
 
 namespace raycast {
 
@@ -56,7 +48,8 @@ struct Object {
     std::uint32_t material;  // index into Scene::materials (0 is the default material)
 };
 
-struct Scene {
+// The surfaces are ShapeArrays' per-kind arrays (geometry/registry.h: scene.spheres, scene.meshes, ...).
+struct Scene : ShapeArrays {
     std::string           file;       // scene file path, for messages
     std::vector<std::string> inputs;  // files the scene read besides itself (meshes, molecules): never an output
     ImageSettings         image;
@@ -64,16 +57,7 @@ struct Scene {
     std::vector<Light>    lights;
     std::vector<Material> materials = {Material{}};  // [0] is the default material
     std::vector<Object>   objects;                    // object id = index here (--aov id)
-
-    std::vector<Plane>    planes;
-    std::vector<Sphere>   spheres;
-    std::vector<Cylinder> cylinders;
-    std::vector<Triangle> triangles;
-    std::vector<Quadric>  quadrics;
-    std::vector<Blob>     blobs;
-    std::vector<Implicit> implicits;
-    std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances
-    std::vector<MeshInstance> meshes;    // ShapeKind::Mesh indexes this
+    std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances (`meshes`)
 };
 
 }  // namespace raycast

@@ -1,0 +1,28 @@
+// The acceleration structure of a kind with an inner structure of its own (hasInnerStructure,
+// geometry/shape.h): InnerAccel<Kind>, built from the scene for every surface of the kind,
+// answers that kind's ray queries and surface details. Each such kind specialises it in its own
+// header (accel/mesh_accel.h), listed in accel/inner_structures.h, and provides:
+//
+//   explicit InnerAccel(const Scene& scene);
+//   bool intersect(const Kind& shape, std::uint32_t index, const Ray&, double tMin, double tMax,
+//                  SurfaceHit&) const;               // nearest hit with tMin < t < tMax
+//   bool occluded(const Kind& shape, std::uint32_t index, const Ray&, double tMin, double tMax) const;
+//   SurfaceDetail surfaceAt(const Kind& shape, std::uint32_t index, const Vec3& p, const SurfaceHit&,
+//                           const Colour& material) const;
+//
+// `index` is the surface's place in its kind's array (ShapeRef::index). A kind whose rays can
+// start below its root when they come in a bundle (a tile's primary rays) also provides
+//
+//   TileEntry entryFor(const Kind& shape, std::uint32_t index, const Frustum&) const;
+//   bool intersect(const Kind& shape, std::uint32_t index, const Ray&, double tMin, double tMax,
+//                  SurfaceHit&, const TileEntry&) const;
+//
+// with SceneAccel's convention for the entry's ref: 0 is the root, TileEntry::nothing nothing.
+#pragma once
+
+namespace raycast {
+
+template <class Shape>
+class InnerAccel;
+
+}  // namespace raycast

@@ -1,0 +1,51 @@
+// Reading one object block of a scene file into the geometry of its kind. Each kind of
+// geometry/registry.h has a reader, read<Kind>Block, in its own file (scene/blocks/<kind>.cpp),
+// which the builder's table of block types finds through the registry (scene/build.cpp). A
+// reader asks for its kind's keys, calls finish() (which also reads the object's Material.Id
+// and rejects unknown keys), checks the values and returns the shape; the builder then adds it
+// to the scene as one object.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "core/error.h"
+#include "scene/block_reader.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+class ShapeBlock {
+public:
+    ShapeBlock(BlockReader& keys, Scene& scene, const std::string& baseDir, const std::string& sceneFile,
+               std::map<std::string, std::uint32_t>& loadedFiles)
+        : keys(keys), scene(scene), baseDir(baseDir), sceneFile(sceneFile), loadedFiles(loadedFiles) {}
+
+    BlockReader&       keys;       // the block's typed getters
+    Scene&             scene;      // the scene so far: where a kind keeps what its objects share
+                                   // (a mesh file's triangles in Scene::meshData; Scene::inputs)
+    const std::string& baseDir;    // resolves relative `File` paths (the scene file's folder)
+    const std::string& sceneFile;  // the scene file's name, for readers of nested blocks
+    std::map<std::string, std::uint32_t>& loadedFiles;  // files read by earlier blocks, to their
+                                                        // index in Scene::meshData
+
+    // Call once the kind's keys have been asked for: reads `Material.Id` and throws for any
+    // key or nested block the reader did not ask for (BlockReader::finish).
+    void finish() {
+        materialId = keys.integer("Material.Id");
+        if (materialId) materialAt = keys.locationOf("Material.Id");
+        keys.finish();
+    }
+
+    std::optional<int> materialId;  // the object's Material.Id, once finish() has read it
+    SourceLocation     materialAt;  // where its value stands
+};
+
+// The readers, one per kind of the registry: `Plane readPlaneBlock(ShapeBlock&)`, ...
+#define RAYCAST_SHAPE_READER(Kind, Type, array) Type read##Kind##Block(ShapeBlock& block);
+RAYCAST_SHAPES(RAYCAST_SHAPE_READER)
+#undef RAYCAST_SHAPE_READER
+
+}  // namespace raycast
