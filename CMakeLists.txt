@@ -42,7 +42,7 @@ add_library(raycast
   src/core/error.cpp
   src/scene/lexer.cpp
   src/scene/parser.cpp
-  src/scene/suggest.cpp
+  src/core/suggest.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
   src/scene/block_checks.cpp

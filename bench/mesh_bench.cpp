@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -183,12 +184,13 @@ double peakMiB() {
     return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-// A scene of the one mesh, its BVH built on `threads` threads.
-void buildScene(Scene& scene, const std::string& file, MeshGeometry geometry) {
-    tbb::task_arena arena(threads);
-    arena.execute([&] { scene.meshData.emplace_back(file, std::move(geometry)); });
+// A scene of the one mesh, and its acceleration structure (the mesh's BVH) built on `threads` threads.
+void buildScene(Scene& scene, std::optional<SceneAccel>& accel, const std::string& file, MeshGeometry geometry) {
+    scene.meshData.emplace_back(file, std::move(geometry));
     scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
     scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    tbb::task_arena arena(threads);
+    arena.execute([&] { accel.emplace(scene); });
 }
 
 // Loads and builds `file` for raycast, then calls use(view, enter, trace) with the tiles' entry
@@ -199,10 +201,11 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     const View view = frame(geometry);
     f.triangles = geometry.triangleCount();
     Scene scene;
+    std::optional<SceneAccel> built;
     const auto start = Clock::now();
-    buildScene(scene, file, std::move(geometry));
-    const SceneAccel accel(scene);
+    buildScene(scene, built, file, std::move(geometry));
     f.build = seconds(start);
+    const SceneAccel& accel = *built;
     // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
     const auto enter = [&](const Frustum& frustum) {
         TileEntry entry = accel.entryFor(frustum);
@@ -349,8 +352,8 @@ double interleavedBuildRatio(const std::string& file, int rounds) {
         auto start = Clock::now();
         {
             Scene scene;
-            buildScene(scene, file, std::move(copy));
-            const SceneAccel accel(scene);
+            std::optional<SceneAccel> accel;
+            buildScene(scene, accel, file, std::move(copy));
         }
         const double r = seconds(start);
         start = Clock::now();

@@ -19,15 +19,32 @@ constexpr double inf = INFINITY;
 
 Vec3 toVec(const Float3& p) { return {p.x, p.y, p.z}; }
 
+// One mesh placed by `worldFromObject`, alone in a scene, asked as the renderer asks it: through
+// SceneAccel, which builds the triangles' BVH (accel/mesh_accel.h).
 struct Placed {
-    TriangleMesh mesh;
-    MeshInstance instance;
+    Scene scene;
+    const SceneAccel accel;
+    const MeshInstance& instance;
 
+    static Scene alone(MeshGeometry g, const Affine& worldFromObject) {
+        Scene scene;
+        scene.meshData.emplace_back("test", std::move(g));
+        scene.meshes.push_back(placeMesh(scene.meshData[0], 0, worldFromObject));
+        scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+        return scene;
+    }
     explicit Placed(MeshGeometry g, const Affine& worldFromObject = {})
-        : mesh("test", std::move(g)), instance(placeMesh(mesh, 0, worldFromObject)) {}
+        : scene(alone(std::move(g), worldFromObject)), accel(scene), instance(scene.meshes[0]) {}
 
-    bool hit(const Ray& ray, SurfaceHit& h, double tMax = inf) const { return intersect(instance, mesh, ray, 0, tMax, h); }
-    bool blocked(const Ray& ray, double tMax = inf) const { return occluded(instance, mesh, ray, 0, tMax); }
+    bool hit(const Ray& ray, SurfaceHit& h, double tMax = inf) const {
+        Hit found;
+        if (!accel.intersect(ray, 0, tMax, found)) return false;
+        h = found.surface;
+        return true;
+    }
+    bool blocked(const Ray& ray, double tMax = inf) const { return accel.occluded(ray, 0, tMax); }
+    // The triangle's normal, the normal to shade with and the spawn offset at the hit h, at p.
+    SurfaceDetail surface(const Vec3& p, const SurfaceHit& h) const { return accel.surfaceAt({h, 0}, p); }
 };
 
 // Points on every edge (its ends and interior fractions) of a mesh.
@@ -143,7 +160,7 @@ TEST(MeshIntersect, OneTriangleMeshMatchesTriangle) {
         EXPECT_NEAR(got.u, expected.u, 1e-5);
         EXPECT_NEAR(got.v, expected.v, 1e-5);
         EXPECT_EQ(got.part, 0u);
-        const Vec3 n = normalAt(placed.instance, placed.mesh, ray.at(got.t), got);
+        const Vec3 n = placed.surface(ray.at(got.t), got).normal;
         EXPECT_NEAR(length(n - normalAt(asFloat, {}, expected)), 0, 1e-12);
     }
     EXPECT_GT(hits, 3000);
@@ -280,8 +297,8 @@ TEST(MeshInstance, TransformedInstanceMatchesTransformedGeometry) {
         ++hits;
         EXPECT_NEAR(a.t, b.t, 1e-5);
         if (a.part == b.part) {
-            const Vec3 na = normalAt(instance.instance, instance.mesh, ray.at(a.t), a);
-            const Vec3 nb = normalAt(copy.instance, copy.mesh, ray.at(b.t), b);
+            const Vec3 na = instance.surface(ray.at(a.t), a).normal;
+            const Vec3 nb = copy.surface(ray.at(b.t), b).normal;
             EXPECT_NEAR(length(na - nb), 0, 1e-5);
         }
     }
@@ -315,8 +332,8 @@ TEST(MeshInstance, IdentityFastPathMatchesTransformedPath) {
         ASSERT_EQ(a.u, b.u);
         ASSERT_EQ(a.v, b.v);
         const Vec3 p = ray.at(a.t);
-        EXPECT_EQ(normalAt(identity.instance, identity.mesh, p, a), normalAt(scaled.instance, scaled.mesh, p, b));
-        EXPECT_EQ(spawnOffset(identity.instance, identity.mesh, p, a), spawnOffset(scaled.instance, scaled.mesh, p, b));
+        EXPECT_EQ(identity.surface(p, a).normal, scaled.surface(p, b).normal);
+        EXPECT_EQ(identity.surface(p, a).offset, scaled.surface(p, b).offset);
     }
     EXPECT_GT(hits, 5000);
 }
@@ -443,8 +460,8 @@ TEST(MeshShading, LeafVerticesMatchTheIndexedOnes) {
         SurfaceHit indexed = h;
         indexed.leaf = 0;
         const Vec3 p = ray.at(h.t);
-        EXPECT_EQ(normalAt(placed.instance, placed.mesh, p, h), normalAt(placed.instance, placed.mesh, p, indexed));
-        EXPECT_EQ(spawnOffset(placed.instance, placed.mesh, p, h), spawnOffset(placed.instance, placed.mesh, p, indexed));
+        EXPECT_EQ(placed.surface(p, h).normal, placed.surface(p, indexed).normal);
+        EXPECT_EQ(placed.surface(p, h).offset, placed.surface(p, indexed).offset);
     }
     EXPECT_GT(hits, 1000);
 }
@@ -459,8 +476,8 @@ TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
         ASSERT_TRUE(placed.hit({{0, 0, 0}, d}, h));
         // The vertex normals of a sphere are its positions, so the interpolated normal is close
         // to the radial direction, much closer than the facet normal.
-        const Vec3 flat = normalAt(placed.instance, placed.mesh, {}, h);
-        const Vec3 smooth = shadingNormalAt(placed.instance, placed.mesh, h, flat);
+        const Vec3 flat = placed.surface({}, h).normal;
+        const Vec3 smooth = placed.surface({}, h).shadingNormal;
         EXPECT_NEAR(length(smooth), 1, 1e-12);
         EXPECT_LE(length(smooth - d), length(flat - d) + 1e-9);
         EXPECT_LT(length(smooth - d), 0.05);
@@ -469,8 +486,8 @@ TEST(MeshShading, SmoothNormalsInterpolateVertexNormals) {
     const Placed flatMesh(test::icosphere(2));
     SurfaceHit h;
     ASSERT_TRUE(flatMesh.hit({{0, 0, 0}, {0.6, 0.8, 0}}, h));
-    const Vec3 flat = normalAt(flatMesh.instance, flatMesh.mesh, {}, h);
-    EXPECT_EQ(shadingNormalAt(flatMesh.instance, flatMesh.mesh, h, flat), flat);
+    const Vec3 flat = flatMesh.surface({}, h).normal;
+    EXPECT_EQ(flatMesh.surface({}, h).shadingNormal, flat);
 }
 
 TEST(MeshShading, SpawnedRaysLeaveWithoutRehitAtAnyScale) {
@@ -492,9 +509,9 @@ TEST(MeshShading, SpawnedRaysLeaveWithoutRehitAtAnyScale) {
                 if (!placed.hit(ray, h)) continue;
                 ++hits;
                 const Vec3 p = ray.at(h.t);
-                Vec3 n = normalAt(placed.instance, placed.mesh, p, h);
+                Vec3 n = placed.surface(p, h).normal;
                 if (dot(n, ray.dir) > 0) n = -n;
-                const Vec3 origin = p + spawnOffset(placed.instance, placed.mesh, p, h) * n;
+                const Vec3 origin = p + placed.surface(p, h).offset * n;
                 const Ray reflected{origin, normalize(reflect(ray.dir, n))};
                 SurfaceHit again;
                 failures += placed.hit(reflected, again);

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "error_text.h"
 #include "scene/load_scene.h"
-#include "scene/suggest.h"
+#include "core/suggest.h"
 
 namespace raycast {
 namespace {

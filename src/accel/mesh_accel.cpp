@@ -1,39 +1,150 @@
 #include "accel/mesh_accel.h"
 
+#include <immintrin.h>
+
+#include <cmath>
+
+#include "core/float_round.h"
+
 namespace raycast {
+namespace {
+
+// Relative size of the spawn offset: 8 float ulps (2^-23 each) of the largest coordinate the
+// test rounds. The triangle test rounds vertex - origin and the shear a few times, each by at
+// most half an ulp of that magnitude, which can move the plane it sees by about that much.
+constexpr double floatOffset = 0x1.0p-20;
+
+// The vertices from the BVH leaf that held the hit (the same floats as the position array, and
+// in cache since the traversal has just read them), or through the index array when the hit
+// does not say (SurfaceHit::leaf 0): on the largest bench mesh the index and position look-ups
+// were two dependent cache misses per hit.
+TriangleCorners corners(const TriangleMesh& mesh, const TriangleBvh& bvh, std::uint32_t triangle, std::uint32_t slot) {
+    if (slot == 0) return cornersOf(mesh.geometry, triangle);
+    const TrianglePack& p = bvh.pack((slot - 1) / TrianglePack::lanes);
+    const std::uint32_t lane = (slot - 1) % TrianglePack::lanes;
+    auto vertex = [&](int k) { return Vec3{p.v[k][0][lane], p.v[k][1][lane], p.v[k][2][lane]}; };
+    return {vertex(0), vertex(1), vertex(2)};
+}
+
+// A double converted to float from memory by one 8-byte load. Written out because GCC would
+// otherwise gather the three components of a point with one wide load: a ray the caller has
+// just stored with narrower writes (a camera ray: 16 + 8 bytes) then waits for the stores to
+// retire instead of being forwarded from them (docs/meshes.md, "Data and instancing").
+float floatAt(const double& x) { return _mm_cvtss_f32(_mm_cvtsd_ss(_mm_setzero_ps(), _mm_load_sd(&x))); }
+
+// The ray in the mesh's coordinates. Multiplying by an exact identity changes no finite value
+// (x * 1 + y * 0 + z * 0 + 0 is x, up to the sign of a zero, which no test below tells apart),
+// so an untransformed mesh uses the caller's ray as it is: most meshes are placed that way.
+class ObjectRay {
+public:
+    ObjectRay(const MeshInstance& instance, const Ray& ray)
+        : local_(instance.identity ? Ray{} : Ray{instance.objectFromWorld.point(ray.origin), instance.objectFromWorld.vector(ray.dir)}),
+          ray_(instance.identity ? ray : local_) {
+        for (int a = 0; a < 3; ++a) {
+            org[a] = floatAt((&ray_.origin.x)[a]);
+            direction[a] = floatAt((&ray_.dir.x)[a]);
+        }
+    }
+    ObjectRay(const ObjectRay&) = delete;  // ray_ may refer to local_
+
+    const Vec3& origin() const { return ray_.origin; }  // double (dir not renormalised: t is the world t)
+    const Vec3& dir() const { return ray_.dir; }
+
+    float org[3], direction[3];
+
+private:
+    Ray local_;
+    const Ray& ray_;
+};
+
+Vec3 worldNormal(const MeshInstance& instance, const Vec3& objectNormal) {
+    return instance.identity ? objectNormal : instance.objectFromWorld.transposedVector(objectNormal);
+}
+
+// The hit the float traversal found, with t refined on the plane of the float triangle, in
+// double: t = ((v0 - o) . n) / (d . n).
+bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const ObjectRay& r, double tMin, double tMax,
+            const TriangleHit& found, SurfaceHit& hit) {
+    double t = found.t;
+    const TriangleCorners c = corners(mesh, bvh, found.triangle, found.slot + 1);
+    const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
+    const double dn = dot(r.dir(), n);
+    if (dn != 0) {
+        const double refined = dot(c.v0 - r.origin(), n) / dn;
+        if (refined > tMin && refined < tMax) t = refined;
+    }
+    if (!(t > tMin && t < tMax)) return false;
+    hit.t = t;
+    hit.part = found.triangle;
+    hit.leaf = found.slot + 1;
+    hit.u = found.u;
+    hit.v = found.v;
+    return true;
+}
+
+}  // namespace
+
+InnerAccel<MeshInstance>::InnerAccel(const Scene& scene) : meshes_(scene.meshData) {
+    bvhs_.reserve(meshes_.size());
+    for (const TriangleMesh& mesh : meshes_) bvhs_.emplace_back(mesh.geometry);
+}
+
+bool InnerAccel<MeshInstance>::intersectFrom(const MeshInstance& instance, const Ray& ray, double tMin, double tMax,
+                                             SurfaceHit& hit, const TileEntry* entry) const {
+    const TriangleMesh& mesh = meshes_[instance.mesh];
+    const TriangleBvh& bvh = bvhs_[instance.mesh];
+    const ObjectRay r(instance, ray);
+    TriangleHit found;
+    const bool any = entry ? bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, *entry)
+                           : bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found);
+    return any && refine(mesh, bvh, r, tMin, tMax, found, hit);
+}
 
 bool InnerAccel<MeshInstance>::intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin,
                                          double tMax, SurfaceHit& hit) const {
-    return raycast::intersect(instance, meshes_[instance.mesh], ray, tMin, tMax, hit);
+    return intersectFrom(instance, ray, tMin, tMax, hit, nullptr);
 }
 
 bool InnerAccel<MeshInstance>::intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin,
                                          double tMax, SurfaceHit& hit, const TileEntry& entry) const {
-    const TriangleMesh& mesh = meshes_[instance.mesh];
-    return entry.ref == 0 ? raycast::intersect(instance, mesh, ray, tMin, tMax, hit)
-                          : raycast::intersect(instance, mesh, ray, tMin, tMax, hit, entry);
+    return intersectFrom(instance, ray, tMin, tMax, hit, entry.ref == 0 ? nullptr : &entry);
 }
 
 // The mesh's root is the entry 0, as the scene BVH's is (SceneAccel::entryFor).
 TileEntry InnerAccel<MeshInstance>::entryFor(const MeshInstance& instance, std::uint32_t, const Frustum& frustum) const {
-    const TriangleMesh& mesh = meshes_[instance.mesh];
-    TileEntry entry = raycast::entryFor(instance, mesh, frustum);
-    if (entry.ref == mesh.bvh.root()) entry.ref = 0;
+    const TriangleBvh& bvh = bvhs_[instance.mesh];
+    TileEntry entry;
+    if (instance.identity) entry = bvh.entryFor(frustum);
+    else entry.ref = bvh.root();
+    if (entry.ref == bvh.root()) entry.ref = 0;
     return entry;
 }
 
 bool InnerAccel<MeshInstance>::occluded(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin,
                                         double tMax) const {
-    return raycast::occluded(instance, meshes_[instance.mesh], ray, tMin, tMax);
+    const ObjectRay r(instance, ray);
+    // Rounding tMax up may admit a hit just beyond the light: it lies on the light's own
+    // position within float precision, and counting it as a shadow is harmless there.
+    return bvhs_[instance.mesh].occluded(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax));
 }
 
 SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p,
                                                   const SurfaceHit& hit, const Colour& material) const {
     const TriangleMesh& mesh = meshes_[instance.mesh];
+    const TriangleCorners c = corners(mesh, bvhs_[instance.mesh], hit.part, hit.leaf);
     SurfaceDetail d;
-    d.normal = normalAt(instance, mesh, p, hit);
-    d.shadingNormal = shadingNormalAt(instance, mesh, hit, d.normal);
-    d.offset = spawnOffset(instance, mesh, p, hit);
+    d.normal = normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
+    d.shadingNormal = d.normal;
+    if (!mesh.geometry.normals.empty()) {
+        const Vec3 world = worldNormal(instance, interpolatedNormal(mesh.geometry, hit));
+        const double len = length(world);
+        // Opposite normals at the corners can cancel: the flat normal stays there.
+        if (len > 0 && std::isfinite(len)) d.shadingNormal = world / len;
+    }
+    const Vec3 local = instance.identity ? p : instance.objectFromWorld.point(p);
+    const double magnitude =
+        std::max({maxComponent(abs(local)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
+    d.offset = floatOffset * magnitude * instance.worldScale;
     d.diffuse = material;
     return d;
 }

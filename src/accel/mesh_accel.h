@@ -1,5 +1,12 @@
-// The mesh kind's inner structure (accel/inner_accel.h): the triangles of each mesh file in
-// their BVH (TriangleMesh::bvh), shared by the file's instances.
+// The mesh kind's inner structure (accel/inner_accel.h): the triangles of each mesh file of the
+// scene in their 8-wide BVH (accel/triangle_bvh.h), built here and shared by the file's
+// instances, and the mesh's ray queries and surface details through it.
+//
+// Intersections are nearest triangle with tMin < t < tMax: the float watertight test picks the
+// triangle, then t is recomputed in double from that triangle's plane, so the hit point is
+// accurate to double precision and spawned rays need only a small offset (SurfaceDetail::offset:
+// a few float ulps of the coordinates the test works with, the hit point's and the vertices', in
+// the mesh's space, stretched by the transform).
 #pragma once
 
 #include <cstdint>
@@ -8,6 +15,7 @@
 #include "accel/frustum.h"
 #include "accel/inner_accel.h"
 #include "accel/tile_entry.h"
+#include "accel/triangle_bvh.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -15,21 +23,33 @@ namespace raycast {
 template <>
 class InnerAccel<MeshInstance> {
 public:
-    explicit InnerAccel(const Scene& scene) : meshes_(scene.meshData) {}
+    explicit InnerAccel(const Scene& scene);  // builds every mesh file's BVH, each in parallel on oneTBB
+
+    const TriangleBvh& bvh(std::uint32_t mesh) const { return bvhs_[mesh]; }  // of Scene::meshData[mesh]
 
     bool intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax,
                    SurfaceHit& hit) const;
+    // From where entryFor's answer for a bundle of rays holding `ray` says.
     bool intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax,
                    SurfaceHit& hit, const TileEntry& entry) const;
+    // Where the rays inside `frustum` (world space) enter the mesh's BVH (TriangleBvh::entryFor).
+    // A transformed instance answers the root: its frustum would have to be taken into the
+    // mesh's space first.
     TileEntry entryFor(const MeshInstance& instance, std::uint32_t, const Frustum& frustum) const;
+    // Any triangle with tMin < t < tMax (shadow rays).
     bool occluded(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax) const;
-    // Smooth shading from the file's vertex normals; spawned rays leave along the triangle's own
-    // normal, by the float test's margin (spawnOffset, geometry/mesh.h).
+    // The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed; the
+    // file's vertex normals interpolated with the barycentrics to shade with (the flat normal
+    // when the file has none, or where they cancel); the spawn offset of the float test.
     SurfaceDetail surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
                             const Colour& material) const;
 
 private:
+    bool intersectFrom(const MeshInstance& instance, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
+                       const TileEntry* entry) const;
+
     const std::vector<TriangleMesh>& meshes_;
+    std::vector<TriangleBvh> bvhs_;  // bvhs_[m] holds meshes_[m]'s triangles
 };
 
 }  // namespace raycast

@@ -1,17 +1,15 @@
-// Triangle meshes: the triangles of one file, stored once with their BVH (TriangleMesh), and the
-// objects that place them in the scene (MeshInstance), each with its own transform. Several
-// Mesh blocks naming one file share one TriangleMesh: the scene's BVH holds the instances'
-// world bounds, and a ray that reaches an instance is taken into the mesh's coordinates.
-//
-// Per-kind interface of shape.h; SurfaceHit::part is the triangle's index and u, v are the
+// Triangle meshes: the triangles of one file, stored once (TriangleMesh), and the objects that
+// place them in the scene (MeshInstance), each with its own transform. Several Mesh blocks
+// naming one file share one TriangleMesh: the scene's BVH holds the instances' world bounds, and
+// a ray that reaches an instance is taken into the mesh's coordinates. The triangles' own BVH
+// belongs to the acceleration layer (accel/mesh_accel.h), which answers the kind's
+// intersections and surface details: SurfaceHit::part is then the triangle's index and u, v the
 // barycentric weights of its vertices 1 and 2.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "accel/frustum.h"
-#include "accel/triangle_bvh.h"
 #include "core/aabb.h"
 #include "core/ray.h"
 #include "geometry/mesh_geometry.h"
@@ -46,9 +44,8 @@ Affine scaleRotateTranslate(const Vec3& scale, const Vec3& rotateDegrees, const 
 struct TriangleMesh {
     std::string  file;      // as the scene named it, for messages
     MeshGeometry geometry;
-    TriangleBvh  bvh;
 
-    TriangleMesh(std::string file_, MeshGeometry geometry_);  // builds the BVH
+    TriangleMesh(std::string file_, MeshGeometry geometry_) : file(std::move(file_)), geometry(std::move(geometry_)) {}
 };
 
 struct MeshInstance {
@@ -67,35 +64,17 @@ template <>
 inline constexpr bool hasInnerStructure<MeshInstance> = true;
 
 Aabb bounds(const MeshInstance& instance);
-// Nearest triangle with tMin < t < tMax. The float watertight test picks the triangle; t is then
-// recomputed in double from that triangle's plane, so the hit point is accurate to double
-// precision and spawned rays need only a small offset (spawnOffset).
-// `start` is where the traversal of the mesh's BVH begins: entryFor's answer for a bundle of rays
-// holding `ray`, or the root (the overload without it).
-bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-               SurfaceHit& hit, const TileEntry& start);
-bool intersect(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax,
-               SurfaceHit& hit);
-// Where the rays inside `frustum` (world space) enter the mesh's BVH (TriangleBvh::entryFor;
-// ref TriangleBvh::emptyChild when they meet none of it). A transformed instance answers the
-// root: its frustum would have to be taken into the mesh's space first.
-TileEntry entryFor(const MeshInstance& instance, const TriangleMesh& mesh, const Frustum& frustum);
-// Any triangle with tMin < t < tMax (shadow rays).
-bool occluded(const MeshInstance& instance, const TriangleMesh& mesh, const Ray& ray, double tMin, double tMax);
-// The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed.
-Vec3 normalAt(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit);
-// The file's vertex normals interpolated with the barycentrics (smooth shading), or the
-// triangle's normal `flat` (normalAt's, which the caller has already) when the file has none;
-// unit length, world space, not turned to the ray.
-// Inline for the flat case, which needs nothing but the check: the call showed in the 4.5M
-// mesh's time per pixel (docs/meshes.md).
-Vec3 smoothNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat);
-inline Vec3 shadingNormalAt(const MeshInstance& instance, const TriangleMesh& mesh, const SurfaceHit& hit, const Vec3& flat) {
-    return mesh.geometry.normals.empty() ? flat : smoothNormalAt(instance, mesh, hit, flat);
-}
-// How far a ray spawned at the hit must start off the triangle's plane, in world units, so that
-// the float test cannot find the triangle again: a few float ulps of the coordinates it works
-// with (the hit point's and the vertices', in the mesh's space), stretched by the transform.
-double spawnOffset(const MeshInstance& instance, const TriangleMesh& mesh, const Vec3& p, const SurfaceHit& hit);
+
+// The three corners of triangle `triangle`, through the index array, in the mesh's coordinates.
+struct TriangleCorners {
+    Vec3 v0, v1, v2;
+};
+TriangleCorners cornersOf(const MeshGeometry& mesh, std::uint32_t triangle);
+
+// The file's vertex normals at the hit, weighted by its barycentrics: the direction of the
+// smooth shading normal in the mesh's coordinates, not normalised. The mesh must have normals.
+Vec3 interpolatedNormal(const MeshGeometry& mesh, const SurfaceHit& hit);
+
+inline Vec3 toVec3(const Float3& p) { return {p.x, p.y, p.z}; }
 
 }  // namespace raycast

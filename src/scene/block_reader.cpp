@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "scene/suggest.h"
+#include "core/suggest.h"
 
 namespace raycast {
 namespace {

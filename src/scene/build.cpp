@@ -11,7 +11,7 @@
 #include "scene/block_reader.h"
 #include "scene/limits.h"
 #include "scene/shape_block.h"
-#include "scene/suggest.h"
+#include "core/suggest.h"
 
 namespace raycast {
 namespace {

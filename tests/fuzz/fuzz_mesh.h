@@ -1,11 +1,12 @@
-// The body of the mesh-loader targets: load the file, then build its BVH as a Mesh block would.
+// The body of the mesh-loader targets: load the file, then build its BVH as the mesh kind's
+// acceleration structure does (accel/mesh_accel.h).
 #pragma once
 
 #include <cstdint>
 
+#include "accel/triangle_bvh.h"
 #include "core/error.h"
 #include "fuzz_common.h"
-#include "geometry/mesh.h"
 
 namespace raycast::fuzz {
 
@@ -18,7 +19,7 @@ int fuzzMesh(const std::uint8_t* data, std::size_t size, const char* extension, 
     } catch (const Error&) {
         return 0;
     }
-    if (geometry.triangleCount() > 0) TriangleMesh mesh(path, std::move(geometry));
+    if (geometry.triangleCount() > 0) const TriangleBvh bvh(geometry);
     return 0;
 }
 

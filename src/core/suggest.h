@@ -1,4 +1,5 @@
-// "Did you mean ...?" for misspelt keys and block types.
+// "Did you mean ...?" for misspelt names: keys and block types of scene files, functions of
+// Implicit expressions.
 #pragma once
 
 #include <cstddef>
