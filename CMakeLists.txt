@@ -40,9 +40,10 @@ add_library(raycast
   ${RAYCAST_MESH_SOURCES}
   ${RAYCAST_IMPLICIT_SOURCES}
   src/core/error.cpp
+  src/core/suggest.cpp
+  src/core/transform.cpp
   src/scene/lexer.cpp
   src/scene/parser.cpp
-  src/core/suggest.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
   src/scene/block_checks.cpp

@@ -187,7 +187,7 @@ double peakMiB() {
 // A scene of the one mesh, and its acceleration structure (the mesh's BVH) built on `threads` threads.
 void buildScene(Scene& scene, std::optional<SceneAccel>& accel, const std::string& file, MeshGeometry geometry) {
     scene.meshData.emplace_back(file, std::move(geometry));
-    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
+    scene.meshes.push_back(placeMesh(scene.meshData[0], 0));
     scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
     tbb::task_arena arena(threads);
     arena.execute([&] { accel.emplace(scene); });

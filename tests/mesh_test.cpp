@@ -19,22 +19,32 @@ constexpr double inf = INFINITY;
 
 Vec3 toVec(const Float3& p) { return {p.x, p.y, p.z}; }
 
+// An object of mesh file `mesh` of the scene, placed by `worldFromObject` as the scene builder
+// places it: an exact identity leaves the object untransformed.
+void placeMeshObject(Scene& scene, std::uint32_t mesh, const Affine& worldFromObject) {
+    Object object{{ShapeKind::Mesh, static_cast<std::uint32_t>(scene.meshes.size())}, 0};
+    if (!isIdentity(worldFromObject)) {
+        object.transform = static_cast<std::uint32_t>(scene.transforms.size());
+        scene.transforms.emplace_back(worldFromObject);
+    }
+    scene.meshes.push_back(placeMesh(scene.meshData[mesh], mesh));
+    scene.objects.push_back(object);
+}
+
 // One mesh placed by `worldFromObject`, alone in a scene, asked as the renderer asks it: through
 // SceneAccel, which builds the triangles' BVH (accel/mesh_accel.h).
 struct Placed {
     Scene scene;
     const SceneAccel accel;
-    const MeshInstance& instance;
 
     static Scene alone(MeshGeometry g, const Affine& worldFromObject) {
         Scene scene;
         scene.meshData.emplace_back("test", std::move(g));
-        scene.meshes.push_back(placeMesh(scene.meshData[0], 0, worldFromObject));
-        scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+        placeMeshObject(scene, 0, worldFromObject);
         return scene;
     }
     explicit Placed(MeshGeometry g, const Affine& worldFromObject = {})
-        : scene(alone(std::move(g), worldFromObject)), accel(scene), instance(scene.meshes[0]) {}
+        : scene(alone(std::move(g), worldFromObject)), accel(scene) {}
 
     bool hit(const Ray& ray, SurfaceHit& h, double tMax = inf) const {
         Hit found;
@@ -45,6 +55,7 @@ struct Placed {
     bool blocked(const Ray& ray, double tMax = inf) const { return accel.occluded(ray, 0, tMax); }
     // The triangle's normal, the normal to shade with and the spawn offset at the hit h, at p.
     SurfaceDetail surface(const Vec3& p, const SurfaceHit& h) const { return accel.surfaceAt({h, 0}, p); }
+    bool untransformed() const { return scene.objects[0].transform == Object::untransformed; }
 };
 
 // Points on every edge (its ends and interior fractions) of a mesh.
@@ -278,8 +289,8 @@ TEST(MeshInstance, TransformedInstanceMatchesTransformedGeometry) {
         p = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
     }
     const Placed instance(g, m), copy(moved);
-    EXPECT_NEAR(bounds(instance.instance).lo.x, bounds(copy.instance).lo.x, 1e-5);
-    EXPECT_NEAR(bounds(instance.instance).hi.z, bounds(copy.instance).hi.z, 1e-5);
+    EXPECT_NEAR(instance.accel.worldBounds(0).lo.x, copy.accel.worldBounds(0).lo.x, 1e-5);
+    EXPECT_NEAR(instance.accel.worldBounds(0).hi.z, copy.accel.worldBounds(0).hi.z, 1e-5);
     std::mt19937 rng(8);
     std::uniform_real_distribution<double> u(-1, 1);
     int hits = 0;
@@ -313,8 +324,8 @@ TEST(MeshInstance, IdentityFastPathMatchesTransformedPath) {
     MeshGeometry half = g;
     for (Float3& p : half.positions) p = {p.x / 2, p.y / 2, p.z / 2};
     const Placed identity(g), scaled(half, scaleRotateTranslate({2, 2, 2}, {0, 0, 0}, {0, 0, 0}));
-    ASSERT_TRUE(identity.instance.identity);
-    ASSERT_FALSE(scaled.instance.identity);
+    ASSERT_TRUE(identity.untransformed());
+    ASSERT_FALSE(scaled.untransformed());
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
     int hits = 0;
@@ -341,8 +352,7 @@ TEST(MeshInstance, IdentityFastPathMatchesTransformedPath) {
 Scene meshScene() {
     Scene scene;
     scene.meshData.emplace_back("test", test::icosphere(3));
-    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, scaleRotateTranslate({1, 2, 1}, {10, 0, 0}, {0, 0, 1})));
-    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    placeMeshObject(scene, 0, scaleRotateTranslate({1, 2, 1}, {10, 0, 0}, {0, 0, 1}));
     return scene;
 }
 
@@ -390,13 +400,11 @@ TEST(MeshBvh, TileEntryChangesNoHit) {
     }
     Scene scene;
     scene.meshData.emplace_back("soup", soup);
-    scene.meshes.push_back(placeMesh(scene.meshData[0], 0, Affine{}));
-    scene.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    placeMeshObject(scene, 0, Affine{});
     const SceneAccel accel(scene);
     Scene moved;  // transformed: the entry is the root or nothing
     moved.meshData.emplace_back("soup", soup);
-    moved.meshes.push_back(placeMesh(moved.meshData[0], 0, scaleRotateTranslate({1, 1, 1}, {0, 0, 0}, {0.5, 0, 0})));
-    moved.objects.push_back({{ShapeKind::Mesh, 0}, 0});
+    placeMeshObject(moved, 0, scaleRotateTranslate({1, 1, 1}, {0, 0, 0}, {0.5, 0, 0}));
     const SceneAccel movedAccel(moved);
     constexpr int width = 96, height = 64, tile = 8;
     std::mt19937 rng(13);

@@ -8,10 +8,19 @@
 //                  SurfaceHit&) const;               // nearest hit with tMin < t < tMax
 //   bool occluded(const Kind& shape, std::uint32_t index, const Ray&, double tMin, double tMax) const;
 //   SurfaceDetail surfaceAt(const Kind& shape, std::uint32_t index, const Vec3& p, const SurfaceHit&,
-//                           const Colour& material) const;
+//                           const Colour& material, const Transform& worldFromObject) const;
 //
-// `index` is the surface's place in its kind's array (ShapeRef::index). A kind whose rays can
-// start below its root when they come in a bundle (a tile's primary rays) also provides
+// `index` is the surface's place in its kind's array (ShapeRef::index). Rays and points come in
+// the shape's own coordinates (SceneAccel applies the object's transform); surfaceAt answers in
+// the world's, applying worldFromObject.normalToWorld to its normals before it normalises them
+// and stretching its offset by worldFromObject.scale (the identity for an untransformed object).
+// A kind may also provide
+//
+//   Aabb worldBounds(const Kind& shape, std::uint32_t index, const Transform& worldFromObject) const;
+//                                                    // tighter than the transformed box
+//
+// and a kind whose rays can start below its root when they come in a bundle (a tile's primary
+// rays, when the object is alone in an untransformed scene's BVH)
 //
 //   TileEntry entryFor(const Kind& shape, std::uint32_t index, const Frustum&) const;
 //   bool intersect(const Kind& shape, std::uint32_t index, const Ray&, double tMin, double tMax,

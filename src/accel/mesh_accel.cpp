@@ -32,45 +32,28 @@ TriangleCorners corners(const TriangleMesh& mesh, const TriangleBvh& bvh, std::u
 // retire instead of being forwarded from them (docs/meshes.md, "Data and instancing").
 float floatAt(const double& x) { return _mm_cvtss_f32(_mm_cvtsd_ss(_mm_setzero_ps(), _mm_load_sd(&x))); }
 
-// The ray in the mesh's coordinates. Multiplying by an exact identity changes no finite value
-// (x * 1 + y * 0 + z * 0 + 0 is x, up to the sign of a zero, which no test below tells apart),
-// so an untransformed mesh uses the caller's ray as it is: most meshes are placed that way.
-class ObjectRay {
-public:
-    ObjectRay(const MeshInstance& instance, const Ray& ray)
-        : local_(instance.identity ? Ray{} : Ray{instance.objectFromWorld.point(ray.origin), instance.objectFromWorld.vector(ray.dir)}),
-          ray_(instance.identity ? ray : local_) {
+// The ray in float, for the BVH and the triangle test, beside the double ray for the refinement.
+struct FloatRay {
+    explicit FloatRay(const Ray& ray) : ray(ray) {
         for (int a = 0; a < 3; ++a) {
-            org[a] = floatAt((&ray_.origin.x)[a]);
-            direction[a] = floatAt((&ray_.dir.x)[a]);
+            org[a] = floatAt((&ray.origin.x)[a]);
+            direction[a] = floatAt((&ray.dir.x)[a]);
         }
     }
-    ObjectRay(const ObjectRay&) = delete;  // ray_ may refer to local_
-
-    const Vec3& origin() const { return ray_.origin; }  // double (dir not renormalised: t is the world t)
-    const Vec3& dir() const { return ray_.dir; }
-
+    const Ray& ray;  // in the mesh's coordinates (dir not renormalised: t is the world t)
     float org[3], direction[3];
-
-private:
-    Ray local_;
-    const Ray& ray_;
 };
-
-Vec3 worldNormal(const MeshInstance& instance, const Vec3& objectNormal) {
-    return instance.identity ? objectNormal : instance.objectFromWorld.transposedVector(objectNormal);
-}
 
 // The hit the float traversal found, with t refined on the plane of the float triangle, in
 // double: t = ((v0 - o) . n) / (d . n).
-bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const ObjectRay& r, double tMin, double tMax,
+bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const FloatRay& r, double tMin, double tMax,
             const TriangleHit& found, SurfaceHit& hit) {
     double t = found.t;
     const TriangleCorners c = corners(mesh, bvh, found.triangle, found.slot + 1);
     const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
-    const double dn = dot(r.dir(), n);
+    const double dn = dot(r.ray.dir, n);
     if (dn != 0) {
-        const double refined = dot(c.v0 - r.origin(), n) / dn;
+        const double refined = dot(c.v0 - r.ray.origin, n) / dn;
         if (refined > tMin && refined < tMax) t = refined;
     }
     if (!(t > tMin && t < tMax)) return false;
@@ -93,7 +76,7 @@ bool InnerAccel<MeshInstance>::intersectFrom(const MeshInstance& instance, const
                                              SurfaceHit& hit, const TileEntry* entry) const {
     const TriangleMesh& mesh = meshes_[instance.mesh];
     const TriangleBvh& bvh = bvhs_[instance.mesh];
-    const ObjectRay r(instance, ray);
+    const FloatRay r(ray);
     TriangleHit found;
     const bool any = entry ? bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, *entry)
                            : bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found);
@@ -113,40 +96,48 @@ bool InnerAccel<MeshInstance>::intersect(const MeshInstance& instance, std::uint
 // The mesh's root is the entry 0, as the scene BVH's is (SceneAccel::entryFor).
 TileEntry InnerAccel<MeshInstance>::entryFor(const MeshInstance& instance, std::uint32_t, const Frustum& frustum) const {
     const TriangleBvh& bvh = bvhs_[instance.mesh];
-    TileEntry entry;
-    if (instance.identity) entry = bvh.entryFor(frustum);
-    else entry.ref = bvh.root();
+    TileEntry entry = bvh.entryFor(frustum);
     if (entry.ref == bvh.root()) entry.ref = 0;
     return entry;
 }
 
 bool InnerAccel<MeshInstance>::occluded(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin,
                                         double tMax) const {
-    const ObjectRay r(instance, ray);
+    const FloatRay r(ray);
     // Rounding tMax up may admit a hit just beyond the light: it lies on the light's own
     // position within float precision, and counting it as a shadow is harmless there.
     return bvhs_[instance.mesh].occluded(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax));
 }
 
 SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p,
-                                                  const SurfaceHit& hit, const Colour& material) const {
+                                                  const SurfaceHit& hit, const Colour& material,
+                                                  const Transform& worldFromObject) const {
     const TriangleMesh& mesh = meshes_[instance.mesh];
     const TriangleCorners c = corners(mesh, bvhs_[instance.mesh], hit.part, hit.leaf);
     SurfaceDetail d;
-    d.normal = normalize(worldNormal(instance, cross(c.v1 - c.v0, c.v2 - c.v0)));
+    // Normals are transformed before they are normalised: one rounding, and a power-of-two
+    // scale changes no bit.
+    d.normal = normalize(worldFromObject.normalToWorld(cross(c.v1 - c.v0, c.v2 - c.v0)));
     d.shadingNormal = d.normal;
     if (!mesh.geometry.normals.empty()) {
-        const Vec3 world = worldNormal(instance, interpolatedNormal(mesh.geometry, hit));
+        const Vec3 world = worldFromObject.normalToWorld(interpolatedNormal(mesh.geometry, hit));
         const double len = length(world);
         // Opposite normals at the corners can cancel: the flat normal stays there.
         if (len > 0 && std::isfinite(len)) d.shadingNormal = world / len;
     }
-    const Vec3 local = instance.identity ? p : instance.objectFromWorld.point(p);
     const double magnitude =
-        std::max({maxComponent(abs(local)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
-    d.offset = floatOffset * magnitude * instance.worldScale;
+        std::max({maxComponent(abs(p)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
+    d.offset = floatOffset * magnitude * worldFromObject.scale;
     d.diffuse = material;
     return d;
+}
+
+Aabb InnerAccel<MeshInstance>::worldBounds(const MeshInstance& instance, std::uint32_t,
+                                           const Transform& worldFromObject) const {
+    Aabb box;
+    for (const Float3& v : meshes_[instance.mesh].geometry.positions)
+        box.grow(worldFromObject.worldFromObject.point(toVec3(v)));
+    return box;
 }
 
 }  // namespace raycast

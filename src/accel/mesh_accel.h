@@ -2,11 +2,12 @@
 // scene in their 8-wide BVH (accel/triangle_bvh.h), built here and shared by the file's
 // instances, and the mesh's ray queries and surface details through it.
 //
-// Intersections are nearest triangle with tMin < t < tMax: the float watertight test picks the
-// triangle, then t is recomputed in double from that triangle's plane, so the hit point is
-// accurate to double precision and spawned rays need only a small offset (SurfaceDetail::offset:
-// a few float ulps of the coordinates the test works with, the hit point's and the vertices', in
-// the mesh's space, stretched by the transform).
+// Rays come in the mesh's coordinates (SceneAccel takes them there). Intersections are the
+// nearest triangle with tMin < t < tMax: the float watertight test picks the triangle, then t is
+// recomputed in double from that triangle's plane, so the hit point is accurate to double
+// precision and spawned rays need only a small offset (SurfaceDetail::offset: a few float ulps
+// of the coordinates the test works with, the hit point's and the vertices', in the mesh's space,
+// stretched by the transform).
 #pragma once
 
 #include <cstdint>
@@ -32,9 +33,7 @@ public:
     // From where entryFor's answer for a bundle of rays holding `ray` says.
     bool intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax,
                    SurfaceHit& hit, const TileEntry& entry) const;
-    // Where the rays inside `frustum` (world space) enter the mesh's BVH (TriangleBvh::entryFor).
-    // A transformed instance answers the root: its frustum would have to be taken into the
-    // mesh's space first.
+    // Where the rays inside `frustum` enter the mesh's BVH (TriangleBvh::entryFor).
     TileEntry entryFor(const MeshInstance& instance, std::uint32_t, const Frustum& frustum) const;
     // Any triangle with tMin < t < tMax (shadow rays).
     bool occluded(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax) const;
@@ -42,7 +41,9 @@ public:
     // file's vertex normals interpolated with the barycentrics to shade with (the flat normal
     // when the file has none, or where they cancel); the spawn offset of the float test.
     SurfaceDetail surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
-                            const Colour& material) const;
+                            const Colour& material, const Transform& worldFromObject) const;
+    // The world box of the transformed vertices, tighter than that of the transformed box.
+    Aabb worldBounds(const MeshInstance& instance, std::uint32_t, const Transform& worldFromObject) const;
 
 private:
     bool intersectFrom(const MeshInstance& instance, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,

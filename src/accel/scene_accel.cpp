@@ -44,12 +44,10 @@ bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint3
         return intersectShape(inner, shape, index, ray, tMin, tMax, hit);
 }
 
+// The surface in the shape's own coordinates, for a kind without an inner structure.
 template <class Shape>
-SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
-                        const SurfaceHit& hit, const Colour& material) {
-    if constexpr (hasInnerStructure<Shape>) {
-        return inner.of<Shape>().surfaceAt(shape, index, p, hit, material);
-    } else if constexpr (requires { surfaceAt(shape, p, hit, material); }) {
+SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& hit, const Colour& material) {
+    if constexpr (requires { surfaceAt(shape, p, hit, material); }) {
         return surfaceAt(shape, p, hit, material);
     } else {
         SurfaceDetail d;
@@ -61,12 +59,67 @@ SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::u
     }
 }
 
+// n / |n| in world space for an object-space normal n; zero stays zero (a quadric's apex: no
+// tangent plane, shaded as unlit).
+Vec3 worldUnitNormal(const Transform& worldFromObject, const Vec3& n) {
+    const Vec3 world = worldFromObject.normalToWorld(n);
+    const double len = length(world);
+    return len > 0 ? world / len : Vec3{};
+}
+
+// The surface at p (in the shape's coordinates), in the world's.
+template <class Shape>
+SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
+                        const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject) {
+    if constexpr (hasInnerStructure<Shape>) {
+        return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject);
+    } else {
+        SurfaceDetail d = localSurface(shape, p, hit, material);
+        if (worldFromObject.identity) return d;
+        d.normal = worldUnitNormal(worldFromObject, d.normal);
+        d.shadingNormal = worldUnitNormal(worldFromObject, d.shadingNormal);
+        d.offset *= worldFromObject.scale;
+        return d;
+    }
+}
+
+// The transform of an untransformed object (Object::untransformed).
+const Transform identityTransform;
+
 }  // namespace
+
+// The one place where an object's transform is applied to a ray: into the shape's own space by
+// objectFromWorld (the direction is not renormalised, so t is the world's t); an untransformed
+// object's rays are used as they are.
+template <class Query>
+decltype(auto) SceneAccel::inObjectSpace(const Object& object, const Ray& ray, Query&& query) const {
+    if (object.transform == Object::untransformed) return query(ray);
+    const Transform& t = scene_.transforms[object.transform];
+    if (t.identity) return query(ray);
+    return query(t.rayToObject(ray));
+}
+
+const Transform& SceneAccel::transformOf(const Object& object) const {
+    return object.transform == Object::untransformed ? identityTransform : scene_.transforms[object.transform];
+}
+
+Aabb SceneAccel::worldBounds(std::uint32_t object) const {
+    const Object& o = scene_.objects[object];
+    const Transform& t = transformOf(o);
+    return visitShape(scene_, o.shape, [&](const auto& shape) {
+        using Shape = std::remove_cvref_t<decltype(shape)>;
+        if (t.identity) return bounds(shape);
+        if constexpr (requires { inner_.of<Shape>().worldBounds(shape, o.shape.index, t); })
+            return inner_.of<Shape>().worldBounds(shape, o.shape.index, t);
+        else
+            return t.boundsToWorld(bounds(shape));
+    });
+}
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
-        const Aabb b = visitShape(scene, scene.objects[i].shape, [](const auto& shape) { return bounds(shape); });
+        const Aabb b = worldBounds(i);
         if (b.finite()) {
             bounded_.push_back(i);
             boxes.push_back(b);
@@ -86,7 +139,11 @@ TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
     TileEntry entry;
     entry.ref = bvh_.entryFor(frustum);
     if (entry.ref == Bvh::noNode || bounded_.size() != 1) return entry;
-    const ShapeRef ref = scene_.objects[bounded_[0]].shape;
+    // A transformed object's rays start at its root: the frustum would have to be taken into the
+    // object's space first.
+    const Object& object = scene_.objects[bounded_[0]];
+    if (!transformOf(object).identity) return entry;
+    const ShapeRef ref = object.shape;
     return visitShape(scene_, ref, [&](const auto& shape) {
         using Shape = std::remove_cvref_t<decltype(shape)>;
         if constexpr (hasTileEntries<Shape>)
@@ -97,12 +154,19 @@ TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
 }
 
 bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry) const {
+    // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
+    // tile's rays, from `start`.
+    const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
+        const Object& o = scene_.objects[object];
+        return inObjectSpace(o, ray, [&](const Ray& r) {
+            return visitShape(scene_, o.shape, [&](const auto& shape) {
+                return intersectShape(inner_, shape, o.shape.index, r, tMin, tFar, into, start);
+            });
+        });
+    };
     bool found = false;
     for (std::uint32_t object : unbounded_) {
-        const ShapeRef ref = scene_.objects[object].shape;
-        if (visitShape(scene_, ref, [&](const auto& shape) {
-                return intersectShape(inner_, shape, ref.index, ray, tMin, tMax, hit.surface);
-            })) {
+        if (test(object, tMax, hit.surface, rootEntry)) {
             tMax = hit.surface.t;
             hit.object = object;
             found = true;
@@ -110,24 +174,16 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
     }
     if (bounded_.size() == 1) {  // see occluded and entryFor
         if (entry.ref == TileEntry::nothing) return found;
-        const ShapeRef ref = scene_.objects[bounded_[0]].shape;
         SurfaceHit candidate;
-        if (!visitShape(scene_, ref, [&](const auto& shape) {
-                return intersectShape(inner_, shape, ref.index, ray, tMin, tMax, candidate, entry);
-            }))
-            return found;
+        if (!test(bounded_[0], tMax, candidate, entry)) return found;
         hit.surface = candidate;
         hit.object = bounded_[0];
         return true;
     }
     found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t prim, double& tFar) {
         const std::uint32_t object = bounded_[prim];
-        const ShapeRef ref = scene_.objects[object].shape;
         SurfaceHit candidate;
-        if (!visitShape(scene_, ref, [&](const auto& shape) {
-                return intersectShape(inner_, shape, ref.index, ray, tMin, tFar, candidate);
-            }))
-            return false;
+        if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
         hit.surface = candidate;
         hit.object = object;
@@ -138,9 +194,11 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
 
 bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
     const auto blocks = [&](std::uint32_t object) {
-        const ShapeRef ref = scene_.objects[object].shape;
-        return visitShape(scene_, ref, [&](const auto& shape) {
-            return occludedShape(inner_, shape, ref.index, ray, tMin, tMax);
+        const Object& o = scene_.objects[object];
+        return inObjectSpace(o, ray, [&](const Ray& r) {
+            return visitShape(scene_, o.shape, [&](const auto& shape) {
+                return occludedShape(inner_, shape, o.shape.index, r, tMin, tMax);
+            });
         });
     };
     for (std::uint32_t object : unbounded_)
@@ -154,8 +212,10 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
 SurfaceDetail SceneAccel::surfaceAt(const Hit& hit, const Vec3& p) const {
     const Object& object = scene_.objects[hit.object];
     const Colour& material = scene_.materials[object.material].diffuse;
+    const Transform& t = transformOf(object);
+    const Vec3 local = t.pointToObject(p);
     return visitShape(scene_, object.shape, [&](const auto& shape) {
-        return surfaceOf(inner_, shape, object.shape.index, p, hit.surface, material);
+        return surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t);
     });
 }
 

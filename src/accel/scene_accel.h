@@ -41,11 +41,23 @@ public:
     bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax) const;
-    // The surface of the object hit at p (the hit's point on its ray): normals, the least
-    // spawn offset, the diffuse colour (the object's material's, unless the surface has its own).
+    // The surface of the object hit at p (the hit's point on its ray), in world space: normals,
+    // the least spawn offset, the diffuse colour (the object's material's, unless the surface
+    // has its own).
     SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const;
+    // Object `object`'s box in world space, as the BVH holds it (infinite for unbounded ones).
+    Aabb worldBounds(std::uint32_t object) const;
+    // The objects the BVH holds (BVH primitive i is boundedObjects()[i]) and the unbounded ones.
+    const std::vector<std::uint32_t>& boundedObjects() const { return bounded_; }
+    const std::vector<std::uint32_t>& unboundedObjects() const { return unbounded_; }
+    // The structures of the kinds with an inner structure (a mesh file's BVH: inner().meshes.bvh(m)).
+    const InnerStructures& inner() const { return inner_; }
 
 private:
+    template <class Query>
+    decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
+    const Transform& transformOf(const Object& object) const;
+
     const Scene& scene_;
     InnerStructures inner_;
     Bvh bvh_;                           // primitive i is object bounded_[i]

@@ -1,7 +1,7 @@
-// Triangle meshes: the triangles of one file, stored once (TriangleMesh), and the objects that
-// place them in the scene (MeshInstance), each with its own transform. Several Mesh blocks
-// naming one file share one TriangleMesh: the scene's BVH holds the instances' world bounds, and
-// a ray that reaches an instance is taken into the mesh's coordinates. The triangles' own BVH
+// Triangle meshes: the triangles of one file, stored once (TriangleMesh), and the objects made of
+// them (MeshInstance), each placed by its object's transform. Several Mesh blocks naming one file
+// share one TriangleMesh: the scene's BVH holds the instances' world bounds, and a ray that
+// reaches an instance is taken into the mesh's coordinates (SceneAccel, as for any object). The triangles' own BVH
 // belongs to the acceleration layer (accel/mesh_accel.h), which answers the kind's
 // intersections and surface details: SurfaceHit::part is then the triangle's index and u, v the
 // barycentric weights of its vertices 1 and 2.
@@ -12,52 +12,27 @@
 
 #include "core/aabb.h"
 #include "core/ray.h"
+#include "core/transform.h"
 #include "geometry/mesh_geometry.h"
 #include "geometry/shape.h"
 
 namespace raycast {
 
-// x -> linear x + offset, in double.
-struct Affine {
-    double linear[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    Vec3   offset;
-
-    Vec3 vector(const Vec3& v) const {
-        return {linear[0][0] * v.x + linear[0][1] * v.y + linear[0][2] * v.z,
-                linear[1][0] * v.x + linear[1][1] * v.y + linear[1][2] * v.z,
-                linear[2][0] * v.x + linear[2][1] * v.y + linear[2][2] * v.z};
-    }
-    Vec3 point(const Vec3& p) const { return vector(p) + offset; }
-    // linear^T v: maps object-space normals to world space when applied with objectFromWorld.
-    Vec3 transposedVector(const Vec3& v) const {
-        return {linear[0][0] * v.x + linear[1][0] * v.y + linear[2][0] * v.z,
-                linear[0][1] * v.x + linear[1][1] * v.y + linear[2][1] * v.z,
-                linear[0][2] * v.x + linear[1][2] * v.y + linear[2][2] * v.z};
-    }
-};
-
-Affine inverse(const Affine& a);  // `a` must be invertible
-Affine compose(const Affine& outer, const Affine& inner);  // outer after inner
-// The Mesh block's transform: scale, then rotate about x, then y, then z (degrees), then translate.
-Affine scaleRotateTranslate(const Vec3& scale, const Vec3& rotateDegrees, const Vec3& translate);
-
 struct TriangleMesh {
     std::string  file;      // as the scene named it, for messages
     MeshGeometry geometry;
+    Aabb         bounds;    // of the vertices, in the mesh's coordinates
 
-    TriangleMesh(std::string file_, MeshGeometry geometry_) : file(std::move(file_)), geometry(std::move(geometry_)) {}
+    TriangleMesh(std::string file_, MeshGeometry geometry_);
 };
 
+// One object made of a mesh file's triangles, placed by its object's transform (Object::transform).
 struct MeshInstance {
-    std::uint32_t mesh = 0;          // index into Scene::meshData
-    Affine        worldFromObject;
-    Affine        objectFromWorld;
-    double        worldScale = 1;    // Frobenius norm of worldFromObject's linear part (>= its largest stretch)
-    Aabb          worldBounds;       // of the transformed vertices
-    bool          identity = false;  // worldFromObject is exactly the identity: rays and normals are used as they are
+    std::uint32_t mesh = 0;  // index into Scene::meshData
+    Aabb          bounds;    // the mesh's, in its own coordinates
 };
 
-MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex, const Affine& worldFromObject);
+MeshInstance placeMesh(const TriangleMesh& mesh, std::uint32_t meshIndex);
 
 // A mesh's triangles are reached through their BVH (accel/mesh_accel.h).
 template <>

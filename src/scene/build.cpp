@@ -197,7 +197,12 @@ private:
             throw Error(currentBlock_, fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
         std::vector<Shape>& shapes = scene_.of<Shape>();
         if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
-        scene_.objects.push_back(Object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0});
+        Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
+        if (!isIdentity(block.worldFromObject)) {
+            object.transform = static_cast<std::uint32_t>(scene_.transforms.size());
+            scene_.transforms.emplace_back(block.worldFromObject);
+        }
+        scene_.objects.push_back(object);
         shapes.push_back(std::move(shape));
     }
 

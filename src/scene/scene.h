@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/transform.h"
 #include "core/vec.h"
 #include "geometry/registry.h"
 
@@ -44,8 +45,12 @@ struct Material {
 };
 
 struct Object {
+    static constexpr std::uint32_t untransformed = ~0u;
+
     ShapeRef      shape;
-    std::uint32_t material;  // index into Scene::materials (0 is the default material)
+    std::uint32_t material;                   // index into Scene::materials (0 is the default material)
+    std::uint32_t transform = untransformed;  // index into Scene::transforms: where the shape, given in
+                                              // its own coordinates, stands in the world
 };
 
 // The surfaces are ShapeArrays' per-kind arrays (geometry/registry.h: scene.spheres, scene.meshes, ...).
@@ -57,6 +62,7 @@ struct Scene : ShapeArrays {
     std::vector<Light>    lights;
     std::vector<Material> materials = {Material{}};  // [0] is the default material
     std::vector<Object>   objects;                    // object id = index here (--aov id)
+    std::vector<Transform> transforms;   // of the objects not placed as their shapes are given
     std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances (`meshes`)
 };
 

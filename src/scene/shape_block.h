@@ -41,6 +41,7 @@ public:
 
     std::optional<int> materialId;  // the object's Material.Id, once finish() has read it
     SourceLocation     materialAt;  // where its value stands
+    Affine             worldFromObject;  // where the reader places the object (its shape is in its own coordinates)
 };
 
 // The readers, one per kind of the registry: `Plane readPlaneBlock(ShapeBlock&)`, ...

@@ -32,8 +32,8 @@ MeshInstance readMeshBlock(ShapeBlock& block) {
         scene.meshData.emplace_back(name, std::move(geometry));
         scene.inputs.push_back(name);
     }
-    const Affine worldFromObject = scaleRotateTranslate(s, rotate.value_or(Vec3{}), translate.value_or(Vec3{}));
-    return placeMesh(scene.meshData[known->second], known->second, worldFromObject);
+    block.worldFromObject = scaleRotateTranslate(s, rotate.value_or(Vec3{}), translate.value_or(Vec3{}));
+    return placeMesh(scene.meshData[known->second], known->second);
 }
 
 }  // namespace raycast
