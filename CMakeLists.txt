@@ -66,6 +66,12 @@ add_library(raycast
   src/render/camera.cpp
   src/render/sampler.cpp
   src/render/shading.cpp
+  src/render/aov.cpp
+  src/render/view.cpp
+  src/render/film.cpp
+  src/render/backend.cpp
+  src/render/tbb_tile_scheduler.cpp
+  src/render/cpu_renderer.cpp
   src/render/renderer.cpp
   src/render/progress.cpp
   src/image/srgb.cpp

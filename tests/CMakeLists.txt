@@ -19,6 +19,7 @@ add_executable(raycast_tests
   camera_test.cpp
   shading_test.cpp
   render_test.cpp
+  seams_test.cpp
   cli_test.cpp
   viewer_test.cpp
   view_cli_test.cpp

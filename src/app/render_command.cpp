@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "raycast.h"
+#include "render/cpu_renderer.h"
 #include "scene/limits.h"
 
 namespace raycast {
@@ -138,11 +139,14 @@ int RenderCommand::run() const {
     const bool floats = formatForPath(out) == ImageFormat::Pfm;
     Image image;
     Image8 image8;
+    TbbTileScheduler scheduler;
+    const CpuRenderer backend(accel, scheduler);
+    const View view = renderedView(s, options.aov);
     try {
         if (floats)
-            image = render(accel, options, &renderStats);
+            image = render(backend, view, options, &renderStats);
         else
-            image8 = renderEncoded(accel, codes, options, &renderStats);
+            image8 = backend.renderEncoded(view, codes, options, &renderStats);
     } catch (const Interrupted&) {
         return reportInterrupted(out);
     }

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#include "render/renderer.h"
+#include "render/tbb_tile_scheduler.h"
 
 namespace raycast {
 

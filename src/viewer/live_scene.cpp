@@ -28,7 +28,7 @@ std::vector<std::string> LiveScene::files() const {
 LiveScene::Outcome LiveScene::reload(CameraSettings& camera) {
     std::unique_ptr<Loaded> next;
     try {
-        next = std::make_unique<Loaded>(loadSceneFile(path_));
+        next = std::make_unique<Loaded>(loadSceneFile(path_), scheduler_);
     } catch (const Error& e) {
         error_ = e.what();
         return Outcome::Failed;

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "accel/scene_accel.h"
+#include "render/cpu_renderer.h"
+#include "render/tbb_tile_scheduler.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -27,6 +29,7 @@ public:
     bool valid() const { return loaded_ != nullptr; }  // a good scene has loaded at some point
     const Scene& scene() const { return loaded_->scene; }
     const SceneAccel& accel() const { return loaded_->accel; }
+    const RenderBackend& backend() const { return loaded_->backend; }  // renders the scene
     const std::string& error() const { return error_; }  // `file:line:column: error: ...`; empty if none
     const CameraSettings& fileCamera() const { return loaded_->scene.camera; }
 
@@ -35,13 +38,16 @@ public:
     std::vector<std::string> files() const;
 
 private:
-    // The accel refers to the scene: both live in one heap block that never moves.
+    // The accel refers to the scene and the backend to both: they live in one heap block that
+    // never moves, built when the scene loads.
     struct Loaded {
         Scene scene;
         SceneAccel accel;
-        explicit Loaded(Scene s) : scene(std::move(s)), accel(scene) {}
+        CpuRenderer backend;
+        Loaded(Scene s, TileScheduler& scheduler) : scene(std::move(s)), accel(scene), backend(accel, scheduler) {}
     };
 
+    TbbTileScheduler scheduler_;
     std::string path_;
     std::unique_ptr<Loaded> loaded_;
     std::string error_;

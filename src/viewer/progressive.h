@@ -6,7 +6,7 @@
 //                  shrinks smoothly with the scene's cost), one sample at each pixel centre;
 //                  scale 1 when the scene is cheap, and then the frame is the film's first sample;
 //   camera still:  full-resolution passes of the target sample pattern, each adding as many
-//                  samples as fit the pass budget, accumulated in one Film (render/renderer.h)
+//                  samples as fit the pass budget, accumulated in one Film (render/film.h)
 //                  until it holds the target count: that picture is `raycast render` at that
 //                  sample count (to float rounding of the per-pass sums).
 //

@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "image/write_image.h"
-#include "render/renderer.h"
+#include "render/backend.h"
 #include "viewer/controls.h"
 #include "viewer/event_replay.h"
 #include "viewer/file_watch.h"
@@ -220,14 +220,14 @@ void Viewer::renderStep() {
     if (step.scale == 1) {
         if (step.firstSample == 0) film_ = Film(renderWidth_, renderHeight_);
         const View view{camera_, renderWidth_, renderHeight_, refinement_.target()};
-        renderPass(live_.accel(), view, step.firstSample, step.endSample, film_, options, &lastPass_);
+        live_.backend().renderPass(view, step.firstSample, step.endSample, film_, options, &lastPass_);
         picture_ = film_.resolve();
     } else {
         // One sample at each pixel centre of a smaller picture, stretched to the window.
         const View view{camera_, std::max(1, static_cast<int>(std::ceil(renderWidth_ / step.scale))),
                         std::max(1, static_cast<int>(std::ceil(renderHeight_ / step.scale))), 1};
         Film preview(view.width, view.height);
-        renderPass(live_.accel(), view, 0, 1, preview, options, &lastPass_);
+        live_.backend().renderPass(view, 0, 1, preview, options, &lastPass_);
         picture_ = preview.resolve();
         previewShown_ = true;
     }

@@ -1,0 +1,146 @@
+#include "render/cpu_renderer.h"
+
+#include <atomic>
+#include <chrono>
+
+#include "image/srgb.h"
+#include "render/camera.h"
+#include "render/progress.h"
+#include "render/sampler.h"
+#include "render/shading.h"
+
+namespace raycast {
+namespace {
+
+Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, const TileEntry& entry) {
+    ++rays;
+    Hit hit;
+    if (!accel.intersect(ray, 0.0, INFINITY, hit, entry)) return {};
+    switch (aov) {
+        case Aov::Normal: return 0.5 * (surfacePoint(accel, ray, hit).geometricNormal + Vec3{1, 1, 1});
+        case Aov::Depth: return Vec3{1, 1, 1} * hit.surface.t;
+        case Aov::Id: return objectIdColour(hit.object);
+        case Aov::Colour: break;
+    }
+    return {};
+}
+
+// A pass of samples [firstSample, endSample) over the tiles of a view: rendering a tile traces
+// its pixels' samples; storing it hands each of its rows to `store(pixel, sums, n)` (the sums of
+// pixels pixel ... pixel + n - 1 of one row), counts its rays and advances the progress bar.
+template <class Store>
+class PassTiles : public TileWork {
+public:
+    PassTiles(const SceneAccel& accel, const View& view, int firstSample, int endSample, const RenderOptions& options,
+              Progress& progress, Store& store)
+        : accel_(accel), view_(view), camera_(view.camera, view.width, view.height), shader_(accel),
+          firstSample_(firstSample), endSample_(endSample), options_(options), progress_(progress), store_(store) {}
+
+    TileCounts render(const Tile& tile, std::span<Colour> pixels) const override {
+        TileCounts counts;
+        // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane.
+        const TileEntry entry = accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
+        const bool empty = accel_.nothingAt(entry);
+        const Colour missed = options_.aov == Aov::Colour ? accel_.scene().image.background : Colour{};
+        Colour* sum = pixels.data();
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
+                *sum = {};
+                const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
+                for (int s = firstSample_; s < endSample_; ++s) {
+                    if (empty) {  // the same sum the rays would give, without casting them
+                        *sum += missed;
+                        ++counts.background;
+                        continue;
+                    }
+                    const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
+                    const Ray ray = camera_.rayThrough(x + at.x, y + at.y);
+                    *sum += options_.aov == Aov::Colour ? shader_.trace(ray, 0, counts.rays, entry)
+                                                        : aovValue(accel_, ray, options_.aov, counts.rays, entry);
+                }
+            }
+        }
+        return counts;
+    }
+
+    void store(const Tile& tile, std::span<const Colour> pixels, const TileCounts& counts) override {
+        const Colour* row = pixels.data();
+        for (int y = tile.y0; y < tile.y1; ++y, row += tile.width())
+            store_(static_cast<std::uint64_t>(y) * view_.width + tile.x0, row, tile.width());
+        rays_.fetch_add(counts.rays, std::memory_order_relaxed);
+        background_.fetch_add(counts.background, std::memory_order_relaxed);
+        progress_.advance(1);
+    }
+
+    std::uint64_t rays() const { return rays_.load(); }
+    std::uint64_t background() const { return background_.load(); }
+
+private:
+    const SceneAccel& accel_;
+    const View& view_;
+    const Camera camera_;
+    const Shader shader_;
+    const int firstSample_, endSample_;
+    const RenderOptions& options_;
+    Progress& progress_;
+    Store& store_;
+    std::atomic<std::uint64_t> rays_{0}, background_{0};
+};
+
+}  // namespace
+
+template <class Store>
+void CpuRenderer::renderTiles(const View& view, int firstSample, int endSample, const RenderOptions& options,
+                              RenderStats* stats, Store&& store) const {
+    const TileGrid grid(view.width, view.height);
+    const auto start = std::chrono::steady_clock::now();
+    std::uint64_t rays = 0, background = 0;
+    {
+        Progress progress(static_cast<std::uint64_t>(grid.count()), options.progress);
+        PassTiles<Store> work(accel_, view, firstSample, endSample, options, progress, store);
+        scheduler_.run(grid, work, options);
+        rays = work.rays();
+        background = work.background();
+    }
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Interrupted();
+    if (stats) {
+        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats->rays = rays;
+        stats->background = background;
+    }
+}
+
+void CpuRenderer::renderPass(const View& view, int firstSample, int endSample, Film& film, const RenderOptions& options,
+                             RenderStats* stats) const {
+    renderTiles(view, firstSample, endSample, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+        float* out = &film.sum[3 * pixel];
+        for (int i = 0; i < n; ++i, out += 3) {
+            if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset
+            out[0] += static_cast<float>(sums[i].x);
+            out[1] += static_cast<float>(sums[i].y);
+            out[2] += static_cast<float>(sums[i].z);
+        }
+    });
+    film.samples = (firstSample == 0 ? 0 : film.samples) + endSample - firstSample;
+}
+
+Image8 CpuRenderer::renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
+                                  RenderStats* stats) const {
+    const int spp = view.samplesPerPixel;
+    Image8 image(view.width, view.height, encoding);
+    const float scale = 1.0f / static_cast<float>(spp);
+    renderTiles(view, 0, spp, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+        float mean[3 * TileGrid::tileSize];
+        for (int i = 0; i < n; ++i) {
+            mean[3 * i] = static_cast<float>(sums[i].x);
+            mean[3 * i + 1] = static_cast<float>(sums[i].y);
+            mean[3 * i + 2] = static_cast<float>(sums[i].z);
+        }
+        if (spp > 1)
+            for (int i = 0; i < 3 * n; ++i) mean[i] *= scale;
+        encode8Bit(mean, &image.rgb[3 * pixel], 3 * static_cast<std::size_t>(n), encoding);
+    });
+    return image;
+}
+
+}  // namespace raycast
