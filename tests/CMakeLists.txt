@@ -41,6 +41,14 @@ target_compile_definitions(raycast_tests PRIVATE
 add_dependencies(raycast_tests raycast_cli)
 gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
 
+# The layers of src/ (docs/architecture.md): no folder includes one above it, and neither render
+# nor accel names a shape kind. This test runs the checker on a tree that crosses them.
+add_test(NAME IncludeRulesCatchCrossings
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include_rules/crossed
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/check.cmake)
+set_tests_properties(IncludeRulesCatchCrossings PROPERTIES
+  PASS_REGULAR_EXPRESSION "include rules: 4 violations")
+
 # The installed library used from another CMake project (examples/render_from_cpp).
 add_test(NAME InstallExample
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -1,0 +1,3 @@
+// A fixture for IncludeRulesCatchCrossings: geometry reaching up into accel.
+#include "accel/bvh.h"
+#include "core/vec.h"
