@@ -82,11 +82,15 @@ Scene clusterScene(int n) {
 void BlobClusterRender(benchmark::State& state) { renderLoop(state, clusterScene(static_cast<int>(state.range(0)))); }
 BENCHMARK(BlobClusterRender)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The blob's terms (makeBlob) and their BVH (built with the scene's acceleration structure).
 void BlobClusterBuild(benchmark::State& state) {
     const std::vector<BlobTerm> terms = carbonTerms(static_cast<int>(state.range(0)));
     for (auto _ : state) {
-        Blob blob = makeBlob(terms, threshold, true);
-        benchmark::DoNotOptimize(blob);
+        Scene scene;
+        scene.blobs.push_back(makeBlob(terms, threshold, true));
+        scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
+        const SceneAccel accel(scene);
+        benchmark::DoNotOptimize(&accel);
     }
 }
 BENCHMARK(BlobClusterBuild)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();

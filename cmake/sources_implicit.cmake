@@ -5,6 +5,7 @@ set(RAYCAST_IMPLICIT_SOURCES
   src/geometry/expr.cpp
   src/geometry/implicit.cpp
   src/geometry/blob.cpp
+  src/accel/blob_accel.cpp
   src/scene/blocks/blob.cpp
   src/scene/blocks/implicit.cpp
   src/scene/elements.cpp

@@ -42,7 +42,9 @@ add_dependencies(raycast_tests raycast_cli)
 gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
 
 # The layers of src/ (docs/architecture.md): no folder includes one above it, and neither render
-# nor accel names a shape kind. This test runs the checker on a tree that crosses them.
+# nor accel names a shape kind. The second test runs the checker on a tree that crosses them.
+add_test(NAME IncludeRules
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/check.cmake)
 add_test(NAME IncludeRulesCatchCrossings
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include_rules/crossed
           -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/check.cmake)

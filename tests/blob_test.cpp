@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
+#include "accel/scene_accel.h"
 #include "geometry/blob.h"
 #include "geometry/fast_exp.h"
 #include "geometry/sphere.h"
@@ -19,6 +21,54 @@ namespace {
 
 using test::expectNear;
 using test::inf;
+
+// A blob alone in a scene, asked as the renderer asks it: through SceneAccel, which builds the
+// term BVH (accel/blob_accel.h), with one scratch for its queries as one thread's (by default
+// its own). The functions below give it the geometry functions' names.
+class PlacedBlob {
+public:
+    explicit PlacedBlob(Blob blob, TraversalScratch* scratch = nullptr)
+        : scene_(alone(std::move(blob))), accel_(scene_), scratch_(scratch ? *scratch : own_) {}
+
+    const Blob& shape() const { return scene_.blobs[0]; }
+    bool intersect(const Ray& ray, double tMin, double tMax, SurfaceHit& hit) const {
+        Hit found;
+        if (!accel_.intersect(ray, tMin, tMax, found, rootEntry, scratch_)) return false;
+        hit = found.surface;
+        return true;
+    }
+    BlobShading shadingAt(const Vec3& p, const Colour& material) const {
+        return blobs().shadingAt(shape(), 0, p, material, &scratch_.blobs);
+    }
+    double field(const Vec3& p) const { return blobs().field(shape(), 0, p); }
+
+private:
+    static Scene alone(Blob blob) {
+        Scene scene;
+        scene.blobs.push_back(std::move(blob));
+        scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
+        return scene;
+    }
+    const InnerAccel<Blob>& blobs() const { return accel_.inner().blobs; }
+
+    Scene scene_;
+    SceneAccel accel_;
+    mutable TraversalScratch own_;
+    TraversalScratch& scratch_;
+};
+
+bool intersect(const PlacedBlob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
+    return blob.intersect(ray, tMin, tMax, hit);
+}
+BlobShading shadingAt(const PlacedBlob& blob, const Vec3& p, const Colour& material) {
+    return blob.shadingAt(p, material);
+}
+Vec3 normalAt(const PlacedBlob& blob, const Vec3& p, const SurfaceHit&) { return blob.shadingAt(p, {}).normal; }
+Colour diffuseAt(const PlacedBlob& blob, const Vec3& p, const Colour& material) {
+    return blob.shadingAt(p, material).diffuse;
+}
+double field(const PlacedBlob& blob, const Vec3& p) { return blob.field(p); }
+Aabb bounds(const PlacedBlob& blob) { return bounds(blob.shape()); }
 
 Vec3 randomUnit(std::mt19937& rng) {
     std::normal_distribution<double> n;
@@ -35,7 +85,7 @@ TEST(BlobIntersect, OneTermIsASphereOfRadiusSigmaSqrt2LnAOverT) {
     const double a = 2, T = 0.5, sigma = 0.7;
     const Vec3 centre{0.3, -1, 2};
     const BlobTerm term{centre, {sigma, sigma, sigma}, a};
-    const Blob blob = makeBlob({&term, 1}, T, false);
+    const PlacedBlob blob(makeBlob({&term, 1}, T, false));
     const Sphere sphere{centre, sigma * std::sqrt(2 * std::log(a / T))};
     std::mt19937 rng(7);
     int hits = 0;
@@ -59,7 +109,7 @@ TEST(BlobIntersect, AnisotropicTermIsAnEllipsoid) {
     const double a = 1, T = 0.2;
     const Vec3 sigma{0.5, 1.0, 2.0};
     const BlobTerm term{{0, 0, 0}, sigma, a};
-    const Blob blob = makeBlob({&term, 1}, T, false);
+    const PlacedBlob blob(makeBlob({&term, 1}, T, false));
     const Vec3 semi = std::sqrt(2 * std::log(a / T)) * sigma;
     std::mt19937 rng(8);
     for (int i = 0; i < 500; ++i) {
@@ -76,7 +126,7 @@ TEST(BlobIntersect, AnisotropicTermIsAnEllipsoid) {
 
 TEST(BlobIntersect, RayFromInsideFindsTheExit) {
     const BlobTerm term{{1, 2, 3}, {1, 1, 1}, 1};
-    const Blob blob = makeBlob({&term, 1}, 0.5, false);
+    const PlacedBlob blob(makeBlob({&term, 1}, 0.5, false));
     SurfaceHit hit;
     ASSERT_TRUE(intersect(blob, Ray{{1, 2, 3}, {0, 0, -1}}, 0, inf, hit));
     EXPECT_NEAR(hit.t, std::sqrt(2 * std::log(2.0)), 1e-9);
@@ -86,7 +136,7 @@ TEST(BlobIntersect, CloseAtomsMergeWithoutACrack) {
     // Alone each atom has radius sqrt(2 ln 2) ~ 1.18 < 1.25: the two spheres would not touch,
     // but the sum at the midpoint is 2 exp(-1.25^2 / 2) ~ 0.92 > T: a neck joins them.
     const BlobTerm terms[] = {{{-1.25, 0, 0}, {1, 1, 1}, 1}, {{1.25, 0, 0}, {1, 1, 1}, 1}};
-    const Blob blob = makeBlob(terms, 0.5, false);
+    const PlacedBlob blob(makeBlob(terms, 0.5, false));
     SurfaceHit hit;
     const Ray ray{{0, 0, -5}, {0, 0, 1}};
     ASSERT_TRUE(intersect(blob, ray, 0, inf, hit));
@@ -99,8 +149,8 @@ TEST(BlobIntersect, CloseAtomsMergeWithoutACrack) {
 TEST(BlobIntersect, NegativeStrengthCarves) {
     // A negative term at the near side of an atom bites a dimple into it.
     const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{0, 0, -1.2}, {0.4, 0.4, 0.4}, -1}};
-    const Blob blob = makeBlob(terms, 0.5, false);
-    EXPECT_TRUE(blob.anyNegative);
+    const PlacedBlob blob(makeBlob(terms, 0.5, false));
+    EXPECT_TRUE(blob.shape().anyNegative);
     SurfaceHit hit;
     ASSERT_TRUE(intersect(blob, Ray{{0, 0, -5}, {0, 0, 1}}, 0, inf, hit));
     EXPECT_GT(hit.t, 5 - std::sqrt(2 * std::log(2.0)) + 0.05);
@@ -109,8 +159,8 @@ TEST(BlobIntersect, NegativeStrengthCarves) {
 
 TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
     const BlobTerm terms[] = {{{0, 0, 0}, {1, 1, 1}, 1}, {{5, 0, 0}, {1, 1, 1}, 0.5 * blobCutoff}};
-    const Blob blob = makeBlob(terms, 1.0 / 1.5, false);
-    EXPECT_EQ(blob.termCount, 1u);
+    const PlacedBlob blob(makeBlob(terms, 1.0 / 1.5, false));
+    EXPECT_EQ(blob.shape().terms.size(), 1u);
     // The support: exp(-r^2 / 2) = blobCutoff T.
     const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
     EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
@@ -123,7 +173,7 @@ TEST(BlobNormal, AgreesWithFiniteDifferencesOfTheField) {
     std::uniform_real_distribution<double> u(-2, 2);
     std::vector<BlobTerm> terms;
     for (int i = 0; i < 20; ++i) terms.push_back({{u(rng), u(rng), u(rng)}, {0.8, 0.6, 1.0}, i % 5 == 0 ? -0.5 : 1.0});
-    const Blob blob = makeBlob(terms, 0.3, false);
+    const PlacedBlob blob(makeBlob(terms, 0.3, false));
     for (int i = 0; i < 100; ++i) {
         const Vec3 p{u(rng), u(rng), u(rng)};
         const double h = 1e-6;
@@ -146,7 +196,7 @@ TEST(BlobShading, AtAHitEqualsTheShadingLookedUpAfresh) {
     std::uniform_real_distribution<double> u(-3, 3);
     std::vector<BlobTerm> terms;
     for (int i = 0; i < 60; ++i) terms.push_back({{u(rng), u(rng), u(rng)}, {0.7, 0.7, 0.7}, 1, {u(rng), 0.5, 0.25}});
-    const Blob blob = makeBlob(terms, 0.3, true);
+    const PlacedBlob blob(makeBlob(terms, 0.3, true));
     const Colour material{0.2, 0.4, 0.6};
     int hits = 0;
     for (int i = 0; i < 200; ++i) {
@@ -167,38 +217,42 @@ TEST(BlobShading, AtAHitEqualsTheShadingLookedUpAfresh) {
 }
 
 TEST(BlobShading, ANewBlobInTheSameVariableDoesNotReuseTheOldOnesTerms) {
-    // A blob built where the last hit's blob lived (same address) must not take its terms.
+    // A blob built where the last hit's blob lived (same address), asked with the scratch of
+    // the last hit, must not take its terms.
     const BlobTerm one[] = {{{0, 0, 0}, {1, 1, 1}, 1}};
-    Blob blob = makeBlob(one, 0.5, false);
+    TraversalScratch scratch;
+    std::optional<PlacedBlob> blob;
+    blob.emplace(makeBlob(one, 0.5, false), &scratch);
     SurfaceHit hit;
     const Ray ray{{0, 0, -5}, {0, 0, 1}};
-    ASSERT_TRUE(intersect(blob, ray, 0, inf, hit));
+    ASSERT_TRUE(intersect(*blob, ray, 0, inf, hit));
     const Vec3 p = ray.at(hit.t);
     const BlobTerm shifted[] = {{{0.3, 0, 0}, {1, 1, 1}, 1}, {{-0.2, 0.4, 0}, {1, 1, 1}, 1}};
-    blob = makeBlob(shifted, 0.5, false);
+    blob.reset();
+    blob.emplace(makeBlob(shifted, 0.5, false), &scratch);
     Vec3 g;  // -grad f by central differences
     for (int k = 0; k < 3; ++k) {
         Vec3 a = p, b = p;
         a[k] -= 1e-6;
         b[k] += 1e-6;
-        g[k] = (field(blob, a) - field(blob, b)) / 2e-6;
+        g[k] = (field(*blob, a) - field(*blob, b)) / 2e-6;
     }
-    expectNear(shadingAt(blob, p, {}).normal, normalize(g), 1e-6);
+    expectNear(shadingAt(*blob, p, {}).normal, normalize(g), 1e-6);
 }
 
 TEST(BlobColour, ByElementBlendsByContribution) {
     const BlobTerm terms[] = {{{-1, 0, 0}, {1, 1, 1}, 1, {1, 0, 0}}, {{1, 0, 0}, {1, 1, 1}, 1, {0, 0, 1}},
                               {{0, 10, 0}, {1, 1, 1}, 1}};
-    const Blob blob = makeBlob(terms, 0.3, true);
+    const PlacedBlob blob(makeBlob(terms, 0.3, true));
     expectNear(diffuseAt(blob, {0, 0, 0}, {0, 1, 0}), {0.5, 0, 0.5}, 1e-12);
     expectNear(diffuseAt(blob, {0, 10, 0}, {0, 1, 0}), {0, 1, 0}, 1e-12);  // no colour: the material's
-    const Blob plain = makeBlob(terms, 0.3, false);
+    const PlacedBlob plain(makeBlob(terms, 0.3, false));
     expectNear(diffuseAt(plain, {0, 0, 0}, {0, 1, 0}), {0, 1, 0}, 0);
 }
 
 // The brute-force reference: f(o + t v) sampled every `step` along the ray inside the blob's
 // box; the first sign change, or none.
-bool marchFirstRoot(const Blob& blob, const Ray& ray, double step, double& t) {
+bool marchFirstRoot(const PlacedBlob& blob, const Ray& ray, double step, double& t) {
     const Aabb box = bounds(blob);
     double t0 = 0, t1 = inf;
     for (int a = 0; a < 3; ++a) {
@@ -229,8 +283,8 @@ TEST(BlobNoHoles, BruteForceFindsNoPixelTheCasterMisses) {
         terms.push_back({{u(rng), u(rng), u(rng)}, i % 3 == 0 ? Vec3{sx, s(rng), s(rng)} : Vec3{sx, sx, sx},
                          i % 7 == 6 ? -0.6 : 1.0});
     }
-    const Blob blob = makeBlob(terms, 0.4, false);
-    const double step = blob.scale / 2000;
+    const PlacedBlob blob(makeBlob(terms, 0.4, false));
+    const double step = blob.shape().scale / 2000;
     const Vec3 eye{0.3, 0.4, -7};
     int missed = 0, extra = 0, covered = 0;
     const int W = 96, H = 72;
@@ -275,12 +329,13 @@ TEST(BlobScene, AtomBlocks) {
     ASSERT_EQ(scene.objects.size(), 1u);
     EXPECT_EQ(scene.objects[0].shape.kind, ShapeKind::Blob);
     const Blob& blob = scene.blobs[0];
-    ASSERT_EQ(blob.termCount, 2u);
+    ASSERT_EQ(blob.terms.size(), 2u);
     EXPECT_TRUE(blob.anyNegative);
     EXPECT_FALSE(blob.byElement);
     // The terms are in the BVH's order: find the negative one among the slots.
+    const SceneAccel accel(scene);
     int negative = 0;
-    for (const BlobTermGroup& g : blob.groups)
+    for (const BlobTermGroup& g : accel.inner().blobs.structure(0).groups)
         for (int lane = 0; lane < 4; ++lane)
             if (g.strength[lane] < 0) {
                 ++negative;

@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "accel/scene_accel.h"
 #include "scene/load_molecule.h"
 #include "scene/load_scene.h"
 
@@ -134,10 +135,11 @@ TEST(MoleculeScene, BlobFromFileColouredByElement) {
                                       "m.scene", molecules);
     ASSERT_EQ(scene.blobs.size(), 1u);
     const Blob& blob = scene.blobs[0];
-    EXPECT_EQ(blob.termCount, 24u);
+    EXPECT_EQ(blob.terms.size(), 24u);
     EXPECT_TRUE(blob.byElement);
     // At an oxygen's centre its own red dominates.
-    const Colour c = diffuseAt(blob, {0.4700, 2.5688, 0.0006}, {0, 1, 0});
+    const SceneAccel accel(scene);
+    const Colour c = accel.inner().blobs.shadingAt(blob, 0, {0.4700, 2.5688, 0.0006}, {0, 1, 0}, nullptr).diffuse;
     EXPECT_GT(c.x, 0.6);
     EXPECT_LT(c.z, 0.2);
 }

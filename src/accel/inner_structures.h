@@ -1,10 +1,13 @@
 // The acceleration layer's part of the registry of kinds (geometry/registry.h): one member per
 // kind, InnerAccel<Kind> for the kinds with an inner structure of their own, nothing for the
-// others. A kind with an inner structure adds its header here; no other kind appears in accel/.
+// others; and the per-thread scratch of ray queries, whose members are those structures'
+// InnerAccel<Kind>::Scratch where they declare one. A kind with an inner structure adds its
+// header here; no other kind appears in accel/.
 #pragma once
 
 #include <type_traits>
 
+#include "accel/blob_accel.h"
 #include "accel/mesh_accel.h"
 #include "geometry/registry.h"
 
@@ -26,5 +29,32 @@ struct InnerStructures : PerKind<InnerSlot> {
 #undef RAYCAST_INNER_BUILD
           } {}
 };
+
+// Kinds whose inner structure keeps state between queries on one thread.
+template <class Shape>
+constexpr bool hasScratch = requires { typename InnerSlot<Shape>::Scratch; };
+
+template <class Shape>
+struct NoScratch {};
+
+template <class Shape>
+struct ScratchOf {
+    using type = NoScratch<Shape>;
+};
+template <class Shape>
+    requires hasScratch<Shape>
+struct ScratchOf<Shape> {
+    using type = typename InnerSlot<Shape>::Scratch;
+};
+
+template <class Shape>
+using ScratchSlot = typename ScratchOf<Shape>::type;
+
+// What ray queries keep between rays on one thread (the per-thread state lives here, in the
+// traversal, not in globals): buffers a kind's inner structure reuses from ray to ray, and what
+// the intersection that found a hit leaves for the shading of that hit (a blob's terms at the
+// hit point). One per thread for the queries of one SceneAccel, which must outlive it; never
+// shared between threads.
+struct TraversalScratch : PerKind<ScratchSlot> {};
 
 }  // namespace raycast

@@ -8,11 +8,23 @@ namespace {
 // The per-kind calls, one template each over the kinds of geometry/registry.h: a kind with an
 // inner structure is asked through it, any other through its geometry functions (the interface
 // of geometry/shape.h, found by overloading).
+// f(args..., scratch) with the kind's part of the scratch when its inner structure takes one,
+// f(args...) otherwise.
+template <class Shape, class F>
+decltype(auto) withScratch(TraversalScratch& scratch, F&& f) {
+    if constexpr (hasScratch<Shape>)
+        return f(scratch.of<Shape>());
+    else
+        return f();
+}
+
 template <class Shape>
 bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                    double tMax, SurfaceHit& hit) {
+                    double tMax, SurfaceHit& hit, TraversalScratch& scratch) {
     if constexpr (hasInnerStructure<Shape>)
-        return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit);
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, own...);
+        });
     else
         return intersect(shape, ray, tMin, tMax, hit);
 }
@@ -20,9 +32,11 @@ bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint3
 // Shadow rays: any hit will do, and an inner structure may stop at the first it finds.
 template <class Shape>
 bool occludedShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                   double tMax) {
+                   double tMax, TraversalScratch& scratch) {
     if constexpr (hasInnerStructure<Shape>) {
-        return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax);
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax, own...);
+        });
     } else {
         SurfaceHit ignored;
         return intersect(shape, ray, tMin, tMax, ignored);
@@ -37,11 +51,13 @@ constexpr bool hasTileEntries = requires(const InnerSlot<Shape>& inner, const Sh
 
 template <class Shape>
 bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                    double tMax, SurfaceHit& hit, const TileEntry& entry) {
+                    double tMax, SurfaceHit& hit, const TileEntry& entry, TraversalScratch& scratch) {
     if constexpr (hasTileEntries<Shape>)
-        return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, entry);
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, entry, own...);
+        });
     else
-        return intersectShape(inner, shape, index, ray, tMin, tMax, hit);
+        return intersectShape(inner, shape, index, ray, tMin, tMax, hit, scratch);
 }
 
 // The surface in the shape's own coordinates, for a kind without an inner structure.
@@ -59,25 +75,20 @@ SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& 
     }
 }
 
-// n / |n| in world space for an object-space normal n; zero stays zero (a quadric's apex: no
-// tangent plane, shaded as unlit).
-Vec3 worldUnitNormal(const Transform& worldFromObject, const Vec3& n) {
-    const Vec3 world = worldFromObject.normalToWorld(n);
-    const double len = length(world);
-    return len > 0 ? world / len : Vec3{};
-}
-
 // The surface at p (in the shape's coordinates), in the world's.
 template <class Shape>
 SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
-                        const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject) {
+                        const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject,
+                        TraversalScratch& scratch) {
     if constexpr (hasInnerStructure<Shape>) {
-        return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject);
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, own...);
+        });
     } else {
         SurfaceDetail d = localSurface(shape, p, hit, material);
         if (worldFromObject.identity) return d;
-        d.normal = worldUnitNormal(worldFromObject, d.normal);
-        d.shadingNormal = worldUnitNormal(worldFromObject, d.shadingNormal);
+        d.normal = worldFromObject.unitNormalToWorld(d.normal);
+        d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
         d.offset *= worldFromObject.scale;
         return d;
     }
@@ -153,14 +164,15 @@ TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
     });
 }
 
-bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry) const {
+bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                           TraversalScratch& scratch) const {
     // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
     // tile's rays, from `start`.
     const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
         const Object& o = scene_.objects[object];
         return inObjectSpace(o, ray, [&](const Ray& r) {
             return visitShape(scene_, o.shape, [&](const auto& shape) {
-                return intersectShape(inner_, shape, o.shape.index, r, tMin, tFar, into, start);
+                return intersectShape(inner_, shape, o.shape.index, r, tMin, tFar, into, start, scratch);
             });
         });
     };
@@ -192,12 +204,12 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
     return found;
 }
 
-bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
+bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const {
     const auto blocks = [&](std::uint32_t object) {
         const Object& o = scene_.objects[object];
         return inObjectSpace(o, ray, [&](const Ray& r) {
             return visitShape(scene_, o.shape, [&](const auto& shape) {
-                return occludedShape(inner_, shape, o.shape.index, r, tMin, tMax);
+                return occludedShape(inner_, shape, o.shape.index, r, tMin, tMax, scratch);
             });
         });
     };
@@ -209,13 +221,13 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
     return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) { return blocks(bounded_[prim]); });
 }
 
-SurfaceDetail SceneAccel::surfaceAt(const Hit& hit, const Vec3& p) const {
+SurfaceDetail SceneAccel::surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const {
     const Object& object = scene_.objects[hit.object];
     const Colour& material = scene_.materials[object.material].diffuse;
     const Transform& t = transformOf(object);
     const Vec3 local = t.pointToObject(p);
     return visitShape(scene_, object.shape, [&](const auto& shape) {
-        return surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t);
+        return surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t, scratch);
     });
 }
 

@@ -36,15 +36,32 @@ public:
     // Whether rays entering at `entry` can hit nothing at all: they see the background.
     bool nothingAt(const TileEntry& entry) const { return entry.ref == TileEntry::nothing && unbounded_.empty(); }
 
+    // The queries take the calling thread's TraversalScratch (accel/inner_structures.h); each
+    // has a form without it, for a query or two, that uses a scratch of its own.
+    //
     // Nearest hit with tMin < t < tMax; `entry` as entryFor() gave it for a bundle holding the
     // ray (rootEntry for any ray).
-    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const;
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                   TraversalScratch& scratch) const;
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const {
+        TraversalScratch scratch;
+        return intersect(ray, tMin, tMax, hit, entry, scratch);
+    }
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
-    bool occluded(const Ray& ray, double tMin, double tMax) const;
+    bool occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const;
+    bool occluded(const Ray& ray, double tMin, double tMax) const {
+        TraversalScratch scratch;
+        return occluded(ray, tMin, tMax, scratch);
+    }
     // The surface of the object hit at p (the hit's point on its ray), in world space: normals,
     // the least spawn offset, the diffuse colour (the object's material's, unless the surface
-    // has its own).
-    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const;
+    // has its own). With the scratch of the intersection that found the hit, a kind may reuse
+    // what that intersection found (a blob its terms).
+    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const;
+    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const {
+        TraversalScratch scratch;
+        return surfaceAt(hit, p, scratch);
+    }
     // Object `object`'s box in world space, as the BVH holds it (infinite for unbounded ones).
     Aabb worldBounds(std::uint32_t object) const;
     // The objects the BVH holds (BVH primitive i is boundedObjects()[i]) and the unbounded ones.

@@ -1,5 +1,5 @@
 // An 8-wide BVH whose leaves are groups of four items, for callers that test four items at once
-// (a blob's terms, geometry/blob.cpp). Two queries: the groups along a ray, nearest box first,
+// (a blob's terms, accel/blob_accel.cpp). Two queries: the groups along a ray, nearest box first,
 // while the caller lowers the ray's end; and the groups whose box holds a point.
 //
 // Why not the binary Bvh: a blob's supports overlap heavily (a carbon atom's support reaches

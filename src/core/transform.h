@@ -54,6 +54,14 @@ struct Transform {
     Vec3 pointToObject(const Vec3& p) const { return identity ? p : objectFromWorld.point(p); }
     // An object-space normal (of any length) in world space, not normalised.
     Vec3 normalToWorld(const Vec3& n) const { return identity ? n : objectFromWorld.transposedVector(n); }
+    // An object-space unit normal in world space, unit length; the identity passes it through,
+    // and zero stays zero (a point without a tangent plane, shaded as unlit).
+    Vec3 unitNormalToWorld(const Vec3& n) const {
+        if (identity) return n;
+        const Vec3 world = objectFromWorld.transposedVector(n);
+        const double len = length(world);
+        return len > 0 ? world / len : Vec3{};
+    }
     // The world box of the eight corners of an object-space box.
     Aabb boundsToWorld(const Aabb& box) const;
 };

@@ -5,7 +5,8 @@
 //
 // Each term is cut off where |a_i| exp(-q_i) < blobCutoff * T, i.e. outside the ellipsoid
 // q_i < ln(|a_i| / (blobCutoff T)) (its support), so that a ray meets only the few terms whose
-// support it crosses, found with a BVH over the supports' boxes. Where the cut changes f, it
+// support it crosses, found with a BVH over the supports' boxes (the blob's inner structure, built
+// by the acceleration layer: accel/blob_accel.h, which also answers its ray queries). Where the cut changes f, it
 // changes it by less than blobCutoff * T per term cut (docs/implicit-surfaces.md gives the
 // resulting bound on the surface's position).
 #pragma once
@@ -13,10 +14,8 @@
 #include <span>
 #include <vector>
 
-#include "accel/wide_bvh.h"
 #include "core/aabb.h"
 #include "core/ray.h"
-#include "geometry/fast_exp.h"
 #include "geometry/shape.h"
 
 namespace raycast {
@@ -38,32 +37,23 @@ struct BlobTerm {
     Colour colour   = {-1, -1, -1};  // for Colour = ByElement; negative: the material's diffuse
 };
 
-// Four terms side by side, one WideBvh group, for the ray and point tests (AVX2 on Double4).
-// Unused lanes have cutoff -inf, which no q passes, and strength 0.
-struct BlobTermGroup {
-    Double4 cx, cy, cz;  // centre x_i
-    Double4 kx, ky, kz;  // falloff 1 / (2 sigma^2) per axis: q_i(x) = sum_j k_j (x_j - x_ij)^2
-    Double4 cutoff;      // q beyond which the term is dropped: ln(|a_i| / (blobCutoff T))
-    Double4 core;        // q below which a_i exp(-q) >= T by itself: ln(a_i / T); <= 0 if none
-    Double4 strength;    // a_i
-    Double4 inverseK;    // 2 sx^2 = 1 / kx, used where the blob is isotropic
-};
-
-// The blob ready for ray casting: the terms in groups of four in the BVH's leaf order (so the
-// terms a leaf holds lie together in memory), and the 8-wide BVH over their supports.
+// The blob as plain data: the terms that count (the weaker ones are dropped), each with its
+// support, and what every query needs of the whole.
 struct Blob {
     double threshold   = 1;      // T > 0
     bool   byElement   = false;  // diffuse colour blended from the terms' colours
-    bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, see blob.cpp)
+    bool   anyNegative = false;  // some a_i < 0 (disables the core-sphere window, accel/blob_accel.cpp)
     bool   isotropic   = true;   // every term has sx = sy = sz (molecules): the ray test needs no division
-    std::size_t termCount = 0;   // terms kept (the weaker ones are dropped)
-    std::uint64_t id = 0;        // unique per makeBlob (copies share it): keys the shading's reuse of a hit's terms
-    std::vector<BlobTermGroup> groups;  // term slot s is lane s % 4 of group s / 4
-    std::vector<Colour> colour;    // per slot (ByElement only)
-    WideBvh bvh;                   // group g is groups[g]
-    Aabb   box;                    // union of the supports
-    double scale = 1;              // box diagonal, the length that tolerances are relative to
+    std::vector<BlobTerm> terms;    // the terms kept
+    std::vector<double>   cutoff;   // per kept term: q beyond which it is dropped, ln(|a_i| / (blobCutoff T))
+    std::vector<Aabb>     support;  // per kept term: the box of its support, q < cutoff
+    Aabb   box;                     // union of the supports
+    double scale = 1;               // box diagonal, the length that tolerances are relative to
 };
+
+// A blob's terms are reached through their BVH (accel/blob_accel.h).
+template <>
+inline constexpr bool hasInnerStructure<Blob> = true;
 
 // How far spawned rays start off the surface: 64 times the root finder's resolution (6.4e-6 of
 // the box diagonal), so a shadow or reflection ray never finds the root it leaves, which shows as
@@ -74,26 +64,5 @@ inline double spawnOffset(const Blob& blob) { return 64 * blobMinWidth * blob.sc
 Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement);
 
 Aabb bounds(const Blob& blob);
-bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
-// The outward normal -grad f / |grad f| (f grows inwards).
-Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit& hit);
-
-// normalAt and diffuseAt (below) from one pass over the terms at p: the shading needs both,
-// and finding the terms costs more than evaluating them.
-struct BlobShading {
-    Vec3   normal;
-    Colour diffuse;
-};
-BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material);
-inline SurfaceDetail surfaceAt(const Blob& blob, const Vec3& p, const SurfaceHit&, const Colour& material) {
-    const BlobShading shading = shadingAt(blob, p, material);
-    return {shading.normal, shading.normal, spawnOffset(blob), shading.diffuse};
-}
-
-// f(p), cut-off terms included as the intersection sees them.
-double field(const Blob& blob, const Vec3& p);
-// Diffuse colour at p for Colour = ByElement: the terms' colours weighted by a_i exp(-q_i(p))
-// over the positive terms; a term without a colour contributes `material`.
-Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material);
 
 }  // namespace raycast

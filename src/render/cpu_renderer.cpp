@@ -3,6 +3,8 @@
 #include <atomic>
 #include <chrono>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "image/srgb.h"
 #include "render/camera.h"
 #include "render/progress.h"
@@ -12,12 +14,13 @@
 namespace raycast {
 namespace {
 
-Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, const TileEntry& entry) {
+Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t& rays, const TileEntry& entry,
+                TraversalScratch& scratch) {
     ++rays;
     Hit hit;
-    if (!accel.intersect(ray, 0.0, INFINITY, hit, entry)) return {};
+    if (!accel.intersect(ray, 0.0, INFINITY, hit, entry, scratch)) return {};
     switch (aov) {
-        case Aov::Normal: return 0.5 * (surfacePoint(accel, ray, hit).geometricNormal + Vec3{1, 1, 1});
+        case Aov::Normal: return 0.5 * (surfacePoint(accel, ray, hit, scratch).geometricNormal + Vec3{1, 1, 1});
         case Aov::Depth: return Vec3{1, 1, 1} * hit.surface.t;
         case Aov::Id: return objectIdColour(hit.object);
         case Aov::Colour: break;
@@ -37,6 +40,7 @@ public:
           firstSample_(firstSample), endSample_(endSample), options_(options), progress_(progress), store_(store) {}
 
     TileCounts render(const Tile& tile, std::span<Colour> pixels) const override {
+        TraversalScratch& scratch = scratch_.local();
         TileCounts counts;
         // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane.
         const TileEntry entry = accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
@@ -55,8 +59,9 @@ public:
                     }
                     const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
                     const Ray ray = camera_.rayThrough(x + at.x, y + at.y);
-                    *sum += options_.aov == Aov::Colour ? shader_.trace(ray, 0, counts.rays, entry)
-                                                        : aovValue(accel_, ray, options_.aov, counts.rays, entry);
+                    *sum += options_.aov == Aov::Colour
+                                ? shader_.trace(ray, 0, counts.rays, entry, scratch)
+                                : aovValue(accel_, ray, options_.aov, counts.rays, entry, scratch);
                 }
             }
         }
@@ -84,6 +89,8 @@ private:
     const RenderOptions& options_;
     Progress& progress_;
     Store& store_;
+    // Each thread's, kept from tile to tile: the scheduler may render tiles on any thread.
+    mutable tbb::enumerable_thread_specific<TraversalScratch> scratch_;
     std::atomic<std::uint64_t> rays_{0}, background_{0};
 };
 

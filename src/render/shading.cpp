@@ -16,10 +16,10 @@ constexpr double relativeOffset = 0x1.0p-28;
 
 }  // namespace
 
-SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit) {
+SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
     SurfacePoint sp;
     sp.p = ray.at(hit.surface.t);
-    const SurfaceDetail surface = accel.surfaceAt(hit, sp.p);
+    const SurfaceDetail surface = accel.surfaceAt(hit, sp.p, scratch);
     sp.geometricNormal = surface.normal;
     sp.diffuse = surface.diffuse;
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
@@ -31,16 +31,17 @@ SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hi
     return sp;
 }
 
-Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry) const {
+Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
+                     TraversalScratch& scratch) const {
     ++rays;
     Hit hit;
-    if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry)) return scene_.image.background;
-    return shade(ray, hit, depth, rays);
+    if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry, scratch)) return scene_.image.background;
+    return shade(ray, hit, depth, rays, scratch);
 }
 
-Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const {
+Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch) const {
     const Material& m = scene_.materials[scene_.objects[hit.object].material];
-    const SurfacePoint sp = surfacePoint(accel_, ray, hit);
+    const SurfacePoint sp = surfacePoint(accel_, ray, hit, scratch);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
 
@@ -59,7 +60,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
         const double nDotL = dot(sp.normal, L);
         if (nDotL <= 0) continue;  // the light is behind the surface: the surface itself shadows it
         ++rays;
-        if (accel_.occluded({origin, L}, 0.0, distance)) continue;
+        if (accel_.occluded({origin, L}, 0.0, distance, scratch)) continue;
         colour += sp.diffuse * light.intensity * nDotL;
         if (m.specular != Colour{}) {
             const Vec3 R = 2.0 * nDotL * sp.normal - L;
@@ -69,7 +70,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     }
     if (m.reflection > 0 && depth < scene_.image.maxDepth) {
         const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
-        colour += m.reflection * trace(reflected, depth + 1, rays);
+        colour += m.reflection * trace(reflected, depth + 1, rays, rootEntry, scratch);
     }
     return colour;
 }

@@ -22,18 +22,33 @@ struct SurfacePoint {
                              // with Colour = ByElement)
 };
 
-SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit);
+// `scratch` is the one of the intersection that found the hit (SceneAccel::surfaceAt).
+SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch);
+inline SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit) {
+    TraversalScratch scratch;
+    return surfacePoint(accel, ray, hit, scratch);
+}
 
 class Shader {
 public:
     explicit Shader(const SceneAccel& accel) : accel_(accel), scene_(accel.scene()) {}
 
     // Radiance along `ray`; `depth` counts reflections so far; `rays` counts every ray cast;
-    // `entry` is where the ray enters the scene's BVH (SceneAccel::entryFor; rootEntry for any ray).
-    Colour trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry = rootEntry) const;
+    // `entry` is where the ray enters the scene's BVH (SceneAccel::entryFor; rootEntry for any
+    // ray); `scratch` is the calling thread's (SceneAccel's queries).
+    Colour trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
+                 TraversalScratch& scratch) const;
+    Colour trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry = rootEntry) const {
+        TraversalScratch scratch;
+        return trace(ray, depth, rays, entry, scratch);
+    }
 
     // The shading at a known hit (exposed for tests of each term).
-    Colour shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const;
+    Colour shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch) const;
+    Colour shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const {
+        TraversalScratch scratch;
+        return shade(ray, hit, depth, rays, scratch);
+    }
 
 private:
     const SceneAccel& accel_;
