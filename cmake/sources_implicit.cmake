@@ -4,7 +4,7 @@
 set(RAYCAST_IMPLICIT_SOURCES
   src/geometry/expr.cpp
   src/geometry/implicit.cpp
-  src/geometry/blob.cpp
+  src/geometry/blob_terms.cpp
   src/accel/blob_accel.cpp
   src/scene/blocks/blob.cpp
   src/scene/blocks/implicit.cpp

@@ -1,3 +1,4 @@
+// Which of a blob's terms count, and their supports (geometry/blob.h).
 #include "geometry/blob.h"
 
 #include <cmath>
