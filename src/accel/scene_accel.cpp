@@ -3,101 +3,8 @@
 #include <type_traits>
 
 namespace raycast {
-namespace {
 
-// The per-kind calls, one template each over the kinds of geometry/registry.h: a kind with an
-// inner structure is asked through it, any other through its geometry functions (the interface
-// of geometry/shape.h, found by overloading).
-// f(args..., scratch) with the kind's part of the scratch when its inner structure takes one,
-// f(args...) otherwise.
-template <class Shape, class F>
-decltype(auto) withScratch(TraversalScratch& scratch, F&& f) {
-    if constexpr (hasScratch<Shape>)
-        return f(scratch.of<Shape>());
-    else
-        return f();
-}
-
-template <class Shape>
-bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                    double tMax, SurfaceHit& hit, TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>)
-        return withScratch<Shape>(scratch, [&](auto&... own) {
-            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, own...);
-        });
-    else
-        return intersect(shape, ray, tMin, tMax, hit);
-}
-
-// Shadow rays: any hit will do, and an inner structure may stop at the first it finds.
-template <class Shape>
-bool occludedShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                   double tMax, TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>) {
-        return withScratch<Shape>(scratch, [&](auto&... own) {
-            return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax, own...);
-        });
-    } else {
-        SurfaceHit ignored;
-        return intersect(shape, ray, tMin, tMax, ignored);
-    }
-}
-
-// Kinds whose inner structure lets a tile's rays start below its root (accel/inner_accel.h).
-template <class Shape>
-constexpr bool hasTileEntries = requires(const InnerSlot<Shape>& inner, const Shape& shape, const Frustum& frustum) {
-    inner.entryFor(shape, 0u, frustum);
-};
-
-template <class Shape>
-bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
-                    double tMax, SurfaceHit& hit, const TileEntry& entry, TraversalScratch& scratch) {
-    if constexpr (hasTileEntries<Shape>)
-        return withScratch<Shape>(scratch, [&](auto&... own) {
-            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, entry, own...);
-        });
-    else
-        return intersectShape(inner, shape, index, ray, tMin, tMax, hit, scratch);
-}
-
-// The surface in the shape's own coordinates, for a kind without an inner structure.
-template <class Shape>
-SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& hit, const Colour& material) {
-    if constexpr (requires { surfaceAt(shape, p, hit, material); }) {
-        return surfaceAt(shape, p, hit, material);
-    } else {
-        SurfaceDetail d;
-        d.normal = normalAt(shape, p, hit);
-        d.shadingNormal = d.normal;
-        if constexpr (requires { spawnOffset(shape); }) d.offset = spawnOffset(shape);
-        d.diffuse = material;
-        return d;
-    }
-}
-
-// The surface at p (in the shape's coordinates), in the world's.
-template <class Shape>
-SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
-                        const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject,
-                        TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>) {
-        return withScratch<Shape>(scratch, [&](auto&... own) {
-            return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, own...);
-        });
-    } else {
-        SurfaceDetail d = localSurface(shape, p, hit, material);
-        if (worldFromObject.identity) return d;
-        d.normal = worldFromObject.unitNormalToWorld(d.normal);
-        d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
-        d.offset *= worldFromObject.scale;
-        return d;
-    }
-}
-
-// The transform of an untransformed object (Object::untransformed).
-const Transform identityTransform;
-
-}  // namespace
+using namespace shape_queries;
 
 // The one place where an object's transform is applied to a ray: into the shape's own space by
 // objectFromWorld (the direction is not renormalised, so t is the world's t); an untransformed
@@ -108,10 +15,6 @@ decltype(auto) SceneAccel::inObjectSpace(const Object& object, const Ray& ray, Q
     const Transform& t = scene_.transforms[object.transform];
     if (t.identity) return query(ray);
     return query(t.rayToObject(ray));
-}
-
-const Transform& SceneAccel::transformOf(const Object& object) const {
-    return object.transform == Object::untransformed ? identityTransform : scene_.transforms[object.transform];
 }
 
 Aabb SceneAccel::worldBounds(std::uint32_t object) const {
@@ -219,16 +122,6 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScr
     // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return blocks(bounded_[0]);
     return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) { return blocks(bounded_[prim]); });
-}
-
-SurfaceDetail SceneAccel::surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const {
-    const Object& object = scene_.objects[hit.object];
-    const Colour& material = scene_.materials[object.material].diffuse;
-    const Transform& t = transformOf(object);
-    const Vec3 local = t.pointToObject(p);
-    return visitShape(scene_, object.shape, [&](const auto& shape) {
-        return surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t, scratch);
-    });
 }
 
 }  // namespace raycast

@@ -9,6 +9,7 @@
 
 #include "accel/bvh.h"
 #include "accel/inner_structures.h"
+#include "accel/shape_queries.h"
 #include "accel/tile_entry.h"
 #include "scene/scene.h"
 
@@ -57,7 +58,15 @@ public:
     // the least spawn offset, the diffuse colour (the object's material's, unless the surface
     // has its own). With the scratch of the intersection that found the hit, a kind may reuse
     // what that intersection found (a blob its terms).
-    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const;
+    [[gnu::always_inline]] SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const {
+        const Object& object = scene_.objects[hit.object];
+        const Colour& material = scene_.materials[object.material].diffuse;
+        const Transform& t = transformOf(object);
+        const Vec3 local = t.pointToObject(p);
+        return visitShape(scene_, object.shape, [&](const auto& shape) {
+            return shape_queries::surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t, scratch);
+        });
+    }
     SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const {
         TraversalScratch scratch;
         return surfaceAt(hit, p, scratch);
@@ -73,7 +82,10 @@ public:
 private:
     template <class Query>
     decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
-    const Transform& transformOf(const Object& object) const;
+    const Transform& transformOf(const Object& object) const {
+        return object.transform == Object::untransformed ? shape_queries::identityTransform
+                                                         : scene_.transforms[object.transform];
+    }
 
     const Scene& scene_;
     InnerStructures inner_;

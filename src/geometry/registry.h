@@ -93,9 +93,10 @@ using ShapeVector = std::vector<Shape>;
 using ShapeArrays = PerKind<ShapeVector>;
 
 // f(shape) for the surface `ref` names: one switch, no virtual call. Every branch must return
-// the same type.
+// the same type. Always inlined, as the hand-written switches it replaces were: a call would
+// stand between every ray query and its kind's code.
 template <class F>
-decltype(auto) visitShape(const ShapeArrays& shapes, ShapeRef ref, F&& f) {
+[[gnu::always_inline]] inline decltype(auto) visitShape(const ShapeArrays& shapes, ShapeRef ref, F&& f) {
     switch (ref.kind) {
 #define RAYCAST_KIND_CASE(Kind, Type, array) \
     case ShapeKind::Kind: return f(shapes.array[ref.index]);

@@ -49,7 +49,6 @@ public:
         Colour* sum = pixels.data();
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
-                *sum = {};
                 const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
                 for (int s = firstSample_; s < endSample_; ++s) {
                     if (empty) {  // the same sum the rays would give, without casting them

@@ -20,7 +20,7 @@ void TbbTileScheduler::run(const TileGrid& grid, TileWork& work, const RenderOpt
             for (int index = range.begin(); index != range.end(); ++index) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
                 const Tile tile = grid.tile(index);
-                Colour pixels[TileGrid::maxPixels];
+                Colour pixels[TileGrid::maxPixels];  // zeroed (Vec3's initialisers)
                 const std::span<Colour> rendered(pixels, static_cast<std::size_t>(tile.pixels()));
                 const TileCounts counts = work.render(tile, rendered);
                 work.store(tile, rendered, counts);

@@ -25,8 +25,8 @@ struct TileCounts {
 class TileWork {
 public:
     virtual ~TileWork() = default;
-    // The tile's pixels, row by row (tile.width() per row): the sums of the pass's samples of
-    // each. Thread-safe: any thread or process may render any tile.
+    // Adds to the tile's pixels, row by row (tile.width() per row; they come zeroed), the sums
+    // of the pass's samples of each. Thread-safe: any thread or process may render any tile.
     virtual TileCounts render(const Tile& tile, std::span<Colour> pixels) const = 0;
     // Takes a rendered tile into the pass's result, where the picture is assembled. Distinct
     // tiles may be stored at once from several threads.
@@ -36,9 +36,9 @@ public:
 class TileScheduler {
 public:
     virtual ~TileScheduler() = default;
-    // Renders and stores every tile of `grid` once. Stops starting tiles once options.cancel
-    // turns true (the tiles then missing are the caller's to report); options.threads is the
-    // most threads it may use (0: every core).
+    // Renders (into zeroed pixels) and stores every tile of `grid` once. Stops starting tiles
+    // once options.cancel turns true (the tiles then missing are the caller's to report);
+    // options.threads is the most threads it may use (0: every core).
     virtual void run(const TileGrid& grid, TileWork& work, const RenderOptions& options) = 0;
 };
 

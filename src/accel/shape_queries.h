@@ -1,0 +1,100 @@
+// The per-kind calls of SceneAccel (accel/scene_accel.h), one template each over the kinds of
+// geometry/registry.h: a kind with an inner structure is asked through it, any other through its
+// geometry functions (the interface of geometry/shape.h, found by overloading). In a header so
+// that the surface query inlines into the shading that asks it once per hit.
+#pragma once
+
+#include <type_traits>
+
+#include "accel/inner_structures.h"
+#include "accel/tile_entry.h"
+
+namespace raycast::shape_queries {
+
+// f(the kind's part of the scratch) when its inner structure takes one, f() otherwise.
+template <class Shape, class F>
+decltype(auto) withScratch(TraversalScratch& scratch, F&& f) {
+    if constexpr (hasScratch<Shape>)
+        return f(scratch.of<Shape>());
+    else
+        return f();
+}
+
+template <class Shape>
+bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
+                    double tMax, SurfaceHit& hit, TraversalScratch& scratch) {
+    if constexpr (hasInnerStructure<Shape>)
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, own...);
+        });
+    else
+        return intersect(shape, ray, tMin, tMax, hit);
+}
+
+// Shadow rays: any hit will do, and an inner structure may stop at the first it finds.
+template <class Shape>
+bool occludedShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
+                   double tMax, TraversalScratch& scratch) {
+    if constexpr (hasInnerStructure<Shape>) {
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax, own...);
+        });
+    } else {
+        SurfaceHit ignored;
+        return intersect(shape, ray, tMin, tMax, ignored);
+    }
+}
+
+// Kinds whose inner structure lets a tile's rays start below its root (accel/inner_accel.h).
+template <class Shape>
+constexpr bool hasTileEntries = requires(const InnerSlot<Shape>& inner, const Shape& shape, const Frustum& frustum) {
+    inner.entryFor(shape, 0u, frustum);
+};
+
+template <class Shape>
+bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
+                    double tMax, SurfaceHit& hit, const TileEntry& entry, TraversalScratch& scratch) {
+    if constexpr (hasTileEntries<Shape>)
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, entry, own...);
+        });
+    else
+        return intersectShape(inner, shape, index, ray, tMin, tMax, hit, scratch);
+}
+
+// The surface in the shape's own coordinates, for a kind without an inner structure.
+template <class Shape>
+SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& hit, const Colour& material) {
+    if constexpr (requires { surfaceAt(shape, p, hit, material); }) {
+        return surfaceAt(shape, p, hit, material);
+    } else {
+        const Vec3 n = normalAt(shape, p, hit);
+        double offset = 0;
+        if constexpr (requires { spawnOffset(shape); }) offset = spawnOffset(shape);
+        return {n, n, offset, material};
+    }
+}
+
+// The surface at p (in the shape's coordinates), in the world's.
+template <class Shape>
+SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
+                        const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject,
+                        TraversalScratch& scratch) {
+    if constexpr (hasInnerStructure<Shape>) {
+        return withScratch<Shape>(scratch, [&](auto&... own) {
+            return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, own...);
+        });
+    } else {
+        SurfaceDetail d = localSurface(shape, p, hit, material);
+        if (worldFromObject.identity) return d;
+        d.normal = worldFromObject.unitNormalToWorld(d.normal);
+        d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
+        d.offset *= worldFromObject.scale;
+        return d;
+    }
+}
+
+// The transform of an untransformed object (Object::untransformed).
+inline const Transform identityTransform;
+
+}  // namespace raycast::shape_queries
