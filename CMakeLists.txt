@@ -52,6 +52,14 @@ add_library(raycast
   src/scene/blocks/cylinder.cpp
   src/scene/blocks/triangle.cpp
   src/scene/blocks/quadric.cpp
+  src/scene/blocks/box.cpp
+  src/scene/blocks/torus.cpp
+  src/scene/blocks/cone.cpp
+  src/scene/blocks/disc.cpp
+  src/scene/blocks/csg.cpp
+  src/scene/shape_block.cpp
+  src/scene/texture.cpp
+  src/scene/load_texture.cpp
   src/scene/load_scene.cpp
   src/scene/read_file.cpp
   src/geometry/plane.cpp
@@ -59,10 +67,15 @@ add_library(raycast
   src/geometry/cylinder.cpp
   src/geometry/triangle.cpp
   src/geometry/quadric.cpp
+  src/geometry/box.cpp
+  src/geometry/torus.cpp
+  src/geometry/cone.cpp
+  src/geometry/disc.cpp
   src/accel/bvh_build.cpp
   src/accel/wide_bvh.cpp
   src/accel/bvh_entry.cpp
   src/accel/scene_accel.cpp
+  src/accel/csg_accel.cpp
   src/render/camera.cpp
   src/render/sampler.cpp
   src/render/shading.cpp

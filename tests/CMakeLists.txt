@@ -11,6 +11,10 @@ add_executable(raycast_tests
   cylinder_test.cpp
   triangle_test.cpp
   quadric_test.cpp
+  primitives_test.cpp
+  csg_test.cpp
+  object_transform_test.cpp
+  texture_test.cpp
   image_test.cpp
   bvh_test.cpp
   transform_test.cpp

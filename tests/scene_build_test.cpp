@@ -215,9 +215,9 @@ TEST(SceneBuild, SyntaxErrorsComeThroughLoad) {
 TEST(SceneBuild, UnknownBlockType) {
     EXPECT_EQ(loadError("\n  Sphree { }"), "t.scene:2:3: error: unknown block type 'Sphree'; did you mean 'Sphere'?");
     EXPECT_EQ(loadError("camera { }"), "t.scene:1:1: error: unknown block type 'camera'; did you mean 'Camera'?");
-    EXPECT_EQ(loadError("Torus { }"),
-              "t.scene:1:1: error: unknown block type 'Torus' (known types: Image, Camera, Light, Material, Plane, "
-              "Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit)");
+    EXPECT_EQ(loadError("Teapot { }"),
+              "t.scene:1:1: error: unknown block type 'Teapot' (known types: Image, Camera, Light, Material, Plane, "
+              "Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit, Box, Torus, Cone, Disc, Union, Intersection, Difference)");
 }
 
 TEST(SceneBuild, MeshFileNotFound) {  // Mesh blocks in full: tests/mesh_loader_test.cpp
@@ -232,7 +232,8 @@ TEST(SceneBuild, UnknownKey) {
     EXPECT_EQ(loadError("Sphere { Material.ID = 1; }"),
               "t.scene:1:10: error: unknown key 'Material.ID' in Sphere; did you mean 'Material.Id'?");
     EXPECT_EQ(loadError("Sphere { Colour = 1; }"),
-              "t.scene:1:10: error: unknown key 'Colour' in Sphere (known keys: Center, Radius, Material.Id)");
+              "t.scene:1:10: error: unknown key 'Colour' in Sphere (known keys: Center, Radius, Material.Id, Scale, Rotate, "
+              "Translate)");
 }
 
 TEST(SceneBuild, KeyGivenTwice) {

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "accel/blob_accel.h"
+#include "accel/csg_accel.h"
 #include "accel/mesh_accel.h"
 #include "geometry/registry.h"
 
@@ -29,6 +30,11 @@ struct InnerStructures : PerKind<InnerSlot> {
 #undef RAYCAST_INNER_BUILD
           } {}
 };
+
+// Kinds whose queries ask other kinds' (CSG's operands): they take all the structures and the
+// thread's whole scratch.
+template <class Shape>
+constexpr bool asksOtherKinds = requires { InnerSlot<Shape>::asksOtherKinds; };
 
 // Kinds whose inner structure keeps state between queries on one thread.
 template <class Shape>

@@ -55,17 +55,22 @@ public:
         return occluded(ray, tMin, tMax, scratch);
     }
     // The surface of the object hit at p (the hit's point on its ray), in world space: normals,
-    // the least spawn offset, the diffuse colour (the object's material's, unless the surface
-    // has its own). With the scratch of the intersection that found the hit, a kind may reuse
+    // the least spawn offset, the material (the object's, unless the part hit has its own) and
+    // the diffuse colour (the material's, unless the surface has its own). With the scratch of the intersection that found the hit, a kind may reuse
     // what that intersection found (a blob its terms).
     [[gnu::always_inline]] SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const {
         const Object& object = scene_.objects[hit.object];
         const Colour& material = scene_.materials[object.material].diffuse;
         const Transform& t = transformOf(object);
         const Vec3 local = t.pointToObject(p);
-        return visitShape(scene_, object.shape, [&](const auto& shape) {
+        SurfaceDetail detail = visitShape(scene_, object.shape, [&](const auto& shape) {
             return shape_queries::surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t, scratch);
         });
+        if (detail.material == SurfaceDetail::objectMaterial) detail.material = object.material;
+        const Material& m = scene_.materials[detail.material];
+        if (hasTexture(m)) [[unlikely]]
+            detail.diffuse = texturedDiffuse(m, scene_.textures, local, textureCoordinatesAt(object.shape, local));
+        return detail;
     }
     SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const {
         TraversalScratch scratch;
@@ -80,6 +85,16 @@ public:
     const InnerStructures& inner() const { return inner_; }
 
 private:
+    // The kind's own texture coordinates at p (in its coordinates), or the planar map's: x and y.
+    TextureCoordinates textureCoordinatesAt(ShapeRef ref, const Vec3& p) const {
+        return visitShape(scene_, ref, [&](const auto& shape) {
+            if constexpr (requires { textureCoordinates(shape, p); })
+                return textureCoordinates(shape, p);
+            else
+                return TextureCoordinates{p.x, p.y};
+        });
+    }
+
     template <class Query>
     decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
     const Transform& transformOf(const Object& object) const {

@@ -4,6 +4,7 @@
 // that the surface query inlines into the shading that asks it once per hit.
 #pragma once
 
+#include <limits>
 #include <type_traits>
 
 #include "accel/inner_structures.h"
@@ -23,7 +24,9 @@ decltype(auto) withScratch(TraversalScratch& scratch, F&& f) {
 template <class Shape>
 bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
                     double tMax, SurfaceHit& hit, TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>)
+    if constexpr (asksOtherKinds<Shape>)
+        return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, inner, scratch);
+    else if constexpr (hasInnerStructure<Shape>)
         return withScratch<Shape>(scratch, [&](auto&... own) {
             return inner.of<Shape>().intersect(shape, index, ray, tMin, tMax, hit, own...);
         });
@@ -35,7 +38,9 @@ bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint3
 template <class Shape>
 bool occludedShape(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Ray& ray, double tMin,
                    double tMax, TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>) {
+    if constexpr (asksOtherKinds<Shape>) {
+        return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax, inner, scratch);
+    } else if constexpr (hasInnerStructure<Shape>) {
         return withScratch<Shape>(scratch, [&](auto&... own) {
             return inner.of<Shape>().occluded(shape, index, ray, tMin, tMax, own...);
         });
@@ -80,7 +85,9 @@ template <class Shape>
 SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
                         const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject,
                         TraversalScratch& scratch) {
-    if constexpr (hasInnerStructure<Shape>) {
+    if constexpr (asksOtherKinds<Shape>) {
+        return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, inner, scratch);
+    } else if constexpr (hasInnerStructure<Shape>) {
         return withScratch<Shape>(scratch, [&](auto&... own) {
             return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, own...);
         });
@@ -91,6 +98,31 @@ SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::u
         d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
         d.offset *= worldFromObject.scale;
         return d;
+    }
+}
+
+// The signed distance of p (in the shape's coordinates) from a solid's surface, negative inside
+// (geometry/csg.h): the kind's solidDistance, or for a kind whose inner structure gives its
+// function f (positive inside: a blob's field), -f / |grad f| with the gradient by central
+// differences of step `step`; infinite (outside) for a kind that is no solid, never a CSG operand.
+template <class Shape>
+double solidDistanceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
+                       double step) {
+    if constexpr (requires { solidDistance(shape, p); }) {
+        return solidDistance(shape, p);
+    } else if constexpr (requires { inner.of<Shape>().field(shape, index, p); }) {
+        const auto f = [&](const Vec3& q) { return inner.of<Shape>().field(shape, index, q); };
+        const double value = f(p);
+        Vec3 gradient;
+        for (int axis = 0; axis < 3; ++axis) {
+            Vec3 d;
+            d[axis] = step;
+            gradient[axis] = (f(p + d) - f(p - d)) / (2 * step);
+        }
+        const double g = length(gradient);
+        return g > 0 ? -value / g : -value * std::numeric_limits<double>::infinity();
+    } else {
+        return std::numeric_limits<double>::infinity();
     }
 }
 

@@ -9,6 +9,7 @@
 // meets the caps, whose planes it crosses.
 #include "geometry/cylinder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/quadratic.h"
@@ -87,6 +88,13 @@ Vec3 normalAt(const Cylinder& cylinder, const Vec3& p, const SurfaceHit& hit) {
     if (hit.part == Cylinder::endCap) return a;
     Vec3 q = p - cylinder.start;
     return normalize(q - dot(q, a) * a);  // radial direction from the axis
+}
+
+double solidDistance(const Cylinder& cylinder, const Vec3& p) {
+    const Axis axis = axisOf(cylinder);
+    const Vec3 q = p - cylinder.start;
+    const double h = dot(q, axis.dir);
+    return std::max({length(q - h * axis.dir) - cylinder.radius, -h, h - axis.height});
 }
 
 }  // namespace raycast

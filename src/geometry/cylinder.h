@@ -20,5 +20,9 @@ struct Cylinder {
 Aabb bounds(const Cylinder& cylinder);
 bool intersect(const Cylinder& cylinder, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
 Vec3 normalAt(const Cylinder& cylinder, const Vec3& p, const SurfaceHit& hit);
+// Negative inside the capped solid (a CSG operand): the largest of the side's and the cap planes'
+// signed distances, exact away from the rims.
+double solidDistance(const Cylinder& cylinder, const Vec3& p);
+inline const char* notSolid(const Cylinder& cylinder) { return cylinder.capped ? nullptr : "an uncapped Cylinder encloses nothing"; }
 
 }  // namespace raycast

@@ -67,4 +67,15 @@ Vec3 normalAt(const Implicit& implicit, const Vec3& p, const SurfaceHit&) {
     return len > 0 && std::isfinite(len) ? g / len : Vec3{};
 }
 
+// Where f is undefined (NaN) there is no solid.
+double solidDistance(const Implicit& implicit, const Vec3& p) {
+    const Vec3 outside = max(implicit.box.lo - p, p - implicit.box.hi);
+    if (maxComponent(outside) > 0) return length(max(outside, Vec3{}));
+    using D = Dual<double, 3>;
+    const D f = implicit.f.eval(D{p.x, {1, 0, 0}}, D{p.y, {0, 1, 0}}, D{p.z, {0, 0, 1}});
+    const double g = length(Vec3{f.d[0], f.d[1], f.d[2]});
+    if (!(f.v == f.v)) return std::numeric_limits<double>::infinity();
+    return g > 0 && std::isfinite(g) ? f.v / g : std::copysign(std::numeric_limits<double>::infinity(), f.v);
+}
+
 }  // namespace raycast

@@ -27,6 +27,9 @@ inline double spawnOffset(const Implicit& implicit) { return 64 * implicitMinWid
 Aabb bounds(const Implicit& implicit);
 bool intersect(const Implicit& implicit, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
 Vec3 normalAt(const Implicit& implicit, const Vec3& p, const SurfaceHit& hit);  // normalize(grad f)
+// As a CSG operand the implicit is the solid where f < 0 inside its box: f / |grad f| (the
+// distance to first order) inside the box, the distance to the box outside it.
+double solidDistance(const Implicit& implicit, const Vec3& p);
 
 // The exact gradient of f at p (forward-mode automatic differentiation).
 Vec3 gradient(const Expression& f, const Vec3& p);

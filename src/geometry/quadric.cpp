@@ -86,4 +86,13 @@ Vec3 normalAt(const Quadric& quadric, const Vec3& p, const SurfaceHit&) {
     return len > 0 ? n / len : Vec3{};
 }
 
+// f = v^T M v = p . (M v)_xyz + (M v)_w, grad f = 2 (M v)_xyz.
+double solidDistance(const Quadric& quadric, const Vec3& p) {
+    const Vec4 m = apply(quadric, p, 1);
+    const Vec3 half{m.x, m.y, m.z};
+    const double f = dot(p, half) + m.w;
+    const double g = 2 * length(half);
+    return g > 0 ? f / g : std::copysign(std::numeric_limits<double>::infinity(), f);
+}
+
 }  // namespace raycast

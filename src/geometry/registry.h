@@ -10,6 +10,7 @@
 // What a kind's type must answer is said in geometry/shape.h.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -17,12 +18,17 @@
 #include <vector>
 
 #include "geometry/blob.h"
+#include "geometry/box.h"
+#include "geometry/cone.h"
+#include "geometry/csg.h"
 #include "geometry/cylinder.h"
+#include "geometry/disc.h"
 #include "geometry/implicit.h"
 #include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
+#include "geometry/torus.h"
 #include "geometry/triangle.h"
 
 // X(Kind, Type, array): the kind, which names its ShapeKind value and its scene file block; the
@@ -36,7 +42,12 @@
     X(Quadric,  Quadric,      quadrics)  \
     X(Mesh,     MeshInstance, meshes)    \
     X(Blob,     Blob,         blobs)     \
-    X(Implicit, Implicit,     implicits)
+    X(Implicit, Implicit,     implicits) \
+    X(Box,      Box,          boxes)     \
+    X(Torus,    Torus,        tori)      \
+    X(Cone,     Cone,         cones)     \
+    X(Disc,     Disc,         discs)     \
+    X(Csg,      Csg,          csgs)
 
 namespace raycast {
 
@@ -63,6 +74,16 @@ struct ShapeTraits;
     };
 RAYCAST_SHAPES(RAYCAST_KIND_TRAITS)
 #undef RAYCAST_KIND_TRAITS
+
+// The scene file's block names of a kind: its name, unless its type lists its own (CSG's three
+// operations are one kind).
+template <class Shape>
+constexpr auto blockNames() {
+    if constexpr (requires { Shape::blockNames; })
+        return Shape::blockNames;
+    else
+        return std::array<std::string_view, 1>{ShapeTraits<Shape>::name};
+}
 
 // One member per kind, named as the list names it, each a Slot<Type> (a scene's std::vector of
 // each kind; the acceleration layer's per-kind structures). of<Type>() is the member by type.

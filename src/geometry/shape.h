@@ -48,6 +48,17 @@ struct SurfaceDetail {
     Vec3   shadingNormal;   // unit normal to shade with (interpolated, for smooth shading), not yet turned
     double offset = 0;      // the least distance spawned rays start off the surface (0: no bound of its own)
     Colour diffuse;         // the diffuse colour at p: the material's, unless the surface has its own
+    // The material at p, an index into the scene's materials: the object's, unless a part of the
+    // surface has its own (a CSG operand's).
+    static constexpr std::uint32_t objectMaterial = ~0u;
+    std::uint32_t material = objectMaterial;
+};
+
+// Texture coordinates on a surface, for image maps: u to the right of the image, v up it, 1 the
+// image's size. A kind may give its own (`TextureCoordinates textureCoordinates(const Kind&, p)`,
+// the sphere's spherical map); any other is mapped planar, u and v being its own x and y.
+struct TextureCoordinates {
+    double u = 0, v = 0;
 };
 
 // Whether a kind has an inner structure of its own (see above); kinds that do specialise it.

@@ -2,6 +2,10 @@
 // discriminant and stable roots of Ray Tracing Gems ch. 7 (geometry/quadratic.h).
 #include "geometry/sphere.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "geometry/quadratic.h"
 
 namespace raycast {
@@ -24,5 +28,16 @@ bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, S
 // The normalised gradient 2 (p - c); normalising rather than dividing by r keeps it unit length
 // when p lies a rounding error off the surface.
 Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit&) { return normalize(p - sphere.centre); }
+
+double solidDistance(const Sphere& sphere, const Vec3& p) { return length(p - sphere.centre) - sphere.radius; }
+
+TextureCoordinates textureCoordinates(const Sphere& sphere, const Vec3& p) {
+    const Vec3 d = p - sphere.centre;
+    const double r = length(d);
+    if (!(r > 0)) return {};
+    const double longitude = std::atan2(d.x, -d.z);  // 0 on the -z side, +pi/2 towards +x
+    const double u = longitude / (2 * std::numbers::pi);
+    return {u < 0 ? u + 1 : u, 0.5 + std::asin(std::clamp(d.y / r, -1.0, 1.0)) / std::numbers::pi};
+}
 
 }  // namespace raycast

@@ -15,5 +15,10 @@ struct Sphere {
 Aabb bounds(const Sphere& sphere);
 bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
 Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit& hit);
+// The signed distance from the surface, negative inside (a CSG operand: geometry/csg.h).
+double solidDistance(const Sphere& sphere, const Vec3& p);
+// The spherical map (POV-Ray's map_type 1): u the longitude about the y axis from the -z side,
+// 0 to 1 eastwards, v the latitude, 0 at the south pole to 1 at the north pole.
+TextureCoordinates textureCoordinates(const Sphere& sphere, const Vec3& p);
 
 }  // namespace raycast

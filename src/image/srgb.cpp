@@ -95,6 +95,8 @@ void encodeLinear(const float* __restrict in, std::uint8_t* __restrict out, std:
 
 }  // namespace
 
+double linearFromSrgb(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
 double srgbFromLinear(double linear) {
     return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }

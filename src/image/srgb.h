@@ -15,6 +15,10 @@ namespace raycast {
 // but slow (one pow per value); the 8-bit paths below use a table that reproduces it.
 double srgbFromLinear(double linear);
 
+// The IEC 61966-2-1 decoding curve: the linear value of an encoded value in [0,1] (an 8-bit
+// code / 255), the inverse of srgbFromLinear.
+double linearFromSrgb(double encoded);
+
 // round(255 * srgbFromLinear(x)) with x clipped to [0,1]; NaN gives 0.
 std::uint8_t srgb8FromLinear(float linear);
 

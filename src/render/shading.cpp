@@ -22,6 +22,7 @@ SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hi
     const SurfaceDetail surface = accel.surfaceAt(hit, sp.p, scratch);
     sp.geometricNormal = surface.normal;
     sp.diffuse = surface.diffuse;
+    sp.material = surface.material;
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
     // The shading normal (smooth, for a mesh with vertex normals) on the side the ray came from;
     // spawned rays still leave along the geometric normal.
@@ -40,8 +41,8 @@ Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileE
 }
 
 Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch) const {
-    const Material& m = scene_.materials[scene_.objects[hit.object].material];
     const SurfacePoint sp = surfacePoint(accel_, ray, hit, scratch);
+    const Material& m = scene_.materials[sp.material];
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
 

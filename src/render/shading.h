@@ -20,6 +20,7 @@ struct SurfacePoint {
     double offset;           // how far to move spawned rays off the surface along `spawnNormal`
     Colour diffuse;          // the material's diffuse colour, or the surface's own at p (a blob
                              // with Colour = ByElement)
+    std::uint32_t material;  // index into Scene::materials: the object's, or its part's (a CSG operand)
 };
 
 // `scratch` is the one of the intersection that found the hit (SceneAccel::surfaceAt).

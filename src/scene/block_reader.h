@@ -58,6 +58,7 @@ public:
 
     SourceLocation locationOf(std::string_view key) const;  // of the value; the block's when absent
     SourceLocation location() const;                        // of the block type
+    std::string_view type() const { return block_.type; }   // the block type as written
 
 private:
     const ast::Entry* find(std::string_view key);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "scene/block_checks.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
+#include "scene/load_texture.h"
 #include "scene/shape_block.h"
 #include "core/suggest.h"
 
@@ -21,9 +23,12 @@ constexpr double minUpSine = 1e-6;
 
 // An object's `Material.Id`, kept until every Material block has been read.
 struct MaterialUse {
+    static constexpr std::uint32_t wholeObject = ~0u;
+
     std::size_t    object;  // index into Scene::objects
     int            id;
     SourceLocation where;   // of the id, for "unknown material id"
+    std::uint32_t  part = wholeObject;  // a part of the object's surface (ShapeBlock::PartMaterial)
 };
 
 class Builder {
@@ -45,16 +50,23 @@ private:
         Handler          handler;  // null: a type of the contract that is not supported yet
     };
 
-    void dispatch(const ast::Block& block) {
-        static constexpr BlockType types[] = {
+    static std::vector<BlockType> blockTypes() {
+        std::vector<BlockType> types = {
             {"Image", &Builder::image},
             {"Camera", &Builder::camera},
             {"Light", &Builder::light},
             {"Material", &Builder::material},
-#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) {#Kind, &Builder::object<Type, &read##Kind##Block>},
-            RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)  // the object blocks: one per kind (geometry/registry.h)
-#undef RAYCAST_OBJECT_BLOCK
         };
+        // The object blocks: each kind's (geometry/registry.h, blockNames).
+#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) \
+    for (std::string_view name : blockNames<Type>()) types.push_back({name, &Builder::object<Type, &read##Kind##Block>});
+        RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)
+#undef RAYCAST_OBJECT_BLOCK
+        return types;
+    }
+
+    void dispatch(const ast::Block& block) {
+        static const std::vector<BlockType> types = blockTypes();
         SourceLocation where{document_.file, block.pos.line, block.pos.column};
         auto type = std::find_if(std::begin(types), std::end(types),
                                  [&](const BlockType& t) { return t.name == block.type; });
@@ -164,6 +176,12 @@ private:
         auto specular = r.colour("Specular");
         auto shininess = r.number("Shininess");
         auto reflection = r.number("Reflection");
+        static constexpr std::string_view patterns[] = {"Checker"};
+        auto pattern = r.word("Pattern", patterns);
+        auto diffuse2 = r.colour("Diffuse2");
+        auto patternScale = r.number("PatternScale");
+        auto diffuseMap = r.string("DiffuseMap");
+        auto mapScale = r.number("MapScale");
         r.finish();
         Material m;
         m.id = r.require(id, "Id");
@@ -184,7 +202,42 @@ private:
         checkNonNegative(r, "Shininess", m.shininess);
         if (!(m.reflection >= 0 && m.reflection <= 1))
             r.fail("Reflection", fmt::format("'Reflection' must be between 0 and 1, found {}", m.reflection));
+        readTexture(r, m, pattern, diffuse2, patternScale, diffuseMap, mapScale);
         scene_.materials.push_back(m);
+    }
+
+    // The Pattern and DiffuseMap keys of a Material block (scene/texture.h).
+    void readTexture(const BlockReader& r, Material& m, const std::optional<std::string>& pattern,
+                     const std::optional<Colour>& diffuse2, const std::optional<double>& patternScale,
+                     const std::optional<std::string>& diffuseMap, const std::optional<double>& mapScale) {
+        if (pattern) m.pattern = Material::Pattern::Checker;
+        if (!pattern && (diffuse2 || patternScale))
+            r.fail(diffuse2 ? "Diffuse2" : "PatternScale",
+                   fmt::format("'{}' needs 'Pattern = Checker'", diffuse2 ? "Diffuse2" : "PatternScale"));
+        m.diffuse2 = diffuse2.value_or(m.diffuse2);
+        m.patternScale = patternScale.value_or(m.patternScale);
+        checkNonNegative(r, "Diffuse2", m.diffuse2);
+        checkPositive(r, "PatternScale", m.patternScale);
+        if (!diffuseMap) {
+            if (mapScale) r.fail("MapScale", "'MapScale' needs a 'DiffuseMap'");
+            return;
+        }
+        m.mapScale = mapScale.value_or(m.mapScale);
+        checkPositive(r, "MapScale", m.mapScale);
+        std::filesystem::path path(*diffuseMap);
+        if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
+        const std::string name = path.lexically_normal().string();
+        auto [known, inserted] = textureFiles_.emplace(name, static_cast<std::uint32_t>(scene_.textures.size()));
+        if (inserted) {
+            if (!std::filesystem::is_regular_file(path)) r.fail("DiffuseMap", fmt::format("image file '{}' not found", name));
+            try {
+                scene_.textures.push_back(loadTexture(name));
+            } catch (const Error& e) {
+                r.fail("DiffuseMap", e.message());
+            }
+            scene_.inputs.push_back(name);
+        }
+        m.diffuseMap = known->second;
     }
 
     // An object block: its kind's reader (scene/shape_block.h) gives the shape, which becomes
@@ -197,6 +250,8 @@ private:
             throw Error(currentBlock_, fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
         std::vector<Shape>& shapes = scene_.of<Shape>();
         if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
+        for (const ShapeBlock::PartMaterial& part : block.partMaterials)
+            materialUses_.push_back({scene_.objects.size(), part.id, part.where, part.part});
         Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
         if (!isIdentity(block.worldFromObject)) {
             object.transform = static_cast<std::uint32_t>(scene_.transforms.size());
@@ -226,7 +281,17 @@ private:
             auto found = materialIds_.find(use.id);
             if (found == materialIds_.end())
                 throw Error(use.where, fmt::format("unknown material id {} ({})", use.id, knownIds(use.id)));
-            scene_.objects[use.object].material = static_cast<std::uint32_t>(found->second.index);
+            const auto material = static_cast<std::uint32_t>(found->second.index);
+            Object& object = scene_.objects[use.object];
+            if (use.part == MaterialUse::wholeObject) {
+                object.material = material;
+                continue;
+            }
+            forEachShapeType([&]<class Shape>(std::type_identity<Shape>) {
+                if constexpr (requires(Shape& shape) { setPartMaterial(shape, use.part, material); })
+                    if (ShapeTraits<Shape>::kind == object.shape.kind)
+                        setPartMaterial(scene_.of<Shape>()[object.shape.index], use.part, material);
+            });
         }
     }
 
@@ -242,6 +307,7 @@ private:
     std::optional<SourceLocation> firstImage_, firstCamera_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
     std::map<std::string, std::uint32_t> meshFiles_;  // mesh file -> index into Scene::meshData
+    std::map<std::string, std::uint32_t> textureFiles_;  // image file -> index into Scene::textures
     std::vector<MaterialUse>    materialUses_;
 };
 

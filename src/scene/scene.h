@@ -9,6 +9,7 @@
 #include "core/transform.h"
 #include "core/vec.h"
 #include "geometry/registry.h"
+#include "scene/texture.h"
 
 namespace raycast {
 
@@ -42,6 +43,14 @@ struct Material {
     Colour specular   = {0, 0, 0};
     double shininess  = 32;
     double reflection = 0;                // 0..1
+    // The diffuse colour's variation over a surface (scene/texture.h):
+    enum class Pattern : std::uint8_t { None, Checker };
+    static constexpr std::uint32_t noMap = ~0u;
+    Pattern       pattern      = Pattern::None;
+    Colour        diffuse2     = {0.2, 0.2, 0.2};  // the checker's odd cells
+    double        patternScale = 1;                // the checker's cell size
+    std::uint32_t diffuseMap   = noMap;            // index into Scene::textures
+    double        mapScale     = 1;                // the image's size in texture coordinates
 };
 
 struct Object {
@@ -64,6 +73,7 @@ struct Scene : ShapeArrays {
     std::vector<Object>   objects;                    // object id = index here (--aov id)
     std::vector<Transform> transforms;   // of the objects not placed as their shapes are given
     std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances (`meshes`)
+    std::vector<Texture>  textures;   // the materials' DiffuseMap images, one per distinct file
 };
 
 }  // namespace raycast

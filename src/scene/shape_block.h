@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "scene/block_reader.h"
@@ -31,17 +32,25 @@ public:
     std::map<std::string, std::uint32_t>& loadedFiles;  // files read by earlier blocks, to their
                                                         // index in Scene::meshData
 
-    // Call once the kind's keys have been asked for: reads `Material.Id` and throws for any
+    // Call once the kind's keys have been asked for: reads the keys every object block takes
+    // (`Material.Id`; `Scale`, `Rotate`, `Translate` into worldFromObject) and throws for any
     // key or nested block the reader did not ask for (BlockReader::finish).
-    void finish() {
-        materialId = keys.integer("Material.Id");
-        if (materialId) materialAt = keys.locationOf("Material.Id");
-        keys.finish();
-    }
+    void finish();
+
+    // A material for a part of the object's surface (a CSG operand) rather than the whole:
+    // the reader gives the part's Material.Id; the builder resolves it with the others and
+    // hands the material's index to setPartMaterial(shape, part, index) of the kind.
+    struct PartMaterial {
+        std::uint32_t  part;
+        int            id;
+        SourceLocation where;
+    };
+    std::vector<PartMaterial> partMaterials;
 
     std::optional<int> materialId;  // the object's Material.Id, once finish() has read it
     SourceLocation     materialAt;  // where its value stands
-    Affine             worldFromObject;  // where the reader places the object (its shape is in its own coordinates)
+    Affine             worldFromObject;  // where the object stands (its shape is in its own coordinates):
+                                         // Scale, then Rotate (degrees about x, y, z), then Translate
 };
 
 // The readers, one per kind of the registry: `Plane readPlaneBlock(ShapeBlock&)`, ...

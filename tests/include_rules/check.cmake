@@ -9,7 +9,7 @@
 set(allowed_core     core)
 set(allowed_geometry core geometry)
 set(allowed_image    core image)
-set(allowed_scene    core geometry scene)
+set(allowed_scene    core geometry scene image)
 set(allowed_accel    core geometry scene accel)
 set(allowed_render   core geometry scene accel image render)
 set(allowed_viewer   core geometry scene accel image render viewer)

@@ -1,5 +1,5 @@
-// The Mesh block (docs/scene-format.md, "Mesh"; docs/meshes.md): a triangle mesh file placed by
-// scale, rotation (degrees about x, then y, then z) and translation. Blocks naming one file share
+// The Mesh block (docs/scene-format.md, "Mesh"; docs/meshes.md): a triangle mesh file, placed like
+// every object by Scale, Rotate and Translate (ShapeBlock::finish). Blocks naming one file share
 // its triangles (Scene::meshData), read once.
 #include <filesystem>
 
@@ -14,15 +14,10 @@ namespace raycast {
 MeshInstance readMeshBlock(ShapeBlock& block) {
     BlockReader& r = block.keys;
     auto file = r.string("File");
-    auto scale = r.scalarOrVec3("Scale");
-    auto rotate = r.vec3("Rotate");
-    auto translate = r.vec3("Translate");
     block.finish();
     std::filesystem::path path(r.require(file, "File"));
     if (path.is_relative()) path = std::filesystem::path(block.baseDir) / path;
     const std::string name = path.lexically_normal().string();
-    const Vec3 s = scale.value_or(Vec3{1, 1, 1});
-    if (s.x == 0 || s.y == 0 || s.z == 0) r.fail("Scale", fmt::format("'Scale' must not be zero, found {}", formatVec(s)));
     Scene& scene = block.scene;
     auto [known, inserted] = block.loadedFiles.emplace(name, static_cast<std::uint32_t>(scene.meshData.size()));
     if (inserted) {
@@ -32,7 +27,6 @@ MeshInstance readMeshBlock(ShapeBlock& block) {
         scene.meshData.emplace_back(name, std::move(geometry));
         scene.inputs.push_back(name);
     }
-    block.worldFromObject = scaleRotateTranslate(s, rotate.value_or(Vec3{}), translate.value_or(Vec3{}));
     return placeMesh(scene.meshData[known->second], known->second);
 }
 

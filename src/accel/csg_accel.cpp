@@ -1,0 +1,183 @@
+#include "accel/csg_accel.h"
+
+#include <vector>
+
+#include "accel/inner_structures.h"
+#include "accel/shape_queries.h"
+
+namespace raycast {
+namespace {
+
+using Op = CsgNode::Op;
+using shape_queries::identityTransform;
+
+// Hits gathered per operand along one ray, at most: a torus has four, a general implicit may
+// have more, and a ray that crosses one operand more often than this sees only its first ones.
+constexpr int maxHitsPerOperand = 64;
+
+struct Classifier {
+    const Scene&           scene;
+    const Csg&             csg;
+    const InnerStructures& inner;
+
+    const Transform& transformOf(const CsgNode& n) const {
+        return n.transform == CsgNode::none ? identityTransform : csg.transforms[n.transform];
+    }
+
+    template <class F>
+    decltype(auto) withOperand(const CsgNode& n, F&& f) const {
+        const ShapeRef ref = csg.shapes[n.shape];
+        return visitShape(scene, ref, [&](const auto& shape) { return f(shape, ref.index); });
+    }
+
+    // Whether p (in the CSG's coordinates) lies in node `node`'s solid: its closure (points on
+    // the surface count) or its interior (they do not).
+    bool contains(std::uint32_t node, const Vec3& p, bool closed) const {
+        const CsgNode& n = csg.nodes[node];
+        const auto operand = [&](std::uint32_t i) { return csg.operands[n.first + i]; };
+        switch (n.op) {
+        case Op::Operand: {
+            const Vec3 local = transformOf(n).pointToObject(p);
+            const double d = withOperand(n, [&](const auto& shape, std::uint32_t index) {
+                return shape_queries::solidDistanceOf(inner, shape, index, local, 100 * n.tolerance);
+            });
+            return closed ? d <= n.tolerance : d < -n.tolerance;
+        }
+        case Op::Union:
+            for (std::uint32_t i = 0; i < n.count; ++i)
+                if (contains(operand(i), p, closed)) return true;
+            return false;
+        case Op::Intersection:
+            for (std::uint32_t i = 0; i < n.count; ++i)
+                if (!contains(operand(i), p, closed)) return false;
+            return true;
+        case Op::Difference:
+            // The closure of A minus B is within A's closure and outside B's interior; the
+            // interior within A's interior and outside B's closure.
+            if (!contains(operand(0), p, closed)) return false;
+            for (std::uint32_t i = 1; i < n.count; ++i)
+                if (contains(operand(i), p, !closed)) return false;
+            return true;
+        }
+        __builtin_unreachable();
+    }
+
+    // Whether a point p on the surface of operand `node` lies on the boundary of the whole.
+    bool onBoundary(std::uint32_t node, const Vec3& p) const {
+        for (std::uint32_t child = node; csg.nodes[child].parent != CsgNode::none; child = csg.nodes[child].parent) {
+            const CsgNode& parent = csg.nodes[csg.nodes[child].parent];
+            const std::uint32_t at = csg.nodes[child].position;
+            for (std::uint32_t i = 0; i < parent.count; ++i) {
+                if (i == at) continue;
+                const std::uint32_t other = csg.operands[parent.first + i];
+                switch (parent.op) {
+                case Op::Union:  // inside another operand the point is inside the union
+                    if (contains(other, p, false)) return false;
+                    break;
+                case Op::Intersection:  // outside another operand it is outside the intersection
+                    if (!contains(other, p, true)) return false;
+                    break;
+                case Op::Difference:
+                    if (i == 0 ? !contains(other, p, false) : contains(other, p, true)) return false;
+                    break;
+                case Op::Operand:
+                    __builtin_unreachable();
+                }
+            }
+        }
+        return true;
+    }
+};
+
+// One operand's next hit along the ray, and the range its query started from.
+struct Pending {
+    std::uint32_t node;
+    double        from;  // the query's tMin
+    SurfaceHit    hit;
+    int           count = 0;  // hits taken so far
+    bool          live = false;
+};
+
+}  // namespace
+
+bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, double tMin, double tMax,
+                                SurfaceHit& hit, const InnerStructures& inner, TraversalScratch& scratch) const {
+    double t0 = tMin, t1 = tMax;
+    if (!clipToBox(csg.nodes[0].box, ray, t0, t1)) return false;
+    const Classifier classify{scene_, csg, inner};
+    // The operand's next hit after `from`, into `pending`.
+    const auto next = [&](Pending& pending) {
+        const CsgNode& n = csg.nodes[pending.node];
+        const Ray local = classify.transformOf(n).rayToObject(ray);
+        pending.live = pending.count < maxHitsPerOperand && classify.withOperand(n, [&](const auto& shape, std::uint32_t index) {
+            return shape_queries::intersectShape(inner, shape, index, local, pending.from, tMax, pending.hit, scratch);
+        });
+    };
+    std::vector<Pending> pending;
+    pending.reserve(csg.leaves.size());
+    for (std::uint32_t node : csg.leaves) {
+        double a = tMin, b = tMax;
+        if (!clipToBox(csg.nodes[node].box, ray, a, b)) continue;  // misses the operand's box
+        Pending p{node, tMin, {}};
+        next(p);
+        if (p.live) pending.push_back(p);
+    }
+    while (true) {
+        Pending* nearest = nullptr;
+        for (Pending& p : pending)
+            if (p.live && (!nearest || p.hit.t < nearest->hit.t)) nearest = &p;
+        if (!nearest) return false;
+        if (classify.onBoundary(nearest->node, ray.at(nearest->hit.t))) {
+            const CsgNode& n = csg.nodes[nearest->node];
+            // A kind that keeps what its last hit found for the shading of that hit (a blob's
+            // terms) is asked for this hit once more: other hits were found since.
+            classify.withOperand(n, [&]<class Shape>(const Shape& shape, std::uint32_t index) {
+                if constexpr (hasScratch<Shape>) {
+                    SurfaceHit again;
+                    shape_queries::intersectShape(inner, shape, index, classify.transformOf(n).rayToObject(ray),
+                                                  nearest->from, tMax, again, scratch);
+                }
+            });
+            hit = nearest->hit;
+            hit.leaf = nearest->node;
+            return true;
+        }
+        // On to the operand's next hit. A root finder's root is known to its resolution (a
+        // 64th of its spawn offset), so its next search starts past that.
+        const CsgNode& n = csg.nodes[nearest->node];
+        const double t = nearest->hit.t;
+        nearest->from = classify.withOperand(n, [&](const auto& shape, std::uint32_t) {
+            if constexpr (requires { spawnOffset(shape); })
+                return t + spawnOffset(shape) / 64 / length(classify.transformOf(n).rayToObject(ray).dir);
+            else
+                return t;
+        });
+        ++nearest->count;
+        next(*nearest);
+    }
+}
+
+SurfaceDetail InnerAccel<Csg>::surfaceAt(const Csg& csg, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
+                                         const Colour&, const Transform& worldFromObject,
+                                         const InnerStructures& inner, TraversalScratch& scratch) const {
+    const Classifier classify{scene_, csg, inner};
+    const CsgNode& n = csg.nodes[hit.leaf];
+    const Transform& csgFromOperand = classify.transformOf(n);
+    SurfaceDetail d = classify.withOperand(n, [&](const auto& shape, std::uint32_t index) {
+        return shape_queries::surfaceOf(inner, shape, index, csgFromOperand.pointToObject(p), hit,
+                                        scene_.materials[n.material].diffuse, csgFromOperand, scratch);
+    });
+    if (!worldFromObject.identity) {
+        d.normal = worldFromObject.unitNormalToWorld(d.normal);
+        d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
+        d.offset *= worldFromObject.scale;
+    }
+    if (n.flipped) {
+        d.normal = -d.normal;
+        d.shadingNormal = -d.shadingNormal;
+    }
+    d.material = n.material;
+    return d;
+}
+
+}  // namespace raycast
