@@ -213,16 +213,18 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         return entry;
     };
     use(view, enter, [&](const Ray& ray, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+        // Each thread's, as the renderer keeps one per thread (its queries' state: none for a mesh).
+        thread_local TraversalScratch scratch;
         ++rays;
         Hit hit;
-        if (!accel.intersect(ray, 0, INFINITY, hit, entry)) return;
+        if (!accel.intersect(ray, 0, INFINITY, hit, entry, scratch)) return;
         ++hits;
-        const SurfacePoint sp = surfacePoint(accel, ray, hit);
+        const SurfacePoint sp = surfacePoint(accel, ray, hit, scratch);
         const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
         const Vec3 toLight = view.light - origin;
         const double distance = length(toLight);
         ++rays;
-        accel.occluded({origin, toLight / distance}, 0, distance);
+        accel.occluded({origin, toLight / distance}, 0, distance, scratch);
     });
 }
 
