@@ -8,3 +8,8 @@ foreach(bench IN ITEMS bench/scene_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IM
   target_compile_definitions(raycast_${name} PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(raycast_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shipped_scene.h
 endforeach()
+
+# Not a benchmark: counts surface defects in pictures the raycast command wrote (see its header).
+add_executable(raycast_surface_defects ${PROJECT_SOURCE_DIR}/bench/surface_defects.cpp)
+target_link_libraries(raycast_surface_defects PRIVATE raycast raycast_warnings raycast_isa)
+target_include_directories(raycast_surface_defects PRIVATE ${PROJECT_SOURCE_DIR}/tests)

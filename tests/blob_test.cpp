@@ -114,7 +114,11 @@ TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
     // The support: exp(-r^2 / 2) = blobCutoff T.
     const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
     EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
-    EXPECT_NEAR(field(blob, {r * 0.999, 0, 0}), std::exp(-0.5 * r * r * 0.998001) - 1 / 1.5, 1e-12);
+    // Inside, the cut term e - kappa^2 / e (kappa = blobCutoff T); 0 at the boundary, where the
+    // field joins -T without a jump; nothing beyond.
+    const double e = std::exp(-0.5 * r * r * 0.998001), kappa = blobCutoff / 1.5;
+    EXPECT_NEAR(field(blob, {r * 0.999, 0, 0}), e - kappa * kappa / e - 1 / 1.5, 1e-15);
+    EXPECT_NEAR(field(blob, {r * (1 - 1e-9), 0, 0}), -1 / 1.5, 1e-15);
     EXPECT_DOUBLE_EQ(field(blob, {r * 1.001, 0, 0}), -1 / 1.5);
 }
 

@@ -15,10 +15,15 @@ with threshold (1 - (1.7 / r_s)^2)^2, so that an atom alone is the same sphere t
 
 usage: bench/povray/make_cluster.py [N ...]      (default 10000)
        bench/povray/make_cluster.py --pov-radius R --pov-out FILE [N]
+       bench/povray/make_cluster.py --dense SIGMA_LO SIGMA_HI T SCALE --out FILE [N]
 The second form writes only a POV-Ray twin, its components of radius R (> 1.7) instead of r_s,
 the threshold again chosen so that an atom alone is its van der Waals sphere: a smaller radius
 sums fewer components per point, so POV-Ray renders it faster (docs/implicit-surfaces.md uses
 R = 1.9 and 2.4 beside the default).
+The third writes a raycast scene of the same lattice as `Atom` blocks, each with its own sigma
+(hashed, uniform in [SIGMA_LO, SIGMA_HI]), threshold T, every length times SCALE: the dense
+clusters of the no-holes checks (docs/implicit-surfaces.md uses 0.6 1.0 0.6 and scales 1e-4 to
+1e5).
 """
 import math
 import os
@@ -80,11 +85,35 @@ def write_pov(path, name, n, atoms, radius):
         f.write("  pigment { rgb <0.216, 0.216, 0.216> }\n  finish { ambient 0 diffuse 1 }\n}\n")
 
 
+def write_dense(path, n, sigma_lo, sigma_hi, threshold, scale):
+    eye = camera(n)
+    with open(path, "w") as f:
+        f.write(f"// {n} atoms on a jittered 1.5 A lattice, sigma {sigma_lo} to {sigma_hi}, T = {threshold}, lengths x {scale:g}\n"
+                "// (written by bench/povray/make_cluster.py --dense).\n"
+                "Image  { Width = 1920; Height = 1080; Background = 0.05, 0.07, 0.15; }\n"
+                f"Camera {{ Position = {scale * eye[0]:.17g}, {scale * eye[1]:.17g}, {scale * eye[2]:.17g}; "
+                "LookAt = 0, 0, 0; FieldOfView = 40; }\n"
+                "Light  { Direction = -1, -1, 1; Intensity = 0.8, 0.8, 0.8; }\n"
+                f"Light  {{ Position = {-scale * eye[2]:.17g}, {scale * eye[1]:.17g}, {scale * eye[0]:.17g}; "
+                "Intensity = 0.5, 0.5, 0.5; }\n"
+                "Material { Id = 1; Diffuse = 0.8, 0.7, 0.5; }\n"
+                f"Blob {{ Threshold = {threshold}; Material.Id = 1;\n")
+        for index, p in enumerate(cluster(n)):
+            sigma = sigma_lo + (sigma_hi - sigma_lo) * (mix(index * 2654435761 & M32) / 4294967296.0)
+            f.write(f"  Atom {{ Center = {scale * p[0]:.17g}, {scale * p[1]:.17g}, {scale * p[2]:.17g}; "
+                    f"Sigma = {scale * sigma:.17g}; }}\n")
+        f.write("}\n")
+
+
 def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     args = sys.argv[1:]
     if args[:1] in (["-h"], ["--help"]):
         print(__doc__)
+        return
+    if args[:1] == ["--dense"]:
+        lo, hi, threshold, scale, out, rest = float(args[1]), float(args[2]), float(args[3]), float(args[4]), args[6], args[7:]
+        write_dense(out, int(rest[0]) if rest else 10000, lo, hi, threshold, scale)
         return
     if args[:1] == ["--pov-radius"]:
         radius, out, rest = float(args[1]), args[3], args[4:]

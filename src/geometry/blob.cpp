@@ -37,6 +37,7 @@ struct RayTerm {
     double A;          // q_i(t) = A (t - tv)^2 + qmin
     double coef;       // a_i exp(-qmin)
     std::uint32_t slot;  // the term's slot in Blob::groups (group * 4 + lane)
+    double strongReach;  // |a_i| exp(-q_i(t)) >= strongShare T where A (t - tv)^2 <= strongReach
 };
 
 // The terms at the last hit point this thread found, for the shading that follows: the gather
@@ -61,58 +62,145 @@ inline Double4 splat(double v) { return v + Double4{}; }
 inline unsigned lanes(Int4 mask) { return static_cast<unsigned>(_mm256_movemask_pd((__m256d)mask)); }
 inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
 inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
+inline Double4 abs4(Double4 v) { return max4(v, -v); }
 
-// The gathered terms sorted by tIn, as structure of arrays in groups of four (Double4) for the
-// evaluation loops; the last group is padded with terms whose support is empty.
-struct RayTerms {
+// A term e = a exp(-q) inside its support, cut off continuously: e - kappa^2 / e with
+// kappa = blobCutoff T = |a| exp(-cutoff), which is 0 at the support's boundary |e| = kappa
+// (docs/implicit-surfaces.md, "Cut-off").
+template <class T>
+inline T cut(T e, double kappa) { return e - kappa * (kappa / e); }
+
+// Terms along one ray as structure of arrays in groups of four (Double4) for the evaluation
+// loops; the last group is padded with terms whose support is empty.
+struct TermArrays {
     std::vector<Double4> tIn, tOut, tv, A, coef;
-    std::vector<Double4> uPeak, slopePeak;  // g' is extreme at t - tv = -+uPeak, where it is +-slopePeak
 
-    void assign(std::vector<RayTerm>& terms) {
-        std::sort(terms.begin(), terms.end(), [](const RayTerm& a, const RayTerm& b) { return a.tIn < b.tIn; });
+    void assign(std::span<const RayTerm> terms) {
         const std::size_t groups = (terms.size() + 3) / 4;
-        for (auto* v : {&tIn, &tOut, &tv, &A, &coef, &uPeak, &slopePeak}) v->resize(groups);
+        for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
         for (std::size_t k = 0; k < groups * 4; ++k) {
-            const bool real = k < terms.size();
-            const RayTerm c = real ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0};
+            const RayTerm c = k < terms.size() ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0, 0};
             tIn[k / 4][k % 4] = c.tIn;
             tOut[k / 4][k % 4] = c.tOut;
             tv[k / 4][k % 4] = c.tv;
             A[k / 4][k % 4] = c.A;
             coef[k / 4][k % 4] = c.coef;
         }
-        // g' = -2 A u coef exp(-A u^2) (u = t - tv) peaks at u = -+1 / sqrt(2 A) with the value
-        // +-coef sqrt(2 A) exp(-1/2).
-        for (std::size_t k = 0; k < groups; ++k) {
-            const Double4 root2A = sqrt4(2 * A[k]);
-            uPeak[k] = 1 / root2A;
-            slopePeak[k] = coef[k] * root2A * 0.60653065971263342;  // exp(-1/2)
+    }
+
+    // Adds the cut terms' values at t to f and their slopes to df. With `sorted` (by tIn) the
+    // loop stops at the first group whose supports all start beyond t.
+    template <bool sorted>
+    void addAt(double t, double kappa, Double4& f, Double4& df) const {
+        for (std::size_t k = 0; k < tIn.size() && (!sorted || tIn[k][0] <= t); ++k) {
+            const Double4 d = t - tv[k];
+            const Double4 e = coef[k] * expNonPositive(-A[k] * d * d);
+            const Double4 r = kappa * (kappa / e);
+            const auto inside = (tIn[k] <= t) & (t <= tOut[k]);
+            f += inside ? e - r : Double4{};
+            df += inside ? -2 * A[k] * d * (e + r) : Double4{};
         }
+    }
+};
+
+// The gathered terms in two parts. Strong terms, which reach strongShare T somewhere in the
+// window, sorted by tIn and bounded exactly over each piece; weak ones, which only the small
+// cut-off brings in (most of a window's terms, each below strongShare T all over it), bounded
+// once for the whole window and summed exactly only where a sign is in doubt and during
+// refinement (RayFunction).
+constexpr double strongShare = 1e-3;
+
+struct RayTerms {
+    TermArrays strong;
+    std::vector<Double4> peak;              // a strong term's largest value, at t = tv: cut(coef)
+    std::vector<Double4> uPeak, slopePeak;  // -2 A u e is extreme at u = t - tv = -+uPeak, where it is +-slopePeak
+    TermArrays weak;
+    double weakLo = 0, weakHi = 0;          // the weak terms' sum lies in [weakLo, weakHi] over the window
+    double weakSlope = 0;                   // and its slope in [-weakSlope, weakSlope]
+
+    void assign(std::vector<RayTerm>& terms, double kappa, double t0, double t1) {
+        // How far tv lies outside the window [t0, t1].
+        const auto outside = [&](const RayTerm& c) { return c.tv < t0 ? t0 - c.tv : c.tv > t1 ? c.tv - t1 : 0.0; };
+        const auto weakBegin = std::partition(terms.begin(), terms.end(), [&](const RayTerm& c) {
+            const double u = outside(c);
+            return c.A * u * u <= c.strongReach;
+        });
+        std::sort(terms.begin(), weakBegin, [](const RayTerm& a, const RayTerm& b) { return a.tIn < b.tIn; });
+        strong.assign({terms.begin(), weakBegin});
+        weak.assign({weakBegin, terms.end()});
+        const std::size_t groups = strong.tIn.size();
+        for (auto* v : {&peak, &uPeak, &slopePeak}) v->resize(groups);
+        // -2 A u coef exp(-A u^2) (u = t - tv) peaks at u = -+1 / sqrt(2 A) with the value
+        // +-coef sqrt(2 A) exp(-1/2).
+        constexpr double expMinusHalf = 0.60653065971263342;
+        for (std::size_t k = 0; k < groups; ++k) {
+            const Double4 root2A = sqrt4(2 * strong.A[k]);
+            peak[k] = cut(strong.coef[k], kappa);
+            uPeak[k] = 1 / root2A;
+            slopePeak[k] = strong.coef[k] * root2A * expMinusHalf;
+        }
+        // Over the window a weak cut term lies between 0 and its e at the window's point nearest
+        // tv, u from tv; inside its support, where kappa^2 / |e| <= |e|, its slope
+        // -2 A u (e + kappa^2 / e) is at most twice -2 A u e in size, whose largest size over the
+        // window is |coef| sqrt(2 A) exp(-1/2) where the peak u = 1 / sqrt(2 A) lies in it and
+        // 2 A u |e| at the nearest point otherwise.
+        Double4 lo{}, hi{}, slope{};
+        for (std::size_t k = 0; k < weak.tIn.size(); ++k) {
+            const Double4 u = max4(max4(t0 - weak.tv[k], weak.tv[k] - t1), Double4{});
+            const Double4 twoAu2 = 2 * weak.A[k] * u * u;
+            const Double4 e = weak.coef[k] * expNonPositive(-0.5 * twoAu2);
+            lo += e < 0 ? e : Double4{};
+            hi += e > 0 ? e : Double4{};
+            const Double4 nearPeak = abs4(weak.coef[k]) * sqrt4(2 * weak.A[k]) * expMinusHalf;
+            slope += 2 * (twoAu2 < 1 ? nearPeak : 2 * weak.A[k] * u * abs4(e));
+        }
+        weakLo = sum(lo);
+        weakHi = sum(hi);
+        weakSlope = sum(slope);
     }
 };
 
 struct RayFunction {
     const RayTerms& terms;
     double threshold;
+    double kappa;  // blobCutoff T: the cut term e - kappa^2 / e is 0 where |e| = kappa
+    double error;  // relative rounding error of a sum of cut terms as computed (Blob::roundoff and the additions)
 
-    // Per term over [a, b] intersected with its support [lo, hi]: (t - tv)^2 ranges over
-    // [uMin, uMax], so g = coef exp(-A u) over [coef e^(-A uMax), coef e^(-A uMin)] (swapped for
-    // coef < 0). g' is exact too: its values at lo and hi, and its peaks where they lie within
-    // (the product of g's range and the slope's, the bound before, was so loose that most
-    // windows had to be halved before a root could be isolated). A support that covers only part
-    // of [a, b] adds 0 to both ranges. The two exponentials at lo and hi give uMin's and uMax's
-    // (uMin = 0 needs none) and f(a), f(b) besides.
+    RayFunction(const RayTerms& t, const Blob& blob)
+        : terms(t), threshold(blob.threshold), kappa(blob.kappa),
+          // A lane sums up to one term per group, the four lanes are added in two more steps,
+          // and the weak bounds and the threshold in two more.
+          error(blob.roundoff + static_cast<double>(t.strong.tIn.size() + 5) * 0x1p-53) {}
+
+    // Per strong term over [a, b] intersected with its support [lo, hi]: (t - tv)^2 ranges over
+    // [uMin, uMax], e = coef exp(-A u) over [coef e^(-A uMax), coef e^(-A uMin)] (swapped for
+    // coef < 0), and the cut term e - kappa^2 / e, increasing in e, over the cut values of those
+    // ends. Its slope -2 A u (e + kappa^2 / e) is bounded as a sum: -2 A u e exactly, by its
+    // values at lo and hi and its peaks where they lie within (the product of e's range and the
+    // slope's, the bound before, was so loose that most windows had to be halved before a root
+    // could be isolated), and -2 A u kappa^2 / e, monotone in u, by its values at lo and hi. A
+    // support that covers only part of [a, b] adds 0 to both ranges: the term is 0 at its
+    // support's boundary and beyond. The two exponentials at lo and hi give uMin's and uMax's
+    // (uMin = 0 needs none) and the values at a and b besides. The weak terms add their bounds.
+    //
+    // Rounding: every bound is widened by the error bound of its sum (docs/implicit-surfaces.md,
+    // "Rounding"), and f's range is made to hold f(a) and f(b) as returned, so that a piece
+    // whose range excludes 0 never has an end whose sign says otherwise.
     RangeSample range(double a, double b) const {
-        Double4 fLo{}, fHi{}, dLo{}, dHi{}, fa{}, fb{};
-        for (std::size_t k = 0; k < terms.tIn.size() && terms.tIn[k][0] <= b; ++k) {
-            const Double4 lo = max4(terms.tIn[k], a + Double4{}), hi = min4(terms.tOut[k], b + Double4{});
-            const Double4 dl = lo - terms.tv[k], dh = hi - terms.tv[k];
-            const Double4 el = terms.coef[k] * expNonPositive(-terms.A[k] * (dl * dl));
-            const Double4 eh = terms.coef[k] * expNonPositive(-terms.A[k] * (dh * dh));
-            const Double4 gNear = dl > 0 ? el : (dh < 0 ? eh : terms.coef[k]);
-            const Double4 gFar = dl * dl > dh * dh ? el : eh;
+        const TermArrays& s = terms.strong;
+        Double4 fLo{}, fHi{}, dLo{}, dHi{}, fa{}, fb{}, sizeA{}, sizeB{}, size{}, slope{};
+        for (std::size_t k = 0; k < s.tIn.size() && s.tIn[k][0] <= b; ++k) {
+            const Double4 lo = max4(s.tIn[k], a + Double4{}), hi = min4(s.tOut[k], b + Double4{});
+            const Double4 dl = lo - s.tv[k], dh = hi - s.tv[k];
+            const Double4 el = s.coef[k] * expNonPositive(-s.A[k] * (dl * dl));
+            const Double4 eh = s.coef[k] * expNonPositive(-s.A[k] * (dh * dh));
+            const Double4 rl = kappa * (kappa / el), rh = kappa * (kappa / eh);  // kappa^2 / e
+            const Double4 vl = el - rl, vh = eh - rh;                            // the cut term
+            const Double4 gNear = dl > 0 ? vl : (dh < 0 ? vh : terms.peak[k]);
+            const Double4 gFar = dl * dl > dh * dh ? vl : vh;
             Double4 gLo = min4(gNear, gFar), gHi = max4(gNear, gFar);
-            const Double4 hl = -2 * terms.A[k] * dl * el, hh = -2 * terms.A[k] * dh * eh;
+            const Double4 twoA = 2 * s.A[k];
+            const Double4 hl = -twoA * dl * el, hh = -twoA * dh * eh;
             Double4 dgLo = min4(hl, hh), dgHi = max4(hl, hh);
             const Double4 up = terms.uPeak[k], peak = terms.slopePeak[k];
             const auto risingPeak = (dl <= -up) & (-up <= dh), fallingPeak = (dl <= up) & (up <= dh);
@@ -120,6 +208,9 @@ struct RayFunction {
             dgHi = risingPeak ? max4(dgHi, peak) : dgHi;
             dgLo = fallingPeak ? min4(dgLo, -peak) : dgLo;
             dgHi = fallingPeak ? max4(dgHi, -peak) : dgHi;
+            const Double4 sl = -twoA * dl * rl, sh = -twoA * dh * rh;
+            dgLo += min4(sl, sh);
+            dgHi += max4(sl, sh);
             const auto coversA = lo <= a, coversB = hi >= b;
             const auto partial = ~(coversA & coversB);
             gLo = partial ? min4(gLo, Double4{}) : gLo;
@@ -131,22 +222,41 @@ struct RayFunction {
             fHi += valid ? gHi : Double4{};
             dLo += valid ? dgLo : Double4{};
             dHi += valid ? dgHi : Double4{};
-            fa += valid & coversA ? el : Double4{};
-            fb += valid & coversB ? eh : Double4{};
+            fa += valid & coversA ? vl : Double4{};
+            fb += valid & coversB ? vh : Double4{};
+            sizeA += valid & coversA ? abs4(el) : Double4{};
+            sizeB += valid & coversB ? abs4(eh) : Double4{};
+            size += valid ? abs4(s.coef[k]) : Double4{};
+            slope += valid ? max4(dgHi, -dgLo) : Double4{};
         }
-        return {Interval{sum(fLo) - threshold, sum(fHi) - threshold}, Interval{sum(dLo), sum(dHi)},
-                sum(fa) - threshold, sum(fb) - threshold};
+        const double weakSize = terms.weakHi - terms.weakLo;
+        const double fError = error * (sum(size) + weakSize + threshold);
+        const double dError = error * (sum(slope) + terms.weakSlope);
+        const double ya = endValue(a, sum(fa), sum(sizeA)), yb = endValue(b, sum(fb), sum(sizeB));
+        const double lo = std::min({sum(fLo) + terms.weakLo - threshold - fError, ya, yb});
+        const double hi = std::max({sum(fHi) + terms.weakHi - threshold + fError, ya, yb});
+        return {Interval{lo, hi}, Interval{sum(dLo) - terms.weakSlope - dError, sum(dHi) + terms.weakSlope + dError}, ya,
+                yb};
+    }
+
+    // f at an end t of a piece from the strong terms' sum there (of their e's magnitudes `size`): where
+    // the weak terms' bounds leave no doubt about f's sign, the bound nearest zero, which has
+    // that sign and underestimates |f|, as the clipping needs; otherwise f summed exactly. Both
+    // pieces that share an end get the same value: it depends only on the terms covering t.
+    double endValue(double t, double strongSum, double size) const {
+        const double e = error * (size + terms.weakHi - terms.weakLo + threshold);
+        const double lo = strongSum + terms.weakLo - threshold - e, hi = strongSum + terms.weakHi - threshold + e;
+        if (lo > 0) return lo;
+        if (hi < 0) return hi;
+        Double4 f{}, df{};
+        terms.weak.addAt<false>(t, kappa, f, df);
+        return strongSum + sum(f) - threshold;
     }
 
     PointSample at(double t) const {
         Double4 f{}, df{};
-        for (std::size_t k = 0; k < terms.tIn.size() && terms.tIn[k][0] <= t; ++k) {
-            const Double4 d = t - terms.tv[k];
-            const Double4 g = terms.coef[k] * expNonPositive(-terms.A[k] * d * d);
-            const auto inside = (terms.tIn[k] <= t) & (t <= terms.tOut[k]);
-            f += inside ? g : Double4{};
-            df += inside ? -2 * terms.A[k] * d * g : Double4{};
-        }
+        terms.strong.addAt<true>(t, kappa, f, df);
+        terms.weak.addAt<false>(t, kappa, f, df);
         return {sum(f) - threshold, sum(df)};
     }
 };
@@ -179,8 +289,14 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         cutoffs.push_back(cutoff);
         supports.push_back({terms[i].centre - half, terms[i].centre + half});
     }
+    // Inside term i's core, where e_i >= coreValue, its cut value e_i - kappa^2 / e_i >= T.
+    const double kappa = blobCutoff * threshold;
+    const double coreValue = 0.5 * (threshold + std::sqrt(threshold * threshold + 4 * kappa * kappa));
     static std::atomic<std::uint64_t> blobs{0};
     Blob blob;
+    blob.kappa = kappa;
+    const double largestCutoff = cutoffs.empty() ? 0.0 : *std::max_element(cutoffs.begin(), cutoffs.end());
+    blob.roundoff = 2 * fastExpError + (6 * largestCutoff + 12) * 0x1p-53;
     blob.id = ++blobs;
     blob.threshold = threshold;
     blob.byElement = byElement;
@@ -207,7 +323,7 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         g.kz[lane] = 0.5 / (s.z * s.z);
         g.inverseK[lane] = 2 * s.x * s.x;
         g.cutoff[lane] = cutoffs[k];
-        g.core[lane] = term.strength > threshold ? std::log(term.strength / threshold) : 0.0;
+        g.core[lane] = term.strength > coreValue ? std::log(term.strength / coreValue) : 0.0;
         g.strength[lane] = term.strength;
         if (byElement) blob.colour[slot] = term.colour;
         blob.anyNegative |= term.strength < 0;
@@ -228,6 +344,8 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
     const Double4 ox = splat(ray.origin.x), oy = splat(ray.origin.y), oz = splat(ray.origin.z);
     const Double4 vx = splat(ray.dir.x), vy = splat(ray.dir.y), vz = splat(ray.dir.z);
     const double vv = lengthSquared(ray.dir), inverseVV = 1 / vv;
+    // |a| exp(-q) >= strongShare T where q <= cutoff - ln(strongShare / blobCutoff).
+    const double strongDepth = std::log(strongShare / blobCutoff);
     double tStart = tMin;
     // One pass suffices unless the ray starts inside the blob (see step 2); every further pass
     // starts beyond the previous window, so the loop ends.
@@ -256,10 +374,11 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
             const unsigned keep = lanes(crosses & (tv + w > tStart) & (tv - w < tFar));
             if (!keep) return;
             const Double4 coef = g.strength * expNonPositive(-qMin);
+            const Double4 strongReach = g.cutoff - strongDepth - qMin;
             for (unsigned k = keep; k; k &= k - 1) {
                 const int lane = __builtin_ctz(k);
                 terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane],
-                                 WideBvh::groupSize * group + static_cast<std::uint32_t>(lane)});
+                                 WideBvh::groupSize * group + static_cast<std::uint32_t>(lane), strongReach[lane]});
             }
             if (blob.anyNegative) return;
             const unsigned cored = keep & lanes(qMin < g.core);
@@ -278,10 +397,10 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
             tFirst = std::min(tFirst, c.tIn);
             tLast = std::max(tLast, c.tOut);
         }
-        soa.assign(terms);
         const double t0 = std::max(tStart, tFirst), t1 = std::min(tEnd, tLast);
+        soa.assign(terms, blob.kappa, t0, t1);
         double t;
-        if (t0 < t1 && firstRoot(RayFunction{soa, blob.threshold}, t0, t1, blobMinWidth * scale,
+        if (t0 < t1 && firstRoot(RayFunction(soa, blob), t0, t1, blobMinWidth * scale,
                                  blobTolerance * scale, t) && t > tMin && t < tMax) {
             hit.t = t;
             hit.part = 0;
@@ -301,13 +420,14 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
 double field(const Blob& blob, const Vec3& p) {
     Double4 f{};
     forEachGroupAt(blob, p, [&](std::uint32_t g, Double4 q, Int4 in) {
-        f += in ? blob.groups[g].strength * expNonPositive(-q) : Double4{};
+        f += in ? cut(blob.groups[g].strength * expNonPositive(-q), blob.kappa) : Double4{};
     });
     return sum(f) - blob.threshold;
 }
 
-// grad f = sum_i a_i exp(-q_i) (-2 k_i * (p - x_i)), k_i the falloff per axis; the colour is
-// the terms' colours weighted by a_i exp(-q_i) over the positive terms.
+// grad f = sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) with e_i = a_i exp(-q_i) and k_i
+// the falloff per axis (the gradient of the cut term); the colour is the terms' colours weighted
+// by e_i over the positive terms.
 BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
     Vec3 g;
     Colour sum;
@@ -316,7 +436,8 @@ BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
         const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
         const std::uint32_t lane = slot % WideBvh::groupSize;
         const double w = t.strength[lane] * expNonPositive(-q);
-        g -= (2 * w) * (Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * (p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]}));
+        const double r = blob.kappa / w;
+        g -= (2 * w * (1 + r * r)) * (Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * (p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]}));
         if (!blob.byElement || w <= 0) return;
         const Colour& c = blob.colour[slot];
         sum += w * (c.x < 0 ? material : c);

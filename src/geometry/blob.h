@@ -4,10 +4,12 @@
 // f >= 0 is the inside. Negative strengths a_i carve the surface.
 //
 // Each term is cut off where |a_i| exp(-q_i) < blobCutoff * T, i.e. outside the ellipsoid
-// q_i < ln(|a_i| / (blobCutoff T)) (its support), so that a ray meets only the few terms whose
-// support it crosses, found with a BVH over the supports' boxes. Where the cut changes f, it
-// changes it by less than blobCutoff * T per term cut (docs/implicit-surfaces.md gives the
-// resulting bound on the surface's position).
+// q_i < ln(|a_i| / (blobCutoff T)) (its support), so that a ray meets only the terms whose
+// support it crosses, found with a BVH over the supports' boxes. The cut is continuous: inside
+// its support a term is e - kappa^2 / e (e = a_i exp(-q_i), kappa = blobCutoff T), which falls to
+// 0 at the boundary, so f has no jump there for the root finder to miss a zero in. f then differs
+// from the uncut sum by at most blobCutoff T sum_i exp(-|q_i - ln(|a_i| / (blobCutoff T))|), and
+// the surface moves by less than the root finder's tolerance (docs/implicit-surfaces.md, "Cut-off").
 #pragma once
 
 #include <span>
@@ -21,7 +23,7 @@
 
 namespace raycast {
 
-inline constexpr double blobCutoff = 1e-3;  // a term counts where |a| exp(-q) >= blobCutoff * T
+inline constexpr double blobCutoff = 1e-9;  // a term counts where |a| exp(-q) >= blobCutoff * T
 
 // Pieces of a ray narrower than this fraction of the blob's box diagonal are not subdivided
 // further (geometry/root_isolation.h); roots are refined to the second fraction, still 6,400
@@ -63,6 +65,8 @@ struct Blob {
     WideBvh bvh;                   // group g is groups[g]
     Aabb   box;                    // union of the supports
     double scale = 1;              // box diagonal, the length that tolerances are relative to
+    double kappa = 0;              // blobCutoff * T: a term's value at its support's boundary
+    double roundoff = 0;           // error bound of one cut term's value or slope as computed, relative to |a exp(-q)|
 };
 
 // How far spawned rays start off the surface: 64 times the root finder's resolution (6.4e-6 of

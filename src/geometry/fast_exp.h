@@ -5,6 +5,12 @@
 // (truncation error below 2e-16 relative), and 2^k put directly into the exponent bits: adding
 // 1.5 * 2^52 to x / ln 2 rounds it to the integer k and leaves k in the low mantissa bits.
 // Arguments below -708 give exp(-708) ~ 3e-308 rather than a subnormal or zero.
+//
+// Error (fastExpError below): k ln2Hi is exact (ln2Hi has 32 significant bits, |k| <= 1022) and
+// so is x - k ln2Hi (Sterbenz), so r is within 4e-17 of x - k ln 2; the Taylor remainder is at
+// most |r|^13 / 13! e^|r| <= 2.4e-16 of e^r; Horner's rounding, dominated by the last two steps,
+// adds at most about 2.5e-16; the scaling by 2^k is exact. Together below 6e-16 relative, for
+// every x in [-708, 0]; blob_test measures it against expl.
 #pragma once
 
 #include <bit>
@@ -14,6 +20,9 @@ namespace raycast {
 
 using Double4 = double __attribute__((vector_size(32)));
 using Int4 = std::int64_t __attribute__((vector_size(32)));
+
+// A bound on |expNonPositive(x) / e^x - 1| for x in [-708, 0], with a margin over the 6e-16 above.
+inline constexpr double fastExpError = 1e-15;
 
 namespace detail {
 template <class T> struct BitsOf;
