@@ -25,8 +25,22 @@ Vec3 randomUnit(std::mt19937& rng) {
     return normalize(Vec3{n(rng), n(rng), n(rng)});
 }
 
-TEST(BlobFastExp, MatchesLibmToAFewUlps) {
-    for (double x = -707.9; x <= 0; x += 0.0137) EXPECT_NEAR(expNonPositive(x) / std::exp(x), 1, 4e-16) << x;
+// The blob's interval bounds rely on fastExpError bounding the fast exp's relative error: measured
+// against long double (11 more bits), one double at a time and four at once, it stays below half
+// of it (fast_exp.h derives 6e-16).
+TEST(BlobFastExp, RelativeErrorIsWithinItsStatedBound) {
+    double worst = 0;
+    for (double x = -707.9; x <= 0; x += 0.0137) {
+        const Double4 four = expNonPositive(Double4{x, x / 2, x / 3, x / 7});
+        const double args[] = {x, x / 2, x / 3, x / 7};
+        for (int k = 0; k < 4; ++k) {
+            const long double exact = std::exp(static_cast<long double>(args[k]));
+            worst = std::max(worst, static_cast<double>(std::fabs(four[k] / exact - 1)));
+            if (k == 0) worst = std::max(worst, static_cast<double>(std::fabs(expNonPositive(x) / exact - 1)));
+        }
+    }
+    RecordProperty("worstRelativeError", std::to_string(worst));
+    EXPECT_LT(worst, fastExpError / 2);
     EXPECT_EQ(expNonPositive(0.0), 1);
     EXPECT_GT(expNonPositive(-1e6), 0);
 }

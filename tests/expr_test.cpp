@@ -98,12 +98,62 @@ TEST(ExprInterval, EnclosesSampledValues) {
 TEST(ExprInterval, EvenPowersAndTrigAreTight) {
     Interval r = compile("x^2").eval(Interval{-1, 2}, Interval{0}, Interval{0});
     EXPECT_EQ(r.lo, 0);
-    EXPECT_EQ(r.hi, 4);
+    EXPECT_GE(r.hi, 4);  // 4 moved an ulp outwards
+    EXPECT_LE(r.hi, 4 * (1 + 1e-15));
     r = compile("sin(x)").eval(Interval{0, 3}, Interval{0}, Interval{0});
     EXPECT_EQ(r.hi, 1);
     EXPECT_NEAR(r.lo, 0, 1e-15);
     r = compile("cos(x)").eval(Interval{3, 3.5}, Interval{0}, Interval{0});
     EXPECT_EQ(r.lo, -1);
+}
+
+// Every operation's bounds, at point intervals, hold the exact result, for which long double
+// (11 more bits, and its own libm) stands in: round-to-nearest bounds without the outward step
+// miss it in about half the cases.
+TEST(IntervalRounding, PointIntervalsHoldTheLongDoubleResult) {
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> u(-3, 3);
+    const auto holds = [](const Interval& r, long double exact) { return r.lo <= exact && exact <= r.hi; };
+    int missed = 0, cases = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const double x = u(rng), y = u(rng), p = std::fabs(x) + 0.1;
+        const long double lx = x, ly = y, lp = p;
+        const Interval X{x}, Y{y}, P{p};
+        const std::pair<Interval, long double> results[] = {
+            {X + Y, lx + ly},           {X - Y, lx - ly},          {X * Y, lx * ly},        {X / P, lx / lp},
+            {square(X), lx * lx},        {powInt(X, 5), lx * lx * lx * lx * lx},             {exp(X), std::exp(lx)},
+            {log(P), std::log(lp)},      {sqrt(P), std::sqrt(lp)}, {sin(X), std::sin(lx)},  {cos(X), std::cos(lx)},
+            {tan(X / Interval{4.0}), std::tan(lx / 4)},            {pow(P, Y), std::pow(lp, ly)},
+        };
+        for (const auto& [r, exact] : results) {
+            ++cases;
+            missed += !holds(r, exact);
+        }
+    }
+    EXPECT_EQ(missed, 0) << "of " << cases;
+}
+
+// The largest error of glibc's double exp, log, sin, cos, tan and pow, in ulps of the result,
+// against long double: the interval bounds move libmUlps outwards, which must be more.
+TEST(IntervalRounding, LibmErrorsAreWithinTheWidening) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-20, 20);
+    double worst = 0;
+    const auto ulps = [&](double computed, long double exact) {
+        const double ulp = std::nextafter(std::fabs(static_cast<double>(exact)), INFINITY) - std::fabs(static_cast<double>(exact));
+        worst = std::max(worst, static_cast<double>(std::fabs(computed - exact) / ulp));
+    };
+    for (int trial = 0; trial < 100000; ++trial) {
+        const double x = u(rng), p = std::fabs(x) + 1e-3;
+        ulps(std::exp(x), std::exp(static_cast<long double>(x)));
+        ulps(std::log(p), std::log(static_cast<long double>(p)));
+        ulps(std::sin(x), std::sin(static_cast<long double>(x)));
+        ulps(std::cos(x), std::cos(static_cast<long double>(x)));
+        ulps(std::tan(x), std::tan(static_cast<long double>(x)));
+        ulps(std::pow(p, x / 4), std::pow(static_cast<long double>(p), static_cast<long double>(x / 4)));
+    }
+    RecordProperty("worstUlps", std::to_string(worst));
+    EXPECT_LT(worst, libmUlps / 2);
 }
 
 TEST(ExprDual, GradientsAgreeWithFiniteDifferences) {

@@ -184,8 +184,7 @@ struct RayFunction {
     // (uMin = 0 needs none) and the values at a and b besides. The weak terms add their bounds.
     //
     // Rounding: every bound is widened by the error bound of its sum (docs/implicit-surfaces.md,
-    // "Rounding"), and f's range is made to hold f(a) and f(b) as returned, so that a piece
-    // whose range excludes 0 never has an end whose sign says otherwise.
+    // "Rounding"), and f's range is made to hold f(a) and f(b) as returned (holdingEnds).
     RangeSample range(double a, double b) const {
         const TermArrays& s = terms.strong;
         Double4 fLo{}, fHi{}, dLo{}, dHi{}, fa{}, fb{}, sizeA{}, sizeB{}, size{}, slope{};
@@ -233,10 +232,9 @@ struct RayFunction {
         const double fError = error * (sum(size) + weakSize + threshold);
         const double dError = error * (sum(slope) + terms.weakSlope);
         const double ya = endValue(a, sum(fa), sum(sizeA)), yb = endValue(b, sum(fb), sum(sizeB));
-        const double lo = std::min({sum(fLo) + terms.weakLo - threshold - fError, ya, yb});
-        const double hi = std::max({sum(fHi) + terms.weakHi - threshold + fError, ya, yb});
-        return {Interval{lo, hi}, Interval{sum(dLo) - terms.weakSlope - dError, sum(dHi) + terms.weakSlope + dError}, ya,
-                yb};
+        const Interval f{sum(fLo) + terms.weakLo - threshold - fError, sum(fHi) + terms.weakHi - threshold + fError};
+        return {holdingEnds(f, ya, yb), Interval{sum(dLo) - terms.weakSlope - dError, sum(dHi) + terms.weakSlope + dError},
+                ya, yb};
     }
 
     // f at an end t of a piece from the strong terms' sum there (of their e's magnitudes `size`): where

@@ -4,6 +4,7 @@
 // F([a, b]) and the derivative bound F'([a, b]) in one pass (Knoll et al. 2009, sec. 4).
 #include "geometry/implicit.h"
 
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -19,14 +20,18 @@ struct RayFunction {
     const Expression& f;
     const Ray&        ray;
 
+    // o + [a, b] v, each end rounded once (fma) and then moved an ulp outwards, so that it
+    // holds the exact coordinates (an o + a v rounded twice could be off by many ulps of a
+    // small result).
     static IntervalDual coordinate(double o, double v, double a, double b) {
-        const Interval x = v >= 0 ? Interval{o + a * v, o + b * v} : Interval{o + b * v, o + a * v};
-        return IntervalDual{x, {Interval{v}}};
+        const double xa = std::fma(a, v, o), xb = std::fma(b, v, o);
+        return IntervalDual{v >= 0 ? outwards(xa, xb) : outwards(xb, xa), {Interval{v}}};
     }
     RangeSample range(double a, double b) const {
         const IntervalDual r = f.eval(coordinate(ray.origin.x, ray.dir.x, a, b), coordinate(ray.origin.y, ray.dir.y, a, b),
                                       coordinate(ray.origin.z, ray.dir.z, a, b));
-        return {r.v, r.d[0], at(a).f, at(b).f};
+        const double fa = at(a).f, fb = at(b).f;
+        return {holdingEnds(r.v, fa, fb), r.d[0], fa, fb};
     }
     PointSample at(double t) const {
         const Vec3 p = ray.at(t);

@@ -3,11 +3,13 @@
 // The root finder (geometry/root_isolation.h) discards a piece of a ray only when the interval
 // value of f over it excludes zero, so these bounds must never be too narrow.
 //
-// Rounding: results are computed in round-to-nearest, not with directed rounding. A bound can
-// then be off by a few ulps, which matters only for a zero of f exactly at the bound's last
-// bits: far below the root finder's width tolerance (1e-7 of the surface's box), so it cannot
-// open a visible hole. NaN in either bound means "undefined over the whole interval" (sqrt or
-// log of a wholly negative interval) and is treated as "no surface here".
+// Rounding: each bound is computed in round-to-nearest and then moved outwards, so that it
+// encloses the exact result (docs/implicit-surfaces.md, "Rounding"). +, -, *, / and sqrt are
+// correctly rounded (IEEE 754), within half an ulp: one ulp outwards (roundDown, roundUp)
+// covers them. exp, log, sin, cos, tan and std::pow are glibc's, which are not correctly rounded
+// but stay within a few ulps; their bounds move libmUlps outwards. Negation, abs, min and max are
+// exact. NaN in either bound means "undefined over the whole interval" (sqrt or log of a wholly
+// negative interval) and is treated as "no surface here".
 #pragma once
 
 #include <algorithm>
@@ -15,6 +17,20 @@
 #include <numbers>
 
 namespace raycast {
+
+namespace detail {
+// At least `ulps` ulps below v (v - ulps |v| 2^-52 is at least that far for a normal v; the
+// 2^-1074 term moves a zero or subnormal v); +-inf and NaN stay as they are.
+inline double roundDown(double v, double ulps = 1) {
+    const double r = v - (ulps * 0x1p-52 * std::fabs(v) + 0x1p-1074);
+    return r == r ? r : v;  // +inf - inf is NaN: +inf stays
+}
+inline double roundUp(double v, double ulps = 1) { return -roundDown(-v, ulps); }
+}  // namespace detail
+
+// How far (in ulps) glibc's double exp, log, sin, cos, tan and pow are trusted to be from the exact
+// value; expr_test measures their largest error against long double (below 1 ulp).
+inline constexpr double libmUlps = 4;
 
 struct Interval {
     double lo, hi;
@@ -33,8 +49,12 @@ inline constexpr Interval entire{-intervalInf, intervalInf};
 
 constexpr Interval hull(const Interval& a, const Interval& b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
 
-constexpr Interval operator+(const Interval& a, const Interval& b) { return {a.lo + b.lo, a.hi + b.hi}; }
-constexpr Interval operator-(const Interval& a, const Interval& b) { return {a.lo - b.hi, a.hi - b.lo}; }
+inline Interval operator+(const Interval& a, const Interval& b) {
+    return {detail::roundDown(a.lo + b.lo), detail::roundUp(a.hi + b.hi)};
+}
+inline Interval operator-(const Interval& a, const Interval& b) {
+    return {detail::roundDown(a.lo - b.hi), detail::roundUp(a.hi - b.lo)};
+}
 constexpr Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
 inline Interval& operator+=(Interval& a, const Interval& b) { return a = a + b; }
 
@@ -44,23 +64,26 @@ namespace detail {
 constexpr double mulBound(double a, double b) { return (a == 0 || b == 0) ? 0.0 : a * b; }
 }  // namespace detail
 
-constexpr Interval operator*(const Interval& a, const Interval& b) {
+// The exact result lies within one ulp of the rounded one: [roundDown, roundUp] of it.
+inline Interval outwards(double lo, double hi, double ulps = 1) { return {detail::roundDown(lo, ulps), detail::roundUp(hi, ulps)}; }
+
+inline Interval operator*(const Interval& a, const Interval& b) {
     using detail::mulBound;
-    if (a.lo >= 0 && b.lo >= 0) return {mulBound(a.lo, b.lo), mulBound(a.hi, b.hi)};  // the common case
+    if (a.lo >= 0 && b.lo >= 0) return outwards(mulBound(a.lo, b.lo), mulBound(a.hi, b.hi));  // the common case
     double p0 = mulBound(a.lo, b.lo), p1 = mulBound(a.lo, b.hi), p2 = mulBound(a.hi, b.lo), p3 = mulBound(a.hi, b.hi);
-    return {std::min({p0, p1, p2, p3}), std::max({p0, p1, p2, p3})};
+    return outwards(std::min({p0, p1, p2, p3}), std::max({p0, p1, p2, p3}));
 }
 
-constexpr Interval operator/(const Interval& a, const Interval& b) {
+inline Interval operator/(const Interval& a, const Interval& b) {
     if (b.containsZero()) return entire;  // a pole may lie inside: f is unbounded there
-    return a * Interval{1.0 / b.hi, 1.0 / b.lo};
+    return a * outwards(1.0 / b.hi, 1.0 / b.lo);
 }
 
 // x^2, tighter than x * x (which ignores that both factors are the same number).
-constexpr Interval square(const Interval& a) {
-    if (a.lo >= 0) return {a.lo * a.lo, a.hi * a.hi};
-    if (a.hi <= 0) return {a.hi * a.hi, a.lo * a.lo};
-    return {0.0, std::max(a.lo * a.lo, a.hi * a.hi)};
+inline Interval square(const Interval& a) {
+    if (a.lo >= 0) return outwards(a.lo * a.lo, a.hi * a.hi);
+    if (a.hi <= 0) return outwards(a.hi * a.hi, a.lo * a.lo);
+    return {0.0, detail::roundUp(std::max(a.lo * a.lo, a.hi * a.hi))};
 }
 
 // x^n for an integer n: odd powers are monotone, even powers have their minimum at 0.
@@ -68,22 +91,23 @@ inline Interval powInt(const Interval& a, int n) {
     if (n == 0) return Interval{1.0};
     if (n < 0) return Interval{1.0} / powInt(a, -n);
     double l = std::pow(a.lo, n), h = std::pow(a.hi, n);
-    if (n % 2 == 1) return {l, h};
-    if (a.lo >= 0) return {l, h};
-    if (a.hi <= 0) return {h, l};
-    return {0.0, std::max(l, h)};
+    if (n % 2 == 1) return outwards(l, h, libmUlps);
+    if (a.lo >= 0) return outwards(l, h, libmUlps);
+    if (a.hi <= 0) return outwards(h, l, libmUlps);
+    return {0.0, detail::roundUp(std::max(l, h), libmUlps)};
 }
 
-inline Interval exp(const Interval& a) { return {std::exp(a.lo), std::exp(a.hi)}; }
+// exp is positive: a lower bound rounded below 0 is put back at 0.
+inline Interval exp(const Interval& a) { return {std::max(0.0, detail::roundDown(std::exp(a.lo), libmUlps)), detail::roundUp(std::exp(a.hi), libmUlps)}; }
 
 // Restricted to the domain x > 0 (x >= 0 for sqrt): the part of the interval where f is defined.
 inline Interval log(const Interval& a) {
     if (!(a.hi > 0)) return {NAN, NAN};
-    return {a.lo > 0 ? std::log(a.lo) : -intervalInf, std::log(a.hi)};
+    return {a.lo > 0 ? detail::roundDown(std::log(a.lo), libmUlps) : -intervalInf, detail::roundUp(std::log(a.hi), libmUlps)};
 }
 inline Interval sqrt(const Interval& a) {
     if (!(a.hi >= 0)) return {NAN, NAN};
-    return {a.lo > 0 ? std::sqrt(a.lo) : 0.0, std::sqrt(a.hi)};
+    return {a.lo > 0 ? std::max(0.0, detail::roundDown(std::sqrt(a.lo))) : 0.0, detail::roundUp(std::sqrt(a.hi))};
 }
 
 inline Interval abs(const Interval& a) {
@@ -95,27 +119,35 @@ inline Interval min(const Interval& a, const Interval& b) { return {std::min(a.l
 inline Interval max(const Interval& a, const Interval& b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
 
 // sin over [lo, hi]: the endpoint values, widened to +-1 where the interval holds a crest
-// (pi/2 + 2k pi) or a trough (-pi/2 + 2k pi).
+// (pi/2 + 2k pi) or a trough (-pi/2 + 2k pi). A crest the rounded test misses lies within a few
+// ulps of an end (for |x| below 1e7 or so), where sin is within (that distance)^2 / 2 of 1, far
+// inside the libmUlps widening.
 inline Interval sin(const Interval& a) {
     constexpr double pi = std::numbers::pi, twoPi = 2 * std::numbers::pi;
     if (!(a.hi - a.lo < twoPi)) return {-1.0, 1.0};  // also for infinite or NaN bounds
     double s0 = std::sin(a.lo), s1 = std::sin(a.hi);
-    Interval r{std::min(s0, s1), std::max(s0, s1)};
+    Interval r = outwards(std::min(s0, s1), std::max(s0, s1), libmUlps);
     double crest = pi / 2 + twoPi * std::ceil((a.lo - pi / 2) / twoPi);
     if (crest <= a.hi) r.hi = 1.0;
     double trough = -pi / 2 + twoPi * std::ceil((a.lo + pi / 2) / twoPi);
     if (trough <= a.hi) r.lo = -1.0;
-    return r;
+    return {std::max(r.lo, -1.0), std::min(r.hi, 1.0)};
 }
-inline Interval cos(const Interval& a) { return sin(a + Interval{std::numbers::pi / 2}); }
+// cos x = sin(x + pi/2), with pi/2 itself enclosed: the double nearest it lies below it.
+inline Interval cos(const Interval& a) {
+    constexpr double halfPi = std::numbers::pi / 2;
+    return sin(a + Interval{halfPi, detail::roundUp(halfPi)});
+}
 
-// tan is monotone between its poles pi/2 + k pi; an interval holding a pole is unbounded.
+// tan is monotone between its poles pi/2 + k pi; an interval holding a pole is unbounded. A
+// pole the rounded test misses leaves a huge bound on one side, not a wrong one: tan keeps its
+// sign up to the pole.
 inline Interval tan(const Interval& a) {
     constexpr double pi = std::numbers::pi;
     if (!(a.hi - a.lo < pi)) return entire;
     double pole = pi / 2 + pi * std::ceil((a.lo - pi / 2) / pi);
     if (pole <= a.hi) return entire;
-    return {std::tan(a.lo), std::tan(a.hi)};
+    return outwards(std::tan(a.lo), std::tan(a.hi), libmUlps);
 }
 
 // x^y = exp(y log x) on x > 0, the domain where a real power with any real exponent is defined.

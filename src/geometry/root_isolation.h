@@ -18,6 +18,7 @@
 // Dual<Interval, 1>) and Blob (F summed from Gaussian bounds), so neither can skip a thin part.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/interval.h"
@@ -29,6 +30,14 @@ struct RangeSample {
     Interval df;      // bounds of df/dt over the piece
     double   fa, fb;  // f(a) and f(b) (the blob gets them from the same exponentials)
 };
+
+// f's range widened to hold f(a) and f(b) as the caller computed them, so that a piece whose range
+// excludes 0 never has an end whose computed sign says otherwise (the range and the point values
+// round differently); a NaN range (f undefined over the piece) stays NaN.
+inline Interval holdingEnds(const Interval& f, double fa, double fb) {
+    if (!(f.lo <= f.hi)) return f;
+    return {std::min({f.lo, fa, fb}), std::max({f.hi, fa, fb})};
+}
 
 struct PointSample {
     double f;   // f(t)
