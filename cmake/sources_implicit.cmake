@@ -13,5 +13,6 @@ set(RAYCAST_IMPLICIT_TESTS
   tests/implicit_test.cpp
   tests/blob_test.cpp
   tests/molecule_test.cpp
+  tests/molecule_surface_test.cpp
 )
 set(RAYCAST_IMPLICIT_BENCH bench/implicit_bench.cpp)  # bench/*.cpp files, each its own Google Benchmark executable

@@ -36,7 +36,7 @@ struct RayTerm {
     double tv;         // closest approach
     double A;          // q_i(t) = A (t - tv)^2 + qmin
     double coef;       // a_i exp(-qmin)
-    std::uint32_t slot;  // the term's slot in Blob::groups (group * 4 + lane)
+    std::uint32_t gathered, lane;  // the term is lane `lane` of the window's gathered group number `gathered`
     double strongReach;  // |a_i| exp(-q_i(t)) >= strongShare T where A (t - tv)^2 <= strongReach
 };
 
@@ -47,7 +47,7 @@ struct RayTerm {
 struct HitTerms {
     std::uint64_t blob = 0;
     Vec3 p;
-    std::vector<std::uint32_t> slots;
+    std::vector<std::pair<std::uint32_t, Int4>> groups;  // a group of Blob::groups, and its lanes whose support holds p
 };
 thread_local HitTerms lastHit;
 
@@ -79,7 +79,7 @@ struct TermArrays {
         const std::size_t groups = (terms.size() + 3) / 4;
         for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
         for (std::size_t k = 0; k < groups * 4; ++k) {
-            const RayTerm c = k < terms.size() ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0, 0};
+            const RayTerm c = k < terms.size() ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0, 0, 0};
             tIn[k / 4][k % 4] = c.tIn;
             tOut[k / 4][k % 4] = c.tOut;
             tv[k / 4][k % 4] = c.tv;
@@ -337,6 +337,7 @@ Aabb bounds(const Blob& blob) { return blob.box; }
 
 bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
     thread_local std::vector<RayTerm> terms;
+    thread_local std::vector<std::uint32_t> gathered;  // the groups that gave terms, in the order they did
     thread_local RayTerms soa;
     const double scale = blob.scale / length(ray.dir);
     const Double4 ox = splat(ray.origin.x), oy = splat(ray.origin.y), oz = splat(ray.origin.z);
@@ -349,6 +350,7 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
     // starts beyond the previous window, so the loop ends.
     while (tStart < tMax) {
         terms.clear();
+        gathered.clear();
         double tEnd = tMax;
         blob.bvh.gather(ray, tStart, tEnd, [&](std::uint32_t group, double& tFar) {
             const BlobTermGroup& g = blob.groups[group];
@@ -373,10 +375,12 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
             if (!keep) return;
             const Double4 coef = g.strength * expNonPositive(-qMin);
             const Double4 strongReach = g.cutoff - strongDepth - qMin;
+            const auto index = static_cast<std::uint32_t>(gathered.size());
+            gathered.push_back(group);
             for (unsigned k = keep; k; k &= k - 1) {
-                const int lane = __builtin_ctz(k);
-                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane],
-                                 WideBvh::groupSize * group + static_cast<std::uint32_t>(lane), strongReach[lane]});
+                const auto lane = static_cast<std::uint32_t>(__builtin_ctz(k));
+                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane], index, lane,
+                                 strongReach[lane]});
             }
             if (blob.anyNegative) return;
             const unsigned cored = keep & lanes(qMin < g.core);
@@ -404,9 +408,11 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
             hit.part = 0;
             lastHit.blob = blob.id;
             lastHit.p = ray.at(t);
-            lastHit.slots.clear();
+            lastHit.groups.clear();
+            for (const std::uint32_t group : gathered) lastHit.groups.push_back({group, Int4{}});
             for (const RayTerm& c : terms)
-                if (c.tIn <= t && t <= c.tOut) lastHit.slots.push_back(c.slot);
+                if (c.tIn <= t && t <= c.tOut) lastHit.groups[c.gathered].second[c.lane] = -1;
+            std::erase_if(lastHit.groups, [](const auto& g) { return !lanes(g.second); });
             return true;
         }
         if (tEnd >= tMax) return false;
@@ -425,40 +431,40 @@ double field(const Blob& blob, const Vec3& p) {
 
 // grad f = sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) with e_i = a_i exp(-q_i) and k_i
 // the falloff per axis (the gradient of the cut term); the colour is the terms' colours weighted
-// by e_i over the positive terms.
+// by e_i over the positive terms. Four terms at a time: a hit point lies in about a hundred
+// supports.
 BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
-    Vec3 g;
-    Colour sum;
+    Double4 gx{}, gy{}, gz{};
+    Colour blend;
     double weight = 0;
-    const auto add = [&](std::uint32_t slot, double q) {
-        const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
-        const std::uint32_t lane = slot % WideBvh::groupSize;
-        const double w = t.strength[lane] * expNonPositive(-q);
-        const double r = blob.kappa / w;
-        g -= (2 * w * (1 + r * r)) * (Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * (p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]}));
-        if (!blob.byElement || w <= 0) return;
-        const Colour& c = blob.colour[slot];
-        sum += w * (c.x < 0 ? material : c);
-        weight += w;
+    const auto addGroup = [&](std::uint32_t group, Double4 q, Int4 in) {
+        const BlobTermGroup& t = blob.groups[group];
+        const Double4 w = t.strength * expNonPositive(-q), r = blob.kappa / w;
+        const Double4 factor = in ? 2 * w * (1 + r * r) : Double4{};
+        gx -= factor * t.kx * (p.x - t.cx);
+        gy -= factor * t.ky * (p.y - t.cy);
+        gz -= factor * t.kz * (p.z - t.cz);
+        if (!blob.byElement) return;
+        for (unsigned m = lanes(in & (w > 0)); m; m &= m - 1) {
+            const auto lane = static_cast<std::uint32_t>(__builtin_ctz(m));
+            const Colour& c = blob.colour[WideBvh::groupSize * group + lane];
+            blend += w[lane] * (c.x < 0 ? material : c);
+            weight += w[lane];
+        }
     };
     if (lastHit.blob == blob.id && lastHit.p == p) {
-        for (const std::uint32_t slot : lastHit.slots) {
-            const BlobTermGroup& t = blob.groups[slot / WideBvh::groupSize];
-            const std::uint32_t lane = slot % WideBvh::groupSize;
-            const Vec3 d = p - Vec3{t.cx[lane], t.cy[lane], t.cz[lane]};
-            const double q = dot(Vec3{t.kx[lane], t.ky[lane], t.kz[lane]} * d, d);
-            if (q < t.cutoff[lane]) add(slot, q);
+        for (const auto& [group, mask] : lastHit.groups) {
+            const BlobTermGroup& t = blob.groups[group];
+            const Double4 dx = p.x - t.cx, dy = p.y - t.cy, dz = p.z - t.cz;
+            const Double4 q = t.kx * dx * dx + t.ky * dy * dy + t.kz * dz * dz;
+            addGroup(group, q, (q < t.cutoff) & mask);
         }
     } else {
-        forEachGroupAt(blob, p, [&](std::uint32_t group, Double4 q, Int4 in) {
-            for (unsigned m = lanes(in); m; m &= m - 1) {
-                const auto lane = static_cast<std::uint32_t>(__builtin_ctz(m));
-                add(WideBvh::groupSize * group + lane, q[lane]);
-            }
-        });
+        forEachGroupAt(blob, p, addGroup);
     }
+    const Vec3 g{sum(gx), sum(gy), sum(gz)};
     const double len = length(g);
-    return {len > 0 ? -g / len : Vec3{}, weight > 0 ? sum / weight : material};
+    return {len > 0 ? -g / len : Vec3{}, weight > 0 ? blend / weight : material};
 }
 
 Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit&) { return shadingAt(blob, p, {}).normal; }

@@ -1,0 +1,201 @@
+// Molecule surfaces seen from outside (issue: holes in molecule surfaces; the cut-off moving
+// silhouettes): on a real protein and on a dense atom cluster no first hit faces away from the
+// eye and no pixel is a dark hole; along sampled rays through a dense cluster the caster's root
+// is the first root of the uncut Gaussian sum, found by a brute-force march, at 1/100, 1 and 100
+// times the size; and the silhouette of a few atoms is pixel for pixel that of the uncut sum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "atom_cluster.h"
+#include "geometry_expect.h"
+#include "geometry/implicit.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "render/shading.h"
+#include "scene/load_scene.h"
+#include "surface_defects.h"
+
+namespace raycast {
+namespace {
+
+SurfaceDefects defectsOf(const Scene& scene) {
+    const SceneAccel accel(scene);
+    RenderOptions normal, depth;
+    normal.aov = Aov::Normal;
+    depth.aov = Aov::Depth;
+    return countSurfaceDefects(scene, render(accel), render(accel, normal), render(accel, depth));
+}
+
+// make_cluster.py --dense's scene: n atoms, sigma 0.6 to 1.0, T = 0.6, every length times `scale`.
+Scene denseCluster(int n, double scale, int width, int height) {
+    Scene scene;
+    scene.image.width = width;
+    scene.image.height = height;
+    scene.camera = cluster::camera(n, scale);
+    const Vec3 eye = scene.camera.position;
+    scene.lights.push_back({Light::Kind::Directional, {}, normalize(Vec3{-1, -1, 1}), {0.8, 0.8, 0.8}});
+    scene.lights.push_back({Light::Kind::Point, {-eye.z, eye.y, eye.x}, {}, {0.5, 0.5, 0.5}});
+    scene.blobs.push_back(makeBlob(cluster::denseTerms(n, 0.6, 1.0, scale), 0.6, false));
+    scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
+    return scene;
+}
+
+// PDB entry 1HPV (HIV-1 protease with an inhibitor, 1,631 atoms; scenes/molecules/1hpv.pdb,
+// from Debian's pymol-data), as a new user would write it: threshold 0.3, two lights.
+TEST(MoleculeSurface, ARealProteinShowsNoHole) {
+    const Scene scene = loadSceneText(
+        "Image  { Width = 640; Height = 480; Background = 0.05, 0.07, 0.15; }\n"
+        "Camera { Position = 11.8, 20.6, -70; LookAt = 11.8, 20.6, 8.8; FieldOfView = 50; }\n"
+        "Light  { Direction = -1, -1, 1; Intensity = 0.8, 0.8, 0.8; }\n"
+        "Light  { Position = 100, 100, -100; Intensity = 0.6, 0.6, 0.6; }\n"
+        "Blob   { File = \"molecules/1hpv.pdb\"; Threshold = 0.3; Colour = ByElement; }\n",
+        "protein.scene", std::string(RAYCAST_SOURCE_DIR) + "/scenes");
+    const SurfaceDefects d = defectsOf(scene);
+    EXPECT_GT(d.hits, 50000);
+    EXPECT_EQ(d.backFacing, 0);
+    EXPECT_EQ(d.onOneSurface, 0);
+    RecordProperty("isolatedDark", std::to_string(d.isolatedDark));  // silhouette rims turned from the lights
+}
+
+TEST(MoleculeSurface, ADenseClusterShowsNoHole) {
+    const SurfaceDefects d = defectsOf(denseCluster(1000, 1, 400, 300));
+    EXPECT_GT(d.hits, 40000);
+    EXPECT_EQ(d.backFacing, 0);
+    EXPECT_EQ(d.isolatedDark, 0);
+}
+
+// The uncut Gaussian sum along a ray, every term with libm's exp:
+// g(t) = sum_i a_i exp(-(A_i (t - tv_i)^2 + qmin_i)) - T, and L >= |g'| everywhere.
+struct UncutSum {
+    std::vector<double> tv, A, qMin, a;
+    double threshold, lipschitz = 0;
+
+    UncutSum(const std::vector<BlobTerm>& terms, double T, const Ray& ray) : threshold(T) {
+        for (const BlobTerm& term : terms) {
+            const Vec3 k{0.5 / (term.sigma.x * term.sigma.x), 0.5 / (term.sigma.y * term.sigma.y),
+                         0.5 / (term.sigma.z * term.sigma.z)};
+            const Vec3 d = ray.origin - term.centre;
+            const double Ai = dot(k * ray.dir, ray.dir), tvi = -dot(k * ray.dir, d) / Ai;
+            const Vec3 e = d + tvi * ray.dir;
+            tv.push_back(tvi);
+            A.push_back(Ai);
+            qMin.push_back(dot(k * e, e));
+            a.push_back(term.strength);
+            lipschitz += std::fabs(term.strength) * std::exp(-qMin.back()) * std::sqrt(2 * Ai) * std::exp(-0.5);
+        }
+    }
+    double operator()(double t) const {
+        double f = 0;
+        for (std::size_t i = 0; i < tv.size(); ++i) f += a[i] * std::exp(-(A[i] * (t - tv[i]) * (t - tv[i]) + qMin[i]));
+        return f - threshold;
+    }
+};
+
+// The first t in [t0, t1] where g turns >= 0, by marching with steps of at most h, longer only
+// where |g| / L says g cannot reach 0 within the step (Hart 1996, "Sphere tracing"), then
+// bisecting the step that holds the sign change.
+bool marchFirstRoot(const UncutSum& g, double t0, double t1, double h, double& root) {
+    double t = t0, value = g(t0);
+    if (value >= 0) return false;  // the rays start outside
+    while (t < t1) {
+        const double step = std::max(h, -value / g.lipschitz);
+        const double next = std::min(t + step, t1), nextValue = g(next);
+        if (nextValue >= 0) {
+            double lo = t, hi = next;
+            for (int i = 0; i < 80; ++i) (g(0.5 * (lo + hi)) >= 0 ? hi : lo) = 0.5 * (lo + hi);
+            root = hi;
+            return true;
+        }
+        t = next;
+        value = nextValue;
+    }
+    return false;
+}
+
+class MoleculeSurfaceScales : public testing::TestWithParam<double> {};
+
+// 200 atoms, 300 pixel rays of the cluster's camera. The march steps by 1/20,000 of the box.
+TEST_P(MoleculeSurfaceScales, FirstRootIsTheUncutSumsFirstRoot) {
+    const double scale = GetParam(), T = 0.6;
+    const int n = 200;
+    const std::vector<BlobTerm> terms = cluster::denseTerms(n, 0.6, 1.0, scale);
+    const Blob blob = makeBlob(terms, T, false);
+    const Camera camera(cluster::camera(n, scale), 480, 360);
+    const double h = blob.scale / 20000, tolerance = 1e-7 * blob.scale;
+    std::mt19937 rng(12);
+    std::uniform_int_distribution<int> column(120, 360), row(60, 300);
+    int hits = 0, missed = 0, later = 0, offSurface = 0, facingAway = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Ray ray = camera.pixelCentreRay(row(rng), column(rng));
+        const UncutSum g(terms, T, ray);
+        double t0 = 0, t1 = test::inf, reference = 0;
+        const bool inBox = clipToBox(bounds(blob), ray, t0, t1);
+        const bool expected = inBox && marchFirstRoot(g, t0, t1, h, reference);
+        SurfaceHit hit;
+        const bool cast = intersect(blob, ray, 0, test::inf, hit);
+        hits += cast;
+        missed += expected && !cast;
+        if (!cast) continue;
+        later += expected && hit.t > reference + tolerance;
+        // On the uncut surface: the cut moves it by less than the refinement's tolerance.
+        offSurface += std::fabs(g(hit.t)) > 1e-6 * T;
+        facingAway += dot(normalAt(blob, ray.at(hit.t), hit), ray.dir) > 0;
+    }
+    EXPECT_GT(hits, 200);
+    EXPECT_EQ(missed, 0);
+    EXPECT_EQ(later, 0);
+    EXPECT_EQ(offSurface, 0);
+    EXPECT_EQ(facingAway, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, MoleculeSurfaceScales, testing::Values(0.01, 1.0, 100.0),
+                         [](const testing::TestParamInfo<double>& p) { return fmt::format("scale_{}", p.index); });
+
+class MoleculeSilhouette : public testing::TestWithParam<double> {};
+
+// Three atoms alone, no floor: every pixel that the uncut sum (the same Gaussians as an
+// Implicit function, no cut-off) covers, the blob covers, and no other, at the same depth.
+TEST_P(MoleculeSilhouette, AFewAtomsHaveTheUncutSumsSilhouette) {
+    const double s = GetParam(), T = 0.1;
+    const BlobTerm terms[] = {{s * Vec3{-0.9, 0.1, 0}, s * Vec3{0.8, 0.8, 0.8}, 1},
+                              {s * Vec3{0.8, -0.2, 0.3}, s * Vec3{0.7, 0.7, 0.7}, 1},
+                              {s * Vec3{0.1, 0.9, -0.4}, s * Vec3{0.6, 0.6, 0.6}, 1}};
+    std::string sum = fmt::format("{}", T);
+    for (const BlobTerm& t : terms)
+        sum += fmt::format(" - exp(-((x - {:.17g})^2 + (y - {:.17g})^2 + (z - {:.17g})^2) / {:.17g})", t.centre.x,
+                           t.centre.y, t.centre.z, 2 * t.sigma.x * t.sigma.x);
+    const Blob blob = makeBlob(terms, T, false);
+    const Implicit uncut{compileExpression(sum, {"sum", 1, 1}), Aabb{s * Vec3{-5, -5, -5}, s * Vec3{5, 5, 5}}};
+    CameraSettings settings;
+    settings.position = s * Vec3{1, 1.5, -9};
+    settings.lookAt = s * Vec3{0, 0.2, 0};
+    settings.fovY = 30;
+    const int width = 320, height = 240;
+    const Camera camera(settings, width, height);
+    int covered = 0, different = 0, deeper = 0;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const Ray ray = camera.pixelCentreRay(y, x);
+            SurfaceHit b, u;
+            const bool hitB = intersect(blob, ray, 0, test::inf, b), hitU = intersect(uncut, ray, 0, test::inf, u);
+            covered += hitU;
+            different += hitB != hitU;
+            deeper += hitB && hitU && std::fabs(b.t - u.t) > 1e-6 * blob.scale;
+        }
+    }
+    EXPECT_GT(covered, 8000);
+    EXPECT_EQ(different, 0);
+    EXPECT_EQ(deeper, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, MoleculeSilhouette, testing::Values(1e-4, 1.0, 1e5),
+                         [](const testing::TestParamInfo<double>& p) { return fmt::format("scale_{}", p.index); });
+
+}  // namespace
+}  // namespace raycast
