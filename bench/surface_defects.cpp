@@ -1,12 +1,11 @@
-// Counts back-facing first hits and isolated dark pixels (tests/surface_defects.h) in pictures
-// the raycast command wrote, for the full-size figures of docs/implicit-surfaces.md:
+// Counts back-facing first hits and isolated dark pixels, and checks the dark ones by brute
+// force (tests/surface_defects.h), in pictures the raycast command wrote, for the full-size
+// figures of docs/implicit-surfaces.md:
 //   raycast render S.scene --spp 1 -o c.pfm
 //   raycast render S.scene --aov normal -o n.pfm
 //   raycast render S.scene --aov depth -o d.pfm
 //   raycast_surface_defects S.scene c.pfm n.pfm d.pfm
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 
 #include "image/read_image.h"
 #include "scene/load_scene.h"
@@ -26,10 +25,12 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "the three pictures differ in size\n");
             return 1;
         }
-        const raycast::SurfaceDefects d = raycast::countSurfaceDefects(scene, colour, normal, depth);
-        std::printf("%dx%d: %lld hits, %lld back-facing first hits, %lld isolated dark pixels (%lld amid one surface)\n",
+        const raycast::SceneAccel accel(scene);
+        const raycast::SurfaceDefects d = raycast::findSurfaceDefects(scene, accel, colour, normal, depth);
+        std::printf("%dx%d: %lld hits, %lld back-facing first hits, %lld isolated dark pixels (%lld shaded otherwise "
+                    "than a brute-force march says)\n",
                     depth.width, depth.height, static_cast<long long>(d.hits), static_cast<long long>(d.backFacing),
-                    static_cast<long long>(d.isolatedDark), static_cast<long long>(d.onOneSurface));
+                    static_cast<long long>(d.isolatedDark), static_cast<long long>(d.unexplainedDark));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 1;

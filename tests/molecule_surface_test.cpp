@@ -29,7 +29,7 @@ SurfaceDefects defectsOf(const Scene& scene) {
     RenderOptions normal, depth;
     normal.aov = Aov::Normal;
     depth.aov = Aov::Depth;
-    return countSurfaceDefects(scene, render(accel), render(accel, normal), render(accel, depth));
+    return findSurfaceDefects(scene, accel, render(accel), render(accel, normal), render(accel, depth));
 }
 
 // make_cluster.py --dense's scene: n atoms, sigma 0.6 to 1.0, T = 0.6, every length times `scale`.
@@ -59,8 +59,8 @@ TEST(MoleculeSurface, ARealProteinShowsNoHole) {
     const SurfaceDefects d = defectsOf(scene);
     EXPECT_GT(d.hits, 50000);
     EXPECT_EQ(d.backFacing, 0);
-    EXPECT_EQ(d.onOneSurface, 0);
-    RecordProperty("isolatedDark", std::to_string(d.isolatedDark));  // silhouette rims turned from the lights
+    EXPECT_EQ(d.unexplainedDark, 0);
+    RecordProperty("isolatedDark", std::to_string(d.isolatedDark));  // a rim turned from the lights
 }
 
 TEST(MoleculeSurface, ADenseClusterShowsNoHole) {
@@ -68,6 +68,7 @@ TEST(MoleculeSurface, ADenseClusterShowsNoHole) {
     EXPECT_GT(d.hits, 40000);
     EXPECT_EQ(d.backFacing, 0);
     EXPECT_EQ(d.isolatedDark, 0);
+    EXPECT_EQ(d.unexplainedDark, 0);
 }
 
 // The uncut Gaussian sum along a ray, every term with libm's exp:
