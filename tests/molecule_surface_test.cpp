@@ -46,21 +46,21 @@ Scene denseCluster(int n, double scale, int width, int height) {
     return scene;
 }
 
-// PDB entry 1HPV (HIV-1 protease with an inhibitor, 1,631 atoms; scenes/molecules/1hpv.pdb,
-// from Debian's pymol-data), as a new user would write it: threshold 0.3, two lights.
+// PDB entry 1TII (5,684 atoms; scenes/molecules/1tii.pdb) as a new user would first try it:
+// threshold 0.3, coloured by element, two lights.
 TEST(MoleculeSurface, ARealProteinShowsNoHole) {
     const Scene scene = loadSceneText(
         "Image  { Width = 640; Height = 480; Background = 0.05, 0.07, 0.15; }\n"
-        "Camera { Position = 11.8, 20.6, -70; LookAt = 11.8, 20.6, 8.8; FieldOfView = 50; }\n"
+        "Camera { Position = 51.7, 11.5, -100; LookAt = 51.7, 11.5, 10.2; FieldOfView = 50; }\n"
         "Light  { Direction = -1, -1, 1; Intensity = 0.8, 0.8, 0.8; }\n"
-        "Light  { Position = 100, 100, -100; Intensity = 0.6, 0.6, 0.6; }\n"
-        "Blob   { File = \"molecules/1hpv.pdb\"; Threshold = 0.3; Colour = ByElement; }\n",
+        "Light  { Position = 200, 100, -100; Intensity = 0.6, 0.6, 0.6; }\n"
+        "Blob   { File = \"molecules/1tii.pdb\"; Threshold = 0.3; Colour = ByElement; }\n",
         "protein.scene", std::string(RAYCAST_SOURCE_DIR) + "/scenes");
     const SurfaceDefects d = defectsOf(scene);
     EXPECT_GT(d.hits, 50000);
     EXPECT_EQ(d.backFacing, 0);
     EXPECT_EQ(d.unexplainedDark, 0);
-    RecordProperty("isolatedDark", std::to_string(d.isolatedDark));  // a rim turned from the lights
+    RecordProperty("isolatedDark", std::to_string(d.isolatedDark));  // rims turned from the lights, real shadows
 }
 
 TEST(MoleculeSurface, ADenseClusterShowsNoHole) {

@@ -19,10 +19,15 @@ enum class Aov {
     Normal,  // (N + 1) / 2 of the surface's own normal; background 0
     Depth,   // distance from the eye to the primary hit; background 0 (use a PFM output)
     Id,      // a distinct colour per object (objectIdColour); background 0
+    ObjectIndex,  // 1 + the object's index in every channel (exact in float: maxObjects < 2^24); background 0
 };
 
+// The cores this process may run on (its CPU affinity, as oneTBB counts them): the most worker
+// threads a render uses.
+int availableThreads();
+
 struct RenderOptions {
-    int  threads  = 0;     // worker threads; 0 uses every core
+    int  threads  = 0;     // worker threads; 0 uses every core, more than availableThreads() are as many
     Aov  aov      = Aov::Colour;
     bool progress = false; // draw a progress bar on stderr for renders over a second
     const std::atomic<bool>* cancel = nullptr;  // when it turns true (e.g. from a signal handler),
