@@ -108,7 +108,7 @@ struct TermArrays {
 // cut-off brings in (most of a window's terms, each below strongShare T all over it), bounded
 // once for the whole window and summed exactly only where a sign is in doubt and during
 // refinement (RayFunction).
-constexpr double strongShare = 1e-3;
+constexpr double strongShare = 1e-2;
 
 struct RayTerms {
     TermArrays strong;
