@@ -19,13 +19,10 @@
 namespace raycast {
 
 namespace detail {
-// At least `ulps` ulps below v (v - ulps |v| 2^-52 is at least that far for a normal v; the
-// 2^-1074 term moves a zero or subnormal v); +-inf and NaN stay as they are.
-inline double roundDown(double v, double ulps = 1) {
-    const double r = v - (ulps * 0x1p-52 * std::fabs(v) + 0x1p-1074);
-    return r == r ? r : v;  // +inf - inf is NaN: +inf stays
-}
-inline double roundUp(double v, double ulps = 1) { return -roundDown(-v, ulps); }
+// At least `ulps` ulps below v: v (1 -+ ulps 2^-52) lies that far below a normal v, whichever its
+// sign, and the 2^-1074 moves a zero or subnormal v; +-inf and NaN stay as they are.
+inline double roundDown(double v, double ulps = 1) { return v * (v > 0 ? 1 - ulps * 0x1p-52 : 1 + ulps * 0x1p-52) - 0x1p-1074; }
+inline double roundUp(double v, double ulps = 1) { return v * (v > 0 ? 1 + ulps * 0x1p-52 : 1 - ulps * 0x1p-52) + 0x1p-1074; }
 }  // namespace detail
 
 // How far (in ulps) glibc's double exp, log, sin, cos, tan and pow are trusted to be from the exact
