@@ -8,10 +8,11 @@
 The cluster is a cubic lattice of spacing 1.5 A with a hashed jitter of up to 0.25 A per axis
 (the hash mirrors implicit_bench.cpp, so the atoms are the same to the last bit), keeping the n
 points nearest the centre. raycast's Gaussian for carbon has sigma = 1.7 / sqrt(2 ln(1/T)), so an
-atom alone is its van der Waals sphere (r = 1.7), and is cut off at exp(-q) = 1e-3 T, at
-r_s = sigma sqrt(2 ln(1000 / T)). POV-Ray's component, strength * (1 - (r / radius)^2)^2, gets
-radius r_s (the same support, so both renderers sum the same number of terms) and strength 1
-with threshold (1 - (1.7 / r_s)^2)^2, so that an atom alone is the same sphere there too.
+atom alone is its van der Waals sphere (r = 1.7). POV-Ray's component, strength
+* (1 - (r / radius)^2)^2, gets radius r_s = sigma sqrt(2 ln(1000 / T)), where the Gaussian falls
+to 1e-3 T (raycast's support until its cut-off became 1e-9 T, so that both renderers summed the
+same number of terms), and strength 1 with threshold (1 - (1.7 / r_s)^2)^2, so that an atom alone
+is the same sphere there too.
 
 usage: bench/povray/make_cluster.py [N ...]      (default 10000)
        bench/povray/make_cluster.py --pov-radius R --pov-out FILE [N]
