@@ -4,18 +4,21 @@
 //    written q_i(t) = A_i (t - tv_i)^2 + qmin_i (A_i = sum_j k_j v_j^2, tv_i the closest
 //    approach in the term's metric, qmin_i computed there directly rather than as the small
 //    difference of large numbers). The term's support is the ray segment where
-//    q_i(t) < cutoff_i. The BVH over the supports' boxes visits them nearest first, and the
-//    terms of a leaf are tested four at once.
-// 2. Window. When no strength is negative, f >= a_i exp(-q_i) - T >= 0 inside term i's core
-//    (q_i <= ln(a_i / T)), so the first root lies before the first core the ray enters: the BVH's
-//    tMax is lowered to that entry as soon as it is found, and terms beyond it are never
-//    visited. A ray through a dense molecule thus meets the few atoms near its first hit,
-//    not all the atoms behind it, and the cost hardly grows with the atom count.
+//    q_i(t) < cutoff_i; inside it the term is cut off continuously (cut() below). The BVH over
+//    the supports' boxes visits them nearest first, and the terms of a leaf are tested four at
+//    once.
+// 2. Window. When no strength is negative, f >= cut(a_i exp(-q_i)) - T >= 0 inside term i's
+//    core, so the first root lies before the first core the ray enters: the BVH's tMax is
+//    lowered to that entry as soon as it is found, and terms beyond it are never visited. A ray
+//    through a dense molecule thus meets the atoms near its first hit, not all the atoms behind
+//    it, and the cost hardly grows with the atom count.
 // 3. Roots. f over the window is searched by geometry/root_isolation.h with exact interval
-//    bounds per term: over a piece [a, b], (t - tv)^2 ranges over a known interval, exp(-A u)
-//    is monotone in it, and the derivative -2 A (t - tv) a exp(-q) is bounded by its values at
-//    the piece's ends and its peaks (RayFunction::range). No sign change is skipped, so two close
-//    atoms never leave a crack.
+//    bounds per term: over a piece [a, b], (t - tv)^2 ranges over a known interval, the cut
+//    term is monotone in it, and its slope is bounded by its values at the piece's ends and the
+//    Gaussian's peaks (RayFunction::range). The many weak terms that the small cut-off brings in
+//    are bounded once per window instead (RayTerms). f is continuous and every bound encloses
+//    it as computed, so no sign change is skipped: no crack between close atoms, no ray that
+//    passes through the nearest surface.
 #include "geometry/blob.h"
 
 #include <immintrin.h>
