@@ -1,7 +1,7 @@
 // Molecule surfaces seen from outside (issue: holes in molecule surfaces; the cut-off moving
 // silhouettes): on a real protein and on a dense atom cluster no first hit faces away from the
 // eye and no pixel is a dark hole; along sampled rays through a dense cluster the caster's root
-// is the first root of the uncut Gaussian sum, found by a brute-force march, at 1/100, 1 and 100
+// is the first root of the uncut Gaussian sum, found by a brute-force march, at 1e-4 to 1e5
 // times the size; and the silhouette of a few atoms is pixel for pixel that of the uncut sum.
 #include <gtest/gtest.h>
 
@@ -155,7 +155,7 @@ TEST_P(MoleculeSurfaceScales, FirstRootIsTheUncutSumsFirstRoot) {
     EXPECT_EQ(facingAway, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, MoleculeSurfaceScales, testing::Values(0.01, 1.0, 100.0),
+INSTANTIATE_TEST_SUITE_P(Scales, MoleculeSurfaceScales, testing::Values(1e-4, 0.01, 1.0, 100.0, 1e5),
                          [](const testing::TestParamInfo<double>& p) { return fmt::format("scale_{}", p.index); });
 
 class MoleculeSilhouette : public testing::TestWithParam<double> {};

@@ -292,7 +292,7 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
     }
     // Inside term i's core, where e_i >= coreValue, its cut value e_i - kappa^2 / e_i >= T.
     const double kappa = blobCutoff * threshold;
-    const double coreValue = 0.5 * (threshold + std::sqrt(threshold * threshold + 4 * kappa * kappa));
+    const double coreValue = threshold * 0.5 * (1 + std::sqrt(1 + 4 * blobCutoff * blobCutoff));  // no T^2 to underflow
     static std::atomic<std::uint64_t> blobs{0};
     Blob blob;
     blob.kappa = kappa;
