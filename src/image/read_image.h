@@ -1,4 +1,4 @@
-// Reading images back, for golden-image tests: PNG, PFM and JPEG, the format chosen by the
+// Reading images back, for golden-image tests: PNG, PFM, JPEG and OpenEXR, the format chosen by the
 // content's signature, not the extension.
 #pragma once
 
@@ -14,6 +14,7 @@ namespace raycast {
 // with Encoding::Srgb reads back as its encoded values.
 // PFM: colour "PF" and greyscale "Pf", either byte order, scaled by |scale|; linear floats.
 // JPEG: baseline or progressive, grey or colour, as codes / 255 like PNG.
+// EXR: the default layer's R, G, B (image/read_exr.h); linear floats.
 // Throws Error naming the path for an unreadable, malformed or unsupported file.
 Image readImage(const std::string& path);
 

@@ -95,10 +95,6 @@ void encodeLinear(const float* __restrict in, std::uint8_t* __restrict out, std:
 
 }  // namespace
 
-double srgbFromLinear(double linear) {
-    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-}
-
 std::uint8_t srgb8FromLinear(float linear) { return srgbTable().encode(linear); }
 
 std::uint8_t quantise8(float linear) { return quantiseClipped(linear); }
