@@ -20,7 +20,7 @@ struct RenderCommand {
     int threads = 0;                    // 0: every core
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
-    std::string aov = "colour";         // colour | normal | depth | id
+    std::string aov = "colour";         // colour | normal | depth | id | all
     bool stats = false;
     bool quiet = false;
 
