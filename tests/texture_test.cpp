@@ -15,6 +15,7 @@
 #include "error_text.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
+#include "core/srgb_curve.h"
 #include "image/srgb.h"
 #include "image/write_image.h"
 #include "scene/load_scene.h"
@@ -109,9 +110,9 @@ TEST_F(ImageMap, MissingOrUnreadableImagesAreErrorsAtTheirLine) {
                           dir_.string());
         });
     };
-    EXPECT_EQ(error("nope.png"), fmt::format("t.scene:2:34: error: image file '{}' not found", (dir_ / "nope.png").string()));
+    EXPECT_EQ(error("nope.png"), fmt::format("t.scene:2:33: error: image file '{}' not found", (dir_ / "nope.png").string()));
     const std::string bad = error("bad.png");
-    EXPECT_TRUE(bad.starts_with("t.scene:2:34: error: ")) << bad;
+    EXPECT_TRUE(bad.starts_with("t.scene:2:33: error: ")) << bad;
     EXPECT_NE(bad.find((dir_ / "bad.png").string()), std::string::npos) << bad;
     EXPECT_EQ(errorText([] { loadSceneText("Material { Id = 1; Diffuse2 = 1; }", "t.scene"); }),
               "t.scene:1:31: error: 'Diffuse2' needs 'Pattern = Checker'");

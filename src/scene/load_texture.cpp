@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "image/read_image.h"
-#include "image/srgb.h"
+#include "core/srgb_curve.h"
 
 namespace raycast {
 
