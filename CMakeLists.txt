@@ -61,7 +61,9 @@ add_library(raycast
   src/geometry/quadric.cpp
   src/accel/bvh_build.cpp
   src/accel/wide_bvh.cpp
-  src/accel/bvh_entry.cpp
+  src/accel/wide_build.cpp
+  src/accel/wide_entry.cpp
+  src/accel/scene_bvh.cpp
   src/accel/scene_accel.cpp
   src/render/camera.cpp
   src/render/sampler.cpp

@@ -1,5 +1,7 @@
-// Speed of the foundation: the notes' example at 1920x1080, and the object BVH from 100 to
-// 100,000 spheres (build time and Mrays/s). Run: build/bench/raycast_scene_bench
+// Speed of the foundation: the notes' example at 1920x1080, and the scene BVH from 1,000 to
+// 1,000,000 spheres at 1920x1080 (build time and Mrays/s of primary and shadow rays), with the
+// 8-wide scene BVH's closest-hit queries beside the binary BVH's it replaced, on the same rays.
+// Run: build/bench/raycast_scene_bench
 // Counters: Mrays/s counts every primary, shadow and reflection ray.
 #include <benchmark/benchmark.h>
 
@@ -8,6 +10,7 @@
 #include <random>
 
 #include "accel/scene_accel.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 
 namespace raycast {
@@ -22,8 +25,8 @@ BENCHMARK(NotesExample1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 // projected area, and so the picture's coverage, stays about the same.
 Scene sphereCloud(int n) {
     Scene scene;
-    scene.image.width = 640;
-    scene.image.height = 480;
+    scene.image.width = 1920;
+    scene.image.height = 1080;
     scene.camera.position = {0, 0, -40};
     scene.camera.lookAt = {0, 0, 0};
     scene.lights.push_back({Light::Kind::Point, {30, 40, -50}, {}, {1, 1, 1}});
@@ -38,7 +41,42 @@ Scene sphereCloud(int n) {
 }
 
 void SphereCloudRender(benchmark::State& state) { renderLoop(state, sphereCloud(static_cast<int>(state.range(0)))); }
-BENCHMARK(SphereCloudRender)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(SphereCloudRender)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Closest hits of the camera's rays through every 4th pixel of each 4th row (130,000 rays, no
+// tile entries) against the cloud: state.range(1) 1 through the 8-wide scene BVH, 0 through a
+// binary BVH over the same boxes (SceneAccel::bvh(), the previous code path), with the same
+// sphere test. Mrays/s per CPU second of the one thread.
+void SphereCloudTraverse(benchmark::State& state) {
+    const Scene scene = sphereCloud(static_cast<int>(state.range(0)));
+    const SceneAccel accel(scene);
+    const bool wide = state.range(1) != 0;
+    const Camera camera(scene.camera, scene.image.width, scene.image.height);
+    std::vector<Ray> rays;
+    for (int y = 0; y < scene.image.height; y += 4)
+        for (int x = 0; x < scene.image.width; x += 4) rays.push_back(camera.rayThrough(x + 0.5, y + 0.5));
+    const Bvh& binary = accel.bvh();
+    std::uint64_t hits = 0, traced = 0;
+    for (auto _ : state) {
+        for (const Ray& ray : rays) {
+            double tMax = INFINITY;
+            const auto test = [&](std::uint32_t prim, double& tFar) {
+                SurfaceHit h;
+                if (!intersect(scene.spheres[accel.boundedObjects()[prim]], ray, 0, tFar, h)) return false;
+                tFar = h.t;
+                return true;
+            };
+            hits += wide ? accel.wideBvh().intersect(ray, 0, tMax, test) : binary.intersect(ray, 0, tMax, test);
+        }
+        traced += rays.size();
+    }
+    benchmark::DoNotOptimize(hits);
+    state.counters["Mrays/s"] = benchmark::Counter(static_cast<double>(traced) * 1e-6, benchmark::Counter::kIsRate);
+}
+BENCHMARK(SphereCloudTraverse)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
+    ->ArgNames({"spheres", "wide"})
+    ->Unit(benchmark::kMillisecond);  // CPU time, one thread: steadier on a loaded machine
 
 void SphereCloudBuild(benchmark::State& state) {
     const Scene scene = sphereCloud(static_cast<int>(state.range(0)));
@@ -47,7 +85,7 @@ void SphereCloudBuild(benchmark::State& state) {
         benchmark::DoNotOptimize(&accel);
     }
 }
-BENCHMARK(SphereCloudBuild)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(SphereCloudBuild)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace raycast

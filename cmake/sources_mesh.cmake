@@ -6,7 +6,6 @@ set(RAYCAST_MESH_SOURCES
   src/accel/mesh_accel.cpp
   src/accel/triangle_bvh_build.cpp
   src/accel/triangle_bvh_traverse.cpp
-  src/accel/triangle_bvh_entry.cpp
   src/scene/mesh_file.cpp
   src/scene/load_mesh.cpp
   src/scene/load_obj.cpp

@@ -13,6 +13,7 @@ add_executable(raycast_tests
   quadric_test.cpp
   image_test.cpp
   bvh_test.cpp
+  scene_bvh_test.cpp
   transform_test.cpp
   wide_bvh_test.cpp
   frustum_test.cpp

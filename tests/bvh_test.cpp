@@ -4,42 +4,10 @@
 #include <random>
 
 #include "accel/bvh.h"
-#include "geometry/sphere.h"
+#include "sphere_set.h"
 
 namespace raycast {
 namespace {
-
-struct SphereSet {
-    std::vector<Sphere> spheres;
-    std::vector<Aabb> boxes;
-};
-
-SphereSet randomSpheres(int n, double spread, double radius, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> pos(-spread, spread), rad(0.2 * radius, radius);
-    SphereSet s;
-    for (int i = 0; i < n; ++i) {
-        s.spheres.push_back({{pos(rng), pos(rng), pos(rng)}, rad(rng)});
-        s.boxes.push_back(bounds(s.spheres.back()));
-    }
-    return s;
-}
-
-Ray randomRay(std::mt19937& rng, double spread) {
-    std::uniform_real_distribution<double> pos(-2 * spread, 2 * spread), dir(-1, 1);
-    Vec3 d;
-    do { d = {dir(rng), dir(rng), dir(rng)}; } while (lengthSquared(d) < 1e-3);
-    return {{pos(rng), pos(rng), pos(rng)}, normalize(d)};
-}
-
-double bruteNearest(const SphereSet& s, const Ray& ray, double tMax, int& which) {
-    which = -1;
-    for (int i = 0; i < static_cast<int>(s.spheres.size()); ++i) {
-        SurfaceHit h;
-        if (intersect(s.spheres[i], ray, 0, tMax, h)) { tMax = h.t; which = i; }
-    }
-    return tMax;
-}
 
 TEST(Bvh, NearestHitMatchesBruteForce) {
     const SphereSet s = randomSpheres(3000, 30, 1.5, 1);

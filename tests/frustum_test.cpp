@@ -1,11 +1,11 @@
-// Tile frustums (accel/frustum.h, Bvh::entryFor): culling must never drop a box or a primitive
+// Tile frustums (accel/frustum.h; the entries they give: scene_bvh_test.cpp, mesh_test.cpp): culling must never drop a box or a primitive
 // that a ray of the tile would hit, or pictures would change.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "accel/bvh.h"
-#include "geometry/sphere.h"
+#include "accel/frustum.h"
+#include "core/aabb.h"
 #include "render/camera.h"
 
 namespace raycast {
@@ -101,54 +101,6 @@ TEST(Frustum, TheFourBoxTestAgreesWithTheOneBoxTest) {
     }
     EXPECT_GT(kept, 100);  // both answers occurred
     EXPECT_GT(culled, 100);
-}
-
-TEST(BvhEntry, RaysOfATileFindFromTheEntryNodeWhatTheyFindFromTheRoot) {
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> pos(-30, 30), rad(0.3, 1.5);
-    std::vector<Sphere> spheres;
-    std::vector<Aabb> boxes;
-    for (int i = 0; i < 150; ++i) {
-        spheres.push_back({{pos(rng), pos(rng), pos(rng) + 60}, rad(rng)});
-        boxes.push_back(bounds(spheres.back()));
-    }
-    const Bvh bvh(boxes);
-    const Camera camera(lookingDownZ(), 320, 320);
-    auto nearest = [&](const Ray& ray, std::uint32_t start, int& which) {
-        double tMax = INFINITY;
-        which = -1;
-        bvh.intersect(ray, 0, tMax, [&](std::uint32_t prim, double& tFar) {
-            SurfaceHit h;
-            if (!intersect(spheres[prim], ray, 0, tFar, h)) return false;
-            tFar = h.t;
-            which = static_cast<int>(prim);
-            return true;
-        }, start);
-        return tMax;
-    };
-    int below = 0, empty = 0, hits = 0;
-    for (int y0 = 0; y0 < 320; y0 += 16) {
-        for (int x0 = 0; x0 < 320; x0 += 16) {
-            const std::uint32_t entry = bvh.entryFor(camera.frustumThrough(x0, y0, x0 + 16, y0 + 16));
-            below += entry != 0 && entry != Bvh::noNode;
-            empty += entry == Bvh::noNode;
-            for (int y = y0; y < y0 + 16; ++y) {
-                for (int x = x0; x < x0 + 16; ++x) {
-                    const Ray ray = camera.rayThrough(x + 0.5, y + 0.5);
-                    int fromRoot, fromEntry;
-                    const double tRoot = nearest(ray, 0, fromRoot);
-                    const double tEntry = nearest(ray, entry, fromEntry);
-                    ASSERT_EQ(fromRoot, fromEntry) << "pixel " << x << "," << y;
-                    ASSERT_EQ(tRoot, tEntry);
-                    hits += fromRoot >= 0;
-                }
-            }
-        }
-    }
-    // The scene exercises all three cases: tiles starting below the root, empty tiles, hits.
-    EXPECT_GT(below, 0);
-    EXPECT_GT(empty, 0);
-    EXPECT_GT(hits, 1000);
 }
 
 }  // namespace

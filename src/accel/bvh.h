@@ -2,7 +2,9 @@
 // Construction of SAH-based Bounding Volume Hierarchies"), traversed nearest-child-first.
 //
 // The BVH knows only boxes and primitive indices; callers supply the primitive test as a
-// callable, so one structure serves the scene's objects and, later, mesh triangles and blob terms.
+// callable. It is the tree a blob's 8-wide term BVH is collapsed from (accel/wide_bvh.h), and
+// the binary tree over a scene's objects that SceneAccel::bvh() gives consumers which traverse
+// binary trees (the CPU queries use the 8-wide accel/scene_bvh.h).
 // Nodes are 32 bytes (two per cache line) with float bounds rounded outwards, so a float slab test
 // never culls a box that the double-precision primitive test would hit.
 #pragma once
@@ -11,7 +13,6 @@
 #include <span>
 #include <vector>
 
-#include "accel/frustum.h"
 #include "core/aabb.h"
 #include "core/ray.h"
 
@@ -61,16 +62,11 @@ public:
     const std::vector<std::uint32_t>& primitives() const { return primitives_; }
     std::size_t memoryBytes() const { return nodes_.size() * sizeof(BvhNode) + primitives_.size() * sizeof(std::uint32_t); }
 
-    static constexpr std::uint32_t noNode = ~0u;
-    // The deepest node whose subtree holds every node that may overlap `frustum`, or noNode when
-    // none does: rays inside the frustum can start their traversal there (intersect's `start`).
-    std::uint32_t entryFor(const Frustum& frustum) const;
-
     // Nearest hit: `test(prim, tMax)` intersects primitive `prim` and, when it finds a hit closer
     // than tMax, lowers tMax and returns true. Children are visited nearest first, and boxes
-    // beyond the current tMax are skipped. Traversal begins at node `start` (noNode: nothing).
+    // beyond the current tMax are skipped.
     template <class Test>
-    bool intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std::uint32_t start = 0) const;
+    bool intersect(const Ray& ray, double tMin, double& tMax, Test&& test) const;
 
     // Any hit (shadow rays): stops at the first primitive for which `test(prim)` returns true.
     template <class Test>
@@ -88,8 +84,9 @@ private:
 inline float cullDistance(double t) { return static_cast<float>(t) * 1.000001f; }
 
 template <class Test>
-bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, std::uint32_t start) const {
-    if (nodes_.empty() || start == noNode) return false;
+bool Bvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test) const {
+    if (nodes_.empty()) return false;
+    const std::uint32_t start = 0;
     const BoxRay boxRay(ray);
     const float tMinF = static_cast<float>(tMin);
     float entry = 0;

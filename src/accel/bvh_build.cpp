@@ -9,6 +9,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include "accel/bvh.h"
+#include "core/float_round.h"
 
 namespace raycast {
 namespace {
@@ -16,19 +17,6 @@ namespace {
 constexpr int binCount = 16;
 constexpr int maxSahDepth = 48;          // deeper nodes split at the median so the traversal stack (64) suffices
 constexpr std::size_t parallelGrain = 4096;  // subtrees larger than this are built as separate tasks
-
-float roundDown(double v) {
-    float f = static_cast<float>(v);
-    // Round outwards and add a relative margin of a few float ulps: the slab test runs in float
-    // on a float-rounded ray origin, so boxes must be slightly larger than the exact bounds.
-    f = std::nextafter(f, -INFINITY);
-    return f - std::fabs(f) * 4.0e-7f;
-}
-float roundUp(double v) {
-    float f = static_cast<float>(v);
-    f = std::nextafter(f, INFINITY);
-    return f + std::fabs(f) * 4.0e-7f;
-}
 
 struct Builder {
     std::span<const Aabb> boxes;
@@ -39,8 +27,8 @@ struct Builder {
 
     void setBounds(BvhNode& node, const Aabb& b) {
         for (int a = 0; a < 3; ++a) {
-            node.lo[a] = roundDown(b.lo[a]);
-            node.hi[a] = roundUp(b.hi[a]);
+            node.lo[a] = outwardLower(b.lo[a]);
+            node.hi[a] = outwardUpper(b.hi[a]);
         }
     }
 

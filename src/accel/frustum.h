@@ -43,7 +43,7 @@ public:
 
     // The same test for four boxes at once, given as their corners' coordinates (lo[a], hi[a]:
     // axis a of the four boxes) in double: bit i set when box i may meet the frustum. A wide
-    // BVH node's children are tested this way (triangle_bvh_entry.cpp).
+    // BVH node's children are tested this way (wide_entry.cpp).
     int mayOverlap4(const __m256d lo[3], const __m256d hi[3]) const {
         __m256d from[2][3];  // lo and hi relative to the eye
         for (int a = 0; a < 3; ++a) {

@@ -30,29 +30,46 @@ Aabb SceneAccel::worldBounds(std::uint32_t object) const {
     });
 }
 
+namespace {
+
+// The finite world boxes of the bounded objects.
+std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
+    std::vector<Aabb> boxes;
+    boxes.reserve(accel.boundedObjects().size());
+    for (std::uint32_t object : accel.boundedObjects()) boxes.push_back(accel.worldBounds(object));
+    return boxes;
+}
+
+}  // namespace
+
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
+    std::vector<std::uint8_t> kinds;  // a leaf's objects sorted by kind
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Aabb b = worldBounds(i);
         if (b.finite()) {
             bounded_.push_back(i);
             boxes.push_back(b);
+            kinds.push_back(static_cast<std::uint8_t>(scene.objects[i].shape.kind));
         } else {
             unbounded_.push_back(i);
         }
     }
-    bvh_ = Bvh(boxes);
+    bvh_ = SceneBvh(boxes, kinds);
+}
+
+const Bvh& SceneAccel::bvh() const {
+    std::call_once(binaryOnce_, [&] { binary_ = std::make_unique<Bvh>(boundedBoxes(*this)); });
+    return *binary_;
 }
 
 // A scene of one bounded object skips its BVH (see occluded); for a kind with tile entries the
 // entry is then where the tile's rays enter the object's inner structure, 0 standing for its
-// root as it does for the scene BVH's, and TileEntry::nothing for nothing, as Bvh::noNode does.
-static_assert(TileEntry::nothing == Bvh::noNode);
-
+// root as it does for the scene BVH's, and TileEntry::nothing for nothing.
 TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
-    TileEntry entry;
-    entry.ref = bvh_.entryFor(frustum);
-    if (entry.ref == Bvh::noNode || bounded_.size() != 1) return entry;
+    TileEntry entry = bvh_.entryFor(frustum);
+    if (entry.ref == TileEntry::nothing || bounded_.size() != 1) return entry;
+    entry.ref = 0;  // the lone object's leaf: its root, unless its own structure gives a deeper entry
     // A transformed object's rays start at its root: the frustum would have to be taken into the
     // object's space first.
     const Object& object = scene_.objects[bounded_[0]];
@@ -103,7 +120,7 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
         hit.surface = candidate;
         hit.object = object;
         return true;
-    }, entry.ref);
+    }, entry);
     return found;
 }
 

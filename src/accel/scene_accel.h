@@ -5,10 +5,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "accel/bvh.h"
 #include "accel/inner_structures.h"
+#include "accel/scene_bvh.h"
 #include "accel/shape_queries.h"
 #include "accel/tile_entry.h"
 #include "scene/scene.h"
@@ -26,11 +29,16 @@ public:
     explicit SceneAccel(const Scene& scene);
 
     const Scene& scene() const { return scene_; }
-    const Bvh& bvh() const { return bvh_; }
+    // The 8-wide BVH the queries traverse: primitive i is boundedObjects()[i].
+    const SceneBvh& wideBvh() const { return bvh_; }
+    // A binary BVH over the same boxes (primitive i is boundedObjects()[i]), for consumers that
+    // traverse binary trees (a GPU renderer): built on the first call, from any thread, never by
+    // the CPU queries.
+    const Bvh& bvh() const;
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
-    // intersect() for those rays. Its ref is a node of the BVH, or TileEntry::nothing when no
-    // bounded object lies in the frustum. In a scene of one object, which needs no BVH, it is
+    // intersect() for those rays. Its ref is a subtree of the BVH, TileEntry::synthetic (a node
+    // of up to eight subtrees), or TileEntry::nothing when no bounded object lies in the frustum. In a scene of one object, which needs no BVH, it is
     // where they enter that object's inner structure when its kind has one (a mesh's BVH,
     // possibly a synthetic node: TriangleBvh::entryFor).
     TileEntry entryFor(const Frustum& frustum) const;
@@ -89,9 +97,11 @@ private:
 
     const Scene& scene_;
     InnerStructures inner_;
-    Bvh bvh_;                           // primitive i is object bounded_[i]
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;
+    SceneBvh bvh_;                      // primitive i is object bounded_[i]
+    mutable std::once_flag binaryOnce_;
+    mutable std::unique_ptr<Bvh> binary_;
 };
 
 }  // namespace raycast

@@ -7,9 +7,8 @@
 // layout for single rays on AVX2 (Wald et al., "Embree: A Kernel Framework for Efficient CPU
 // Ray Tracing", 2014). Figures in docs/meshes.md.
 //
-// Built top-down with binned SAH (Wald 2007) straight into wide nodes: each node splits its
-// largest child in two until it has eight (Embree's builder), so no binary tree is ever stored.
-// Subtrees and large binning passes run in parallel on oneTBB.
+// Built by the 8-wide builder of accel/wide_build.h (binned SAH straight into wide nodes, in
+// parallel on oneTBB), so no binary tree is ever stored, and traversed by accel/wide_traverse.h.
 //
 // Everything is in the mesh's own float coordinates. The float slab test is made conservative
 // (Ize, "Robust BVH Ray Traversal", JCGT 2013): boxes are exact float bounds of float vertices
@@ -50,7 +49,7 @@ public:
     bool intersect(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
                    const TileEntry& start) const;
     // Up to eight subtrees that together hold every box the rays inside `frustum`, given in the
-    // mesh's coordinates and rounded to float, may meet (accel/triangle_bvh_entry.cpp): ref is
+    // mesh's coordinates and rounded to float, may meet (accel/wide_entry.cpp): ref is
     // emptyChild when there are none, the leaf when there is one (root() when the tree is one
     // leaf), else TileEntry::synthetic with a node whose slots hold them.
     TileEntry entryFor(const Frustum& frustum) const;
@@ -65,10 +64,6 @@ public:
     std::uint32_t root() const { return root_; }
 
 private:
-    // A tile's entry names this tree's references; `synthetic` is leafBit | 2^31 - 2, a pack
-    // index no mesh reaches (its packs would fill 640 GiB).
-    static_assert(TileEntry::nothing == emptyChild && (TileEntry::synthetic & leafBit));
-
     // The traversal, beginning with `entryNode` when given, else at `start`.
     bool intersectFrom(const float origin[3], const float dir[3], float tMin, float tMax, TriangleHit& hit,
                        const WideNode* entryNode, std::uint32_t start) const;

@@ -165,7 +165,7 @@ int RenderCommand::run() const {
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
         fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
-                   accel.bvh().nodes().size());
+                   accel.wideBvh().nodeCount());
         fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
                    options.aov == Aov::Colour ? s.image.samples : 1);
         fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);

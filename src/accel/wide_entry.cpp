@@ -1,5 +1,5 @@
-// Entry-point search in the triangle BVH for a bundle of rays (accel/frustum.h; Reshetov,
-// Soupikov and Hurley 2005): the tile's entry is a frontier of at most eight subtrees that
+// Entry-point search in an 8-wide BVH (the mesh's triangle BVH, the scene's BVH) for a bundle of
+// rays (accel/frustum.h; Reshetov, Soupikov and Hurley 2005): the tile's entry is a frontier of at most eight subtrees that
 // together hold every box the frustum may meet. A tile's primary rays then begin with one node
 // test of the frontier's boxes instead of the levels above them, or are not traced at all.
 //
@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "accel/triangle_bvh.h"
+#include "accel/wide_traverse.h"
 
 namespace raycast {
 namespace {
@@ -44,8 +44,8 @@ int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitud
         }
         mask |= frustum.mayOverlap4(lo, hi) << (4 * half);
     }
-    for (int slot = 0; slot < TriangleBvh::width; ++slot)
-        if (node.child[slot] == TriangleBvh::emptyChild) mask &= ~(1 << slot);
+    for (int slot = 0; slot < wideBvhWidth; ++slot)
+        if (node.child[slot] == wideEmptyChild) mask &= ~(1 << slot);
     return mask;
 }
 
@@ -68,44 +68,44 @@ double halfArea(const WideNode& node, int slot) {
 
 }  // namespace
 
-TileEntry TriangleBvh::entryFor(const Frustum& frustum) const {
+TileEntry wide_traverse::entryFor(const WideNode* nodes, std::uint32_t root, const Frustum& frustum) {
     TileEntry entry;
-    entry.ref = root_;
-    if (root_ == emptyChild || (root_ & leafBit)) return entry;
+    entry.ref = root;
+    if (root == wideEmptyChild || (root & wideLeafBit)) return entry;
     const double eyeMagnitude = maxComponent(abs(frustum.eye()));
-    Member frontier[width];
+    Member frontier[wideBvhWidth];
     int size = 1;
-    frontier[0] = {root_, nullptr, 0, -1, INFINITY};
+    frontier[0] = {root, nullptr, 0, -1, INFINITY};
     while (true) {
         int chosen = -1;
         for (int i = 0; i < size; ++i) {
             Member& m = frontier[i];
-            if (m.ref & leafBit) continue;
-            if (m.meets < 0) m.meets = overlapMask(frustum, nodes_[m.ref], eyeMagnitude);
+            if (m.ref & wideLeafBit) continue;
+            if (m.meets < 0) m.meets = overlapMask(frustum, nodes[m.ref], eyeMagnitude);
             const int count = __builtin_popcount(static_cast<unsigned>(m.meets));
             if (count <= 1) {  // shrinks the frontier or keeps its size: always
                 chosen = i;
                 break;
             }
-            if (size - 1 + count <= width && (chosen < 0 || m.area > frontier[chosen].area)) chosen = i;
+            if (size - 1 + count <= wideBvhWidth && (chosen < 0 || m.area > frontier[chosen].area)) chosen = i;
         }
         if (chosen < 0) break;
         const Member opened = frontier[chosen];
         frontier[chosen] = frontier[--size];
-        const WideNode& node = nodes_[opened.ref];
+        const WideNode& node = nodes[opened.ref];
         for (unsigned mask = static_cast<unsigned>(opened.meets); mask; mask &= mask - 1) {
             const int slot = __builtin_ctz(mask);
             frontier[size++] = {node.child[slot], &node, slot, -1, halfArea(node, slot)};
         }
     }
     if (size == 0) {
-        entry.ref = emptyChild;
+        entry.ref = wideEmptyChild;
     } else if (size == 1) {
         entry.ref = frontier[0].ref;
     } else {
         entry.ref = TileEntry::synthetic;
-        for (int slot = 0; slot < width; ++slot) {
-            entry.node.child[slot] = slot < size ? frontier[slot].ref : emptyChild;
+        for (int slot = 0; slot < wideBvhWidth; ++slot) {
+            entry.node.child[slot] = slot < size ? frontier[slot].ref : wideEmptyChild;
             for (int row = 0; row < 6; ++row)
                 entry.node.bounds[row][slot] = slot < size ? frontier[slot].parent->bounds[row][frontier[slot].slot]
                                                            : (row % 2 ? -INFINITY : INFINITY);

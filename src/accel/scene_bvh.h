@@ -1,0 +1,118 @@
+// The scene's BVH over its bounded objects: the 8-wide tree of the mesh's triangle BVH (the same
+// builder, accel/wide_build.h, and the same node test and traversal, accel/wide_traverse.h), with
+// leaves of up to four objects sorted by kind, so that a leaf's tests of one kind follow each
+// other. A tile's rays enter it where its frustum does (wide_traverse::entryFor), through a
+// synthetic node of up to eight subtrees.
+//
+// Why not the binary Bvh it replaces: for 100,000 small spheres a ray tested about three times
+// as many boxes, one at a time, in 32-byte nodes; one AVX2 slab test covers eight children
+// (figures in docs/speed.md, "Many objects").
+//
+// The objects' boxes are in double; their float copies are rounded outwards with a margin
+// (core/float_round.h's outwardLower and outwardUpper), and the traversal culls by the float
+// cullDistance of the double hit distance, so a box is never culled while the double-precision
+// object test would still find a hit in it.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "accel/frustum.h"
+#include "accel/page_array.h"
+#include "accel/tile_entry.h"
+#include "accel/wide_traverse.h"
+#include "core/aabb.h"
+#include "core/ray.h"
+
+namespace raycast {
+
+class SceneBvh {
+public:
+    static constexpr std::size_t leafSize = 4;
+    // A leaf child is wideLeafBit | (count - 1) << countShift | first: primitives()[first, first + count).
+    static constexpr int countShift = 28;
+    static constexpr std::size_t maxPrimitives = (std::size_t{1} << countShift) - 8;
+
+    SceneBvh() = default;
+    // Builds over `boxes` (finite, not empty); primitive i is the one with boxes[i]. `order[i]`
+    // (the kind of primitive i, say) sorts each leaf's primitives; it may be empty. Throws
+    // std::length_error beyond maxPrimitives.
+    SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint8_t> order);
+
+    bool empty() const { return root_ == wideEmptyChild; }
+    // The root's reference: node 0 (a tree of one leaf has a node of one slot above it), or
+    // wideEmptyChild for an empty tree.
+    std::uint32_t root() const { return root_; }
+    std::size_t nodeCount() const { return nodeCount_; }
+    const WideNode& node(std::size_t i) const { return nodes_[i]; }
+    // The primitives in leaf order: each leaf's are consecutive.
+    const std::vector<std::uint32_t>& primitives() const { return primitives_; }
+    std::size_t memoryBytes() const { return nodeCount_ * sizeof(WideNode) + primitives_.size() * sizeof(std::uint32_t); }
+
+    // Where the rays inside `frustum` begin: wide_traverse::entryFor's answer, with the root as 0.
+    TileEntry entryFor(const Frustum& frustum) const;
+
+    // Nearest hit: `test(prim, tMax)` intersects primitive `prim` and, when it finds a hit closer
+    // than tMax, lowers tMax and returns true. Boxes beyond the current tMax are skipped. The
+    // traversal begins at `entry` (entryFor's, or rootEntry).
+    template <class Test>
+    bool intersect(const Ray& ray, double tMin, double& tMax, Test&& test, const TileEntry& entry = rootEntry) const;
+
+    // Any hit (shadow rays): stops at the first primitive for which `test(prim)` returns true.
+    template <class Test>
+    bool occluded(const Ray& ray, double tMin, double tMax, Test&& test) const;
+
+private:
+    static WideRay wideRay(const Ray& ray) {
+        float org[3], dir[3];
+        for (int a = 0; a < 3; ++a) {
+            org[a] = static_cast<float>(ray.origin[a]);
+            dir[a] = static_cast<float>(ray.dir[a]);
+        }
+        return WideRay(org, dir);
+    }
+    template <class Fn>
+    void forLeaf(std::uint32_t ref, Fn&& fn) const {
+        const std::uint32_t first = ref & ((1u << countShift) - 1);
+        const std::uint32_t count = ((ref & ~wideLeafBit) >> countShift) + 1;
+        for (std::uint32_t k = first; k < first + count; ++k) fn(primitives_[k]);
+    }
+
+    PageArray<WideNode> nodes_;
+    std::size_t nodeCount_ = 0;
+    std::vector<std::uint32_t> primitives_;
+    std::uint32_t root_ = wideEmptyChild;
+};
+
+template <class Test>
+bool SceneBvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test, const TileEntry& entry) const {
+    if (entry.ref == TileEntry::nothing || root_ == wideEmptyChild) return false;
+    const WideRay r = wideRay(ray);
+    float tFar = cullDistance(tMax);
+    bool found = false;
+    const WideNode* entryNode = entry.ref == TileEntry::synthetic ? &entry.node : nullptr;
+    const std::uint32_t start = entry.ref == 0 ? root_ : entry.ref;
+    wide_traverse::closest(&nodes_[0], r, static_cast<float>(tMin), tFar, entryNode, start, [&](std::uint32_t ref) {
+        forLeaf(ref, [&](std::uint32_t prim) {
+            if (test(prim, tMax)) {
+                found = true;
+                tFar = cullDistance(tMax);
+            }
+        });
+    });
+    return found;
+}
+
+template <class Test>
+bool SceneBvh::occluded(const Ray& ray, double tMin, double tMax, Test&& test) const {
+    const WideRay r = wideRay(ray);
+    return wide_traverse::any(&nodes_[0], r, static_cast<float>(tMin), cullDistance(tMax), root_, [&](std::uint32_t ref) {
+        bool hit = false;
+        forLeaf(ref, [&](std::uint32_t prim) { hit = hit || test(prim); });
+        return hit;
+    });
+}
+
+}  // namespace raycast

@@ -1,0 +1,45 @@
+// Random sphere clouds and rays for the BVH tests (bvh_test.cpp, scene_bvh_test.cpp), with the
+// brute-force answer a BVH must reproduce.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "core/aabb.h"
+#include "geometry/sphere.h"
+
+namespace raycast {
+
+struct SphereSet {
+    std::vector<Sphere> spheres;
+    std::vector<Aabb> boxes;
+};
+
+inline SphereSet randomSpheres(int n, double spread, double radius, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> pos(-spread, spread), rad(0.2 * radius, radius);
+    SphereSet s;
+    for (int i = 0; i < n; ++i) {
+        s.spheres.push_back({{pos(rng), pos(rng), pos(rng)}, rad(rng)});
+        s.boxes.push_back(bounds(s.spheres.back()));
+    }
+    return s;
+}
+
+inline Ray randomRay(std::mt19937& rng, double spread) {
+    std::uniform_real_distribution<double> pos(-2 * spread, 2 * spread), dir(-1, 1);
+    Vec3 d;
+    do { d = {dir(rng), dir(rng), dir(rng)}; } while (lengthSquared(d) < 1e-3);
+    return {{pos(rng), pos(rng), pos(rng)}, normalize(d)};
+}
+
+inline double bruteNearest(const SphereSet& s, const Ray& ray, double tMax, int& which) {
+    which = -1;
+    for (int i = 0; i < static_cast<int>(s.spheres.size()); ++i) {
+        SurfaceHit h;
+        if (intersect(s.spheres[i], ray, 0, tMax, h)) { tMax = h.t; which = i; }
+    }
+    return tMax;
+}
+
+}  // namespace raycast
