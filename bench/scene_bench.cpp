@@ -60,13 +60,17 @@ void SphereCloudTraverse(benchmark::State& state) {
     for (auto _ : state) {
         for (const Ray& ray : rays) {
             double tMax = INFINITY;
-            const auto test = [&](std::uint32_t prim, double& tFar) {
+            const auto test = [&](std::uint32_t object, double& tFar) {
                 SurfaceHit h;
-                if (!intersect(scene.spheres[accel.boundedObjects()[prim]], ray, 0, tFar, h)) return false;
+                if (!intersect(scene.spheres[scene.objects[object].shape.index], ray, 0, tFar, h)) return false;
                 tFar = h.t;
                 return true;
             };
-            hits += wide ? accel.wideBvh().intersect(ray, 0, tMax, test) : binary.intersect(ray, 0, tMax, test);
+            // The wide tree's leaves hold object indices, the binary tree's indices into boundedObjects().
+            hits += wide ? accel.wideBvh().intersect(ray, 0, tMax, test)
+                         : binary.intersect(ray, 0, tMax, [&](std::uint32_t prim, double& tFar) {
+                               return test(accel.boundedObjects()[prim], tFar);
+                           });
         }
         traced += rays.size();
     }
@@ -86,6 +90,28 @@ void SphereCloudBuild(benchmark::State& state) {
     }
 }
 BENCHMARK(SphereCloudBuild)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The scene BVH alone over the cloud's boxes: wide 1 the 8-wide SceneBvh, 0 the binary Bvh that
+// it replaced.
+void SphereCloudBvhBuild(benchmark::State& state) {
+    const Scene scene = sphereCloud(static_cast<int>(state.range(0)));
+    std::vector<Aabb> boxes;
+    for (const Sphere& sphere : scene.spheres) boxes.push_back(bounds(sphere));
+    for (auto _ : state) {
+        if (state.range(1)) {
+            const SceneBvh bvh(boxes, {});
+            benchmark::DoNotOptimize(&bvh);
+        } else {
+            const Bvh bvh(boxes);
+            benchmark::DoNotOptimize(&bvh);
+        }
+    }
+}
+BENCHMARK(SphereCloudBvhBuild)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
+    ->ArgNames({"spheres", "wide"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace raycast

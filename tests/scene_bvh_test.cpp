@@ -84,26 +84,18 @@ TEST(SceneBvh, OcclusionMatchesBruteForceWithinSegment) {
     EXPECT_GT(blocked, 200);
 }
 
-TEST(SceneBvh, EveryPrimitiveInOneSmallLeafSortedByOrder) {
+TEST(SceneBvh, EveryPrimitiveInOneSmallLeafByItsId) {
     const SphereSet s = randomSpheres(10000, 100, 1.0, 5);
-    std::vector<std::uint8_t> order(s.boxes.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint8_t>(i * 7 % 5);
-    const SceneBvh bvh(s.boxes, order);
-    std::vector<int> seen(s.boxes.size(), 0);
-    std::size_t leaves = 0;
+    std::vector<std::uint32_t> ids(s.boxes.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<std::uint32_t>(3 * i + 1);
+    const SceneBvh bvh(s.boxes, ids);
+    std::vector<int> seen(3 * s.boxes.size() + 1, 0);
     forEachLeaf(bvh, bvh.root(), [&](std::uint32_t leaf) {
         const std::vector<std::uint32_t> prims = leafPrimitives(bvh, leaf);
-        ++leaves;
         EXPECT_LE(prims.size(), SceneBvh::leafSize);
-        for (std::size_t k = 0; k < prims.size(); ++k) {
-            ++seen[prims[k]];
-            if (k > 0) {
-                EXPECT_LE(order[prims[k - 1]], order[prims[k]]);
-            }
-        }
+        for (std::uint32_t id : prims) ++seen[id];
     });
-    for (int count : seen) ASSERT_EQ(count, 1);
-    EXPECT_LT(leaves, s.boxes.size() / 2);  // leaves hold several objects
+    for (std::size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i], i % 3 == 1 ? 1 : 0) << i;
 }
 
 TEST(SceneBvh, NodesEncloseTheirPrimitives) {

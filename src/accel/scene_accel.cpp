@@ -44,18 +44,16 @@ std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
-    std::vector<std::uint8_t> kinds;  // a leaf's objects sorted by kind
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Aabb b = worldBounds(i);
         if (b.finite()) {
             bounded_.push_back(i);
             boxes.push_back(b);
-            kinds.push_back(static_cast<std::uint8_t>(scene.objects[i].shape.kind));
         } else {
             unbounded_.push_back(i);
         }
     }
-    bvh_ = SceneBvh(boxes, kinds);
+    bvh_ = SceneBvh(boxes, bounded_);
 }
 
 const Bvh& SceneAccel::bvh() const {
@@ -112,8 +110,7 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
         hit.object = bounded_[0];
         return true;
     }
-    found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t prim, double& tFar) {
-        const std::uint32_t object = bounded_[prim];
+    found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t object, double& tFar) {
         SurfaceHit candidate;
         if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
@@ -138,7 +135,7 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScr
     // A lone object (a scene of one mesh) goes straight to its own test: the BVH's box test
     // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return blocks(bounded_[0]);
-    return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) { return blocks(bounded_[prim]); });
+    return bvh_.occluded(ray, tMin, tMax, blocks);
 }
 
 }  // namespace raycast

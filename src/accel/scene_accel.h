@@ -29,7 +29,7 @@ public:
     explicit SceneAccel(const Scene& scene);
 
     const Scene& scene() const { return scene_; }
-    // The 8-wide BVH the queries traverse: primitive i is boundedObjects()[i].
+    // The 8-wide BVH the queries traverse: its leaves hold object indices (into Scene::objects).
     const SceneBvh& wideBvh() const { return bvh_; }
     // A binary BVH over the same boxes (primitive i is boundedObjects()[i]), for consumers that
     // traverse binary trees (a GPU renderer): built on the first call, from any thread, never by

@@ -9,7 +9,7 @@
 
 namespace raycast {
 
-SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint8_t> order) {
+SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> ids) {
     if (boxes.size() > maxPrimitives) throw std::length_error("too many objects for the scene BVH");
     primitives_.resize(boxes.size());
     std::atomic<std::uint32_t> nextPrimitive{0};
@@ -23,12 +23,7 @@ SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint8_t> or
     };
     const WideLeafMaker leaves{leafSize, [&](const WidePrimRef* refs, std::size_t count) {
         const std::uint32_t first = nextPrimitive.fetch_add(static_cast<std::uint32_t>(count));
-        std::uint32_t* out = &primitives_[first];
-        for (std::size_t k = 0; k < count; ++k) out[k] = refs[k].id();
-        if (!order.empty())
-            std::sort(out, out + count, [&](std::uint32_t a, std::uint32_t b) {
-                return order[a] != order[b] ? order[a] < order[b] : a < b;
-            });
+        for (std::size_t k = 0; k < count; ++k) primitives_[first + k] = ids.empty() ? refs[k].id() : ids[refs[k].id()];
         return wideLeafBit | static_cast<std::uint32_t>(count - 1) << countShift | first;
     }};
     root_ = buildWideBvh(boxes.size(), refs, leaves, nodes_);
