@@ -21,9 +21,12 @@ void NotesExample1080p(benchmark::State& state) {
 }
 BENCHMARK(NotesExample1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// n random spheres in a 20-unit cube, radius shrinking as n^(-1/2) so that their total
-// projected area, and so the picture's coverage, stays about the same.
-Scene sphereCloud(int n) {
+// n random spheres in a 20-unit cube (a sheet of 20 x 20 units facing the camera, when `sheet`),
+// radius shrinking as n^(-1/2) so that their total projected area, and so the picture's
+// coverage, stays about the same. A ray through the cube passes by about n^(1/3) of the leaves'
+// boxes whatever the tree (it crosses that many cells of any partition of the cube into n), one
+// through the sheet by a few: there the cost per ray can grow as log n.
+Scene sphereCloud(int n, bool sheet = false) {
     Scene scene;
     scene.image.width = 1920;
     scene.image.height = 1080;
@@ -34,7 +37,8 @@ Scene sphereCloud(int n) {
     std::uniform_real_distribution<double> pos(-10, 10);
     const double radius = 3.0 / std::sqrt(n);
     for (int i = 0; i < n; ++i) {
-        scene.spheres.push_back({{pos(rng), pos(rng), pos(rng)}, radius});
+        const double x = pos(rng), y = pos(rng), z = pos(rng);
+        scene.spheres.push_back({{x, y, sheet ? 0.0 : z}, radius});
         scene.objects.push_back({{ShapeKind::Sphere, static_cast<std::uint32_t>(i)}, 0});
     }
     return scene;
@@ -44,11 +48,11 @@ void SphereCloudRender(benchmark::State& state) { renderLoop(state, sphereCloud(
 BENCHMARK(SphereCloudRender)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Closest hits of the camera's rays through every 4th pixel of each 4th row (130,000 rays, no
-// tile entries) against the cloud: state.range(1) 1 through the 8-wide scene BVH, 0 through a
-// binary BVH over the same boxes (SceneAccel::bvh(), the previous code path), with the same
-// sphere test. Mrays/s per CPU second of the one thread.
+// tile entries) against the cloud (sheet 0) or the sheet (1): wide 1 through the 8-wide scene
+// BVH, 0 through a binary BVH over the same boxes (SceneAccel::bvh(), the previous code path),
+// with the same sphere test. Mrays/s per CPU second of the one thread.
 void SphereCloudTraverse(benchmark::State& state) {
-    const Scene scene = sphereCloud(static_cast<int>(state.range(0)));
+    const Scene scene = sphereCloud(static_cast<int>(state.range(0)), state.range(2) != 0);
     const SceneAccel accel(scene);
     const bool wide = state.range(1) != 0;
     const Camera camera(scene.camera, scene.image.width, scene.image.height);
@@ -78,8 +82,8 @@ void SphereCloudTraverse(benchmark::State& state) {
     state.counters["Mrays/s"] = benchmark::Counter(static_cast<double>(traced) * 1e-6, benchmark::Counter::kIsRate);
 }
 BENCHMARK(SphereCloudTraverse)
-    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
-    ->ArgNames({"spheres", "wide"})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}, {0, 1}})
+    ->ArgNames({"spheres", "wide", "sheet"})
     ->Unit(benchmark::kMillisecond);  // CPU time, one thread: steadier on a loaded machine
 
 void SphereCloudBuild(benchmark::State& state) {
