@@ -12,6 +12,7 @@
 #include "geometry/fast_exp.h"
 #include "geometry/sphere.h"
 #include "geometry_expect.h"
+#include "placed_blob.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
@@ -22,61 +23,27 @@ namespace {
 using test::expectNear;
 using test::inf;
 
-// A blob alone in a scene, asked as the renderer asks it: through SceneAccel, which builds the
-// term BVH (accel/blob_accel.h), with one scratch for its queries as one thread's (by default
-// its own). The functions below give it the geometry functions' names.
-class PlacedBlob {
-public:
-    explicit PlacedBlob(Blob blob, TraversalScratch* scratch = nullptr)
-        : scene_(alone(std::move(blob))), accel_(scene_), scratch_(scratch ? *scratch : own_) {}
-
-    const Blob& shape() const { return scene_.blobs[0]; }
-    bool intersect(const Ray& ray, double tMin, double tMax, SurfaceHit& hit) const {
-        Hit found;
-        if (!accel_.intersect(ray, tMin, tMax, found, rootEntry, scratch_)) return false;
-        hit = found.surface;
-        return true;
-    }
-    BlobShading shadingAt(const Vec3& p, const Colour& material) const {
-        return blobs().shadingAt(shape(), 0, p, material, &scratch_.blobs);
-    }
-    double field(const Vec3& p) const { return blobs().field(shape(), 0, p); }
-
-private:
-    static Scene alone(Blob blob) {
-        Scene scene;
-        scene.blobs.push_back(std::move(blob));
-        scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
-        return scene;
-    }
-    const InnerAccel<Blob>& blobs() const { return accel_.inner().blobs; }
-
-    Scene scene_;
-    SceneAccel accel_;
-    mutable TraversalScratch own_;
-    TraversalScratch& scratch_;
-};
-
-bool intersect(const PlacedBlob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
-    return blob.intersect(ray, tMin, tMax, hit);
-}
-BlobShading shadingAt(const PlacedBlob& blob, const Vec3& p, const Colour& material) {
-    return blob.shadingAt(p, material);
-}
-Vec3 normalAt(const PlacedBlob& blob, const Vec3& p, const SurfaceHit&) { return blob.shadingAt(p, {}).normal; }
-Colour diffuseAt(const PlacedBlob& blob, const Vec3& p, const Colour& material) {
-    return blob.shadingAt(p, material).diffuse;
-}
-double field(const PlacedBlob& blob, const Vec3& p) { return blob.field(p); }
-Aabb bounds(const PlacedBlob& blob) { return bounds(blob.shape()); }
-
 Vec3 randomUnit(std::mt19937& rng) {
     std::normal_distribution<double> n;
     return normalize(Vec3{n(rng), n(rng), n(rng)});
 }
 
-TEST(BlobFastExp, MatchesLibmToAFewUlps) {
-    for (double x = -707.9; x <= 0; x += 0.0137) EXPECT_NEAR(expNonPositive(x) / std::exp(x), 1, 4e-16) << x;
+// The blob's interval bounds rely on fastExpError bounding the fast exp's relative error: measured
+// against long double (11 more bits), one double at a time and four at once, it stays below half
+// of it (fast_exp.h derives 6e-16).
+TEST(BlobFastExp, RelativeErrorIsWithinItsStatedBound) {
+    double worst = 0;
+    for (double x = -707.9; x <= 0; x += 0.0137) {
+        const Double4 four = expNonPositive(Double4{x, x / 2, x / 3, x / 7});
+        const double args[] = {x, x / 2, x / 3, x / 7};
+        for (int k = 0; k < 4; ++k) {
+            const long double exact = std::exp(static_cast<long double>(args[k]));
+            worst = std::max(worst, static_cast<double>(std::fabs(four[k] / exact - 1)));
+            if (k == 0) worst = std::max(worst, static_cast<double>(std::fabs(expNonPositive(x) / exact - 1)));
+        }
+    }
+    RecordProperty("worstRelativeError", std::to_string(worst));
+    EXPECT_LT(worst, fastExpError / 2);
     EXPECT_EQ(expNonPositive(0.0), 1);
     EXPECT_GT(expNonPositive(-1e6), 0);
 }
@@ -164,7 +131,11 @@ TEST(BlobBuild, WeakTermsAreDroppedAndSupportsBounded) {
     // The support: exp(-r^2 / 2) = blobCutoff T.
     const double r = std::sqrt(2 * std::log(1.5 / blobCutoff));
     EXPECT_NEAR(bounds(blob).hi.x, r, 1e-12);
-    EXPECT_NEAR(field(blob, {r * 0.999, 0, 0}), std::exp(-0.5 * r * r * 0.998001) - 1 / 1.5, 1e-12);
+    // Inside, the cut term e - kappa^2 / e (kappa = blobCutoff T); 0 at the boundary, where the
+    // field joins -T without a jump; nothing beyond.
+    const double e = std::exp(-0.5 * r * r * 0.998001), kappa = blobCutoff / 1.5;
+    EXPECT_NEAR(field(blob, {r * 0.999, 0, 0}), e - kappa * kappa / e - 1 / 1.5, 1e-15);
+    EXPECT_NEAR(field(blob, {r * (1 - 1e-9), 0, 0}), -1 / 1.5, 1e-15);
     EXPECT_DOUBLE_EQ(field(blob, {r * 1.001, 0, 0}), -1 / 1.5);
 }
 
@@ -358,7 +329,7 @@ TEST(BlobScene, Errors) {
     EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Atom { Centre = 0, 0, 0; Sigma = 1; } }"),
               "b.scene:1:32: error: unknown key 'Centre' in Atom; did you mean 'Center'?");
     EXPECT_EQ(sceneError("Blob { Threshold = 0.5; Colour = ByElemnt; Atom { Center = 0, 0, 0; Sigma = 1; } }"),
-              "b.scene:1:34: error: 'Colour' expects ByElement or Material, found 'ByElemnt'; did you mean 'ByElement'?");
+              "b.scene:1:34: error: 'Colour' expects ByElement or ByChain or ByResidue or Material, found 'ByElemnt'; did you mean 'ByElement'?");
     EXPECT_EQ(sceneError("Blob { Threshold = -1; Atom { Center = 0, 0, 0; Sigma = 1; } }"),
               "b.scene:1:20: error: 'Threshold' must be positive, found -1");
     EXPECT_EQ(sceneError("Sphere { Center = 0, 0, 0; Radius = 1; Atom { Center = 0, 0, 0; } }"),
