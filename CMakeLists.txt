@@ -46,6 +46,7 @@ add_library(raycast
   src/scene/parser.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
+  src/scene/animation.cpp
   src/scene/block_checks.cpp
   src/scene/blocks/plane.cpp
   src/scene/blocks/sphere.cpp
@@ -119,8 +120,32 @@ set_target_properties(raycast_viewer_module PROPERTIES
 target_link_libraries(raycast_viewer_module PRIVATE raycast_viewer raycast_warnings raycast_isa)
 target_link_options(raycast_viewer_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
+# Rendering across the ranks of an MPI job (docs/cluster.md): built when CMake finds MPI (Debian's
+# libopenmpi-dev); without it raycast renders in one process, as it always did. Only the C API
+# is used, so the deprecated C++ bindings stay out.
+option(RAYCAST_WITH_MPI "Build the MPI tile and frame schedulers when MPI is found" ON)
+if(RAYCAST_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(RAYCAST_WITH_MPI AND MPI_CXX_FOUND)
+  add_library(raycast_cluster STATIC
+    src/cluster/mpi_session.cpp
+    src/cluster/item_dealer.cpp
+    src/cluster/mpi_tile_scheduler.cpp
+  )
+  target_link_libraries(raycast_cluster PUBLIC raycast MPI::MPI_CXX PRIVATE raycast_warnings raycast_isa)
+  target_compile_definitions(raycast_cluster PUBLIC RAYCAST_WITH_MPI)
+  message(STATUS "MPI found: mpirun -np N raycast render ... deals tiles and frames over the ranks")
+else()
+  message(STATUS "MPI not found (or RAYCAST_WITH_MPI=OFF): raycast renders in one process")
+endif()
+
 add_executable(raycast_cli
   src/app/main.cpp
+  src/app/job.cpp
+  src/app/frame_pattern.cpp
+  src/app/frame_work.cpp
   src/app/render_command.cpp
   src/app/threads_option.cpp
   src/app/view_command.cpp
@@ -128,6 +153,9 @@ add_executable(raycast_cli
 )
 set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
 target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 ${CMAKE_DL_LIBS} raycast_warnings raycast_isa)
+if(TARGET raycast_cluster)
+  target_link_libraries(raycast_cli PRIVATE raycast_cluster)
+endif()
 add_dependencies(raycast_cli raycast_viewer_module)
 include(GNUInstallDirs)
 file(RELATIVE_PATH viewer_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}

@@ -7,6 +7,7 @@ packages=(
   libfmt-dev libtbb-dev libpng-dev libjpeg62-turbo-dev libcli11-dev
   libgtest-dev libbenchmark-dev libtinyobjloader-dev libembree-dev
   libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
+  libopenmpi-dev openmpi-bin    # rendering across MPI ranks (src/cluster/) and its tests with mpirun
   clang libclang-rt-14-dev llvm  # the fuzz build: clang, libFuzzer and the sanitizer runtimes, llvm-symbolizer
 )
 missing=()

@@ -23,6 +23,9 @@ add_executable(raycast_tests
   cli_test.cpp
   viewer_test.cpp
   view_cli_test.cpp
+  animation_test.cpp
+  animation_cli_test.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/frame_pattern.cpp
 )
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
   target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
@@ -34,6 +37,11 @@ target_sources(raycast_tests PRIVATE
   bad_inputs_test.cpp
   robustness_test.cpp
 )
+# mpirun -np 1..4 on one machine (docs/cluster.md), where raycast is built with MPI.
+if(TARGET raycast_cluster)
+  target_sources(raycast_tests PRIVATE cluster_test.cpp)
+  target_compile_definitions(raycast_tests PRIVATE RAYCAST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest TBB::tbb raycast_warnings raycast_isa)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

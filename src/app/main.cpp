@@ -5,15 +5,27 @@
 // 128 + the signal's number for an interrupted render (render_command.cpp).
 #include <cstdio>
 #include <exception>
+#include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "app/job.h"
 #include "app/render_command.h"
 #include "app/view_command.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
+    // Under mpirun every rank runs this same command line (docs/cluster.md). An error on one
+    // rank ends the whole job, since the others would wait for it.
+    std::unique_ptr<raycast::Job> job;
+    try {
+        job = std::make_unique<raycast::Job>();
+    } catch (const raycast::Error& e) {
+        fmt::print(stderr, "raycast: {}\n", e.what());
+        return 1;
+    }
     CLI::App app{"raycast: a ray-casting renderer for scenes in the block format of the course notes"};
     app.footer(R"(Examples:
   raycast render scenes/notes-example.scene -o out.png      render the notes' example
@@ -40,15 +52,20 @@ Scene files: see docs/scene-format.md. Errors name file:line:column. Exit status
         constexpr int usageError = 2;
         return app.exit(e) == 0 ? 0 : usageError;
     }
+    // On ranks other than 0 a message says which rank it comes from.
+    const std::string rank = job->ranks() > 1 && !job->assembles() ? fmt::format("rank {}: ", job->rank()) : "";
     try {
-        if (renderApp->parsed()) return render.run();
-        if (viewApp->parsed()) return view.run();
+        if (renderApp->parsed()) return render.run(*job);
+        if (viewApp->parsed()) {
+            if (job->ranks() > 1) throw raycast::Error("'raycast view' runs in one process, not under mpirun");
+            return view.run();
+        }
     } catch (const raycast::Error& e) {
-        fmt::print(stderr, "{}\n", e.what());
-        return 1;
+        fmt::print(stderr, "{}{}\n", rank, e.what());
+        return job->fail(1);
     } catch (const std::exception& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 1;
+        fmt::print(stderr, "{}error: {}\n", rank, e.what());
+        return job->fail(1);
     }
     return 0;
 }

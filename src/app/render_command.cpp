@@ -1,4 +1,7 @@
 #include "app/render_command.h"
+#include "app/frame_pattern.h"
+#include "app/frame_work.h"
+#include "app/job.h"
 #include "app/threads_option.h"
 
 #include <signal.h>
@@ -7,12 +10,14 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include "raycast.h"
-#include "render/cpu_renderer.h"
+#include "render/tbb_tile_scheduler.h"
 #include "scene/limits.h"
 
 namespace raycast {
@@ -64,8 +69,8 @@ void installInterruptHandlers() {
     sigaction(SIGTERM, &action, nullptr);
 }
 
-int reportInterrupted(const std::string& out) {
-    fmt::print(stderr, "raycast: interrupted, '{}' left unchanged\n", out);
+int reportInterrupted(const std::string& out, const Job& job) {
+    if (job.assembles()) fmt::print(stderr, "raycast: interrupted, '{}' left unchanged\n", out);
     return 128 + interruptSignal.load();
 }
 
@@ -93,6 +98,19 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     cmd->add_option("--aov", aov,
                     "Write a debugging channel instead of colour: normal, depth (use .pfm) or id")
         ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
+    cmd->add_option("--frames", frames, "Render frames A to B-1 of the animation only (A:B)")
+        ->check(CLI::Validator(
+            [](const std::string& value) {
+                const std::size_t colon = value.find(':');
+                const auto digits = [](const std::string& part) {
+                    return !part.empty() && part.size() <= 7 && part.find_first_not_of("0123456789") == std::string::npos;
+                };
+                if (colon == std::string::npos || !digits(value.substr(0, colon)) || !digits(value.substr(colon + 1)))
+                    return std::string("--frames takes A:B, two frame numbers (frames A to B-1)");
+                return std::string();
+            },
+            "A:B"));
+    cmd->add_flag("--resume", resume, "Skip the frames whose pictures are on disk already (after an interrupted render)");
     cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
     cmd->footer(R"(Examples:
@@ -102,16 +120,70 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o normals.png --aov normal        normals as colours; also depth, id
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
+  raycast render turntable.scene -o frames/shot-%04d.png        an animation: one picture per frame
+  raycast render turntable.scene -o f/%04d.png --frames 0:10    its first ten frames; --resume skips done ones
+  mpirun -np 4 raycast render scene.scene -o out.png            tiles (or frames) dealt over 4 processes
 
-The output is written to a temporary file and renamed into place, so an interrupted render
-(Ctrl-C) leaves no half-written picture. Scene files: docs/scene-format.md.)");
+Every picture is written to a temporary file and renamed into place, so an interrupted render
+(Ctrl-C) leaves no half-written picture. Animations: docs/animation.md; MPI: docs/cluster.md. Scene files: docs/scene-format.md.)");
     return cmd;
 }
 
-int RenderCommand::run() const {
+namespace {
+
+// The frames to render and where each goes: one picture, or the frames of --frames A:B of an
+// animation through the output pattern, less those on disk already with --resume.
+struct FramePlan {
+    std::optional<FramePattern> pattern;
+    std::string single;      // the picture's name without a pattern
+    std::vector<int> todo;   // frames to render, in order
+    int range = 0;           // frames in the range asked for
+
+    std::string path(int frame) const { return pattern ? pattern->path(frame) : single; }
+};
+
+FramePlan planFrames(const RenderCommand& command, const std::string& out, const Scene& scene, const Job& job) {
+    FramePlan plan;
+    plan.pattern = FramePattern::parse(out);
+    plan.single = out;
+    const int frames = scene.animation.frames;
+    if (frames > 1 && !plan.pattern)
+        throw Error(fmt::format("the scene has {} frames: give -o a pattern with one integer for the frame number, "
+                                "e.g. -o frames/shot-%04d.png",
+                                frames));
+    int first = 0, end = frames;
+    if (!command.frames.empty()) {
+        const std::size_t colon = command.frames.find(':');
+        first = std::stoi(command.frames.substr(0, colon));
+        end = std::stoi(command.frames.substr(colon + 1));
+        if (!(first < end && end <= frames))
+            throw Error(fmt::format("--frames {}: the scene has frames 0 to {}; give A:B with 0 <= A < B <= {}",
+                                    command.frames, frames - 1, frames));
+    }
+    plan.range = end - first;
+    if (job.assembles()) {
+        for (int frame = first; frame < end; ++frame) {
+            const std::string path = plan.path(frame);
+            checkNotScene(path, command.scene);
+            checkNotInput(path, scene);
+            // Every picture is renamed into place complete, so one that exists is done.
+            std::error_code ec;
+            if (command.resume && std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0)
+                continue;
+            plan.todo.push_back(frame);
+        }
+    }
+    job.agree(plan.todo);  // the other ranks follow rank 0's view of the disk
+    return plan;
+}
+
+}  // namespace
+
+int RenderCommand::run(Job& job) const {
     const auto start = Clock::now();
     const std::string out = output.empty() ? defaultOutput(scene) : output;
-    checkWritable(out);  // before any work: a bad destination is reported at once
+    const std::optional<FramePattern> pattern = FramePattern::parse(out);
+    checkWritable(pattern ? pattern->path(0) : out);  // before any work: a bad destination is reported at once
     checkNotScene(out, scene);
     installInterruptHandlers();
 
@@ -121,6 +193,7 @@ int RenderCommand::run() const {
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
+    const FramePlan plan = planFrames(*this, out, s, job);
     const double loadMs = millisecondsSince(start);
 
     const auto buildStart = Clock::now();
@@ -130,47 +203,66 @@ int RenderCommand::run() const {
     RenderOptions options;
     options.threads = threads;
     options.aov = parseAov(aov);
-    options.progress = !quiet && isatty(STDERR_FILENO);
+    const bool progress = !quiet && job.assembles() && isatty(STDERR_FILENO);
+    const bool animated = plan.range > 1;
+    options.progress = progress && !animated;  // an animation's bar counts frames instead
     options.cancel = &interrupted;
-    RenderStats renderStats;
     const bool linear = encoding == "linear" || options.aov != Aov::Colour;
-    const Encoding codes = linear ? Encoding::Linear : Encoding::Srgb;
-    // 8-bit formats get the picture straight in 8-bit codes; PFM needs the floats.
-    const bool floats = formatForPath(out) == ImageFormat::Pfm;
-    Image image;
-    Image8 image8;
-    TbbTileScheduler scheduler;
-    const CpuRenderer backend(accel, scheduler);
-    const View view = renderedView(s, options.aov);
+    const FrameWork::Output output{formatForPath(plan.path(0)) == ImageFormat::Pfm,  // PFM needs the floats
+                                   linear ? Encoding::Linear : Encoding::Srgb, WriteOptions{quality},
+                                   [&](int frame) { return plan.path(frame); }};
+    // Frames dealt to the ranks when each gets one; else the frames in turn, each frame's tiles
+    // over the job's scheduler.
+    const bool dealFrames = job.ranks() > 1 && plan.todo.size() >= static_cast<std::size_t>(job.ranks());
+    TbbTileScheduler local;
+    const auto renderStart = Clock::now();
+    Progress frameBar(plan.todo.size(), progress && animated);
+    FrameWork work(accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles(), renderedView(s, options.aov),
+                   options, output, frameBar);
     try {
-        if (floats)
-            image = render(backend, view, options, &renderStats);
-        else
-            image8 = backend.renderEncoded(view, codes, options, &renderStats);
+        if (dealFrames) {
+            job.deal(plan.todo, work, &interrupted);
+        } else {
+            std::vector<std::byte> picture;
+            for (const int frame : plan.todo) {
+                picture.clear();
+                work.produce(frame, picture);
+                // A signal after the last tile still keeps the destination as it was. One during
+                // the write lets it finish: the write replaces the destination atomically.
+                if (interrupted.load()) break;
+                if (job.assembles()) work.consume(frame, picture);
+            }
+        }
     } catch (const Interrupted&) {
-        return reportInterrupted(out);
     }
-    // A signal after the last tile still keeps the destination as it was. One during the write
-    // below lets it finish: the write replaces the destination atomically with a complete picture.
-    if (interrupted.load()) return reportInterrupted(out);
-
-    const auto writeStart = Clock::now();
-    const WriteOptions writeOptions{quality};
-    if (floats)
-        writeImage(image, out, codes, writeOptions);
-    else
-        writeImage(image8, out, writeOptions);
-    const double writeMs = millisecondsSince(writeStart);
+    const int written = work.written();
+    const RenderStats renderStats = work.totals();
+    if (interrupted.load()) {
+        if (!animated) return reportInterrupted(out, job);
+        if (job.assembles())
+            fmt::print(stderr, "raycast: interrupted after {} of {} frames; --resume renders the rest\n", written,
+                       plan.todo.size());
+        return 128 + interruptSignal.load();
+    }
+    if (!job.assembles()) return 0;  // rank 0 holds the pictures
+    const double renderMs = millisecondsSince(renderStart);
 
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
         fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
                    accel.bvh().nodes().size());
-        fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
-                   options.aov == Aov::Colour ? s.image.samples : 1);
-        fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);
+        if (job.ranks() > 1)
+            fmt::print("ranks   {:12}  MPI processes, {} dealt\n", job.ranks(), dealFrames ? "frames" : "tiles");
+        if (animated)
+            fmt::print("frames  {:12}  rendered and written of {} asked for ({} on disk already)\n", written,
+                       plan.range, plan.range - static_cast<int>(plan.todo.size()));
+        fmt::print("render  {:9.2f} ms  {}x{}, {} spp{}\n", animated ? renderMs : renderStats.seconds * 1e3,
+                   s.image.width, s.image.height, options.aov == Aov::Colour ? s.image.samples : 1,
+                   animated ? ", frames rendered and written" : "");
+        if (!animated) fmt::print("write   {:9.2f} ms  {}\n", renderMs - renderStats.seconds * 1e3, out);
+        const double raySeconds = animated ? renderMs * 1e-3 : renderStats.seconds;
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
-                   renderStats.seconds > 0 ? renderStats.rays / renderStats.seconds * 1e-6 : 0.0);
+                   raySeconds > 0 ? renderStats.rays / raySeconds * 1e-6 : 0.0);
         if (renderStats.background > 0)
             fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
                        renderStats.background);

@@ -12,6 +12,8 @@ class App;
 
 namespace raycast {
 
+class Job;
+
 struct RenderCommand {
     std::string scene;                  // scene file
     std::string output;                 // picture to write; default: the scene's name with .png
@@ -21,11 +23,13 @@ struct RenderCommand {
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id
+    std::string frames;                 // "A:B": frames A to B-1 of the animation; empty: all
+    bool resume = false;                // skip frames whose pictures exist
     bool stats = false;
     bool quiet = false;
 
     CLI::App* addTo(CLI::App& app);  // registers the subcommand and its options
-    int run() const;  // throws Error
+    int run(Job& job) const;  // every rank of the job runs it; throws Error
 };
 
 }  // namespace raycast

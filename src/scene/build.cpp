@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "scene/animation.h"
 #include "scene/block_checks.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
@@ -15,9 +16,6 @@
 
 namespace raycast {
 namespace {
-
-// sin of the smallest angle between Up and the view direction that still gives a usable camera basis.
-constexpr double minUpSine = 1e-6;
 
 // An object's `Material.Id`, kept until every Material block has been read.
 struct MaterialUse {
@@ -35,6 +33,7 @@ public:
     Scene run() {
         for (const ast::Block& block : document_.blocks) dispatch(block);
         resolveMaterials();
+        resolveKeyframes();
         return std::move(scene_);
     }
 
@@ -51,6 +50,8 @@ private:
             {"Camera", &Builder::camera},
             {"Light", &Builder::light},
             {"Material", &Builder::material},
+            {"Animation", &Builder::animation},
+            {"Keyframe", &Builder::keyframe},
 #define RAYCAST_OBJECT_BLOCK(Kind, Type, array) {#Kind, &Builder::object<Type, &read##Kind##Block>},
             RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)  // the object blocks: one per kind (geometry/registry.h)
 #undef RAYCAST_OBJECT_BLOCK
@@ -117,17 +118,76 @@ private:
         camera.lookAt = lookAt.value_or(camera.position + Vec3{0, 0, -1});
         camera.up = up.value_or(Vec3{0, 1, 0});
         camera.fovY = fov.value_or(60);
-        if (!(camera.fovY > 0 && camera.fovY < 180))
-            r.fail("FieldOfView",
-                   fmt::format("'FieldOfView' must be greater than 0 and less than 180 degrees, found {}", camera.fovY));
-        auto view = unitVector(camera.lookAt - camera.position);
-        if (!view) r.fail("LookAt", "'LookAt' must differ from 'Position'");
-        auto upUnit = unitVector(camera.up);
-        if (!upUnit) r.fail("Up", "'Up' must not be zero-length");
-        if (length(cross(view->unit, upUnit->unit)) < minUpSine) {
-            if (!up)
+        std::string key;
+        if (const std::string problem = cameraProblem(camera, &key); !problem.empty()) {
+            if (key == "Up" && !up && unitVector(camera.up))
                 r.failAtBlock("the default 'Up' (0, 1, 0) is parallel to the view direction; give an 'Up'");
-            r.fail("Up", "'Up' must not be parallel to the view direction (from 'Position' to 'LookAt')");
+            r.fail(key, problem);
+        }
+    }
+
+    void animation(BlockReader& r) {
+        checkSingle(firstAnimation_, r, "Animation");
+        auto frames = r.integer("Frames");
+        auto orbit = r.number("Orbit");
+        r.finish();
+        AnimationSettings& animation = scene_.animation;
+        animation.frames = frames.value_or(animation.frames);
+        animation.orbit = orbit.value_or(animation.orbit);
+        checkPositive(r, "Frames", animation.frames);
+        checkAtMost(r, "Frames", animation.frames, maxFrames, "the frames limit");
+    }
+
+    // Kept until every block has been read: the Animation block, which numbers the frames, may
+    // come after its keyframes.
+    void keyframe(BlockReader& r) {
+        auto frame = r.integer("Frame");
+        auto position = r.vec3("Camera.Position");
+        auto lookAt = r.vec3("Camera.LookAt");
+        auto up = r.vec3("Camera.Up");
+        auto fov = r.number("Camera.FieldOfView");
+        r.finish();
+        const int at = r.require(frame, "Frame");
+        checkNonNegative(r, "Frame", at);
+        if (!position && !lookAt && !up && !fov)
+            r.failAtBlock("a Keyframe sets at least one of Camera.Position, Camera.LookAt, Camera.Up, "
+                          "Camera.FieldOfView");
+        if (fov && !(*fov > 0 && *fov < 180))
+            r.fail("Camera.FieldOfView",
+                   fmt::format("'Camera.FieldOfView' must be greater than 0 and less than 180 degrees, found {}", *fov));
+        keyframes_.push_back({at, r.locationOf("Frame"), position, lookAt, up, fov});
+    }
+
+    // Each key's keyframes in order of frame; every frame's camera checked, since a key
+    // interpolated between two good cameras may pass through a bad one (Position through LookAt).
+    void resolveKeyframes() {
+        AnimationSettings& animation = scene_.animation;
+        std::stable_sort(keyframes_.begin(), keyframes_.end(),
+                         [](const KeyframeBlock& a, const KeyframeBlock& b) { return a.frame < b.frame; });
+        for (std::size_t i = 0; i < keyframes_.size(); ++i) {
+            const KeyframeBlock& k = keyframes_[i];
+            if (k.frame >= animation.frames)
+                throw Error(k.where, fmt::format("keyframe for frame {}, but the animation has {} frame{} (0 to {})",
+                                                 k.frame, animation.frames, animation.frames == 1 ? "" : "s",
+                                                 animation.frames - 1));
+            if (i > 0 && keyframes_[i - 1].frame == k.frame)
+                throw Error(k.where, fmt::format("a second Keyframe for frame {} (the first is at {}:{})", k.frame,
+                                                 keyframes_[i - 1].where.line, keyframes_[i - 1].where.column));
+            CameraKeys& keys = animation.keys;
+            if (k.position) keys.position.push_back({k.frame, *k.position});
+            if (k.lookAt) keys.lookAt.push_back({k.frame, *k.lookAt});
+            if (k.up) keys.up.push_back({k.frame, *k.up});
+            if (k.fovY) keys.fovY.push_back({k.frame, *k.fovY});
+        }
+        if (keyframes_.empty()) return;  // the orbit alone keeps the camera's angle to Up
+        for (int frame = 0; frame < animation.frames; ++frame) {
+            const std::string problem = cameraProblem(cameraAtFrame(scene_, frame));
+            if (problem.empty()) continue;
+            // Blame the first keyframe at or after the frame (the last before it, past the end).
+            auto blamed = std::find_if(keyframes_.begin(), keyframes_.end(),
+                                       [&](const KeyframeBlock& k) { return k.frame >= frame; });
+            if (blamed == keyframes_.end()) --blamed;
+            throw Error(blamed->where, fmt::format("the camera of frame {} is not valid: {}", frame, problem));
         }
     }
 
@@ -239,10 +299,17 @@ private:
     SourceLocation              currentBlock_;  // of the top-level block being built
     std::string                 baseDir_;   // resolves relative File paths
     Scene                       scene_;
-    std::optional<SourceLocation> firstImage_, firstCamera_;
+    std::optional<SourceLocation> firstImage_, firstCamera_, firstAnimation_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
     std::map<std::string, std::uint32_t> meshFiles_;  // mesh file -> index into Scene::meshData
     std::vector<MaterialUse>    materialUses_;
+    struct KeyframeBlock {
+        int                   frame;
+        SourceLocation        where;  // of its Frame
+        std::optional<Vec3>   position, lookAt, up;
+        std::optional<double> fovY;
+    };
+    std::vector<KeyframeBlock>  keyframes_;
 };
 
 }  // namespace

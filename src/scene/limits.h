@@ -21,6 +21,7 @@ inline constexpr std::int64_t  maxImagePixels    = 8192LL * 8192;  // width * he
 inline constexpr int           maxSamples        = 65536;          // Image.Samples, --spp
 inline constexpr std::int64_t  maxImageSamples   = 1LL << 32;      // width * height * samples
 inline constexpr int           maxReflectionDepth = 64;            // Image.MaxDepth
+inline constexpr int           maxFrames         = 1'000'000;      // Animation.Frames
 inline constexpr std::uintmax_t maxMeshFileBytes  = 1ull << 30;     // a mesh file's size (1 GiB)
 inline constexpr std::size_t   maxMeshTriangles  = 50'000'000;     // triangles of one mesh file
 inline constexpr std::uintmax_t maxMoleculeFileBytes = 256ull << 20;  // a molecule file's size (256 MiB)

@@ -9,6 +9,7 @@
 #include "core/transform.h"
 #include "core/vec.h"
 #include "geometry/registry.h"
+#include "scene/animation.h"
 
 namespace raycast {
 
@@ -58,7 +59,8 @@ struct Scene : ShapeArrays {
     std::string           file;       // scene file path, for messages
     std::vector<std::string> inputs;  // files the scene read besides itself (meshes, molecules): never an output
     ImageSettings         image;
-    CameraSettings        camera;
+    CameraSettings        camera;     // frame 0's, unless the animation's keyframes set its keys
+    AnimationSettings     animation;
     std::vector<Light>    lights;
     std::vector<Material> materials = {Material{}};  // [0] is the default material
     std::vector<Object>   objects;                    // object id = index here (--aov id)

@@ -1,0 +1,51 @@
+// The frames of a render command as work to deal: each frame rendered whole (its tiles over the
+// given tile scheduler) into bytes on any rank, and written on the rank that assembles, through
+// a temporary file, as a single picture is.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include "cluster/item_dealer.h"
+#include "image/write_image.h"
+#include "render/progress.h"
+#include "render/tile_scheduler.h"
+#include "render/view.h"
+
+namespace raycast {
+
+class SceneAccel;
+
+class FrameWork : public DealtWork {
+public:
+    struct Output {
+        bool floats;                                // a float picture (PFM), else 8-bit codes
+        Encoding encoding;                          // of the 8-bit codes
+        WriteOptions write;
+        std::function<std::string(int)> path;       // of frame k
+    };
+    // Keeps references to all but `view` (the camera of frame 0; each frame gets its own).
+    FrameWork(const SceneAccel& accel, TileScheduler& tiles, const View& view, const RenderOptions& options,
+              const Output& output, Progress& progress);
+
+    void produce(int frame, std::vector<std::byte>& result) const override;
+    void consume(int frame, std::span<const std::byte> result) override;
+
+    int written() const { return written_.load(); }
+    RenderStats totals() const;  // of the frames written; seconds: their render times summed
+
+private:
+    const SceneAccel& accel_;
+    TileScheduler& tiles_;
+    const View view_;
+    const RenderOptions& options_;
+    const Output& output_;
+    Progress& progress_;
+    std::atomic<int> written_{0};
+    mutable std::mutex mutex_;
+    RenderStats totals_;
+};
+
+}  // namespace raycast

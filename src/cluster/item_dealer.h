@@ -1,0 +1,33 @@
+// Work dealt dynamically over the ranks of an MPI job: rank 0 hands out items (a picture's tiles,
+// an animation's frames) a few at a time to the ranks that ask, renders items itself meanwhile,
+// and takes in every result. A rank asks again before it runs dry (each of its threads has one
+// item being rendered and one waiting), so a slow rank or a slow item never holds the others up.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace raycast {
+
+class MpiSession;
+
+class DealtWork {
+public:
+    virtual ~DealtWork() = default;
+    // Renders `item`, appending its result to `result`. Any rank, any of its threads.
+    virtual void produce(int item, std::vector<std::byte>& result) const = 0;
+    // Takes an item's result on rank 0. Distinct items may be consumed at once.
+    virtual void consume(int item, std::span<const std::byte> result) = 0;
+};
+
+// Every rank of the session calls it; `items` is read on rank 0 only. `slots` threads of this
+// rank produce items at once. Returns once every item is consumed, or, when `cancel` turned
+// true, once every rank has stopped (the items then missing are the caller's to report).
+// Throws the first error of produce or consume, after every rank has stopped, and Error when
+// items are missing without a cancel (a rank stopped before rendering its share).
+void dealItems(const MpiSession& session, std::span<const int> items, int slots, DealtWork& work,
+               const std::atomic<bool>* cancel);
+
+}  // namespace raycast

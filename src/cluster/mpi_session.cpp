@@ -1,0 +1,49 @@
+#include "cluster/mpi_session.h"
+
+#include <cstdlib>
+
+#include <mpi.h>
+
+#include "core/error.h"
+
+namespace raycast {
+
+bool MpiSession::launched() {
+    // Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE; PMIx and PMI launchers (srun, hydra) set these.
+    for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+        if (std::getenv(variable)) return true;
+    return false;
+}
+
+MpiSession::MpiSession() {
+    int provided = MPI_THREAD_SINGLE;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        throw Error("MPI could not start");
+    // Errors of MPI calls come back as codes (checked where made) instead of ending the job
+    // silently, so that a rank can say what failed before it ends the job.
+    MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+    if (provided < MPI_THREAD_FUNNELED) {
+        MPI_Finalize();
+        throw Error("this MPI library cannot run threads beside the one that calls it (MPI_THREAD_FUNNELED)");
+    }
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::broadcast(std::vector<int>& values) const {
+    unsigned long long count = values.size();
+    if (MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD) != MPI_SUCCESS)
+        throw Error("MPI: MPI_Bcast failed");
+    values.resize(count);
+    if (MPI_Bcast(values.data(), static_cast<int>(count), MPI_INT, 0, MPI_COMM_WORLD) != MPI_SUCCESS)
+        throw Error("MPI: MPI_Bcast failed");
+}
+
+void MpiSession::abort(int status) const {
+    MPI_Abort(MPI_COMM_WORLD, status);
+    std::_Exit(status);  // MPI_Abort does not return; should it, this rank still ends
+}
+
+}  // namespace raycast

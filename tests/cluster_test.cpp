@@ -1,0 +1,207 @@
+// `mpirun -np N raycast render` as a user runs it on one machine: the picture has the bytes of a
+// one-process render at any number of ranks and threads, and a rank that dies ends the job with
+// a non-zero status and no output. Built when raycast is built with MPI.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace raycast {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readAll(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// CI runs as root, which mpirun refuses unless told; --oversubscribe lets 4 ranks share 2 cores.
+std::string mpirun(int ranks) {
+    return std::string(RAYCAST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
+}
+
+struct Result {
+    int status;
+    std::string output;
+};
+
+Result run(const std::string& command) {
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    Result r{-1, {}};
+    std::array<char, 4096> buffer;
+    std::size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class Cluster : public testing::TestWithParam<std::string> {
+protected:
+    void SetUp() override {
+        std::string name = testing::UnitTest::GetInstance()->current_test_info()->name();
+        for (char& c : name)
+            if (c == '/') c = '-';
+        dir_ = fs::path(testing::TempDir()) / ("raycast-cluster-" + std::to_string(getpid()) + "-" + name);
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+const std::string scenes = std::string(RAYCAST_SOURCE_DIR) + "/scenes/";
+
+// 6 x 4 tiles with a cut column and row, 2 samples per pixel: every rank gets tiles to render.
+TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
+    const std::string render = std::string(RAYCAST_CLI) + " render " + scenes + GetParam() +
+                               " -W 90 -H 60 -s 2 --quiet -o ";
+    const Result one = run(render + path("one.png") + " -t 2");
+    ASSERT_EQ(one.status, 0) << one.output;
+    const std::string expected = readAll(path("one.png"));
+    for (int ranks = 1; ranks <= 4; ++ranks) {
+        const std::string out = path("ranks" + std::to_string(ranks) + ".png");
+        const Result r = run(mpirun(ranks) + render + out + " -t 1");
+        ASSERT_EQ(r.status, 0) << ranks << " ranks:\n" << r.output;
+        EXPECT_EQ(readAll(out), expected) << ranks << " ranks";
+    }
+    // Two threads per rank, and the float picture (the film path) at 3 ranks.
+    const Result two = run(mpirun(2) + render + path("threads.png") + " -t 2");
+    ASSERT_EQ(two.status, 0) << two.output;
+    EXPECT_EQ(readAll(path("threads.png")), expected);
+    ASSERT_EQ(run(render + path("one.pfm") + " -t 2").status, 0);
+    const Result floats = run(mpirun(3) + render + path("three.pfm") + " -t 1");
+    ASSERT_EQ(floats.status, 0) << floats.output;
+    EXPECT_EQ(readAll(path("three.pfm")), readAll(path("one.pfm")));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Cluster,
+                         testing::Values("notes-example.scene", "gallery.scene", "blobs.scene", "torus.scene",
+                                         "caffeine.scene", "cluster-10000.scene"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                             std::string name = fs::path(info.param).stem().string();
+                             std::erase(name, '-');  // a test name holds letters and digits only
+                             return name;
+                         });
+
+// An animation of 5 frames across 2 and 3 ranks (frames dealt), and its one frame of --frames
+// across 2 ranks (tiles dealt): each frame has the bytes of the frames rendered one by one.
+TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-animation-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "t.scene") << "Image { Width = 40; Height = 30; Samples = 2; }\n"
+                                      "Camera { Position = 0, 10, -60; LookAt = 0, 0, 0; }\n"
+                                      "Animation { Frames = 5; Orbit = 360; }\n"
+                                      "Keyframe { Frame = 4; Camera.FieldOfView = 30; }\n"
+                                      "Light { Position = 0, 240, -100; }\n"
+                                      "Sphere { Center = 20, 0, 0; Radius = 9; }\n"
+                                      "Sphere { Center = -20, 0, 0; Radius = 12; }\n";
+    const std::string render = std::string(RAYCAST_CLI) + " render " + (dir / "t.scene").string() + " -q -t 1 -o ";
+    for (int k = 0; k < 5; ++k) {
+        const std::string frame = std::to_string(k);
+        ASSERT_EQ(run(render + (dir / ("one-%d.png")).string() + " --frames " + frame + ":" + std::to_string(k + 1))
+                      .status,
+                  0);
+    }
+    for (int ranks : {2, 3}) {
+        const std::string prefix = "ranks" + std::to_string(ranks) + "-";
+        const Result r = run(mpirun(ranks) + render + (dir / (prefix + "%d.png")).string() + " --stats");
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_NE(r.output.find("frames dealt"), std::string::npos) << r.output;
+        for (int k = 0; k < 5; ++k)
+            EXPECT_EQ(readAll(dir / (prefix + std::to_string(k) + ".png")),
+                      readAll(dir / ("one-" + std::to_string(k) + ".png")))
+                << ranks << " ranks, frame " << k;
+    }
+    const Result tiles = run(mpirun(2) + render + (dir / "tiles-%d.png").string() + " --frames 3:4 --stats");
+    ASSERT_EQ(tiles.status, 0) << tiles.output;
+    EXPECT_NE(tiles.output.find("tiles dealt"), std::string::npos) << tiles.output;
+    EXPECT_EQ(readAll(dir / "tiles-3.png"), readAll(dir / "one-3.png"));
+    EXPECT_FALSE(fs::exists(dir / "tiles-2.png"));
+    fs::remove_all(dir);
+}
+
+// The pid of the rank `rank` among mpirun's children (each has OMPI_COMM_WORLD_RANK set), or 0.
+pid_t rankProcess(pid_t mpirunPid, int rank) {
+    const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream stat(entry.path() / "stat");
+        std::string pid, comm, state;
+        pid_t parent = 0;
+        if (!(stat >> pid >> comm >> state >> parent) || parent != mpirunPid) continue;
+        const std::string env = readAll(entry.path() / "environ");
+        for (std::size_t at = 0; at < env.size(); at = env.find('\0', at) + 1) {
+            if (env.compare(at, wanted.size() + 1, wanted + '\0') == 0) return std::stoi(name);
+            if (env.find('\0', at) == std::string::npos) break;
+        }
+    }
+    return 0;
+}
+
+TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-kill-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path out = dir / "out.png", log = dir / "log.txt";
+    // Far more work than the test waits for.
+    std::vector<std::string> args = {RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+                                     RAYCAST_CLI, "render", scenes + "gallery.scene", "-o", out.string(),
+                                     "-W", "1024", "-H", "1024", "-s", "1024", "-t", "1", "--quiet"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    pid_t victim = 0;
+    while (!(victim = rankProcess(pid, 1)) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_NE(victim, 0) << readAll(log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the render
+    ASSERT_EQ(kill(victim, SIGKILL), 0);
+
+    int status = 0;
+    pid_t ended = 0;
+    while ((ended = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (ended == 0) {  // the job hangs: the failure under test; end it before failing
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+        FAIL() << "the job did not end after rank 1 was killed\n" << readAll(log);
+    }
+    const std::string output = readAll(log);
+    EXPECT_TRUE(!WIFEXITED(status) || WEXITSTATUS(status) != 0) << output;
+    EXPECT_NE(output.find("rank 1"), std::string::npos) << output;  // mpirun names the rank that died
+    std::vector<std::string> left;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace raycast
