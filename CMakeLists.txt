@@ -103,6 +103,7 @@ add_library(raycast_viewer STATIC
   src/viewer/orbit_camera.cpp
   src/viewer/controls.cpp
   src/viewer/progressive.cpp
+  src/viewer/timeline.cpp
   src/viewer/file_watch.cpp
   src/viewer/event_replay.cpp
   src/viewer/live_scene.cpp

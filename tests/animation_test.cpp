@@ -77,9 +77,9 @@ TEST(Animation, BlockErrorsNameTheirPlace) {
               "t.scene:2:1: error: a Keyframe sets at least one of Camera.Position, Camera.LookAt, Camera.Up, "
               "Camera.FieldOfView");
     EXPECT_EQ(loadError("Animation { Frames = 10; }\nKeyframe { Frame = 3; Camera.FieldOfView = 180; }"),
-              "t.scene:2:46: error: 'Camera.FieldOfView' must be greater than 0 and less than 180 degrees, found 180");
+              "t.scene:2:44: error: 'Camera.FieldOfView' must be greater than 0 and less than 180 degrees, found 180");
     EXPECT_EQ(loadError("Keyframe { Frame = 0; Camera.Positon = 1, 2, 3; }"),
-              "t.scene:1:23: error: unknown key 'Camera.Positon' in Keyframe (did you mean 'Camera.Position'?)");
+              "t.scene:1:23: error: unknown key 'Camera.Positon' in Keyframe; did you mean 'Camera.Position'?");
 }
 
 // The position passes through LookAt half way: that frame has no view direction.

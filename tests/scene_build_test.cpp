@@ -216,7 +216,8 @@ TEST(SceneBuild, UnknownBlockType) {
     EXPECT_EQ(loadError("\n  Sphree { }"), "t.scene:2:3: error: unknown block type 'Sphree'; did you mean 'Sphere'?");
     EXPECT_EQ(loadError("camera { }"), "t.scene:1:1: error: unknown block type 'camera'; did you mean 'Camera'?");
     EXPECT_EQ(loadError("Torus { }"),
-              "t.scene:1:1: error: unknown block type 'Torus' (known types: Image, Camera, Light, Material, Plane, "
+              "t.scene:1:1: error: unknown block type 'Torus' (known types: Image, Camera, Light, Material, Animation, "
+              "Keyframe, Plane, "
               "Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit)");
 }
 

@@ -179,6 +179,28 @@ TEST_F(ViewCli, ScriptedOrbitAndDollyMatchTheRenderFromTheCameraTheFormulaGives)
     EXPECT_LT(psnrOf("view.png", "start.png"), 25);
 }
 
+// Space plays the animation and pauses it; the still then is the render of the frame it paused
+// at, and the replay's fixed 30 frames a second make that frame the same every run.
+TEST_F(ViewCli, SpacePlaysTheAnimationAndPausesAtAFrame) {
+    REQUIRE_DISPLAY();
+    write("scene.scene", "Camera { Position = 0, 2, -8; LookAt = 0, 1, 0; FieldOfView = 40; }\n"
+                         "Animation { Frames = 48; Orbit = 360; }\n" + std::string(objects));
+    write("play.replay", "key space\nframes 20\nkey space\nstill\nscreenshot " + path("view.png") + "\nquit\n");
+    std::string out;
+    ASSERT_EQ(run("view " + path("scene.scene") + " --width 160 --height 90 --spp 4 --replay " + path("play.replay"),
+                  &out), 0) << out;
+    EXPECT_NE(out.find("play from frame 0"), std::string::npos) << out;
+    std::smatch paused;
+    ASSERT_TRUE(std::regex_search(out, paused, std::regex("pause at frame ([0-9]+)"))) << out;
+    const int frame = std::stoi(paused[1]);
+    EXPECT_GT(frame, 5) << out;  // 20 frames at 30 a second are 16 frames of the animation at 24
+    EXPECT_LT(frame, 30) << out;
+    ASSERT_EQ(run("render " + path("scene.scene") + " --width 160 --height 90 --spp 4 --quiet -o " + path("frame%d.png") +
+                      fmt::format(" --frames {}:{}", frame, frame + 1),
+                  &out), 0) << out;
+    EXPECT_GE(psnrOf("view.png", fmt::format("frame{}.png", frame)), 40);
+}
+
 std::string sphereScene(const char* diffuse) {
     return fmt::format(R"(Image {{ Background = 0.05, 0.07, 0.15; }}
 Camera {{ Position = 20, 20, -60; LookAt = 20, 20, 0; FieldOfView = 30; }}

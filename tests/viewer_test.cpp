@@ -17,6 +17,7 @@
 #include "shipped_scene.h"
 #include "viewer/bitmap_font.h"
 #include "viewer/controls.h"
+#include "viewer/timeline.h"
 #include "viewer/event_replay.h"
 #include "viewer/file_watch.h"
 #include "viewer/frame_stats.h"
@@ -164,6 +165,7 @@ TEST(ViewerControls, KeysGiveCommandsAndWheelDollies) {
     EXPECT_EQ(controls.handle(key(Type::KeyDown, Key::P), camera, 360, moved), Command::Screenshot);
     EXPECT_EQ(controls.handle(key(Type::KeyDown, Key::F12), camera, 360, moved), Command::Screenshot);
     EXPECT_EQ(controls.handle(key(Type::KeyDown, Key::H), camera, 360, moved), Command::ToggleHelp);
+    EXPECT_EQ(controls.handle(key(Type::KeyDown, Key::Space), camera, 360, moved), Command::TogglePlay);
     EXPECT_EQ(controls.handle(key(Type::KeyDown, Key::Escape), camera, 360, moved), Command::Quit);
     EXPECT_EQ(controls.handle({Type::Quit}, camera, 360, moved), Command::Quit);
     EXPECT_EQ(controls.handle(key(Type::KeyUp, Key::Escape), camera, 360, moved), Command::None);
@@ -190,10 +192,22 @@ TEST(ViewerControls, HeldFlyKeysMoveTheCameraEachFrameUntilReleased) {
     EXPECT_FALSE(controls.flying());
 }
 
+// Playback at 24 frames a second loops over the animation; the timeline's bar fills with the frame.
+TEST(ViewerTimeline, PlaybackClockGivesTheFrameAndTheLineShowsIt) {
+    EXPECT_EQ(frameAtPlayback(0, 120), 0);
+    EXPECT_EQ(frameAtPlayback(1.0, 120), 24);
+    EXPECT_EQ(frameAtPlayback(5.0, 120), 0);  // 120 frames are 5 s: it loops
+    for (int frame : {0, 1, 23, 59, 119}) EXPECT_EQ(frameAtPlayback(playbackAtFrame(frame), 120), frame);
+    EXPECT_EQ(timelineLine(0, 120, false), "frame   0/119 |#.............| Space: play");
+    EXPECT_EQ(timelineLine(60, 120, true), "frame  60/119 |########......| Space: pause");
+    EXPECT_EQ(timelineLine(119, 120, true), "frame 119/119 |##############| Space: pause");
+    EXPECT_LE(timelineLine(999999, 1000000, true).size(), 50u);
+}
+
 TEST(ViewerControls, HelpListsEveryBinding) {
     std::string all;
     for (std::string_view line : controlsHelp) all += std::string(line) + "\n";
-    for (const char* what : {"left drag", "right/middle drag", "wheel", "W A S D ", "Q E ", "R ", "P or F12", "H ", "Esc"})
+    for (const char* what : {"left drag", "right/middle drag", "wheel", "W A S D ", "Q E ", "R ", "P or F12", "H ", "Space", "Esc"})
         EXPECT_NE(all.find(what), std::string::npos) << what;
     for (std::string_view line : controlsHelp) EXPECT_LE(line.size(), 50u) << line;
 }

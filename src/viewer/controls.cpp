@@ -40,6 +40,7 @@ Command Controls::handle(const InputEvent& event, CameraSettings& camera, int he
                 case Key::P:
                 case Key::F12: return Command::Screenshot;
                 case Key::H: return Command::ToggleHelp;
+                case Key::Space: return Command::TogglePlay;
                 case Key::Escape: return Command::Quit;
                 default: return Command::None;
             }

@@ -11,11 +11,11 @@
 namespace raycast {
 
 // What an input asks of the viewer beyond moving the camera.
-enum class Command { None, Reset, Screenshot, ToggleHelp, Quit };
+enum class Command { None, Reset, Screenshot, ToggleHelp, TogglePlay, Quit };
 
 // One line per binding, for `raycast view --help` and the `H` overlay: 50 characters at most,
 // the width of the overlay in a 640-pixel window.
-inline constexpr std::array<std::string_view, 10> controlsHelp = {
+inline constexpr std::array<std::string_view, 11> controlsHelp = {
     "left drag          orbit around LookAt",
     "right/middle drag  pan",
     "wheel              dolly to / from LookAt",
@@ -24,6 +24,7 @@ inline constexpr std::array<std::string_view, 10> controlsHelp = {
     "R                  reset to the file's camera",
     "P or F12           screenshot (PNG)",
     "H                  show / hide this help",
+    "Space              play / pause the animation",
     "Esc                quit",
     "edit the file: it reloads, your camera stays",
 };

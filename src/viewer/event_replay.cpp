@@ -88,11 +88,12 @@ Button parseButton(const LineReader& r, std::size_t i) {
 Key parseKey(const LineReader& r, std::size_t i) {
     static const std::pair<const char*, Key> names[] = {
         {"w", Key::W}, {"a", Key::A}, {"s", Key::S}, {"d", Key::D}, {"q", Key::Q}, {"e", Key::E},
-        {"r", Key::R}, {"p", Key::P}, {"f12", Key::F12}, {"h", Key::H}, {"escape", Key::Escape}};
+        {"r", Key::R}, {"p", Key::P}, {"f12", Key::F12}, {"h", Key::H}, {"escape", Key::Escape},
+        {"space", Key::Space}};
     const std::string& name = r.word(i, "a key name");
     for (const auto& [n, key] : names)
         if (name == n) return key;
-    r.fail(i, fmt::format("unknown key '{}': expected one of w a s d q e r p f12 h escape", name));
+    r.fail(i, fmt::format("unknown key '{}': expected one of w a s d q e r p f12 h escape space", name));
 }
 
 ReplayStep parseStep(const LineReader& r, int line) {

@@ -5,7 +5,7 @@
 //   drag left|right|middle DX DY FRAMES   press, move DX, DY pixels in FRAMES equal moves (one
 //                                         a frame), release with the last
 //   wheel NOTCHES                         positive: away from the user (dolly in)
-//   key NAME [FRAMES]                     w a s d q e r p f12 h escape: held through FRAMES
+//   key NAME [FRAMES]                     w a s d q e r p f12 h escape space: held through FRAMES
 //                                         frames (default 1), released on the next
 //   frames N                              let N frames pass
 //   still [SECONDS]                       wait until the picture is fully refined (default 30 s)

@@ -9,7 +9,7 @@ enum class Button { Left, Middle, Right };
 
 // The keys the viewer binds; anything else arrives as Other and is ignored. The fly keys come
 // first, in this order: Controls indexes the keys it holds by them.
-enum class Key { W, A, S, D, Q, E, R, P, F12, H, Escape, Other };
+enum class Key { W, A, S, D, Q, E, R, P, F12, H, Escape, Space, Other };
 
 struct InputEvent {
     enum class Type { ButtonDown, ButtonUp, Motion, Wheel, KeyDown, KeyUp, Quit };

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "image/write_image.h"
+#include "scene/animation.h"
 #include "render/backend.h"
 #include "viewer/controls.h"
 #include "viewer/event_replay.h"
@@ -17,6 +18,7 @@
 #include "viewer/frame_stats.h"
 #include "viewer/live_scene.h"
 #include "viewer/progressive.h"
+#include "viewer/timeline.h"
 #include "viewer/window.h"
 
 namespace raycast {
@@ -56,6 +58,9 @@ private:
     void saveScreenshot(const std::string& path);
     std::string nextScreenshotPath();
     std::string statusLine() const;
+    int animationFrames() const { return live_.valid() ? live_.scene().animation.frames : 1; }
+    void togglePlay(bool& moved);
+    void play(double seconds, bool& moved);
 
     const ViewerOptions& options_;
     Clock::time_point start_ = Clock::now();
@@ -77,6 +82,9 @@ private:
     bool fullShown_ = true, stillShown_ = true;  // reported since the last move
     int reloads_ = 0, steps_ = 0;
     bool showHelp_ = false, quit_ = false, dirty_ = true;
+    bool playing_ = false;          // the animation plays: the camera follows its frames
+    double playClock_ = 0;          // seconds of playback, which give the frame
+    int frame_ = 0;                 // the animation's frame the camera shows
 };
 
 Viewer::Viewer(const ViewerOptions& options)
@@ -122,6 +130,7 @@ int Viewer::run() {
         const double seconds = replay_ ? 1.0 / 30 : std::min(time - lastFrame, 0.1);
         lastFrame = time;
         moved = controls_.fly(seconds, camera_) || moved;
+        play(seconds, moved);
         // A resize is answered like a move: quick previews until the size settles.
         const bool resized = window_.width() != renderWidth_ || window_.height() != renderHeight_;
         renderWidth_ = window_.width();
@@ -149,7 +158,7 @@ int Viewer::run() {
         // Nothing to render and nobody moving: sleep until an event or the next look at the files.
         const bool replayBusy = replay_ && !replay_->finished() && !replay_->waitingForReload();
         const bool idle = refinement_.done() || !live_.valid();
-        if (idle && events.empty() && !controls_.flying() && !replayBusy)
+        if (idle && events.empty() && !controls_.flying() && !replayBusy && !playing_)
             window_.wait(static_cast<int>(watchInterval * 1000));
     }
     return 0;
@@ -158,10 +167,11 @@ int Viewer::run() {
 void Viewer::command(Command command, bool& moved) {
     switch (command) {
         case Command::None: break;
-        case Command::Reset:
-            if (live_.valid()) camera_ = live_.fileCamera();
+        case Command::Reset:  // the file's camera at the frame shown
+            if (live_.valid()) camera_ = cameraAtFrame(live_.scene(), frame_);
             moved = true;
             break;
+        case Command::TogglePlay: togglePlay(moved); break;
         case Command::Screenshot: saveScreenshot(options_.screenshot.empty() ? nextScreenshotPath() : options_.screenshot); break;
         case Command::ToggleHelp:
             showHelp_ = !showHelp_;
@@ -194,6 +204,34 @@ void Viewer::act(const ReplayStep& step) {
     }
 }
 
+void Viewer::togglePlay(bool& moved) {
+    if (animationFrames() <= 1) {
+        say("play: the scene has no animation (an Animation block with Frames > 1)");
+        return;
+    }
+    playing_ = !playing_;
+    dirty_ = true;
+    if (!playing_) {
+        say(fmt::format("pause at frame {}", frame_));
+        return;
+    }
+    playClock_ = playbackAtFrame(frame_);  // it goes on from the frame shown
+    camera_ = cameraAtFrame(live_.scene(), frame_);
+    moved = true;
+    say(fmt::format("play from frame {}", frame_));
+}
+
+// Playing, the camera is the animation's at the frame the playback clock has reached, looping.
+void Viewer::play(double seconds, bool& moved) {
+    if (!playing_ || !live_.valid()) return;
+    playClock_ += seconds;
+    const int frame = frameAtPlayback(playClock_, animationFrames());
+    if (frame == frame_) return;
+    frame_ = frame;
+    camera_ = cameraAtFrame(live_.scene(), frame_);
+    moved = true;
+}
+
 void Viewer::reloadIfChanged() {
     if (!watch_.changed()) return;
     const LiveScene::Outcome outcome = live_.reload(camera_);
@@ -206,6 +244,10 @@ void Viewer::reloadIfChanged() {
         return;
     }
     say(fmt::format("reload {} {}", reloads_, outcome == LiveScene::Outcome::CameraChanged ? "camera" : "ok"));
+    if (frame_ >= animationFrames()) {
+        frame_ = 0;
+        playing_ = false;
+    }
     if (watch_.paths() != live_.files()) watch_.watch(live_.files());
     refinement_.setTarget(targetSamples());
     refinement_.restart(false);
@@ -241,6 +283,7 @@ void Viewer::renderStep() {
 void Viewer::draw(double time, Image* capture) {
     std::vector<TextBlock> text;
     TextBlock status{TextBlock::Place::TopLeft, {statusLine()}};
+    if (animationFrames() > 1) status.lines.push_back(timelineLine(frame_, animationFrames(), playing_));
     if (showHelp_) status.lines.insert(status.lines.end(), controlsHelp.begin(), controlsHelp.end());
     text.push_back(std::move(status));
     if (!live_.error().empty()) text.push_back({TextBlock::Place::BottomLeft, {live_.error()}, 255, 110, 100});

@@ -34,6 +34,7 @@ Key keyOf(SDL_Keycode code) {
         case SDLK_F12: return Key::F12;
         case SDLK_h: return Key::H;
         case SDLK_ESCAPE: return Key::Escape;
+        case SDLK_SPACE: return Key::Space;
         default: return Key::Other;
     }
 }
