@@ -69,31 +69,40 @@ protected:
 const std::string scenes = std::string(RAYCAST_SOURCE_DIR) + "/scenes/";
 
 // 6 x 4 tiles with a cut column and row, 2 samples per pixel: every rank gets tiles to render.
+// One frame of each scene (frame 0 but of the turntable, whose frame 37 is turned), so that
+// the animated scene is rendered as the others.
 TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
+    const int frame = GetParam().find("turntable") != std::string::npos ? 37 : 0;
     const std::string render = std::string(RAYCAST_CLI) + " render " + scenes + GetParam() +
-                               " -W 90 -H 60 -s 2 --quiet -o ";
-    const Result one = run(render + path("one.png") + " -t 2");
+                               " -W 90 -H 60 -s 2 --quiet --frames " + std::to_string(frame) + ":" +
+                               std::to_string(frame + 1) + " -o ";
+    const auto picture = [&](const std::string& name) { return path(name + "-" + std::to_string(frame) + ".png"); };
+    const Result one = run(render + path("one-%d.png") + " -t 2");
     ASSERT_EQ(one.status, 0) << one.output;
-    const std::string expected = readAll(path("one.png"));
+    const std::string expected = readAll(picture("one"));
+    ASSERT_GT(expected.size(), 100u);
     for (int ranks = 1; ranks <= 4; ++ranks) {
-        const std::string out = path("ranks" + std::to_string(ranks) + ".png");
-        const Result r = run(mpirun(ranks) + render + out + " -t 1");
+        const std::string name = "ranks" + std::to_string(ranks);
+        const Result r = run(mpirun(ranks) + render + path(name + "-%d.png") + " -t 1");
         ASSERT_EQ(r.status, 0) << ranks << " ranks:\n" << r.output;
-        EXPECT_EQ(readAll(out), expected) << ranks << " ranks";
+        EXPECT_EQ(readAll(picture(name)), expected) << ranks << " ranks";
     }
-    // Two threads per rank, and the float picture (the film path) at 3 ranks.
-    const Result two = run(mpirun(2) + render + path("threads.png") + " -t 2");
+    // Two threads per rank, and the float picture (the film path) at 3 ranks: for one scene, since
+    // each mpirun costs a second of start-up.
+    if (GetParam() != "gallery.scene") return;
+    const Result two = run(mpirun(2) + render + path("threads-%d.png") + " -t 2");
     ASSERT_EQ(two.status, 0) << two.output;
-    EXPECT_EQ(readAll(path("threads.png")), expected);
-    ASSERT_EQ(run(render + path("one.pfm") + " -t 2").status, 0);
-    const Result floats = run(mpirun(3) + render + path("three.pfm") + " -t 1");
+    EXPECT_EQ(readAll(picture("threads")), expected);
+    ASSERT_EQ(run(render + path("one-%d.pfm") + " -t 2").status, 0);
+    const Result floats = run(mpirun(3) + render + path("three-%d.pfm") + " -t 1");
     ASSERT_EQ(floats.status, 0) << floats.output;
-    EXPECT_EQ(readAll(path("three.pfm")), readAll(path("one.pfm")));
+    const std::string pfm = "-" + std::to_string(frame) + ".pfm";
+    EXPECT_EQ(readAll(path("three" + pfm)), readAll(path("one" + pfm)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Cluster,
                          testing::Values("notes-example.scene", "gallery.scene", "blobs.scene", "torus.scene",
-                                         "caffeine.scene", "cluster-10000.scene"),
+                                         "caffeine.scene", "cluster-10000.scene", "caffeine-turntable.scene"),
                          [](const testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              std::erase(name, '-');  // a test name holds letters and digits only
