@@ -29,8 +29,13 @@ enum Tag : int {
 };
 
 // Between polls that found nothing to do. Blocking MPI calls would spin a core (Open MPI polls
-// its shared-memory queues), which the render threads need; a short sleep gives it back.
-constexpr auto idle = std::chrono::microseconds(100);
+// its shared-memory queues), which the render threads need; a sleep gives it back. Rank 0's
+// sleeps double while nothing comes, from 50 us to 800 us (the items each rank holds in advance
+// cover that delay); another rank waits on its threads' results instead, and polls only for an
+// answer or a send under way.
+constexpr auto shortestPause = std::chrono::microseconds(50), longestPause = std::chrono::microseconds(800);
+constexpr auto resultWait = std::chrono::milliseconds(10);  // then a look at the cancel flag
+constexpr int itemsPerThread = 3;  // held by another rank: one being rendered, two waiting
 
 void check(int code, const char* call) {
     if (code == MPI_SUCCESS) return;
@@ -107,6 +112,7 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
     };
     std::list<Incoming> incoming;
     int byes = 0;
+    auto pause = shortestPause;
     try {
     while (byes < session.size() - 1 || !incoming.empty()) {
         bool busy = false;
@@ -158,7 +164,8 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
             }
             in = incoming.erase(in);
         }
-        if (!busy) std::this_thread::sleep_for(idle);
+        pause = busy ? shortestPause : std::min(2 * pause, longestPause);
+        if (!busy) std::this_thread::sleep_for(pause);
     }
     } catch (...) {
         failed.store(true);  // the local threads stop at their next item
@@ -173,7 +180,8 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
 // Any other rank: asks rank 0 for items, renders them on its threads, sends the results back.
 void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
     std::mutex mutex;
-    std::condition_variable wake;
+    std::condition_variable wake;  // a render thread: items came, or there are no more
+    std::condition_variable resulted;  // the MPI thread: a result is in the outbox
     std::deque<int> queue;         // granted, not yet started
     int rendering = 0;             // started, result not yet in the outbox
     bool noMore = false;           // rank 0 has no more items for this rank (or it stops)
@@ -193,9 +201,12 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
             std::vector<std::byte> result(sizeof item);
             std::memcpy(result.data(), &item, sizeof item);
             work.produce(item, result);
-            std::lock_guard lock(mutex);
-            outbox.push_back(std::move(result));
-            --rendering;
+            {
+                std::lock_guard lock(mutex);
+                outbox.push_back(std::move(result));
+                --rendering;
+            }
+            resulted.notify_one();
         }
     }, failed);
 
@@ -234,7 +245,8 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
                 noMore = true;
                 queue.clear();
                 wake.notify_all();
-            } else if (const int wanted = 2 * slots - static_cast<int>(queue.size()) - rendering; wanted > 0) {
+            } else if (const int wanted = itemsPerThread * slots - static_cast<int>(queue.size()) - rendering;
+                       wanted > 0) {
                 lock.unlock();
                 check(MPI_Send(&wanted, 1, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
                 asking = true;
@@ -266,7 +278,13 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
             std::lock_guard lock(mutex);
             if (outbox.empty()) break;
         }
-        if (!busy) std::this_thread::sleep_for(idle);
+        if (busy) continue;
+        if (asking || !outgoing.empty()) {
+            std::this_thread::sleep_for(shortestPause);
+        } else {
+            std::unique_lock lock(mutex);
+            resulted.wait_for(lock, resultWait, [&] { return !outbox.empty(); });
+        }
     }
     } catch (...) {
         {

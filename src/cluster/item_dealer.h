@@ -1,7 +1,7 @@
 // Work dealt dynamically over the ranks of an MPI job: rank 0 hands out items (a picture's tiles,
 // an animation's frames) a few at a time to the ranks that ask, renders items itself meanwhile,
 // and takes in every result. A rank asks again before it runs dry (each of its threads has one
-// item being rendered and one waiting), so a slow rank or a slow item never holds the others up.
+// item being rendered and two waiting), so a slow rank or a slow item never holds the others up.
 #pragma once
 
 #include <atomic>
