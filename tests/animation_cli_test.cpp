@@ -2,15 +2,10 @@
 // --resume after an interruption, and each frame the picture of its camera.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -19,33 +14,14 @@
 
 #include <fmt/core.h>
 
-extern char** environ;
+#include "run_command.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-struct Result {
-    int status;
-    std::string output;
-};
-
-Result run(const std::string& args) {
-    FILE* pipe = popen((std::string(RAYCAST_CLI) + " " + args + " 2>&1").c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+CommandResult run(const std::string& args) { return runCommand(std::string(RAYCAST_CLI) + " " + args); }
 
 // The notes' example seen from a camera that moves from z = -60 at frame 0 to z = -100 at
 // frame 4 and turns a quarter about the spheres over the 5 frames.
@@ -84,14 +60,14 @@ protected:
 
 TEST_F(AnimationCli, WritesOneFramePerNumberAndNeedsAPattern) {
     write("t.scene", turntable());
-    const Result single = run("render " + path("t.scene") + " -o " + path("out.png"));
+    const CommandResult single = run("render " + path("t.scene") + " -o " + path("out.png"));
     EXPECT_EQ(single.status, 1);
     EXPECT_NE(single.output.find("the scene has 5 frames: give -o a pattern with one integer for the frame number"),
               std::string::npos)
         << single.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
 
-    const Result r = run("render " + path("t.scene") + " -o " + path("frames/shot-%04d.png") + " --quiet");
+    const CommandResult r = run("render " + path("t.scene") + " -o " + path("frames/shot-%04d.png") + " --quiet");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(frames(), (std::vector<std::string>{"shot-0000.png", "shot-0001.png", "shot-0002.png", "shot-0003.png",
                                                   "shot-0004.png"}));
@@ -117,7 +93,7 @@ TEST_F(AnimationCli, AFrameIsThePictureOfItsCamera) {
 
 TEST_F(AnimationCli, FramesOutsideTheAnimationAreAnError) {
     write("t.scene", turntable());
-    const Result r = run("render " + path("t.scene") + " -o " + path("frames/%d.png") + " --frames 3:6");
+    const CommandResult r = run("render " + path("t.scene") + " -o " + path("frames/%d.png") + " --frames 3:6");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.output.find("--frames 3:6: the scene has frames 0 to 4; give A:B with 0 <= A < B <= 5"),
               std::string::npos)
@@ -134,7 +110,7 @@ TEST_F(AnimationCli, ResumeRendersOnlyMissingFrames) {
     const std::string frame3 = readAll(path("frames/f03.png"));
     fs::remove(path("frames/f03.png"));
     write("frames/f01.png", "kept");  // not a picture: --resume does not look inside
-    const Result r = run(render + " --resume --stats");
+    const CommandResult r = run(render + " --resume --stats");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("frames             1  rendered and written of 5 asked for (4 on disk already)"),
               std::string::npos)
@@ -150,17 +126,9 @@ TEST_F(AnimationCli, InterruptedThenResumedGivesTheSameFrames) {
     scene.replace(scene.find("Width = 48; Height = 32; Samples = 2;"), 37, "Width = 320; Height = 240; Samples = 16;");
     write("t.scene", scene);
     const std::string pattern = path("frames/%03d.png");
-    std::vector<std::string> args = {RAYCAST_CLI, "render", path("t.scene"), "-o", pattern, "-q", "-t", "1"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
     const std::string log = path("log.txt");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t pid = spawnLogged({RAYCAST_CLI, "render", path("t.scene"), "-o", pattern, "-q", "-t", "1"}, log);
+    ASSERT_NE(pid, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (frames().size() < 2 && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -181,7 +149,7 @@ TEST_F(AnimationCli, InterruptedThenResumedGivesTheSameFrames) {
     // Resumed up to two frames past the interruption (not all 40, to keep the test short), the
     // frames have the bytes of a fresh render of the same range.
     const std::string until = std::to_string(std::min<std::size_t>(done + 2, 40));
-    const Result resumed = run("render " + path("t.scene") + " -o " + pattern + " -q --resume --frames 0:" + until);
+    const CommandResult resumed = run("render " + path("t.scene") + " -o " + pattern + " -q --resume --frames 0:" + until);
     ASSERT_EQ(resumed.status, 0) << resumed.output;
     ASSERT_EQ(run("render " + path("t.scene") + " -o " + path("fresh-%03d.png") + " -q --frames 0:" + until).status, 0);
     for (std::size_t k = 0; k < std::stoul(until); ++k) {

@@ -3,53 +3,28 @@
 // a non-zero status and no output. Built when raycast is built with MPI.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "run_command.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // CI runs as root, which mpirun refuses unless told; --oversubscribe lets 4 ranks share 2 cores.
 std::string mpirun(int ranks) {
     return std::string(RAYCAST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
 }
 
-struct Result {
-    int status;
-    std::string output;
-};
-
-Result run(const std::string& command) {
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+CommandResult run(const std::string& command) { return runCommand(command); }
 
 class Cluster : public testing::TestWithParam<std::string> {
 protected:
@@ -77,24 +52,24 @@ TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
                                " -W 90 -H 60 -s 2 --quiet --frames " + std::to_string(frame) + ":" +
                                std::to_string(frame + 1) + " -o ";
     const auto picture = [&](const std::string& name) { return path(name + "-" + std::to_string(frame) + ".png"); };
-    const Result one = run(render + path("one-%d.png") + " -t 2");
+    const CommandResult one = run(render + path("one-%d.png") + " -t 2");
     ASSERT_EQ(one.status, 0) << one.output;
     const std::string expected = readAll(picture("one"));
     ASSERT_GT(expected.size(), 100u);
     for (int ranks = 1; ranks <= 4; ++ranks) {
         const std::string name = "ranks" + std::to_string(ranks);
-        const Result r = run(mpirun(ranks) + render + path(name + "-%d.png") + " -t 1");
+        const CommandResult r = run(mpirun(ranks) + render + path(name + "-%d.png") + " -t 1");
         ASSERT_EQ(r.status, 0) << ranks << " ranks:\n" << r.output;
         EXPECT_EQ(readAll(picture(name)), expected) << ranks << " ranks";
     }
     // Two threads per rank, and the float picture (the film path) at 3 ranks: for one scene, since
     // each mpirun costs a second of start-up.
     if (GetParam() != "gallery.scene") return;
-    const Result two = run(mpirun(2) + render + path("threads-%d.png") + " -t 2");
+    const CommandResult two = run(mpirun(2) + render + path("threads-%d.png") + " -t 2");
     ASSERT_EQ(two.status, 0) << two.output;
     EXPECT_EQ(readAll(picture("threads")), expected);
     ASSERT_EQ(run(render + path("one-%d.pfm") + " -t 2").status, 0);
-    const Result floats = run(mpirun(3) + render + path("three-%d.pfm") + " -t 1");
+    const CommandResult floats = run(mpirun(3) + render + path("three-%d.pfm") + " -t 1");
     ASSERT_EQ(floats.status, 0) << floats.output;
     const std::string pfm = "-" + std::to_string(frame) + ".pfm";
     EXPECT_EQ(readAll(path("three" + pfm)), readAll(path("one" + pfm)));
@@ -102,7 +77,8 @@ TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Cluster,
                          testing::Values("notes-example.scene", "gallery.scene", "blobs.scene", "torus.scene",
-                                         "caffeine.scene", "cluster-10000.scene", "caffeine-turntable.scene"),
+                                         "caffeine.scene", "cluster-10000.scene", "caffeine-turntable.scene",
+                                         "enterotoxin.scene"),
                          [](const testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              std::erase(name, '-');  // a test name holds letters and digits only
@@ -131,7 +107,7 @@ TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
     }
     for (int ranks : {2, 3}) {
         const std::string prefix = "ranks" + std::to_string(ranks) + "-";
-        const Result r = run(mpirun(ranks) + render + (dir / (prefix + "%d.png")).string() + " --stats");
+        const CommandResult r = run(mpirun(ranks) + render + (dir / (prefix + "%d.png")).string() + " --stats");
         ASSERT_EQ(r.status, 0) << r.output;
         EXPECT_NE(r.output.find("frames dealt"), std::string::npos) << r.output;
         for (int k = 0; k < 5; ++k)
@@ -139,7 +115,7 @@ TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
                       readAll(dir / ("one-" + std::to_string(k) + ".png")))
                 << ranks << " ranks, frame " << k;
     }
-    const Result tiles = run(mpirun(2) + render + (dir / "tiles-%d.png").string() + " --frames 3:4 --stats");
+    const CommandResult tiles = run(mpirun(2) + render + (dir / "tiles-%d.png").string() + " --frames 3:4 --stats");
     ASSERT_EQ(tiles.status, 0) << tiles.output;
     EXPECT_NE(tiles.output.find("tiles dealt"), std::string::npos) << tiles.output;
     EXPECT_EQ(readAll(dir / "tiles-3.png"), readAll(dir / "one-3.png"));
@@ -172,20 +148,11 @@ TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
     fs::create_directories(dir);
     const fs::path out = dir / "out.png", log = dir / "log.txt";
     // Far more work than the test waits for.
-    std::vector<std::string> args = {RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-                                     RAYCAST_CLI, "render", scenes + "gallery.scene", "-o", out.string(),
-                                     "-W", "1024", "-H", "1024", "-s", "1024", "-t", "1", "--quiet"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
-
+    const pid_t pid = spawnLogged({RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3", RAYCAST_CLI,
+                                   "render", scenes + "gallery.scene", "-o", out.string(), "-W", "1024", "-H", "1024",
+                                   "-s", "1024", "-t", "1", "--quiet"},
+                                  log);
+    ASSERT_NE(pid, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     pid_t victim = 0;
     while (!(victim = rankProcess(pid, 1)) && std::chrono::steady_clock::now() < deadline)

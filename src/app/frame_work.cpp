@@ -4,6 +4,7 @@
 
 #include "accel/scene_accel.h"
 #include "render/cpu_renderer.h"
+#include "render/render_aov_layers.h"
 #include "scene/animation.h"
 
 namespace raycast {
@@ -22,36 +23,71 @@ FrameWork::FrameWork(const SceneAccel& accel, TileScheduler& tiles, const View& 
                      const Output& output, Progress& progress)
     : accel_(accel), tiles_(tiles), view_(view), options_(options), output_(output), progress_(progress) {}
 
-// A frame travels as its RenderStats, then its floats or codes, row by row.
+// A frame travels as its RenderStats, then its codes or floats row by row (the layers one after
+// another).
 void FrameWork::produce(int frame, std::vector<std::byte>& result) const {
     View view = view_;
     view.camera = cameraAtFrame(accel_.scene(), frame);
     const CpuRenderer backend(accel_, tiles_);
     RenderStats stats;
-    if (output_.floats) {
-        const Image image = render(backend, view, options_, &stats);
-        append(result, &stats, 1);
-        append(result, image.rgb.data(), image.rgb.size());
-    } else {
-        const Image8 image = backend.renderEncoded(view, output_.encoding, options_, &stats);
-        append(result, &stats, 1);
-        append(result, image.rgb.data(), image.rgb.size());
+    const std::size_t at = result.size();
+    append(result, &stats, 1);  // its figures once it is rendered
+    switch (output_.kind) {
+        case Kind::Codes: {
+            const Image8 image = backend.renderEncoded(view, output_.encoding, options_, &stats);
+            append(result, image.rgb.data(), image.rgb.size());
+            break;
+        }
+        case Kind::Floats: {
+            const Image image = render(backend, view, options_, &stats);
+            append(result, image.rgb.data(), image.rgb.size());
+            break;
+        }
+        case Kind::Layers: {
+            const AovLayers layers = renderAovLayers(backend, view, options_, &stats);
+            append(result, layers.colour.rgb.data(), layers.colour.rgb.size());
+            append(result, layers.normal.rgb.data(), layers.normal.rgb.size());
+            append(result, layers.depth.data(), layers.depth.size());
+            append(result, layers.id.data(), layers.id.size());
+            break;
+        }
     }
+    std::memcpy(result.data() + at, &stats, sizeof stats);
 }
 
 void FrameWork::consume(int frame, std::span<const std::byte> result) {
     RenderStats stats;
     std::memcpy(&stats, result.data(), sizeof stats);
-    const std::span<const std::byte> pixels = result.subspan(sizeof stats);
+    const std::byte* bytes = result.data() + sizeof stats;
+    const auto take = [&](auto* data, std::size_t count) {
+        std::memcpy(data, bytes, count * sizeof *data);
+        bytes += count * sizeof *data;
+    };
     const std::string path = output_.path(frame);
-    if (output_.floats) {
-        Image image(view_.width, view_.height);
-        std::memcpy(image.rgb.data(), pixels.data(), image.rgb.size() * sizeof(float));
-        writeImage(image, path, output_.encoding, output_.write);
-    } else {
-        Image8 image(view_.width, view_.height, output_.encoding);
-        std::memcpy(image.rgb.data(), pixels.data(), image.rgb.size());
-        writeImage(image, path, output_.write);
+    const int w = view_.width, h = view_.height;
+    const std::size_t pixels = static_cast<std::size_t>(w) * h;
+    switch (output_.kind) {
+        case Kind::Codes: {
+            Image8 image(w, h, output_.encoding);
+            take(image.rgb.data(), image.rgb.size());
+            writeImage(image, path, output_.write);
+            break;
+        }
+        case Kind::Floats: {
+            Image image(w, h);
+            take(image.rgb.data(), image.rgb.size());
+            writeImage(image, path, output_.encoding, output_.write);
+            break;
+        }
+        case Kind::Layers: {
+            AovLayers layers{Image(w, h), Image(w, h), std::vector<float>(pixels), std::vector<std::uint32_t>(pixels)};
+            take(layers.colour.rgb.data(), layers.colour.rgb.size());
+            take(layers.normal.rgb.data(), layers.normal.rgb.size());
+            take(layers.depth.data(), pixels);
+            take(layers.id.data(), pixels);
+            writeImage(layers, path);
+            break;
+        }
     }
     {
         std::lock_guard lock(mutex_);

@@ -20,8 +20,13 @@ class SceneAccel;
 
 class FrameWork : public DealtWork {
 public:
+    enum class Kind {
+        Codes,   // 8-bit codes (PNG, JPEG, TGA, PPM)
+        Floats,  // a float picture (PFM, EXR)
+        Layers,  // colour, normal, depth and id (--aov all, one multi-layer EXR)
+    };
     struct Output {
-        bool floats;                                // a float picture (PFM), else 8-bit codes
+        Kind kind;
         Encoding encoding;                          // of the 8-bit codes
         WriteOptions write;
         std::function<std::string(int)> path;       // of frame k

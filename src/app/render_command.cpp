@@ -84,7 +84,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene file to a picture");
     cmd->add_option("scene", scene, "Scene file (the block format of docs/scene-format.md)")->required();
     cmd->add_option("-o,--output", output,
-                    "Picture to write: .png, .jpg, .tga, .ppm or .pfm (default: the scene's name with .png, here)");
+                    "Picture to write: .png, .jpg, .tga, .ppm, .pfm or .exr (default: the scene's name with .png, here)");
     cmd->add_option("-W,--width", width, "Image width in pixels (overrides Image.Width)")
         ->check(CLI::Range(1, maxImageSide));
     cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")
@@ -96,8 +96,9 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
         ->check(CLI::IsMember({"srgb", "linear"}));
     cmd->add_option("--quality", quality, "JPEG quality, 1 to 100 (default 92)")->check(CLI::Range(1, 100));
     cmd->add_option("--aov", aov,
-                    "Write a debugging channel instead of colour: normal, depth (use .pfm) or id")
-        ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
+                    "Write a debugging channel instead of colour: normal, depth (use .pfm or .exr) or id; or "
+                    "all: colour, Z, N and id layers in one OpenEXR file")
+        ->check(CLI::IsMember({"colour", "normal", "depth", "id", "all"}));
     cmd->add_option("--frames", frames, "Render frames A to B-1 of the animation only (A:B)")
         ->check(CLI::Validator(
             [](const std::string& value) {
@@ -120,6 +121,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o normals.png --aov normal        normals as colours; also depth, id
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
+  raycast render scene.scene -o shot.exr --aov all              colour, depth Z, normals N, object id
   raycast render turntable.scene -o frames/shot-%04d.png        an animation: one picture per frame
   raycast render turntable.scene -o f/%04d.png --frames 0:10    its first ten frames; --resume skips done ones
   mpirun -np 4 raycast render scene.scene -o out.png            tiles (or frames) dealt over 4 processes
@@ -183,7 +185,11 @@ int RenderCommand::run(Job& job) const {
     const auto start = Clock::now();
     const std::string out = output.empty() ? defaultOutput(scene) : output;
     const std::optional<FramePattern> pattern = FramePattern::parse(out);
-    checkWritable(pattern ? pattern->path(0) : out);  // before any work: a bad destination is reported at once
+    const std::string first = pattern ? pattern->path(0) : out;
+    checkWritable(first);  // before any work: a bad destination is reported at once
+    const bool allLayers = aov == "all";
+    if (allLayers && formatForPath(first) != ImageFormat::Exr)
+        throw Error(fmt::format("--aov all writes one multi-layer OpenEXR file; '{}' is not .exr", out));
     checkNotScene(out, scene);
     installInterruptHandlers();
 
@@ -208,7 +214,10 @@ int RenderCommand::run(Job& job) const {
     options.progress = progress && !animated;  // an animation's bar counts frames instead
     options.cancel = &interrupted;
     const bool linear = encoding == "linear" || options.aov != Aov::Colour;
-    const FrameWork::Output output{formatForPath(plan.path(0)) == ImageFormat::Pfm,  // PFM needs the floats
+    const ImageFormat format = formatForPath(plan.path(0));
+    const FrameWork::Output output{allLayers ? FrameWork::Kind::Layers
+                                   : storesFloats(format) ? FrameWork::Kind::Floats  // PFM and EXR need the floats
+                                                          : FrameWork::Kind::Codes,
                                    linear ? Encoding::Linear : Encoding::Srgb, WriteOptions{quality},
                                    [&](int frame) { return plan.path(frame); }};
     // Frames dealt to the ranks when each gets one; else the frames in turn, each frame's tiles

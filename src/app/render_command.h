@@ -22,7 +22,7 @@ struct RenderCommand {
     int threads = 0;                    // 0: every core
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
-    std::string aov = "colour";         // colour | normal | depth | id
+    std::string aov = "colour";         // colour | normal | depth | id | all
     std::string frames;                 // "A:B": frames A to B-1 of the animation; empty: all
     bool resume = false;                // skip frames whose pictures exist
     bool stats = false;

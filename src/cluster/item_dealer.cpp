@@ -30,12 +30,15 @@ enum Tag : int {
 
 // Between polls that found nothing to do. Blocking MPI calls would spin a core (Open MPI polls
 // its shared-memory queues), which the render threads need; a sleep gives it back. Rank 0's
-// sleeps double while nothing comes, from 50 us to 800 us (the items each rank holds in advance
-// cover that delay); another rank waits on its threads' results instead, and polls only for an
-// answer or a send under way.
-constexpr auto shortestPause = std::chrono::microseconds(50), longestPause = std::chrono::microseconds(800);
+// sleeps double while nothing comes, from 50 us to 2 ms (each wake-up costs CPU time the render
+// threads lose; the items each rank holds in advance cover the delay). Another rank waits on its
+// threads' results instead, and polls only for an answer or a send under way.
+constexpr auto shortestPause = std::chrono::microseconds(50), longestPause = std::chrono::milliseconds(2);
 constexpr auto resultWait = std::chrono::milliseconds(10);  // then a look at the cancel flag
-constexpr int itemsPerThread = 3;  // held by another rank: one being rendered, two waiting
+// Items another rank holds per thread (being rendered or waiting): it asks for more once it
+// holds half of them or fewer, so that a request brings several and the rank never runs dry
+// while rank 0 sleeps.
+constexpr int itemsPerThread = 6;
 
 void check(int code, const char* call) {
     if (code == MPI_SUCCESS) return;
@@ -246,7 +249,7 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
                 queue.clear();
                 wake.notify_all();
             } else if (const int wanted = itemsPerThread * slots - static_cast<int>(queue.size()) - rendering;
-                       wanted > 0) {
+                       2 * wanted >= itemsPerThread * slots) {
                 lock.unlock();
                 check(MPI_Send(&wanted, 1, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
                 asking = true;
