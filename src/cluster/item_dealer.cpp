@@ -33,7 +33,7 @@ enum Tag : int {
 // sleeps double while nothing comes, from 50 us to 2 ms (each wake-up costs CPU time the render
 // threads lose; the items each rank holds in advance cover the delay). Another rank waits on its
 // threads' results instead, and polls only for an answer or a send under way.
-constexpr auto shortestPause = std::chrono::microseconds(50), longestPause = std::chrono::milliseconds(2);
+constexpr std::chrono::microseconds shortestPause{50}, longestPause{2000};
 constexpr auto resultWait = std::chrono::milliseconds(10);  // then a look at the cancel flag
 // Items another rank holds per thread (being rendered or waiting): it asks for more once it
 // holds half of them or fewer, so that a request brings several and the rank never runs dry
