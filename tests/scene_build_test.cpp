@@ -216,8 +216,9 @@ TEST(SceneBuild, UnknownBlockType) {
     EXPECT_EQ(loadError("\n  Sphree { }"), "t.scene:2:3: error: unknown block type 'Sphree'; did you mean 'Sphere'?");
     EXPECT_EQ(loadError("camera { }"), "t.scene:1:1: error: unknown block type 'camera'; did you mean 'Camera'?");
     EXPECT_EQ(loadError("Teapot { }"),
-              "t.scene:1:1: error: unknown block type 'Teapot' (known types: Image, Camera, Light, Material, Plane, "
-              "Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit, Box, Torus, Cone, Disc, Union, Intersection, Difference)");
+              "t.scene:1:1: error: unknown block type 'Teapot' (known types: Image, Camera, Light, Material, Animation, "
+              "Keyframe, Plane, Sphere, Cylinder, Triangle, Quadric, Mesh, Blob, Implicit, Box, Torus, Cone, Disc, Union, "
+              "Intersection, Difference)");
 }
 
 TEST(SceneBuild, MeshFileNotFound) {  // Mesh blocks in full: tests/mesh_loader_test.cpp
