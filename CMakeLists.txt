@@ -72,6 +72,8 @@ target_link_libraries(raycast
   PRIVATE TBB::tbb PNG::PNG raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
+include(cmake/sources_gpu.cmake)
+
 # The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here alone, so the core
 # library, the command and programs linking the library stay free of any window system. Only
 # window.cpp includes SDL; the rest is plain logic the unit tests link.

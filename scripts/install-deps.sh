@@ -7,6 +7,7 @@ packages=(
   libfmt-dev libtbb-dev libpng-dev libcli11-dev
   libgtest-dev libbenchmark-dev libtinyobjloader-dev libembree-dev
   libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri  # the GPU renderer: GL loader, EGL, Mesa's llvmpipe for its tests
   clang libclang-rt-14-dev llvm  # the fuzz build: clang, libFuzzer and the sanitizer runtimes, llvm-symbolizer
 )
 missing=()

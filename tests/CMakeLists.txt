@@ -33,6 +33,13 @@ target_sources(raycast_tests PRIVATE
   robustness_test.cpp
 )
 target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest raycast_warnings raycast_isa)
+# The GPU renderer's tests (on Mesa's llvmpipe where there is no GPU), when it is built.
+if(RAYCAST_HAVE_GPU)
+  foreach(test IN LISTS RAYCAST_GPU_TESTS)
+    target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
+  endforeach()
+  target_link_libraries(raycast_tests PRIVATE raycast_gpu)
+endif()
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_CLI="$<TARGET_FILE:raycast_cli>")

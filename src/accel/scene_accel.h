@@ -23,6 +23,9 @@ public:
 
     const Scene& scene() const { return scene_; }
     const Bvh& bvh() const { return bvh_; }
+    // The objects the BVH holds (BVH primitive i is boundedObjects()[i]) and the unbounded ones.
+    const std::vector<std::uint32_t>& boundedObjects() const { return bounded_; }
+    const std::vector<std::uint32_t>& unboundedObjects() const { return unbounded_; }
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
     // intersect() for those rays. Its ref is a node of the BVH, or TileEntry::nothing when no

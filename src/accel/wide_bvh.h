@@ -46,6 +46,7 @@ public:
     std::size_t groupCount() const { return slots_.size() / groupSize; }
     // slots()[groupSize * g + lane]: the binary primitive in lane `lane` of group g, or noItem.
     std::span<const std::uint32_t> slots() const { return slots_; }
+    std::span<const Node> nodes() const { return nodes_; }  // [0] is the root (the GPU copies them)
 
     // Calls test(group, tMax) for every group in a leaf whose box the ray enters within
     // [tMin, tMax], nearest box first; test may lower tMax, and boxes beyond it are skipped.

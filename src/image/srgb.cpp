@@ -33,8 +33,7 @@ int referenceCode(float x) { return static_cast<int>(std::round(255.0 * srgbFrom
 class SrgbTable {
 public:
     SrgbTable() {
-        // threshold[k]: bit pattern of the smallest float whose code is >= k; [256] is a sentinel.
-        std::array<std::int32_t, 257> threshold{};
+        std::array<std::int32_t, 257>& threshold = threshold_;
         for (int k = 1; k < 256; ++k) {
             // Start from the inverse curve at the rounding midpoint, then step one float at a
             // time until the formula itself agrees: exact by construction, whatever the
@@ -68,7 +67,11 @@ public:
                                          (static_cast<std::uint32_t>(j & 0xffff) >= (e & 0x1ffff)));
     }
 
+    std::int32_t threshold(int k) const { return threshold_[k]; }
+
 private:
+    // threshold_[k]: bit pattern of the smallest float whose code is >= k; [256] is a sentinel.
+    std::array<std::int32_t, 257> threshold_{};
     std::array<std::uint32_t, ((kOneBits - kBaseBits) >> 16) + 1> entry_{};
 };
 
@@ -100,6 +103,12 @@ double srgbFromLinear(double linear) {
 }
 
 std::uint8_t srgb8FromLinear(float linear) { return srgbTable().encode(linear); }
+
+std::array<float, 256> srgbCodeThresholds() {
+    std::array<float, 256> out{};
+    for (int k = 1; k < 256; ++k) out[k] = std::bit_cast<float>(srgbTable().threshold(k));
+    return out;
+}
 
 std::uint8_t quantise8(float linear) { return quantiseClipped(linear); }
 

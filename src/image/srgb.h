@@ -3,6 +3,7 @@
 // are.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,10 @@ std::uint8_t srgb8FromLinear(float linear);
 
 // round(255 * x) with x clipped to [0,1], no transfer curve; NaN gives 0.
 std::uint8_t quantise8(float linear);
+
+// threshold[k] (k = 1..255): the smallest float whose sRGB code is at least k; [0] is 0. The code of
+// x is the number of thresholds at or below it: how the GPU encodes (src/gpu/shaders/resolve.glsl).
+std::array<float, 256> srgbCodeThresholds();
 
 // `count` linear values to 8-bit codes through `encoding` (one row at a time for streaming writers).
 void encode8Bit(const float* in, std::uint8_t* out, std::size_t count, Encoding encoding);

@@ -25,6 +25,12 @@ public:
         return Frustum(origin_, corners, screenCentre_ - origin_);
     }
 
+    // The formula's terms, for renderers that build the rays themselves (the GPU's).
+    const Vec3& origin() const { return origin_; }           // o
+    Vec3 look() const { return screenCentre_ - origin_; }    // d l, d = 1
+    const Vec3& horizontal() const { return horizontal_; }   // w right
+    const Vec3& vertical() const { return vertical_; }       // h up
+
 private:
     Vec3 planePoint(double px, double py) const {  // x[i,j] of the formula above
         return screenCentre_ + (px * invWidth_ - 0.5) * horizontal_ + (0.5 - py * invHeight_) * vertical_;

@@ -50,14 +50,13 @@ View sceneView(const Scene& scene) {
     return {scene.camera, scene.image.width, scene.image.height, scene.image.samples};
 }
 
-namespace {
-
-// What render() and renderEncoded() look through: the scene's view, one sample for an AOV.
 View renderedView(const Scene& scene, Aov aov) {
     View view = sceneView(scene);
     if (aov != Aov::Colour) view.samplesPerPixel = 1;
     return view;
 }
+
+namespace {
 
 Image averaged(int width, int height, int samples, Image::Buffer sum) {
     Image image;

@@ -58,6 +58,8 @@ struct View {
     int samplesPerPixel = 1;  // size of the stratified pattern (render/sampler.h) passes draw from
 };
 View sceneView(const Scene& scene);
+// What render() and renderEncoded() look through: the scene's view, one sample for an AOV.
+View renderedView(const Scene& scene, Aov aov);
 
 // Per-pixel sums of samples, for the viewer's progressive refinement: passes over consecutive
 // sample ranges accumulate into one film. Sums are floats in a huge-page buffer (a double film

@@ -1,0 +1,235 @@
+#include "gpu/scene_buffers.h"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "gpu/gl_context.h"
+#include "scene/shape_dispatch.h"
+
+namespace raycast::gpu {
+namespace {
+
+using Vec4 = std::array<float, 4>;
+
+float f(double x) { return static_cast<float>(x); }
+float bits(std::uint32_t x) { return std::bit_cast<float>(x); }
+Vec4 vec4(const Vec3& v, float w) { return {f(v.x), f(v.y), f(v.z), w}; }
+
+std::uint32_t checked32(std::size_t n, const char* what) {
+    if (n > std::numeric_limits<std::uint32_t>::max())
+        throw GpuError(fmt::format("the scene exceeds the GPU renderer's limits: {} {} do not fit 32-bit offsets", n, what));
+    return static_cast<std::uint32_t>(n);
+}
+
+// Levels of a binary BVH (nodes[0] the root): the scene traversal's stack holds one entry per level.
+int depthOf(const std::vector<BvhNode>& nodes) {
+    if (nodes.empty()) return 0;
+    int deepest = 0;
+    std::vector<std::pair<std::uint32_t, int>> open{{0u, 1}};
+    while (!open.empty()) {
+        const auto [n, depth] = open.back();
+        open.pop_back();
+        deepest = std::max(deepest, depth);
+        if (nodes[n].count == 0) {
+            open.push_back({nodes[n].offset, depth + 1});
+            open.push_back({nodes[n].offset + 1, depth + 1});
+        }
+    }
+    return deepest;
+}
+
+// Levels of an 8-wide BVH whose inner references are plain node indices and whose leaves or
+// empty slots have `leafBit` set (TriangleBvh, WideBvh), from `root`.
+template <class Child>
+int wideDepthOf(std::uint32_t root, std::uint32_t leafBit, Child&& child) {
+    if (root & leafBit) return 0;
+    int deepest = 0;
+    std::vector<std::pair<std::uint32_t, int>> open{{root, 1}};
+    while (!open.empty()) {
+        const auto [n, depth] = open.back();
+        open.pop_back();
+        deepest = std::max(deepest, depth);
+        for (int slot = 0; slot < 8; ++slot) {
+            const std::uint32_t c = child(n, slot);
+            if (!(c & leafBit)) open.push_back({c, depth + 1});
+        }
+    }
+    return deepest;
+}
+
+class Builder {
+public:
+    explicit Builder(const SceneAccel& accel) : accel_(accel), scene_(accel.scene()) {}
+
+    SceneBuffers build() {
+        for (const Material& m : scene_.materials)
+            out_.materials.push_back({{f(m.diffuse.x), f(m.diffuse.y), f(m.diffuse.z)}, f(m.shininess),
+                                      {f(m.ambient.x), f(m.ambient.y), f(m.ambient.z)}, f(m.reflection),
+                                      {f(m.specular.x), f(m.specular.y), f(m.specular.z)}, 0});
+        for (const Light& l : scene_.lights)
+            out_.lights.push_back({{f(l.position.x), f(l.position.y), f(l.position.z)}, l.kind == Light::Kind::Point ? 0.0f : 1.0f,
+                                   {f(l.direction.x), f(l.direction.y), f(l.direction.z)}, 0,
+                                   {f(l.intensity.x), f(l.intensity.y), f(l.intensity.z)}, 0});
+        meshWords_.assign(scene_.meshData.size(), MeshWords{});
+        for (std::uint32_t i = 0; i < scene_.objects.size(); ++i) {
+            const Object& o = scene_.objects[i];
+            out_.objects.push_back({static_cast<std::uint32_t>(o.shape.kind), checked32(out_.shapeData.size(), "shape records"),
+                                    o.material});
+            out_.kinds |= 1u << static_cast<int>(o.shape.kind);
+            addRecord(i, o.shape);
+        }
+        const Bvh& bvh = accel_.bvh();
+        out_.sceneNodes = bvh.nodes();
+        for (std::uint32_t prim : bvh.primitives()) out_.sceneRefs.push_back(accel_.boundedObjects()[prim]);
+        out_.unboundedFirst = checked32(out_.sceneRefs.size(), "scene references");
+        out_.unboundedCount = checked32(accel_.unboundedObjects().size(), "unbounded objects");
+        for (std::uint32_t object : accel_.unboundedObjects()) out_.sceneRefs.push_back(object);
+        out_.sceneDepth = depthOf(out_.sceneNodes);
+        return std::move(out_);
+    }
+
+private:
+    void push(const Vec4& v) { out_.shapeData.push_back(v); }
+
+    void addRecord(std::uint32_t object, ShapeRef s) {
+        switch (s.kind) {
+            case ShapeKind::Plane: {
+                const Plane& p = scene_.planes[s.index];
+                push(vec4(p.normal, f(p.distance)));
+                break;
+            }
+            case ShapeKind::Sphere: {
+                const Sphere& p = scene_.spheres[s.index];
+                push(vec4(p.centre, f(p.radius)));
+                break;
+            }
+            case ShapeKind::Cylinder: {
+                const Cylinder& c = scene_.cylinders[s.index];
+                push(vec4(c.start, f(c.radius)));
+                push(vec4(c.end, c.capped ? 1.0f : 0.0f));
+                break;
+            }
+            case ShapeKind::Triangle: {
+                const Triangle& t = scene_.triangles[s.index];
+                for (const Vec3& v : {t.v0, t.v1, t.v2}) push(vec4(v, 0));
+                break;
+            }
+            case ShapeKind::Quadric: {
+                const Quadric& q = scene_.quadrics[s.index];
+                push({f(q.a), f(q.b), f(q.c), f(q.d)});
+                push({f(q.e), f(q.f), f(q.g), f(q.h)});
+                push({f(q.i), f(q.j), q.clipped ? 1.0f : 0.0f, 0});
+                push(vec4(q.clipped ? q.box.lo : Vec3{}, 0));
+                push(vec4(q.clipped ? q.box.hi : Vec3{}, 0));
+                break;
+            }
+            case ShapeKind::Mesh: addMesh(scene_.meshes[s.index]); break;
+            case ShapeKind::Blob: addBlob(scene_.blobs[s.index]); break;
+            case ShapeKind::Implicit: {
+                const Implicit& m = scene_.implicits[s.index];
+                push(vec4(m.box.lo, bits(checked32(out_.implicitObjects.size(), "implicit surfaces"))));
+                push(vec4(m.box.hi, f(length(m.box.extent()))));
+                out_.implicitObjects.push_back(object);
+                break;
+            }
+        }
+    }
+
+    // Where a mesh's arrays start in the heap, in 16-byte words (indices and normals: in 4-byte
+    // scalars), laid out the first time an instance names the mesh.
+    struct MeshWords {
+        bool placed = false;
+        std::uint32_t nodes = 0, packs = 0, indices = 0, normals = 0;
+    };
+
+    std::uint32_t appendHeap(const void* data, std::size_t bytes, const char* what) {
+        const std::size_t word = out_.meshHeapWords;
+        const std::size_t whole = bytes - bytes % 16;
+        if (whole > 0) out_.meshHeap.push_back({data, whole});
+        if (bytes % 16) {  // the last part word: its bytes, then zeros
+            auto& tail = out_.heapTails.emplace_back();
+            tail.fill(0);
+            std::memcpy(tail.data(), static_cast<const std::uint8_t*>(data) + whole, bytes % 16);
+            out_.meshHeap.push_back({tail.data(), 16});
+        }
+        out_.meshHeapWords += (bytes + 15) / 16;
+        checked32(out_.meshHeapWords, what);
+        return static_cast<std::uint32_t>(word);
+    }
+
+    void addMesh(const MeshInstance& instance) {
+        const TriangleMesh& mesh = scene_.meshData[instance.mesh];
+        MeshWords& w = meshWords_[instance.mesh];
+        const TriangleBvh& bvh = mesh.bvh;
+        const bool smooth = !mesh.geometry.normals.empty();
+        if (!w.placed) {
+            w.placed = true;
+            static_assert(sizeof(WideNode) == 256 && sizeof(TrianglePack) == 320);
+            w.nodes = bvh.nodeCount() ? appendHeap(&bvh.node(0), bvh.nodeCount() * sizeof(WideNode), "mesh words") : 0;
+            w.packs = bvh.packCount() ? appendHeap(&bvh.pack(0), bvh.packCount() * sizeof(TrianglePack), "mesh words") : 0;
+            if (smooth) {
+                const auto& g = mesh.geometry;
+                w.indices = checked32(std::size_t{appendHeap(g.indices.data(), g.indices.size() * 4, "mesh words")} * 4, "mesh scalars");
+                w.normals = checked32(std::size_t{appendHeap(g.normals.data(), g.normals.size() * sizeof(Float3), "mesh words")} * 4,
+                                      "mesh scalars");
+            }
+            out_.meshDepth = std::max(out_.meshDepth, wideDepthOf(bvh.root(), TriangleBvh::leafBit, [&](std::uint32_t n, int slot) {
+                                          return bvh.node(n).child[slot];
+                                      }));
+        }
+        const Affine& m = instance.objectFromWorld;
+        for (int r = 0; r < 3; ++r) push({f(m.linear[r][0]), f(m.linear[r][1]), f(m.linear[r][2]), f(m.offset[r])});
+        push({f(instance.worldScale), instance.identity ? 1.0f : 0.0f, 0, 0});
+        push({bits(w.nodes), bits(w.packs), bits(bvh.root()), bits(smooth ? 1u : 0u)});
+        push({bits(w.indices), bits(w.normals), 0, 0});
+    }
+
+    void addBlob(const Blob& blob) {
+        const auto termBase = checked32(out_.blobTerms.size(), "blob terms");
+        const auto nodeBase = checked32(out_.blobNodes.size(), "blob BVH nodes");
+        for (std::size_t slot = 0; slot < blob.groups.size() * WideBvh::groupSize; ++slot) {
+            const BlobTermGroup& g = blob.groups[slot / WideBvh::groupSize];
+            const std::size_t lane = slot % WideBvh::groupSize;
+            GpuBlobTerm t{};
+            t.centre[0] = f(g.cx[lane]);
+            t.centre[1] = f(g.cy[lane]);
+            t.centre[2] = f(g.cz[lane]);
+            t.cutoff = f(g.cutoff[lane]);
+            t.falloff[0] = f(g.kx[lane]);
+            t.falloff[1] = f(g.ky[lane]);
+            t.falloff[2] = f(g.kz[lane]);
+            t.core = f(g.core[lane]);
+            t.strength = f(g.strength[lane]);
+            t.inverseK = f(g.inverseK[lane]);
+            const Colour c = blob.byElement ? blob.colour[slot] : Colour{-1, -1, -1};
+            t.colour[0] = f(c.x);
+            t.colour[1] = f(c.y);
+            t.colour[2] = f(c.z);
+            out_.blobTerms.push_back(t);
+        }
+        const auto nodes = blob.bvh.nodes();
+        out_.blobNodes.insert(out_.blobNodes.end(), nodes.begin(), nodes.end());
+        if (!nodes.empty())
+            out_.blobDepth = std::max(out_.blobDepth, wideDepthOf(0, WideBvh::leafBit, [&](std::uint32_t n, int slot) {
+                                          const bool empty = nodes[n].bounds[0][slot] > nodes[n].bounds[1][slot];
+                                          return empty ? WideBvh::leafBit : nodes[n].child[slot];
+                                      }));
+        push({f(blob.threshold), blob.byElement ? 1.0f : 0.0f, blob.anyNegative ? 1.0f : 0.0f, blob.isotropic ? 1.0f : 0.0f});
+        push({f(blob.scale), bits(termBase), bits(nodeBase), bits(checked32(nodes.size(), "blob BVH nodes"))});
+    }
+
+    const SceneAccel& accel_;
+    const Scene& scene_;
+    SceneBuffers out_;
+    std::vector<MeshWords> meshWords_;
+};
+
+}  // namespace
+
+SceneBuffers layOutScene(const SceneAccel& accel) { return Builder(accel).build(); }
+
+}  // namespace raycast::gpu

@@ -1,0 +1,216 @@
+// A Gaussian blob's field along a ray (src/geometry/blob.cpp, which cites the methods):
+//   f(t) = sum_i a_i exp(-q_i(t)) - T,  q_i(t) = A_i (t - tv_i)^2 + qmin_i,
+// each term cut off outside its support q_i < cutoff_i (the CPU's cut-off values, laid out by
+// src/gpu/scene_buffers.cpp). The terms a ray crosses are gathered from the blob's 8-wide BVH,
+// nearest box first, into a list of at most BLOB_TERMS sorted by where their support starts;
+// the window whose field the list holds exactly ends before the first support left out, and
+// before the first core the ray enters when no strength is negative (f > 0 inside a core, so
+// the first root lies before it). What lies beyond is searched by a further window.
+//
+// Terms in blobTerms: per slot (group * 4 + lane), [centre, cutoff] [falloff k, core]
+// [strength, 2 sigma^2] [colour]. Record in shapeData: [T, byElement, anyNegative, isotropic]
+// [scale, bits: first slot, first node, node count].
+
+layout(std430, binding = 6) readonly buffer BlobTerms { vec4 blobTerms[]; };
+layout(std430, binding = 7) readonly buffer BlobNodes { uvec4 blobNodes[]; };
+
+const uint BLOB_LEAF_BIT = 0x80000000u;
+const int BLOB_GROUP_SHIFT = 28;
+const uint BLOB_FIRST_MASK = (1u << 28) - 1u;
+// The window ends this fraction of the core's half-width past the core's entry (and at least a
+// few floats of t past it), so that f there is positive beyond rounding and the sign change is seen.
+const float CORE_MARGIN = 1e-6;
+
+// The gathered terms of the window, sorted by tIn: support (tIn, tOut), closest approach tv,
+// A and coef = a exp(-qmin).
+float termIn[BLOB_TERMS], termOut[BLOB_TERMS], termV[BLOB_TERMS], termA[BLOB_TERMS], termCoef[BLOB_TERMS];
+int termCount;
+float blobThreshold;
+
+WideNode blobNode(uint node) {
+    WideNode n;
+    const uint w = 16u * node;
+    for (uint k = 0u; k < 12u; ++k) n.bounds[k] = uintBitsToFloat(blobNodes[w + k]);
+    n.child[0] = blobNodes[w + 12u];
+    n.child[1] = blobNodes[w + 13u];
+    return n;
+}
+
+// Adds a term to the sorted list, or shortens the window when the list is full: every term whose
+// support starts before windowEnd is in the list.
+void addTerm(float tIn, float tOut, float tv, float A, float coef, inout float windowEnd) {
+    if (tIn >= windowEnd) return;
+    if (termCount == BLOB_TERMS) {
+        if (tIn >= termIn[BLOB_TERMS - 1]) {
+            windowEnd = tIn;
+            return;
+        }
+        windowEnd = termIn[BLOB_TERMS - 1];  // the last one leaves
+        --termCount;
+    }
+    int j = termCount++;
+    while (j > 0 && termIn[j - 1] > tIn) {
+        termIn[j] = termIn[j - 1];
+        termOut[j] = termOut[j - 1];
+        termV[j] = termV[j - 1];
+        termA[j] = termA[j - 1];
+        termCoef[j] = termCoef[j - 1];
+        --j;
+    }
+    termIn[j] = tIn;
+    termOut[j] = tOut;
+    termV[j] = tv;
+    termA[j] = A;
+    termCoef[j] = coef;
+}
+
+// Gathers the terms whose supports the ray crosses within (tStart, windowEnd), lowering windowEnd
+// as above; the BVH's boxes beyond it are never visited.
+void gatherTerms(uint object, Ray ray, float tStart, inout float windowEnd) {
+    const vec4 head = record(object, 0u);
+    const uvec4 bases = recordBits(object, 1u);
+    const uint termBase = bases.y, nodeBase = bases.z;
+    const bool noNegative = head.z == 0.0, isotropic = head.w != 0.0;
+    const float vv = dot(ray.dir, ray.dir), inverseVV = 1.0 / vv;
+    termCount = 0;
+    const WideRay wr = wideRay(ray.origin, ray.dir);
+    uvec3 stack[BLOB_STACK];
+    int top = 0;
+    uint ref = 0u;
+    while (true) {
+        if ((ref & BLOB_LEAF_BIT) != 0u) {
+            const uint first = ref & BLOB_FIRST_MASK;
+            const uint groups = ((ref & ~BLOB_LEAF_BIT) >> BLOB_GROUP_SHIFT) + 1u;
+            for (uint slot = 4u * first; slot < 4u * (first + groups); ++slot) {
+                const uint s = 4u * (termBase + slot);
+                const vec4 centreCutoff = blobTerms[s], falloffCore = blobTerms[s + 1u];
+                if (!(centreCutoff.w > -INF)) continue;  // an unused lane
+                const vec3 d = ray.origin - centreCutoff.xyz;
+                float A, inverseA, tv;
+                if (isotropic) {  // A = k |v|^2, tv = -(v . d) / |v|^2
+                    A = falloffCore.x * vv;
+                    inverseA = blobTerms[s + 2u].y * inverseVV;
+                    tv = -dot(ray.dir, d) * inverseVV;
+                } else {
+                    const vec3 kv = falloffCore.xyz * ray.dir;
+                    A = dot(kv, ray.dir);
+                    inverseA = 1.0 / A;
+                    tv = -dot(kv, d) * inverseA;
+                }
+                const vec3 e = d + tv * ray.dir;
+                const float qMin = dot(falloffCore.xyz * e, e);
+                if (!(qMin < centreCutoff.w)) continue;
+                const float w = sqrt(max(centreCutoff.w - qMin, 0.0) * inverseA);
+                if (!(tv + w > tStart && tv - w < windowEnd)) continue;
+                addTerm(tv - w, tv + w, tv, A, blobTerms[s + 2u].x * exp(-qMin), windowEnd);
+                if (noNegative && qMin < falloffCore.w) {
+                    const float wCore = sqrt(max(falloffCore.w - qMin, 0.0) * inverseA);
+                    const float entry = tv - wCore + max(CORE_MARGIN * wCore, 4.0 * ULP * abs(tv));
+                    if (entry > tStart && entry < windowEnd) windowEnd = entry;
+                }
+            }
+        } else {
+            const WideNode n = blobNode(nodeBase + ref);
+            float tNear[8];
+            const uint mask = wideHits(n, wr, tStart, upperBound(windowEnd), tNear);
+            uint order;
+            const uint count = sortedSlots(mask, tNear, order);
+            if (count > 0u) {
+                if (count > 1u) stack[top++] = wideEntry(ref, order >> 3, count - 1u, tNear[(order >> 3) & 7u]);
+                ref = nodeChild(n, int(order & 7u));
+                continue;
+            }
+        }
+        bool next = false;
+        while (top > 0) {
+            const uvec3 e = stack[top - 1];
+            if (uintBitsToFloat(e.z) > upperBound(windowEnd)) {
+                --top;
+                continue;
+            }
+            const uint count = e.y >> 24, order = e.y & 0xffffffu;
+            const uint slot = order & 7u;
+            ref = blobNodes[16u * (nodeBase + e.x) + 12u + (slot >> 2)][slot & 3u];
+            if (count == 1u) --top;
+            else stack[top - 1].y = ((count - 1u) << 24) | (order >> 3);
+            next = true;
+            break;
+        }
+        if (!next) break;
+    }
+    // Terms that start at or beyond the window's final end do not count in it.
+    while (termCount > 0 && termIn[termCount - 1] >= windowEnd) --termCount;
+}
+
+// f and df/dt at t.
+vec2 blobAtT(float t) {
+    float f = 0.0, df = 0.0;
+    for (int k = 0; k < termCount && termIn[k] <= t; ++k) {
+        if (t > termOut[k]) continue;
+        const float d = t - termV[k];
+        const float g = termCoef[k] * exp(-termA[k] * d * d);
+        f += g;
+        df += -2.0 * termA[k] * d * g;
+    }
+    return vec2(f - blobThreshold, df);
+}
+
+// Exact bounds per term over [a, b] (src/geometry/blob.cpp, RayFunction::range): (t - tv)^2 ranges
+// over a known interval, exp(-A u) is monotone in it, and g' = -2 A u coef exp(-A u^2) is bounded by
+// its values at the ends and its peaks at u = -+1 / sqrt(2 A). The sums are widened past the
+// float rounding of each exponential exp(-x) (3 + 2 x ulp), of its argument (a few ulps of x,
+// which exp turns into x times as many of the result) and of the summation (an ulp per term).
+RangeSample blobRangeSample(float a, float b) {
+    float fLo = 0.0, fHi = 0.0, dLo = 0.0, dHi = 0.0, fa = 0.0, fb = 0.0;
+    float errorF = 0.0, errorD = 0.0, magnitude = blobThreshold, slopes = 0.0;
+    int n = 0;
+    for (int k = 0; k < termCount && termIn[k] <= b; ++k) {
+        const float lo = max(termIn[k], a), hi = min(termOut[k], b);
+        if (!(lo <= hi)) continue;
+        ++n;
+        const float dl = lo - termV[k], dh = hi - termV[k], A = termA[k], coef = termCoef[k];
+        const float el = coef * exp(-A * (dl * dl)), eh = coef * exp(-A * (dh * dh));
+        const float gNear = dl > 0.0 ? el : (dh < 0.0 ? eh : coef);
+        const float gFar = dl * dl > dh * dh ? el : eh;
+        float gLo = min(gNear, gFar), gHi = max(gNear, gFar);
+        const float hl = -2.0 * A * dl * el, hh = -2.0 * A * dh * eh;
+        float dgLo = min(hl, hh), dgHi = max(hl, hh);
+        const float root2A = sqrt(2.0 * A);
+        const float uPeak = 1.0 / root2A, peak = coef * root2A * 0.60653065971263342;  // exp(-1/2)
+        if (dl <= -uPeak && -uPeak <= dh) {
+            dgLo = min(dgLo, peak);
+            dgHi = max(dgHi, peak);
+        }
+        if (dl <= uPeak && uPeak <= dh) {
+            dgLo = min(dgLo, -peak);
+            dgHi = max(dgHi, -peak);
+        }
+        const bool coversA = lo <= a, coversB = hi >= b;
+        if (!(coversA && coversB)) {
+            gLo = min(gLo, 0.0);
+            gHi = max(gHi, 0.0);
+            dgLo = min(dgLo, 0.0);
+            dgHi = max(dgHi, 0.0);
+        }
+        fLo += gLo;
+        fHi += gHi;
+        dLo += dgLo;
+        dHi += dgHi;
+        if (coversA) fa += el;
+        if (coversB) fb += eh;
+        const float ulps = (8.0 + 6.0 * A * max(dl * dl, dh * dh)) * ULP;  // x is largest at the far end
+        errorF += abs(coef) * ulps;
+        errorD += max(abs(dgLo), abs(dgHi)) * (ulps + 4.0 * ULP);
+        magnitude += abs(coef);
+        slopes += max(abs(dgLo), abs(dgHi));
+    }
+    errorF += float(n + 2) * ULP * magnitude + TINY;
+    errorD += float(n + 2) * ULP * slopes + TINY;
+    return RangeSample(vec2(fLo - blobThreshold - errorF, fHi - blobThreshold + errorF), vec2(dLo - errorD, dHi + errorD),
+                       fa - blobThreshold, fb - blobThreshold);
+}
+
+#define RI_RANGE blobRangeSample
+#define RI_AT blobAtT
+#define RI_FIRST_ROOT blobFirstRoot
+#define RI_REFINE blobRefineRoot

@@ -1,0 +1,272 @@
+// Triangle meshes (src/geometry/mesh.cpp): the CPU's 8-wide BVH and its leaves of eight triangles
+// (TrianglePack, src/geometry/watertight_triangle.h) read from the mesh heap as they are, the
+// watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013) in float with its double
+// fallback, and the instance's transform.
+//
+// The heap is an array of 16-byte words split over MESH_PAGES buffers of 2^MESH_PAGE_SHIFT words
+// (src/gpu/gpu_scene.cpp), so that a mesh larger than one buffer's reach is split, not refused.
+// Instance record in shapeData: objectFromWorld rows [linear row, offset] x 3; [world scale,
+// identity]; bits [node word, pack word, root, smooth]; bits [index scalar, normal scalar].
+
+layout(std430, binding = 8) readonly buffer MeshPage0 { uvec4 meshPage0[]; };
+#if MESH_PAGES > 1
+layout(std430, binding = 9) readonly buffer MeshPage1 { uvec4 meshPage1[]; };
+#endif
+#if MESH_PAGES > 2
+layout(std430, binding = 10) readonly buffer MeshPage2 { uvec4 meshPage2[]; };
+#endif
+#if MESH_PAGES > 3
+layout(std430, binding = 11) readonly buffer MeshPage3 { uvec4 meshPage3[]; };
+#endif
+#if MESH_PAGES > 4
+layout(std430, binding = 12) readonly buffer MeshPage4 { uvec4 meshPage4[]; };
+#endif
+#if MESH_PAGES > 5
+layout(std430, binding = 13) readonly buffer MeshPage5 { uvec4 meshPage5[]; };
+#endif
+#if MESH_PAGES > 6
+layout(std430, binding = 14) readonly buffer MeshPage6 { uvec4 meshPage6[]; };
+#endif
+#if MESH_PAGES > 7
+layout(std430, binding = 15) readonly buffer MeshPage7 { uvec4 meshPage7[]; };
+#endif
+
+uvec4 meshWord(uint w) {
+#if MESH_PAGES == 1
+    return meshPage0[w];
+#else
+    const uint i = w & ((1u << MESH_PAGE_SHIFT) - 1u);
+    switch (w >> MESH_PAGE_SHIFT) {
+        case 0u: return meshPage0[i];
+        case 1u: return meshPage1[i];
+#if MESH_PAGES > 2
+        case 2u: return meshPage2[i];
+#endif
+#if MESH_PAGES > 3
+        case 3u: return meshPage3[i];
+#endif
+#if MESH_PAGES > 4
+        case 4u: return meshPage4[i];
+#endif
+#if MESH_PAGES > 5
+        case 5u: return meshPage5[i];
+#endif
+#if MESH_PAGES > 6
+        case 6u: return meshPage6[i];
+#endif
+#if MESH_PAGES > 7
+        case 7u: return meshPage7[i];
+#endif
+        default: return uvec4(0u);
+    }
+#endif
+}
+uint meshScalar(uint s) { return meshWord(s >> 2)[s & 3u]; }
+float meshFloat(uint s) { return uintBitsToFloat(meshScalar(s)); }
+
+const uint MESH_LEAF_BIT = 0x80000000u;
+const uint MESH_EMPTY = 0xffffffffu;
+const uint NODE_WORDS = 16u, PACK_WORDS = 20u, PACK_LANES = 8u;
+
+WideNode meshNode(uint nodeWord, uint node) {
+    WideNode n;
+    const uint w = nodeWord + NODE_WORDS * node;
+    for (uint k = 0u; k < 12u; ++k) n.bounds[k] = uintBitsToFloat(meshWord(w + k));
+    n.child[0] = meshWord(w + 12u);
+    n.child[1] = meshWord(w + 13u);
+    return n;
+}
+
+// The ray in the mesh's coordinates (direction not renormalised, so t is the world t).
+Ray meshRay(uint object, Ray ray) {
+    if (record(object, 3u).y != 0.0) return ray;  // placed without a transform
+    const vec4 r0 = record(object, 0u), r1 = record(object, 1u), r2 = record(object, 2u);
+    return Ray(vec3(dot(r0.xyz, ray.origin) + r0.w, dot(r1.xyz, ray.origin) + r1.w, dot(r2.xyz, ray.origin) + r2.w),
+               vec3(dot(r0.xyz, ray.dir), dot(r1.xyz, ray.dir), dot(r2.xyz, ray.dir)));
+}
+
+// The watertight test's per-ray part: the dominant axis kz, the two others (swapped when
+// dir[kz] < 0 to keep the winding) and the shear.
+struct TriangleRay {
+    vec3  origin;
+    ivec3 k;  // kx, ky, kz
+    vec3  shear;  // sx, sy, sz
+};
+
+TriangleRay triangleRay(Ray r) {
+    TriangleRay t;
+    int kz = 0;
+    if (abs(r.dir.y) > abs(r.dir[kz])) kz = 1;
+    if (abs(r.dir.z) > abs(r.dir[kz])) kz = 2;
+    int kx = kz == 2 ? 0 : kz + 1;
+    int ky = kx == 2 ? 0 : kx + 1;
+    if (r.dir[kz] < 0.0) {
+        const int s = kx;
+        kx = ky;
+        ky = s;
+    }
+    t.origin = r.origin;
+    t.k = ivec3(kx, ky, kz);
+    t.shear = vec3(r.dir[kx] / r.dir[kz], r.dir[ky] / r.dir[kz], 1.0 / r.dir[kz]);
+    return t;
+}
+
+// Vertex `vertex` of lane `lane` of the pack at word `packWord`: v[vertex][axis][lane].
+vec3 packVertex(uint packWord, uint vertex, uint lane) {
+    const uint s = 4u * packWord + vertex * 24u + lane;
+    return vec3(meshFloat(s), meshFloat(s + 8u), meshFloat(s + 16u));
+}
+
+// Edge function a x b - a y b x with each product rounded on its own (no fused multiply-add:
+// two triangles sharing an edge must compute exactly opposite values), recomputed in double when
+// it rounds to zero (the paper's fallback).
+float edgeFunction(float ax, float ay, float bx, float by) {
+    precise float p0 = ax * by;
+    precise float p1 = ay * bx;
+    precise float e = p0 - p1;
+    if (e == 0.0) e = float(double(ax) * double(by) - double(ay) * double(bx));
+    return e;
+}
+
+// The watertight test of one triangle; on a hit with tMin < t < tMax returns t and the
+// barycentric weights of vertices 1 and 2.
+bool watertight(TriangleRay r, vec3 a, vec3 b, vec3 c, float tMin, float tMax, out float t, out float u, out float v) {
+    t = u = v = 0.0;
+    precise vec3 A = a - r.origin, B = b - r.origin, C = c - r.origin;
+    precise float ax = A[r.k.x] - r.shear.x * A[r.k.z], ay = A[r.k.y] - r.shear.y * A[r.k.z];
+    precise float bx = B[r.k.x] - r.shear.x * B[r.k.z], by = B[r.k.y] - r.shear.y * B[r.k.z];
+    precise float cx = C[r.k.x] - r.shear.x * C[r.k.z], cy = C[r.k.y] - r.shear.y * C[r.k.z];
+    const float U = edgeFunction(cx, cy, bx, by);  // C x B: the edge opposite A
+    const float V = edgeFunction(ax, ay, cx, cy);
+    const float W = edgeFunction(bx, by, ax, ay);
+    if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0)) return false;
+    precise float det = U + V + W;
+    if (det == 0.0) return false;
+    precise float T = U * (r.shear.z * A[r.k.z]) + V * (r.shear.z * B[r.k.z]) + W * (r.shear.z * C[r.k.z]);
+    const float sign = det < 0.0 ? -1.0 : 1.0;
+    const float absDet = abs(det), signedT = T * sign;
+    if (!(signedT > tMin * absDet && signedT < tMax * absDet)) return false;
+    t = signedT / absDet;
+    const float inverse = 1.0 / det;
+    u = V * inverse;
+    v = W * inverse;
+    return true;
+}
+
+// The traversal for the nearest triangle (anyHit false) or any (shadow rays), in the mesh's
+// coordinates. On a hit, hit.t, part (the triangle), slot, u and v are set.
+bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, inout Hit hit) {
+    const uvec4 words = recordBits(object, 4u);
+    const uint nodeWord = words.x, packWord = words.y;
+    uint ref = words.z;
+    if (ref == MESH_EMPTY) return false;
+    const WideRay wr = wideRay(local.origin, local.dir);
+    const TriangleRay tr = triangleRay(local);
+    uvec3 stack[MESH_STACK];
+    int top = 0;
+    bool found = false;
+    float tFar = tMax;
+    while (true) {
+        if ((ref & MESH_LEAF_BIT) != 0u) {
+            const uint pack = ref & ~MESH_LEAF_BIT;
+            const uint w = packWord + PACK_WORDS * pack;
+            const uvec4 ids[2] = uvec4[2](meshWord(w + 18u), meshWord(w + 19u));
+            for (uint lane = 0u; lane < PACK_LANES; ++lane) {
+                const uint id = ids[lane >> 2][lane & 3u];
+                if (lane > 0u && id == ids[(lane - 1u) >> 2][(lane - 1u) & 3u]) break;  // lanes past the last repeat it
+                float t, u, v;
+                if (!watertight(tr, packVertex(w, 0u, lane), packVertex(w, 1u, lane), packVertex(w, 2u, lane), tMin, tFar,
+                                t, u, v))
+                    continue;
+                found = true;
+                if (anyHit) return true;
+                tFar = t;
+                hit.t = t;
+                hit.part = id;
+                hit.slot = pack * PACK_LANES + lane;
+                hit.u = u;
+                hit.v = v;
+            }
+        } else {
+            const WideNode n = meshNode(nodeWord, ref);
+            float tNear[8];
+            const uint mask = wideHits(n, wr, tMin, upperBound(tFar), tNear);
+            uint order;
+            const uint count = sortedSlots(mask, tNear, order);
+            if (count > 0u) {
+                if (count > 1u) stack[top++] = wideEntry(ref, order >> 3, count - 1u, tNear[(order >> 3) & 7u]);
+                ref = nodeChild(n, int(order & 7u));
+                continue;
+            }
+        }
+        // The next pending child whose box starts before the (possibly lowered) end.
+        bool next = false;
+        while (top > 0) {
+            const uvec3 e = stack[top - 1];
+            if (uintBitsToFloat(e.z) > upperBound(tFar)) {
+                --top;
+                continue;
+            }
+            const uint count = e.y >> 24, order = e.y & 0xffffffu;
+            const uint slot = order & 7u;
+            ref = meshWord(nodeWord + NODE_WORDS * e.x + 12u + (slot >> 2))[slot & 3u];
+            if (count == 1u) --top;
+            else stack[top - 1].y = ((count - 1u) << 24) | (order >> 3);
+            next = true;
+            break;
+        }
+        if (!next) break;
+    }
+    return found;
+}
+
+bool intersectMesh(uint object, Ray ray, float tMin, float tMax, bool anyHit, inout Hit hit) {
+    return traverseMesh(object, meshRay(object, ray), tMin, tMax, anyHit, hit);
+}
+
+uint meshPackWord(uint object, uint slot) { return recordBits(object, 4u).y + PACK_WORDS * (slot / PACK_LANES); }
+
+// objectFromWorld^T n: object-space normals to world space.
+vec3 meshWorldNormal(uint object, vec3 n) {
+    if (record(object, 3u).y != 0.0) return n;
+    return record(object, 0u).xyz * n.x + record(object, 1u).xyz * n.y + record(object, 2u).xyz * n.z;
+}
+
+// The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed.
+vec3 normalMesh(Hit hit) {
+    const uint w = meshPackWord(hit.object, hit.slot), lane = hit.slot % PACK_LANES;
+    const vec3 v0 = packVertex(w, 0u, lane);
+    return normalize(meshWorldNormal(hit.object, cross(packVertex(w, 1u, lane) - v0, packVertex(w, 2u, lane) - v0)));
+}
+
+// The file's vertex normals interpolated with the barycentrics, when it has them; false (flat
+// shading) otherwise, or where opposite normals cancel.
+bool smoothNormalMesh(Hit hit, vec3 flatNormal, out vec3 n) {
+    n = flatNormal;
+    const uvec4 words = recordBits(hit.object, 4u);
+    if (words.w == 0u) return false;
+    const uvec4 scalars = recordBits(hit.object, 5u);
+    vec3 sum = vec3(0.0);
+    for (uint k = 0u; k < 3u; ++k) {
+        const uint vertex = meshScalar(scalars.x + 3u * hit.part + k);
+        const uint s = scalars.y + 3u * vertex;
+        const float weight = k == 0u ? 1.0 - hit.u - hit.v : (k == 1u ? hit.u : hit.v);
+        sum += weight * vec3(meshFloat(s), meshFloat(s + 1u), meshFloat(s + 2u));
+    }
+    const vec3 world = meshWorldNormal(hit.object, sum);
+    const float len = length(world);
+    if (!(len > 0.0) || isinf(len)) return false;
+    n = world / len;
+    return true;
+}
+
+// How far a spawned ray must start off the triangle's plane so that the float test cannot find
+// the triangle again: 8 float ulps of the largest coordinate it rounds (the CPU's spawnOffset),
+// stretched by the transform.
+float spawnOffsetMesh(Hit hit, vec3 p) {
+    const uint w = meshPackWord(hit.object, hit.slot), lane = hit.slot % PACK_LANES;
+    const Ray local = meshRay(hit.object, Ray(p, vec3(0.0)));
+    float magnitude = maxComponent(abs(local.origin));
+    for (uint k = 0u; k < 3u; ++k) magnitude = max(magnitude, maxComponent(abs(packVertex(w, k, lane))));
+    return 9.5367432e-7 * magnitude * record(hit.object, 3u).x;  // 2^-20
+}

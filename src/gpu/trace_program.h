@@ -1,0 +1,36 @@
+// The trace kernel for one scene: the GLSL files of src/gpu/shaders/ assembled in dependency
+// order behind a header of defines (the surface kinds the scene holds, its BVHs' depths, how its
+// mesh heap is paged) and the GLSL generated for its Implicit surfaces, then compiled. Kinds the
+// scene lacks are compiled out, so a scene of spheres pays neither compile time nor registers for
+// meshes.
+#pragma once
+
+#include <string>
+
+#include "gpu/gl_objects.h"
+#include "gpu/scene_buffers.h"
+
+namespace raycast::gpu {
+
+inline constexpr int groupWidth = 8, groupHeight = 8;  // pixels per work group: 64 invocations
+inline constexpr int maxMeshPages = 8;                   // shader storage bindings 8 to 15
+// Blob terms one window of a ray holds (src/gpu/shaders/blob_field.glsl): more overlapping at one
+// point of a ray is beyond the GPU renderer's limits.
+inline constexpr int blobTermsPerWindow = 64;
+
+// Where the mesh heap's pages are bound and how a word index splits into page and offset.
+struct HeapPaging {
+    int pages = 0;      // buffers holding the heap (0: no mesh)
+    int pageShift = 0;  // words per page: 2^pageShift
+};
+inline constexpr int firstMeshPageBinding = 8;
+
+// The pieces of the trace program, for Program's compute stage; `implicitGlsl` is the generated
+// code for the scene's Implicit surfaces ("" when it has none).
+std::vector<ShaderPiece> traceProgramPieces(const SceneBuffers& buffers, const HeapPaging& paging,
+                                            const std::string& implicitGlsl);
+
+// The resolve kernel (film sums to 8-bit codes).
+std::vector<ShaderPiece> resolveProgramPieces();
+
+}  // namespace raycast::gpu
