@@ -1,8 +1,20 @@
 // The GPU renderer against the CPU reference, on whatever GL 4.5 device the machine has (Mesa's
-// llvmpipe in CI), at small sizes.
+// llvmpipe in CI), at small sizes: every shipped scene and a scene of each surface kind match
+// the CPU's picture (PSNR >= 40 dB, at most 0.1% of pixels hit by one renderer only), and the
+// thin-feature scenes lose no pixel the CPU hits.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "gpu/scene_buffers.h"
 #include "gpu_compare.h"
+#include "image/srgb.h"
+#include "mesh_fixtures.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
 
@@ -10,25 +22,259 @@ namespace raycast {
 namespace {
 
 Scene sceneFrom(const std::string& text, int width = 64, int height = 48) {
-    Scene scene = loadSceneText(text, "gpu.scene", RAYCAST_SOURCE_DIR "/scenes");
+    Scene scene = loadSceneText(text, "gpu.scene", testing::TempDir());
     scene.image.width = width;
     scene.image.height = height;
     return scene;
 }
 
+// Lights and materials the per-kind scenes share: two lights (one casting shadows across the
+// scene), a specular material, a reflective one.
+const std::string lighting = R"(
+Light { Position = -6, 9, -8; Intensity = 0.8, 0.8, 0.8; }
+Light { Direction = 0.3, -1, 0.5; Intensity = 0.3, 0.3, 0.3; }
+Material { Id = 1; Diffuse = 0.8, 0.3, 0.2; Specular = 0.5, 0.5, 0.5; Shininess = 40; Ambient = 0.05, 0.02, 0.02; }
+Material { Id = 2; Diffuse = 0.2, 0.5, 0.8; Reflection = 0.5; Ambient = 0.02, 0.04, 0.06; }
+)";
+
+std::string withCamera(const std::string& body, const std::string& camera = "Position = 0, 2, -8; LookAt = 0, 0.5, 0;") {
+    return "Image { Background = 0.3, 0.4, 0.5; Samples = 4; MaxDepth = 3; }\nCamera { " + camera +
+           " FieldOfView = 45; }\n" + lighting + body;
+}
+
+// An OBJ file in the test's temporary folder, with vertex normals when the geometry has them.
+void writeObj(const MeshGeometry& m, const std::string& name) {
+    std::ofstream out(testing::TempDir() + name);
+    for (const Float3& p : m.positions) out << fmt::format("v {} {} {}\n", p.x, p.y, p.z);
+    for (const Float3& n : m.normals) out << fmt::format("vn {} {} {}\n", n.x, n.y, n.z);
+    for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+        const auto a = m.indices[i] + 1, b = m.indices[i + 1] + 1, c = m.indices[i + 2] + 1;
+        if (m.normals.empty()) out << fmt::format("f {} {} {}\n", a, b, c);
+        else out << fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c);
+    }
+}
+
 TEST(Gpu, ContextIsOpenGL45) {
     const gpu::GlContext& context = testGpuContext();
     EXPECT_FALSE(context.info().renderer.empty());
+    EXPECT_FALSE(context.info().platform.empty());
     EXPECT_GE(context.limits().maxComputeStorageBlocks, 16);
 }
 
 class GpuShippedScene : public testing::TestWithParam<const char*> {};
 
-TEST_P(GpuShippedScene, MatchesTheCpu) {
-    expectGpuMatchesCpu(shippedScene(GetParam(), 96, 54), GetParam());
+TEST_P(GpuShippedScene, MatchesTheCpu) { expectGpuMatchesCpu(shippedScene(GetParam(), 80, 45), GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GpuShippedScene,
+                         testing::Values("notes-example.scene", "gallery.scene", "caffeine.scene", "blobs.scene",
+                                         "torus.scene", "cluster-10000.scene"),
+                         [](const testing::TestParamInfo<const char*>& info) {
+                             std::string name = std::filesystem::path(info.param).stem().string();
+                             std::erase(name, '-');
+                             return name;
+                         });
+
+TEST(GpuKind, Plane) {
+    expectGpuMatchesCpu(sceneFrom(withCamera("Plane { Normal = 0, 1, 0; Distance = 0; Material.Id = 2; }\n"
+                                             "Plane { Normal = 0, 0, -1; Distance = 6; Material.Id = 1; }\n")),
+                        "planes");
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GpuShippedScene, testing::Values("notes-example.scene", "gallery.scene"));
+TEST(GpuKind, Sphere) {
+    expectGpuMatchesCpu(sceneFrom(withCamera("Sphere { Center = -1.2, 0.6, 0; Radius = 1; Material.Id = 1; }\n"
+                                             "Sphere { Center = 1.3, 0.8, 1; Radius = 1.2; Material.Id = 2; }\n"
+                                             "Sphere { Center = 0, -1000, 0; Radius = 999.5; Material.Id = 1; }\n")),
+                        "spheres");
+}
+
+TEST(GpuKind, Cylinder) {
+    expectGpuMatchesCpu(sceneFrom(withCamera("Cylinder { Start = -2, 0, 0; End = -1, 2, 1; Radius = 0.6; Material.Id = 1; }\n"
+                                             "Cylinder { Start = 0.5, 0.3, -1; End = 2.5, 0.3, 1; Radius = 0.5; Capped = false; "
+                                             "Material.Id = 2; }\n"
+                                             "Cylinder { Start = 0, -0.5, 0; End = 0, -0.4, 0; Radius = 6; Material.Id = 1; }\n")),
+                        "cylinders");
+}
+
+TEST(GpuKind, Triangle) {
+    expectGpuMatchesCpu(sceneFrom(withCamera("Triangle { V0 = -3, 0, 2; V1 = 3, 0, 2; V2 = 0, 3, 3; Material.Id = 1; }\n"
+                                             "Triangle { V0 = -3, -0.5, -3; V1 = 0, -0.5, 5; V2 = 3, -0.5, -3; Material.Id = 2; }\n")),
+                        "triangles");
+}
+
+TEST(GpuKind, Quadric) {
+    // An ellipsoid, a clipped paraboloid, a clipped saddle and an unbounded cylinder (a = 0 for
+    // rays along its axis).
+    expectGpuMatchesCpu(sceneFrom(withCamera(
+                            "Quadric { Coefficients = 0.69444, 0, 0, 1.25, 1.5625, 0, -1.25, 2.77778, 2.77778, 5.02778; "
+                            "Material.Id = 1; }\n"
+                            "Quadric { Coefficients = 1, 0, 0, -1.5, 0, 0, -0.5, 1, -2, 5.25; BoundsMin = 0, 0, 0; "
+                            "BoundsMax = 3, 2, 4; Material.Id = 2; }\n"
+                            "Quadric { Coefficients = 1, 0, 0, 0, 0, 0, -0.5, -1, 0, 0; BoundsMin = -1, -0.5, 2; BoundsMax = 1, 1.5, 4; "
+                            "Material.Id = 1; }\n"
+                            "Quadric { Coefficients = 1, 0, 0, 3, 0, 0, 0, 1, -5, 33.75; Material.Id = 1; }\n")),
+                        "quadrics");
+}
+
+TEST(GpuKind, Mesh) {
+    // Flat and smooth shading, two instances of one file (one transformed), a cube whose edges
+    // and corners axis-aligned rays meet exactly.
+    writeObj(test::icosphere(3), "gpu-flat.obj");
+    writeObj(test::icosphere(2, true), "gpu-smooth.obj");
+    writeObj(test::cube(), "gpu-cube.obj");
+    expectGpuMatchesCpu(sceneFrom(withCamera("Mesh { File = \"gpu-flat.obj\"; Translate = -1.8, 0.8, 0; Material.Id = 1; }\n"
+                                             "Mesh { File = \"gpu-flat.obj\"; Scale = 0.5, 1, 0.7; Rotate = 20, 30, 0; "
+                                             "Translate = 0, 1.5, 2; Material.Id = 2; }\n"
+                                             "Mesh { File = \"gpu-smooth.obj\"; Translate = 1.8, 0.8, 0; Material.Id = 1; }\n"
+                                             "Mesh { File = \"gpu-cube.obj\"; Scale = 5, 0.2, 5; Translate = 0, -0.4, 0; "
+                                             "Material.Id = 1; }\n")),
+                        "meshes");
+}
+
+TEST(GpuKind, Blob) {
+    // Isotropic, anisotropic and negative terms, and a molecule coloured by element.
+    expectGpuMatchesCpu(sceneFrom(withCamera("Blob { Threshold = 0.5; Material.Id = 1;\n"
+                                             "  Atom { Center = -2, 0.5, 0; Sigma = 0.8; }\n"
+                                             "  Atom { Center = -0.9, 1, 0; Sigma = 0.5, 1, 0.7; Strength = 1.2; }\n"
+                                             "  Atom { Center = -1.5, 0.8, -0.8; Sigma = 0.4; Strength = -1; }\n}\n"
+                                             "Blob { File = \"" RAYCAST_SOURCE_DIR "/scenes/molecules/caffeine.xyz\"; "
+                                             "Threshold = 0.2; Colour = ByElement; Material.Id = 2; }\n",
+                                             "Position = 0, 3, -14; LookAt = 0, 0, 0;")),
+                        "blobs");
+}
+
+TEST(GpuKind, Implicit) {
+    // Every function of the expression language, generated as GLSL from the same expression tree.
+    expectGpuMatchesCpu(sceneFrom(withCamera(
+                            "Implicit { Function = \"(x^2 + y^2 + z^2 + 0.8775)^2 - 4*(x^2 + z^2)\"; BoundsMin = -1.4, -0.4, -1.4; "
+                            "BoundsMax = 1.4, 0.4, 1.4; Material.Id = 1; }\n"
+                            "Implicit { Function = \"max(abs(x - 2.5) - 0.6, abs(y - 1) - 0.6) + 0.1*sin(4*z) + 0.05*cos(3*x) - "
+                            "0.02*tan(z)\"; BoundsMin = 1.5, 0, -1; BoundsMax = 3.5, 2, 1; Material.Id = 2; }\n"
+                            "Implicit { Function = \"sqrt((x + 2.5)^2 + y^2) - 0.5 - 0.1*exp(-z^2) + log(2 + z) / 20 + "
+                            "min(pow(abs(z) + 1, 0.5), 3) * 0.05 + (x + 2.5)^3 / 100 - 1/(y + 3)^-2 / 50\"; "
+                            "BoundsMin = -3.5, -1, -1; BoundsMax = -1.5, 1, 1; Material.Id = 1; }\n")),
+                        "implicits");
+}
+
+// Thin parts: a GPU ray must find every surface a CPU ray finds through the same pixel centre.
+void expectNoPixelLost(const Scene& scene, const std::string& what) {
+    const CpuGpuComparison c = compareCpuGpu(scene);
+    EXPECT_EQ(c.onlyCpuHits, 0) << what << ": pixels the GPU missed, of " << c.pixels;
+    EXPECT_GE(c.psnr, 40.0) << what;
+}
+
+TEST(GpuThinFeatures, ImplicitShellAndSlab) {
+    // A shell 1e-3 of its box thick, a slab as thin seen obliquely, at every angle of a 96 x 72 camera.
+    expectNoPixelLost(sceneFrom(withCamera("Implicit { Function = \"abs(sqrt(x^2 + y^2 + z^2) - 1) - 0.0015\"; "
+                                           "BoundsMin = -1.5, -1.5, -1.5; BoundsMax = 1.5, 1.5, 1.5; Material.Id = 1; }\n"
+                                           "Implicit { Function = \"abs(x + 0.3*y - 2.2) - 0.0005\"; BoundsMin = 1.6, -1, -1; "
+                                           "BoundsMax = 3, 1, 1; Material.Id = 2; }\n",
+                                           "Position = 0.5, 0.3, -5; LookAt = 0.5, 0, 0;"),
+                                96, 72),
+                      "thin implicit surfaces");
+}
+
+TEST(GpuThinFeatures, BlobClusterOfTouchingMergingAndCarvedAtoms) {
+    // The CPU's no-holes cluster (tests/blob_test.cpp): touching, merging and carved atoms.
+    std::string atoms;
+    std::mt19937 rng(10);
+    std::uniform_real_distribution<double> u(-1.5, 1.5), s(0.3, 0.6);
+    for (int i = 0; i < 14; ++i) {
+        const double cx = u(rng), cy = u(rng), cz = u(rng), sx = s(rng);
+        const std::string sigma = i % 3 == 0 ? fmt::format("{}, {}, {}", sx, s(rng), s(rng)) : fmt::format("{}", sx);
+        atoms += fmt::format("  Atom {{ Center = {}, {}, {}; Sigma = {}; Strength = {}; }}\n", cx, cy, cz, sigma,
+                             i % 7 == 6 ? -0.6 : 1.0);
+    }
+    expectNoPixelLost(sceneFrom(withCamera("Blob { Threshold = 0.4; Material.Id = 1;\n" + atoms + "}\n",
+                                           "Position = 0.3, 0.4, -7; LookAt = 0.3, 0.4, 0;"),
+                                96, 72),
+                      "blob cluster");
+}
+
+TEST(GpuThinFeatures, ClosedMeshLetsNoRayThrough) {
+    // A closed mesh in front of a plane: a ray slipping between two triangles would see the plane.
+    writeObj(test::icosphere(4), "gpu-closed.obj");
+    expectNoPixelLost(sceneFrom(withCamera("Mesh { File = \"gpu-closed.obj\"; Scale = 2; Material.Id = 1; }\n"
+                                           "Plane { Normal = 0, 0, -1; Distance = 5; Material.Id = 2; }\n",
+                                           "Position = 0, 0, -6; LookAt = 0, 0, 0;"),
+                                96, 72),
+                      "closed mesh");
+}
+
+TEST(GpuMesh, SplitOverSeveralBuffersGivesTheSamePicture) {
+    writeObj(test::icosphere(4, true), "gpu-split.obj");
+    const Scene scene = sceneFrom(withCamera("Mesh { File = \"gpu-split.obj\"; Scale = 2; Material.Id = 1; }\n"));
+    const SceneAccel accel(scene);
+    const std::int64_t heapBytes = static_cast<std::int64_t>(gpu::layOutScene(accel).meshHeapWords) * 16;
+    gpu::GpuRenderer whole(accel, testGpuContext());
+    gpu::GpuOptions split;
+    split.maxPageBytes = heapBytes * 3 / 5;  // two pages (each more kills llvmpipe's compile time)
+    gpu::GpuRenderer pieces(accel, testGpuContext(), split);
+    const Image a = gpu::renderOnGpu(whole, scene, {}), b = gpu::renderOnGpu(pieces, scene, {});
+    EXPECT_TRUE(a.rgb == b.rgb);
+    split.maxPageBytes = heapBytes / 9;  // more than the eight buffers the kernel binds
+    EXPECT_THROW(gpu::GpuRenderer(accel, testGpuContext(), split), gpu::GpuError);
+}
+
+TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
+    writeObj(test::icosphere(4), "gpu-large.obj");
+    const Scene scene = sceneFrom(withCamera("Mesh { File = \"gpu-large.obj\"; Material.Id = 1; }\n"));
+    const SceneAccel accel(scene);
+    gpu::GpuOptions tiny;
+    tiny.maxPageBytes = 16 << 10;
+    try {
+        gpu::GpuRenderer gpu(accel, testGpuContext(), tiny);
+        FAIL() << "no error";
+    } catch (const gpu::GpuError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("exceeds this GPU's limits"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+TEST(GpuAov, NormalDepthAndIdMatchTheCpu) {
+    const Scene scene = shippedScene("gallery.scene", 80, 45);
+    const SceneAccel accel(scene);
+    gpu::GpuRenderer gpu(accel, testGpuContext());
+    for (Aov aov : {Aov::Normal, Aov::Id}) {
+        RenderOptions options;
+        options.aov = aov;
+        EXPECT_GE(psnr(render(accel, options), gpu::renderOnGpu(gpu, scene, options)), 40.0);
+    }
+}
+
+TEST(GpuPasses, TwoPassesSumToOneAndTheCodesAreTheCpusEncoding) {
+    const Scene scene = shippedScene("notes-example.scene", 64, 36);
+    const SceneAccel accel(scene);
+    gpu::GpuRenderer gpu(accel, testGpuContext());
+    View view = sceneView(scene);
+    view.samplesPerPixel = 4;
+    gpu.accumulate(view, 0, 4, {});
+    Film whole;
+    gpu.readFilm(whole);
+    gpu.accumulate(view, 0, 2, {});
+    gpu.accumulate(view, 2, 4, {});
+    Film halves;
+    gpu.readFilm(halves);
+    ASSERT_EQ(halves.samples, 4);
+    EXPECT_GE(psnr(whole.resolve(), halves.resolve()), 100.0);
+    // The GPU's 8-bit codes are what encode8Bit gives for the film's floats.
+    for (Encoding e : {Encoding::Srgb, Encoding::Linear}) {
+        const Image8 codes = gpu.readCodes(e);
+        EXPECT_TRUE(std::vector<std::uint8_t>(codes.rgb.begin(), codes.rgb.end()) == encode8Bit(halves.resolve(), e))
+            << (e == Encoding::Srgb ? "srgb" : "linear");
+    }
+}
+
+TEST(GpuInterrupt, ACancelledPassThrowsAndTheRendererStaysUsable) {
+    const Scene scene = shippedScene("notes-example.scene", 64, 36);
+    const SceneAccel accel(scene);
+    gpu::GpuRenderer gpu(accel, testGpuContext());
+    std::atomic<bool> cancel{true};
+    RenderOptions options;
+    options.cancel = &cancel;
+    EXPECT_THROW(gpu::renderOnGpu(gpu, scene, options), Interrupted);
+    EXPECT_GE(psnr(render(accel), gpu::renderOnGpu(gpu, scene, {})), 40.0);
+}
 
 }  // namespace
 }  // namespace raycast

@@ -48,11 +48,10 @@ GpuScene::GpuScene(const SceneBuffers& b, const DeviceLimits& limits, std::int64
     blobNodes_ = arrayBuffer(b.blobNodes, limits, "blob BVH nodes");
 
     if (b.meshHeapWords == 0) return;
-    // Pages of a power of two of words, so that the shader splits a word index with a shift.
+    // Pages of a multiple of heapAlignWords words, within one buffer's reach.
     std::int64_t reach = limits.maxStorageBlockBytes;
     if (maxPageBytes > 0) reach = std::min(reach, maxPageBytes);
-    const int shift = std::bit_width(static_cast<std::uint64_t>(std::max<std::int64_t>(reach / 16, 1))) - 1;
-    const std::size_t pageWords = std::size_t{1} << shift;
+    const std::size_t pageWords = std::max<std::size_t>(static_cast<std::size_t>(reach / 16) / heapAlignWords, 1) * heapAlignWords;
     const std::size_t pages = (b.meshHeapWords + pageWords - 1) / pageWords;
     const int bindable = std::min(maxMeshPages, limits.maxComputeStorageBlocks - firstMeshPageBinding);
     if (pages > static_cast<std::size_t>(bindable))
@@ -61,11 +60,13 @@ GpuScene::GpuScene(const SceneBuffers& b, const DeviceLimits& limits, std::int64
                                    mebibytes(static_cast<std::int64_t>(b.meshHeapWords * 16)), bindable,
                                    mebibytes(static_cast<std::int64_t>(pageWords * 16)),
                                    mebibytes(static_cast<std::int64_t>(pageWords * 16) * bindable)));
-    paging_ = {static_cast<int>(pages), shift};
+    paging_ = {static_cast<int>(pages), static_cast<std::uint32_t>(pageWords)};
     std::size_t word = 0;  // where the segment being copied starts in the heap
     for (std::size_t p = 0; p < pages; ++p) {
         const std::size_t words = std::min(pageWords, b.meshHeapWords - p * pageWords);
         pages_.emplace_back(words * 16, nullptr, GL_DYNAMIC_STORAGE_BIT, "the meshes");
+        const std::uint32_t zero = 0;
+        glClearNamedBufferData(pages_.back().id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     }
     for (const HeapSegment& s : b.meshHeap) {
         std::size_t done = 0;  // bytes of the segment copied so far
@@ -73,8 +74,9 @@ GpuScene::GpuScene(const SceneBuffers& b, const DeviceLimits& limits, std::int64
             const std::size_t at = word * 16 + done;
             const std::size_t page = at / (pageWords * 16), offset = at % (pageWords * 16);
             const std::size_t n = std::min(s.bytes - done, pageWords * 16 - offset);
-            glNamedBufferSubData(pages_[page].id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(n),
-                                 static_cast<const std::uint8_t*>(s.data) + done);
+            if (s.data)  // a gap stays as the buffer was cleared
+                glNamedBufferSubData(pages_[page].id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(n),
+                                     static_cast<const std::uint8_t*>(s.data) + done);
             done += n;
         }
         word += s.bytes / 16;

@@ -147,6 +147,10 @@ private:
     };
 
     std::uint32_t appendHeap(const void* data, std::size_t bytes, const char* what) {
+        if (const std::size_t gap = (heapAlignWords - out_.meshHeapWords % heapAlignWords) % heapAlignWords) {
+            out_.meshHeap.push_back({nullptr, gap * 16});  // zeros up to the next multiple of heapAlignWords
+            out_.meshHeapWords += gap;
+        }
         const std::size_t word = out_.meshHeapWords;
         const std::size_t whole = bytes - bytes % 16;
         if (whole > 0) out_.meshHeap.push_back({data, whole});

@@ -49,7 +49,13 @@ struct GpuBlobTerm {
     float colour[3], unused2;   // ByElement colour; negative: the material's
 };
 
-// A stretch of the mesh heap: `bytes` bytes from `data`, which stay owned by the scene.
+// Every array of the mesh heap starts at a multiple of this many 16-byte words: a multiple of a
+// node's 16 and a pack's 20 words, and of 3 scalars (a triangle's indices, a normal) times 4, so
+// that pages holding a multiple of it split no record.
+inline constexpr std::size_t heapAlignWords = 240;
+
+// A stretch of the mesh heap: `bytes` bytes from `data`, which stay owned by the scene, or zeros
+// when `data` is null.
 struct HeapSegment {
     const void* data;
     std::size_t bytes;  // a multiple of 16

@@ -29,7 +29,7 @@ std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     h += fmt::format("#define SCENE_STACK {}\n", stack(b.sceneDepth));
     h += fmt::format("#define MESH_STACK {}\n", stack(b.meshDepth));
     h += fmt::format("#define BLOB_STACK {}\n", stack(b.blobDepth));
-    h += fmt::format("#define MESH_PAGES {}\n#define MESH_PAGE_SHIFT {}\n", paging.pages, paging.pageShift);
+    h += fmt::format("#define MESH_PAGES {}\n#define MESH_PAGE_WORDS {}u\n", paging.pages, paging.pageWords);
     h += fmt::format("#define GROUP_WIDTH {}\n#define GROUP_HEIGHT {}\n", groupWidth, groupHeight);
     // The CPU's root-finding resolutions, relative to the surface's size (geometry/blob.h, implicit.h).
     h += fmt::format("#define BLOB_MIN_WIDTH {:e}\n#define BLOB_TOLERANCE {:e}\n", blobMinWidth, blobTolerance);

@@ -5,6 +5,7 @@
 // meshes.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "gpu/gl_objects.h"
@@ -16,12 +17,14 @@ inline constexpr int groupWidth = 8, groupHeight = 8;  // pixels per work group:
 inline constexpr int maxMeshPages = 8;                   // shader storage bindings 8 to 15
 // Blob terms one window of a ray holds (src/gpu/shaders/blob_field.glsl): more overlapping at one
 // point of a ray is beyond the GPU renderer's limits.
-inline constexpr int blobTermsPerWindow = 64;
+inline constexpr int blobTermsPerWindow = 32;
 
-// Where the mesh heap's pages are bound and how a word index splits into page and offset.
+// How the mesh heap is split into buffers: word w is word w % pageWords of page w / pageWords.
+// Pages hold a multiple of heapAlignWords, at which every array of the heap starts, so that no
+// node or pack straddles two pages (src/gpu/shaders/mesh.glsl).
 struct HeapPaging {
-    int pages = 0;      // buffers holding the heap (0: no mesh)
-    int pageShift = 0;  // words per page: 2^pageShift
+    int pages = 0;               // buffers holding the heap (0: no mesh)
+    std::uint32_t pageWords = 0;
 };
 inline constexpr int firstMeshPageBinding = 8;
 

@@ -12,8 +12,9 @@ struct Hit {
     float t;
     uint  object;  // index into objects[]
     uint  part;    // cylinder piece; mesh: the triangle's index
-    uint  slot;    // mesh: pack * 8 + lane, where the BVH leaf holds the triangle's vertices
     float u, v;    // mesh: barycentric weights of vertices 1 and 2
+    vec4  face;    // mesh: (v1 - v0) x (v2 - v0) in the mesh's space, and the largest |coordinate|
+                   // of the three vertices (kept at the hit: reading the pack again cost more)
 };
 
 struct Material {

@@ -71,14 +71,16 @@ float powIntPoint(float x, int n) {  // x^n for n >= 0, negative x too (GLSL's p
     return x < 0.0 && (n & 1) != 0 ? -r : r;
 }
 float powUlps(int n) { return 2.0 * float(findMSB(max(n, 1))) + 3.0; }
-vec2 iPowInt(vec2 a, int n) {
-    if (n == 0) return vec2(1.0);
-    if (n < 0) return iDiv(vec2(1.0), iPowInt(a, -n));
+vec2 iPowNatural(vec2 a, int n) {  // n >= 1 (GLSL has no recursion: negative powers divide after)
     const float k = powUlps(n);
     const float l = powIntPoint(a.x, n), h = powIntPoint(a.y, n);
     if ((n & 1) == 1 || a.x >= 0.0) return widen(vec2(l, h), k);
     if (a.y <= 0.0) return widen(vec2(h, l), k);
     return vec2(0.0, up(max(l, h), k));
+}
+vec2 iPowInt(vec2 a, int n) {
+    if (n == 0) return vec2(1.0);
+    return n > 0 ? iPowNatural(a, n) : iDiv(vec2(1.0), iPowNatural(a, -n));
 }
 
 vec2 iExp(vec2 a) { return vec2(down(exp(a.x), 4.0 + 2.0 * abs(a.x)), up(exp(a.y), 4.0 + 2.0 * abs(a.y))); }
@@ -140,9 +142,10 @@ vec2 d1Div(vec2 a, vec2 b) {
 }
 vec2 d1Chain(float value, float outer, vec2 u) { return vec2(value, outer * u.y); }
 vec2 d1Square(vec2 a) { return d1Chain(a.x * a.x, 2.0 * a.x, a); }
+vec2 d1PowNatural(vec2 a, int n) { return d1Chain(powIntPoint(a.x, n), float(n) * powIntPoint(a.x, n - 1), a); }
 vec2 d1PowInt(vec2 a, int n) {
-    if (n < 0) return d1Div(vec2(1.0, 0.0), d1PowInt(a, -n));
-    return d1Chain(powIntPoint(a.x, n), float(n) * (n == 0 ? 0.0 : powIntPoint(a.x, n - 1)), a);
+    if (n == 0) return vec2(1.0, 0.0);
+    return n > 0 ? d1PowNatural(a, n) : d1Div(vec2(1.0, 0.0), d1PowNatural(a, -n));
 }
 vec2 d1Exp(vec2 a) { const float e = exp(a.x); return d1Chain(e, e, a); }
 vec2 d1Log(vec2 a) { return d1Chain(log(a.x), 1.0 / a.x, a); }
@@ -167,9 +170,10 @@ vec4 d3Div(vec4 a, vec4 b) {
 }
 vec4 d3Chain(float value, float outer, vec4 u) { return vec4(value, outer * u.yzw); }
 vec4 d3Square(vec4 a) { return d3Chain(a.x * a.x, 2.0 * a.x, a); }
+vec4 d3PowNatural(vec4 a, int n) { return d3Chain(powIntPoint(a.x, n), float(n) * powIntPoint(a.x, n - 1), a); }
 vec4 d3PowInt(vec4 a, int n) {
-    if (n < 0) return d3Div(vec4(1.0, 0.0, 0.0, 0.0), d3PowInt(a, -n));
-    return d3Chain(powIntPoint(a.x, n), float(n) * (n == 0 ? 0.0 : powIntPoint(a.x, n - 1)), a);
+    if (n == 0) return vec4(1.0, 0.0, 0.0, 0.0);
+    return n > 0 ? d3PowNatural(a, n) : d3Div(vec4(1.0, 0.0, 0.0, 0.0), d3PowNatural(a, -n));
 }
 vec4 d3Exp(vec4 a) { const float e = exp(a.x); return d3Chain(e, e, a); }
 vec4 d3Log(vec4 a) { return d3Chain(log(a.x), 1.0 / a.x, a); }
@@ -194,9 +198,10 @@ vec4 idDiv(vec4 a, vec4 b) {  // (a / b)' = (a' - (a / b) b') / b
 }
 vec4 idChain(vec2 value, vec2 outer, vec4 u) { return vec4(value, iMul(outer, u.zw)); }
 vec4 idSquare(vec4 a) { return idChain(iSquare(a.xy), iMul(vec2(2.0), a.xy), a); }
+vec4 idPowNatural(vec4 a, int n) { return idChain(iPowNatural(a.xy, n), iMul(vec2(float(n)), iPowInt(a.xy, n - 1)), a); }
 vec4 idPowInt(vec4 a, int n) {
-    if (n < 0) return idDiv(vec4(1.0, 1.0, 0.0, 0.0), idPowInt(a, -n));
-    return idChain(iPowInt(a.xy, n), iMul(vec2(float(n)), iPowInt(a.xy, n - 1)), a);
+    if (n == 0) return vec4(1.0, 1.0, 0.0, 0.0);
+    return n > 0 ? idPowNatural(a, n) : idDiv(vec4(1.0, 1.0, 0.0, 0.0), idPowNatural(a, -n));
 }
 vec4 idExp(vec4 a) { const vec2 e = iExp(a.xy); return idChain(e, e, a); }
 vec4 idLog(vec4 a) { return idChain(iLog(a.xy), iDiv(vec2(1.0), a.xy), a); }

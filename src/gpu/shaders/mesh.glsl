@@ -3,8 +3,12 @@
 // watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013) in float with its double
 // fallback, and the instance's transform.
 //
-// The heap is an array of 16-byte words split over MESH_PAGES buffers of 2^MESH_PAGE_SHIFT words
+// The heap is an array of 16-byte words split over MESH_PAGES buffers of MESH_PAGE_WORDS words
 // (src/gpu/gpu_scene.cpp), so that a mesh larger than one buffer's reach is split, not refused.
+// Each array starts at a multiple of 240 words and a page holds a multiple of 240, so no node (16
+// words) or pack (20 words) straddles two pages: a record's page is chosen once, by one switch
+// around all of its loads (MESH_READ_PAGES). A switch per load made llvmpipe's compile of the
+// kernel ten times longer.
 // Instance record in shapeData: objectFromWorld rows [linear row, offset] x 3; [world scale,
 // identity]; bits [node word, pack word, root, smooth]; bits [index scalar, normal scalar].
 
@@ -31,38 +35,32 @@ layout(std430, binding = 14) readonly buffer MeshPage6 { uvec4 meshPage6[]; };
 layout(std430, binding = 15) readonly buffer MeshPage7 { uvec4 meshPage7[]; };
 #endif
 
-uvec4 meshWord(uint w) {
+// Runs MESH_READ(page buffer, word within it) for heap word `w`: MESH_READ is defined before each
+// use and reads a whole record from the buffer it is given.
 #if MESH_PAGES == 1
-    return meshPage0[w];
-#else
-    const uint i = w & ((1u << MESH_PAGE_SHIFT) - 1u);
-    switch (w >> MESH_PAGE_SHIFT) {
-        case 0u: return meshPage0[i];
-        case 1u: return meshPage1[i];
-#if MESH_PAGES > 2
-        case 2u: return meshPage2[i];
+#define MESH_READ_PAGES(w) { MESH_READ(meshPage0, (w)) }
+#elif MESH_PAGES == 2
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; default: MESH_READ(meshPage1, local_) break; } }
+#elif MESH_PAGES == 3
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; default: MESH_READ(meshPage2, local_) break; } }
+#elif MESH_PAGES == 4
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; case 2u: MESH_READ(meshPage2, local_) break; default: MESH_READ(meshPage3, local_) break; } }
+#elif MESH_PAGES == 5
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; case 2u: MESH_READ(meshPage2, local_) break; case 3u: MESH_READ(meshPage3, local_) break; default: MESH_READ(meshPage4, local_) break; } }
+#elif MESH_PAGES == 6
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; case 2u: MESH_READ(meshPage2, local_) break; case 3u: MESH_READ(meshPage3, local_) break; case 4u: MESH_READ(meshPage4, local_) break; default: MESH_READ(meshPage5, local_) break; } }
+#elif MESH_PAGES == 7
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; case 2u: MESH_READ(meshPage2, local_) break; case 3u: MESH_READ(meshPage3, local_) break; case 4u: MESH_READ(meshPage4, local_) break; case 5u: MESH_READ(meshPage5, local_) break; default: MESH_READ(meshPage6, local_) break; } }
+#elif MESH_PAGES == 8
+#define MESH_READ_PAGES(w) { const uint page_ = (w) / MESH_PAGE_WORDS, local_ = (w) - page_ * MESH_PAGE_WORDS; \
+    switch (page_) { case 0u: MESH_READ(meshPage0, local_) break; case 1u: MESH_READ(meshPage1, local_) break; case 2u: MESH_READ(meshPage2, local_) break; case 3u: MESH_READ(meshPage3, local_) break; case 4u: MESH_READ(meshPage4, local_) break; case 5u: MESH_READ(meshPage5, local_) break; case 6u: MESH_READ(meshPage6, local_) break; default: MESH_READ(meshPage7, local_) break; } }
 #endif
-#if MESH_PAGES > 3
-        case 3u: return meshPage3[i];
-#endif
-#if MESH_PAGES > 4
-        case 4u: return meshPage4[i];
-#endif
-#if MESH_PAGES > 5
-        case 5u: return meshPage5[i];
-#endif
-#if MESH_PAGES > 6
-        case 6u: return meshPage6[i];
-#endif
-#if MESH_PAGES > 7
-        case 7u: return meshPage7[i];
-#endif
-        default: return uvec4(0u);
-    }
-#endif
-}
-uint meshScalar(uint s) { return meshWord(s >> 2)[s & 3u]; }
-float meshFloat(uint s) { return uintBitsToFloat(meshScalar(s)); }
 
 const uint MESH_LEAF_BIT = 0x80000000u;
 const uint MESH_EMPTY = 0xffffffffu;
@@ -70,11 +68,35 @@ const uint NODE_WORDS = 16u, PACK_WORDS = 20u, PACK_LANES = 8u;
 
 WideNode meshNode(uint nodeWord, uint node) {
     WideNode n;
-    const uint w = nodeWord + NODE_WORDS * node;
-    for (uint k = 0u; k < 12u; ++k) n.bounds[k] = uintBitsToFloat(meshWord(w + k));
-    n.child[0] = meshWord(w + 12u);
-    n.child[1] = meshWord(w + 13u);
+#define MESH_READ(page, at) \
+    for (uint k = 0u; k < 12u; ++k) n.bounds[k] = uintBitsToFloat(page[(at) + k]); \
+    n.child[0] = page[(at) + 12u]; \
+    n.child[1] = page[(at) + 13u];
+    MESH_READ_PAGES(nodeWord + NODE_WORDS * node)
+#undef MESH_READ
     return n;
+}
+
+// Child `slot`'s reference in node `node`.
+uint meshChild(uint nodeWord, uint node, uint slot) {
+    uint ref;
+#define MESH_READ(page, at) ref = page[(at) + 12u + (slot >> 2)][slot & 3u];
+    MESH_READ_PAGES(nodeWord + NODE_WORDS * node)
+#undef MESH_READ
+    return ref;
+}
+
+// Scalars (4 bytes) s, s + 1, s + 2 of the heap: a triangle's vertex indices, a vertex's normal.
+// Every array starts at a multiple of 240 words (960 scalars, a multiple of 3), so no triple
+// straddles two pages.
+uvec3 meshTriple(uint s) {
+    uvec3 x;
+#define MESH_READ(page, at) \
+    x = uvec3(page[at][s & 3u], page[((s + 1u) >> 2) - (s >> 2) + (at)][(s + 1u) & 3u], \
+              page[((s + 2u) >> 2) - (s >> 2) + (at)][(s + 2u) & 3u]);
+    MESH_READ_PAGES(s >> 2)
+#undef MESH_READ
+    return x;
 }
 
 // The ray in the mesh's coordinates (direction not renormalised, so t is the world t).
@@ -111,10 +133,18 @@ TriangleRay triangleRay(Ray r) {
     return t;
 }
 
-// Vertex `vertex` of lane `lane` of the pack at word `packWord`: v[vertex][axis][lane].
-vec3 packVertex(uint packWord, uint vertex, uint lane) {
-    const uint s = 4u * packWord + vertex * 24u + lane;
-    return vec3(meshFloat(s), meshFloat(s + 8u), meshFloat(s + 16u));
+// The vertices and the triangle index of lane `lane` of the pack at word `w`: coordinate `axis`
+// of vertex k is the float v[k][axis][lane], word 2 (3 k + axis) + lane / 4; the indices follow
+// in words 18 and 19.
+void packTriangle(uint w, uint lane, out vec3 a, out vec3 b, out vec3 c, out uint id) {
+    const uint high = lane >> 2, component = lane & 3u;
+#define MESH_READ(page, at) \
+    a = uintBitsToFloat(uvec3(page[(at) + high][component], page[(at) + 2u + high][component], page[(at) + 4u + high][component])); \
+    b = uintBitsToFloat(uvec3(page[(at) + 6u + high][component], page[(at) + 8u + high][component], page[(at) + 10u + high][component])); \
+    c = uintBitsToFloat(uvec3(page[(at) + 12u + high][component], page[(at) + 14u + high][component], page[(at) + 16u + high][component])); \
+    id = page[(at) + 18u + high][component];
+    MESH_READ_PAGES(w)
+#undef MESH_READ
 }
 
 // Edge function a x b - a y b x with each product rounded on its own (no fused multiply-add:
@@ -170,22 +200,23 @@ bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, i
         if ((ref & MESH_LEAF_BIT) != 0u) {
             const uint pack = ref & ~MESH_LEAF_BIT;
             const uint w = packWord + PACK_WORDS * pack;
-            const uvec4 ids[2] = uvec4[2](meshWord(w + 18u), meshWord(w + 19u));
+            uint previous = MESH_EMPTY;
             for (uint lane = 0u; lane < PACK_LANES; ++lane) {
-                const uint id = ids[lane >> 2][lane & 3u];
-                if (lane > 0u && id == ids[(lane - 1u) >> 2][(lane - 1u) & 3u]) break;  // lanes past the last repeat it
+                vec3 a, b, c;
+                uint id;
+                packTriangle(w, lane, a, b, c, id);
+                if (id == previous) break;  // lanes past the last triangle repeat it
+                previous = id;
                 float t, u, v;
-                if (!watertight(tr, packVertex(w, 0u, lane), packVertex(w, 1u, lane), packVertex(w, 2u, lane), tMin, tFar,
-                                t, u, v))
-                    continue;
+                if (!watertight(tr, a, b, c, tMin, tFar, t, u, v)) continue;
                 found = true;
                 if (anyHit) return true;
                 tFar = t;
                 hit.t = t;
                 hit.part = id;
-                hit.slot = pack * PACK_LANES + lane;
                 hit.u = u;
                 hit.v = v;
+                hit.face = vec4(cross(b - a, c - a), max(maxComponent(abs(a)), max(maxComponent(abs(b)), maxComponent(abs(c)))));
             }
         } else {
             const WideNode n = meshNode(nodeWord, ref);
@@ -209,7 +240,7 @@ bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, i
             }
             const uint count = e.y >> 24, order = e.y & 0xffffffu;
             const uint slot = order & 7u;
-            ref = meshWord(nodeWord + NODE_WORDS * e.x + 12u + (slot >> 2))[slot & 3u];
+            ref = meshChild(nodeWord, e.x, slot);
             if (count == 1u) --top;
             else stack[top - 1].y = ((count - 1u) << 24) | (order >> 3);
             next = true;
@@ -224,19 +255,20 @@ bool intersectMesh(uint object, Ray ray, float tMin, float tMax, bool anyHit, in
     return traverseMesh(object, meshRay(object, ray), tMin, tMax, anyHit, hit);
 }
 
-uint meshPackWord(uint object, uint slot) { return recordBits(object, 4u).y + PACK_WORDS * (slot / PACK_LANES); }
-
 // objectFromWorld^T n: object-space normals to world space.
 vec3 meshWorldNormal(uint object, vec3 n) {
     if (record(object, 3u).y != 0.0) return n;
     return record(object, 0u).xyz * n.x + record(object, 1u).xyz * n.y + record(object, 2u).xyz * n.z;
 }
 
-// The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed.
-vec3 normalMesh(Hit hit) {
-    const uint w = meshPackWord(hit.object, hit.slot), lane = hit.slot % PACK_LANES;
-    const vec3 v0 = packVertex(w, 0u, lane);
-    return normalize(meshWorldNormal(hit.object, cross(packVertex(w, 1u, lane) - v0, packVertex(w, 2u, lane) - v0)));
+// The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed, and the
+// spawn offset: how far a spawned ray must start off the triangle's plane so that the float test
+// cannot find the triangle again, 8 float ulps of the largest coordinate it rounds (the CPU's
+// spawnOffset), stretched by the transform.
+vec3 normalMesh(Hit hit, vec3 p, out float offset) {
+    const float magnitude = max(maxComponent(abs(meshRay(hit.object, Ray(p, vec3(0.0))).origin)), hit.face.w);
+    offset = 9.5367432e-7 * magnitude * record(hit.object, 3u).x;  // 2^-20
+    return normalize(meshWorldNormal(hit.object, hit.face.xyz));
 }
 
 // The file's vertex normals interpolated with the barycentrics, when it has them; false (flat
@@ -246,27 +278,15 @@ bool smoothNormalMesh(Hit hit, vec3 flatNormal, out vec3 n) {
     const uvec4 words = recordBits(hit.object, 4u);
     if (words.w == 0u) return false;
     const uvec4 scalars = recordBits(hit.object, 5u);
+    const uvec3 vertices = meshTriple(scalars.x + 3u * hit.part);
     vec3 sum = vec3(0.0);
     for (uint k = 0u; k < 3u; ++k) {
-        const uint vertex = meshScalar(scalars.x + 3u * hit.part + k);
-        const uint s = scalars.y + 3u * vertex;
         const float weight = k == 0u ? 1.0 - hit.u - hit.v : (k == 1u ? hit.u : hit.v);
-        sum += weight * vec3(meshFloat(s), meshFloat(s + 1u), meshFloat(s + 2u));
+        sum += weight * uintBitsToFloat(meshTriple(scalars.y + 3u * vertices[k]));
     }
     const vec3 world = meshWorldNormal(hit.object, sum);
     const float len = length(world);
     if (!(len > 0.0) || isinf(len)) return false;
     n = world / len;
     return true;
-}
-
-// How far a spawned ray must start off the triangle's plane so that the float test cannot find
-// the triangle again: 8 float ulps of the largest coordinate it rounds (the CPU's spawnOffset),
-// stretched by the transform.
-float spawnOffsetMesh(Hit hit, vec3 p) {
-    const uint w = meshPackWord(hit.object, hit.slot), lane = hit.slot % PACK_LANES;
-    const Ray local = meshRay(hit.object, Ray(p, vec3(0.0)));
-    float magnitude = maxComponent(abs(local.origin));
-    for (uint k = 0u; k < 3u; ++k) magnitude = max(magnitude, maxComponent(abs(packVertex(w, k, lane))));
-    return 9.5367432e-7 * magnitude * record(hit.object, 3u).x;  // 2^-20
 }

@@ -52,33 +52,38 @@ float RI_REFINE(float a, float b, float fa, float fb, float tolerance) {
     return x;
 }
 
+// The loop only finds the bracket of the first root; it is refined once, after the loop, so that
+// the refinement (and the function it evaluates) is compiled once.
 bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out float root) {
     const float clipShare = 0.9;
     float stackA[RI_STACK], stackB[RI_STACK];
-    int top = 0;
     stackA[0] = t0;
     stackB[0] = t1;
-    top = 1;
+    int top = 1;
     root = 0.0;
-    while (top > 0) {
+    bool found = false;
+    float ba = 0.0, bb = 0.0, fba = 0.0, fbb = 0.0;  // the bracket [ba, bb] and f at its ends
+    while (top > 0 && !found) {
         --top;
         const float pa = stackA[top], pb = stackB[top];
         const RangeSample r = RI_RANGE(pa, pb);
         if (!containsZero(r.f)) continue;  // also drops pieces where f is undefined (NaN)
         const bool change = riSignChange(r.fa, r.fb);
+        ba = pa;
+        bb = pb;
+        fba = r.fa;
+        fbb = r.fb;
         if (r.df.x > 0.0 || r.df.y < 0.0) {  // monotone: one root or none
-            if (!change) continue;
-            root = RI_REFINE(pa, pb, r.fa, r.fb, tolerance);
-            return true;
+            found = change;
+            continue;
         }
         // Mean-value clipping: f cannot reach zero before a + |f(a)| / (the slope bound towards
         // zero), nor after b less the same from b; 90% of that is clipped.
         const float a = pa + clipShare * riClearance(r.fa, r.fa < 0.0 ? r.df.y : r.df.x);
         const float b = pb - clipShare * riClearance(r.fb, r.fb < 0.0 ? r.df.x : r.df.y);
         if (!(a < b)) {
-            if (!change) continue;
-            root = RI_REFINE(pa, pb, r.fa, r.fb, tolerance);
-            return true;
+            found = change;  // a root within the clipping's rounding
+            continue;
         }
         if (b - a < 0.5 * (pb - pa)) {
             stackA[top] = a;
@@ -91,12 +96,19 @@ bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out floa
             // Narrow enough: a sign change is a root; a zero that f only touches gets one look at
             // the midpoint and is let go.
             if (change) {
-                root = RI_REFINE(pa, pb, r.fa, r.fb, tolerance);
-                return true;
+                found = true;
+                continue;
             }
             const float fm = RI_AT(m).x;
-            if (riSignChange(r.fa, fm)) { root = RI_REFINE(pa, m, r.fa, fm, tolerance); return true; }
-            if (riSignChange(fm, r.fb)) { root = RI_REFINE(m, pb, fm, r.fb, tolerance); return true; }
+            if (riSignChange(r.fa, fm)) {
+                bb = m;
+                fbb = fm;
+                found = true;
+            } else if (riSignChange(fm, r.fb)) {
+                ba = m;
+                fba = fm;
+                found = true;
+            }
             continue;
         }
         stackA[top] = m;  // far half below, near half on top
@@ -105,7 +117,8 @@ bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out floa
         stackB[top + 1] = m;
         top += 2;
     }
-    return false;
+    if (found) root = RI_REFINE(ba, bb, fba, fbb, tolerance);
+    return found;
 }
 
 #undef RI_RANGE

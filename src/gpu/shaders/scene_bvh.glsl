@@ -31,8 +31,9 @@ bool hitsBox(vec3 lo, vec3 hi, vec3 origin, vec3 invDir, float tMin, float tMax,
 bool traceScene(Ray ray, float tMin, float tMax, bool anyHit, out Hit hit) {
     hit.t = tMax;
     hit.object = 0xffffffffu;
-    hit.part = hit.slot = 0u;
+    hit.part = 0u;
     hit.u = hit.v = 0.0;
+    hit.face = vec4(0.0);
     bool found = false;
     const vec3 invDir = safeInverse(ray.dir);
     uint stackNode[SCENE_STACK];

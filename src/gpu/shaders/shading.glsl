@@ -45,11 +45,13 @@ SurfacePoint surfacePoint(Ray ray, Hit hit) {
         case KIND_QUADRIC: sp.geometricNormal = normalQuadric(hit.object, sp.p); break;
 #endif
 #if HAS_MESH
-        case KIND_MESH:
-            sp.geometricNormal = normalMesh(hit);
+        case KIND_MESH: {
+            float offset;
+            sp.geometricNormal = normalMesh(hit, sp.p, offset);
             smoothed = smoothNormalMesh(hit, sp.geometricNormal, shadingNormal);
-            sp.offset = max(sp.offset, spawnOffsetMesh(hit, sp.p));
+            sp.offset = max(sp.offset, offset);
             break;
+        }
 #endif
 #if HAS_BLOB
         case KIND_BLOB:
