@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  libfmt-dev libtbb-dev libpng-dev libcli11-dev
+  libfmt-dev libtbb-dev libpng-dev libjpeg62-turbo-dev libcli11-dev
   libgtest-dev libbenchmark-dev libtinyobjloader-dev libembree-dev
   libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri  # the GPU renderer: GL loader, EGL, Mesa's llvmpipe for its tests

@@ -32,7 +32,7 @@ target_sources(raycast_tests PRIVATE
   bad_inputs_test.cpp
   robustness_test.cpp
 )
-target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest raycast_warnings raycast_isa)
+target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest TBB::tbb raycast_warnings raycast_isa)
 # The GPU renderer's tests (on Mesa's llvmpipe where there is no GPU), when it is built.
 if(RAYCAST_HAVE_GPU)
   foreach(test IN LISTS RAYCAST_GPU_TESTS)
