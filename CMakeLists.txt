@@ -110,6 +110,12 @@ add_executable(raycast_cli
 )
 set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
 target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 ${CMAKE_DL_LIBS} raycast_warnings raycast_isa)
+if(RAYCAST_HAVE_GPU)
+  target_sources(raycast_cli PRIVATE src/app/gpu_render.cpp)
+  target_link_libraries(raycast_cli PRIVATE raycast_gpu)
+else()
+  target_sources(raycast_cli PRIVATE src/app/gpu_render_none.cpp)
+endif()
 add_dependencies(raycast_cli raycast_viewer_module)
 include(GNUInstallDirs)
 file(RELATIVE_PATH viewer_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}

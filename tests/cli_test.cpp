@@ -3,7 +3,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -195,6 +197,44 @@ TEST_F(Cli, JpegOutputIsTheSameSceneAndHonoursQuality) {
     EXPECT_GT(psnr(png, jpg), psnr(png, low));
     EXPECT_LT(fs::file_size(path("b.jpeg")), fs::file_size(path("a.jpg")));
 }
+
+TEST_F(Cli, DeviceIsCheckedAndTheDefaultIsTheCpu) {
+    const Result bad = run("render " + example + " -o " + path("d.png") + " --device tpu");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    const Result cpu = run("render " + example + " -o " + path("c.png") + " --width 32 --height 24 --stats --quiet");
+    EXPECT_NE(cpu.output.find("device  CPU"), std::string::npos) << cpu.output;
+}
+
+#ifdef RAYCAST_HAVE_GPU
+// --device gpu on whatever GL device the machine has (llvmpipe in CI): the same picture, and
+// --stats names the renderer and reports GPU time.
+TEST_F(Cli, GpuRendersTheSamePictureAndReportsItsDevice) {
+    const std::string size = " --width 96 --height 54 --quiet";
+    ASSERT_EQ(run("render " + example + " -o " + path("cpu.png") + size).status, 0);
+    const Result gpu = run("render " + example + " -o " + path("gpu.png") + size + " --device gpu --stats");
+    ASSERT_EQ(gpu.status, 0) << gpu.output;
+    for (const char* line : {"device  GPU: ", "GPU time (timer queries)", "EGL"})
+        EXPECT_NE(gpu.output.find(line), std::string::npos) << line << "\n" << gpu.output;
+    EXPECT_GE(psnr(readImage(path("cpu.png")), readImage(path("gpu.png"))), 40.0);
+    ASSERT_EQ(run("render " + example + " -o " + path("cpu.pfm") + size).status, 0);
+    ASSERT_EQ(run("render " + example + " -o " + path("gpu.pfm") + size + " --device gpu").status, 0);
+    EXPECT_GE(psnr(readImage(path("cpu.pfm")), readImage(path("gpu.pfm"))), 40.0);
+}
+
+TEST_F(Cli, NoGlDeviceIsOneLineAndExitOneAndAutoFallsBackToTheCpu) {
+    // No EGL vendor library at all: what a machine without any GL driver sees.
+    setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json", 1);
+    const Result gpu = run("render " + example + " -o " + path("g.png") + " --width 32 --height 24 --device gpu");
+    const Result automatic = run("render " + example + " -o " + path("a.png") + " --width 32 --height 24 --device auto --stats");
+    unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+    EXPECT_EQ(gpu.status, 1) << gpu.output;
+    EXPECT_EQ(gpu.output.rfind("error: no usable OpenGL 4.5 device", 0), 0u) << gpu.output;
+    EXPECT_EQ(std::count(gpu.output.begin(), gpu.output.end(), '\n'), 1) << gpu.output;
+    EXPECT_FALSE(fs::exists(path("g.png")));
+    EXPECT_EQ(automatic.status, 0) << automatic.output;
+    EXPECT_NE(automatic.output.find("device  CPU"), std::string::npos) << automatic.output;
+}
+#endif
 
 }  // namespace
 }  // namespace raycast

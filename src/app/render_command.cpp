@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "app/gpu_render.h"
 #include "raycast.h"
 #include "scene/limits.h"
 
@@ -92,7 +93,11 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     cmd->add_option("--aov", aov,
                     "Write a debugging channel instead of colour: normal, depth (use .pfm) or id")
         ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
-    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
+    cmd->add_option("--device", device,
+                    "Where to render: cpu (default, the bit-reproducible reference), gpu (OpenGL 4.5 compute "
+                    "shaders) or auto (a hardware GPU when there is one, else the CPU)")
+        ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
+    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s (GPU: its renderer and GPU time)");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
     cmd->footer(R"(Examples:
   raycast render scenes/notes-example.scene                     writes notes-example.png here
@@ -101,6 +106,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o normals.png --aov normal        normals as colours; also depth, id
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
+  raycast render scene.scene --device gpu --stats               on the GPU (docs/gpu.md); GPU time
 
 The output is written to a temporary file and renamed into place, so an interrupted render
 (Ctrl-C) leaves no half-written picture. Scene files: docs/scene-format.md.)");
@@ -138,11 +144,19 @@ int RenderCommand::run() const {
     const bool floats = formatForPath(out) == ImageFormat::Pfm;
     Image image;
     Image8 image8;
+    std::optional<GpuRender> gpu;
     try {
-        if (floats)
+        gpu = renderOnDevice(device, accel, floats, codes, options);
+        if (gpu) {
+            image = std::move(gpu->image);
+            image8 = std::move(gpu->codes);
+            renderStats.seconds = gpu->report.renderMs * 1e-3;
+            renderStats.rays = gpu->report.rays;
+        } else if (floats) {
             image = render(accel, options, &renderStats);
-        else
+        } else {
             image8 = renderEncoded(accel, codes, options, &renderStats);
+        }
     } catch (const Interrupted&) {
         return reportInterrupted(out);
     }
@@ -161,8 +175,15 @@ int RenderCommand::run() const {
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
         fmt::print("build   {:9.2f} ms  BVH of {} nodes\n", buildMs, accel.bvh().nodes().size());
+        if (gpu) {
+            fmt::print("device  GPU: {}\n", gpu->report.device);
+            fmt::print("setup   {:9.2f} ms  GL context, scene buffers, shader compilation\n", gpu->report.setupMs);
+        } else {
+            fmt::print("device  CPU\n");
+        }
         fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
                    options.aov == Aov::Colour ? s.image.samples : 1);
+        if (gpu) fmt::print("gpu     {:9.2f} ms  GPU time (timer queries), {} dispatches\n", gpu->report.gpuMs, gpu->report.dispatches);
         fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
                    renderStats.seconds > 0 ? renderStats.rays / renderStats.seconds * 1e-6 : 0.0);

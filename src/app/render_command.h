@@ -21,6 +21,7 @@ struct RenderCommand {
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id
+    std::string device = "cpu";         // cpu | gpu | auto (app/gpu_render.h)
     bool stats = false;
     bool quiet = false;
 

@@ -122,7 +122,7 @@ std::vector<Candidate> candidates() {
             if (hasWord(ext, "EGL_EXT_device_drm"))
                 if (const char* file = eglQueryDeviceStringEXT(devices[i], EGL_DRM_DEVICE_FILE_EXT)) node = file;
             Candidate c{eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-                        fmt::format("EGL device {} of {} ({}{})", i, devices.size(), cpu ? "software" : "hardware",
+                        fmt::format("EGL device {} of {}, {}{}", i, devices.size(), cpu ? "software" : "hardware",
                                     node.empty() ? "" : ", " + node)};
             if (c.display == EGL_NO_DISPLAY) continue;
             (cpu ? software : hardware).push_back(c);
@@ -199,7 +199,7 @@ void GlContext::describe(std::string platform) {
     info_.vendor = text(GL_VENDOR);
     info_.renderer = text(GL_RENDERER);
     info_.version = text(GL_VERSION);
-    info_.software = softwareRenderer(info_.renderer) || info_.platform.find("(software") != std::string::npos;
+    info_.software = softwareRenderer(info_.renderer) || info_.platform.find(", software") != std::string::npos;
     GLint64 blockBytes = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockBytes);
     limits_.maxStorageBlockBytes = blockBytes;

@@ -24,7 +24,7 @@ public:
 };
 
 struct DeviceInfo {
-    std::string platform;  // how the context was made, e.g. "EGL device 0 of 1 (software)"
+    std::string platform;  // how the context was made, e.g. "EGL device 0 of 1, software"
     std::string vendor;    // GL_VENDOR
     std::string renderer;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string version;   // GL_VERSION

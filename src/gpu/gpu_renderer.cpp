@@ -72,7 +72,27 @@ struct GpuRenderer::State {
         glProgramUniform1ui(p, trace.uniform("unboundedCount"), buffers.unboundedCount);
         const std::array<float, 256> thresholds = srgbCodeThresholds();
         glProgramUniform1fv(resolve.id(), resolve.uniform("srgbThreshold"), 256, thresholds.data());
+        warmUp();
         checkGl("setting up the GPU renderer");
+    }
+
+    // One dispatch of each kernel, of no samples, so that a driver that compiles at the first
+    // dispatch (llvmpipe) does so now, as part of the set-up, not of the first picture.
+    void warmUp() {
+        ensureFilm(1, 1);
+        glProgramUniform1i(trace.id(), trace.uniform("firstSample"), 0);
+        glProgramUniform1i(trace.id(), trace.uniform("endSample"), 0);
+        glProgramUniform2i(trace.id(), trace.uniform("viewSize"), 0, 0);
+        glUseProgram(trace.id());
+        scene.bind();
+        glBindImageTexture(0, film.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+        glDispatchCompute(1, 1, 1);
+        glUseProgram(resolve.id());
+        glProgramUniform2i(resolve.id(), resolve.uniform("viewSize"), 0, 0);
+        glBindImageTexture(0, film.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, codes.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        glDispatchCompute(1, 1, 1);
+        glFinish();
     }
 
     void ensureFilm(int width, int height) {

@@ -1,0 +1,15 @@
+// The render command's GPU entry in a build without the GPU renderer (libepoxy was not found).
+#include "app/gpu_render.h"
+
+#include "core/error.h"
+
+namespace raycast {
+
+std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel&, bool, Encoding, const RenderOptions&) {
+    if (device == "gpu")
+        throw Error("this raycast was built without the GPU renderer (libepoxy with EGL was not found at build time); "
+                    "use --device cpu");
+    return std::nullopt;
+}
+
+}  // namespace raycast
