@@ -88,10 +88,18 @@ add_library(raycast_viewer STATIC
   src/viewer/event_replay.cpp
   src/viewer/live_scene.cpp
   src/viewer/bitmap_font.cpp
+  src/viewer/overlay.cpp
   src/viewer/window.cpp
   src/viewer/viewer.cpp
 )
 target_link_libraries(raycast_viewer PUBLIC raycast PRIVATE SDL2::SDL2 raycast_warnings raycast_isa)
+# The viewer on the GPU (viewer/gpu_view.h) where the GPU renderer is built.
+if(RAYCAST_HAVE_GPU)
+  target_sources(raycast_viewer PRIVATE src/viewer/gl_display.cpp src/viewer/gpu_view.cpp)
+  target_link_libraries(raycast_viewer PRIVATE raycast_gpu)
+else()
+  target_sources(raycast_viewer PRIVATE src/viewer/gpu_view_none.cpp)
+endif()
 
 # ... and the command loads it as a module only for `raycast view` (src/viewer/module_entry.cpp
 # says why). --exclude-libs keeps the module's copy of the library to itself.

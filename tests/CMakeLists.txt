@@ -56,7 +56,7 @@ add_test(NAME InstallExample
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME ViewerUnderXvfb
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=ViewCli.*)
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=*ViewCli*)
   set_tests_properties(ViewerUnderXvfb PROPERTIES TIMEOUT 300)
 else()
   message(WARNING "xvfb-run not found: the viewer's window tests will not run (scripts/install-deps.sh installs it)")

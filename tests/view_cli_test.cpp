@@ -95,6 +95,19 @@ protected:
 
 const std::string example = std::string(RAYCAST_SOURCE_DIR) + "/scenes/notes-example.scene";
 
+// The viewer's behaviour on each device it renders on: the CPU, and the GPU (llvmpipe under Xvfb
+// in CI) where the GPU renderer is built.
+class ViewCliOn : public ViewCli, public testing::WithParamInterface<const char*> {
+protected:
+    std::string view(const std::string& args) const { return "view " + args + " --device " + GetParam(); }
+};
+
+#ifdef RAYCAST_HAVE_GPU
+INSTANTIATE_TEST_SUITE_P(Devices, ViewCliOn, testing::Values("cpu", "gpu"), [](const auto& info) { return std::string(info.param); });
+#else
+INSTANTIATE_TEST_SUITE_P(Devices, ViewCliOn, testing::Values("cpu"), [](const auto& info) { return std::string(info.param); });
+#endif
+
 // A camera orbited by the viewer's drag rates (half a degree per pixel; dragging right turns the
 // scene right, dragging down raises the eye) and dollied by 0.9 a wheel notch, written out in
 // spherical coordinates about LookAt, with y up: offset = r (cos e sin a, sin e, cos e cos a).
@@ -136,11 +149,11 @@ TEST_F(ViewCli, AMissingSceneIsAnErrorBeforeAnyWindow) {
     EXPECT_NE(out.find(path("nothing.scene") + ": error: cannot open scene file"), std::string::npos) << out;
 }
 
-TEST_F(ViewCli, TheRefinedStillMatchesTheRenderOfTheSameSceneAndCamera) {
+TEST_P(ViewCliOn, TheRefinedStillMatchesTheRenderOfTheSameSceneAndCamera) {
     REQUIRE_DISPLAY();
     std::string out;
-    ASSERT_EQ(run("view " + example + " --width 160 --height 90 --spp 4 --frames 1000 --screenshot " + path("view.png"),
-                  &out), 0) << out;
+    ASSERT_EQ(run(view(example + " --width 160 --height 90 --spp 4 --frames 1000 --screenshot " + path("view.png")), &out), 0)
+        << out;
     EXPECT_NE(out.find("screenshot " + path("view.png") + " 160x90 4 spp"), std::string::npos) << out;
     ASSERT_EQ(run("render " + example + " --width 160 --height 90 --spp 4 --quiet -o " + path("render.png"), &out), 0);
     EXPECT_GE(psnrOf("view.png", "render.png"), 40);
@@ -157,15 +170,15 @@ Sphere { Center = 2.5, 0.7, 1; Radius = 0.7; Material.Id = 2; }
 Cylinder { Start = -2.5, 0, 1; End = -2.5, 2, 1; Radius = 0.5; Material.Id = 3; }
 )";
 
-TEST_F(ViewCli, ScriptedOrbitAndDollyMatchTheRenderFromTheCameraTheFormulaGives) {
+TEST_P(ViewCliOn, ScriptedOrbitAndDollyMatchTheRenderFromTheCameraTheFormulaGives) {
     REQUIRE_DISPLAY();
     const double position[3] = {0, 2, -8}, target[3] = {0, 1, 0};
     Orbit orbit(position, target);
     write("scene.scene", orbit.cameraBlock(40) + objects);
     write("orbit.replay", "drag left 60 0 6\ndrag left 0 40 4\nwheel 3\nstill\nscreenshot " + path("view.png") + "\nquit\n");
     std::string out;
-    ASSERT_EQ(run("view " + path("scene.scene") + " --width 160 --height 90 --spp 4 --replay " + path("orbit.replay"),
-                  &out), 0) << out;
+    ASSERT_EQ(run(view(path("scene.scene") + " --width 160 --height 90 --spp 4 --replay " + path("orbit.replay")), &out), 0)
+        << out;
 
     orbit.drag(60, 0);
     orbit.drag(0, 40);
@@ -190,14 +203,14 @@ Sphere {{ Center = 20.0, 20.0, 0.0; Radius = 9.0; Material.Id = 0; }}
 
 Colour upperMiddle(const Image& image) { return image.at(image.width / 2, image.height * 3 / 8); }
 
-TEST_F(ViewCli, HotReloadFollowsEditsKeepsTheCameraAndShowsErrorsWithoutDying) {
+TEST_P(ViewCliOn, HotReloadFollowsEditsKeepsTheCameraAndShowsErrorsWithoutDying) {
     REQUIRE_DISPLAY();
     write("live.scene", sphereScene("1, 1, 0"));
     write("live.replay", "drag left 40 0 4\nstill\nscreenshot " + path("a.png") +
                              "\nreload 1\nstill\nscreenshot " + path("b.png") +
                              "\nreload 2\ncapture " + path("error-window.png") + "\nscreenshot " + path("c.png") +
                              "\nreload 3\nstill\nscreenshot " + path("d.png") + "\nquit\n");
-    Process viewer("view " + path("live.scene") + " --width 160 --height 90 --spp 4 --replay " + path("live.replay"));
+    Process viewer(view(path("live.scene") + " --width 160 --height 90 --spp 4 --replay " + path("live.replay")));
 
     ASSERT_TRUE(viewer.waitFor("screenshot " + path("a.png"))) << viewer.output();
     write("live.scene", sphereScene("0, 1, 1"));  // yellow to cyan

@@ -25,7 +25,12 @@ CLI::App* ViewCommand::addTo(CLI::App& app) {
     cmd->add_option("--screenshot", options.screenshot,
                     "PNG that --frames and the P key write (default for P: SCENE-view-N.png here)");
     cmd->add_option("--replay", options.replay, "Replay file of input events and checkpoints (docs/viewer.md)");
-    cmd->add_flag("--stats", options.stats, "Print the time to full resolution and to the still after each move");
+    cmd->add_option("--device", options.device,
+                    "Where to render: auto (default: a hardware GPU when there is one, else the CPU), gpu "
+                    "(OpenGL 4.5 compute shaders, the picture drawn without a copy back) or cpu")
+        ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
+    cmd->add_flag("--stats", options.stats,
+                  "Print the device, then the time to full resolution and to the still after each move");
 
     std::string controls = "Controls in the window:\n";
     for (std::string_view line : controlsHelp) controls += "  " + std::string(line) + "\n";

@@ -15,6 +15,7 @@
 #include "viewer/event_replay.h"
 #include "viewer/file_watch.h"
 #include "viewer/frame_stats.h"
+#include "viewer/gpu_view.h"
 #include "viewer/live_scene.h"
 #include "viewer/progressive.h"
 #include "viewer/window.h"
@@ -53,6 +54,8 @@ private:
     void renderStep();
     void draw(double time, Image* capture = nullptr);
     void reportRefinement(double time);
+    void openDevice();
+    void setGpuScene();
     void saveScreenshot(const std::string& path);
     std::string nextScreenshotPath();
     std::string statusLine() const;
@@ -60,13 +63,16 @@ private:
     const ViewerOptions& options_;
     Clock::time_point start_ = Clock::now();
     LiveScene live_;
-    Window window_;
+    std::unique_ptr<Window> window_;
+    std::unique_ptr<GpuView> gpu_;  // the GPU renders when set, the CPU otherwise
+    std::string gpuError_;          // why the GPU renders nothing (the scene exceeds it); shown
     FileWatch watch_;
     Controls controls_;
     Refinement refinement_;
     CameraSettings camera_;
-    Film film_;                     // the full-resolution picture being refined
-    Image picture_;                 // what the window shows: the film, or a preview
+    Film film_;                     // the full-resolution picture being refined (CPU)
+    Image picture_;                 // what the window shows: the film, or a preview (CPU)
+    int pictureWidth_ = 0, pictureHeight_ = 0;  // the size of what the window shows
     FrameStats stats_;
     RenderStats lastPass_;          // the render of the frame about to be shown
     bool rendered_ = false;         // whether this frame rendered anything
@@ -82,14 +88,45 @@ private:
 Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
       live_(options.scene),
-      window_("raycast view: " + std::filesystem::path(options.scene).filename().string(),
-              options.width.value_or(live_.valid() ? live_.scene().image.width : 640),
-              options.height.value_or(live_.valid() ? live_.scene().image.height : 480)),
       refinement_(targetSamples()) {
+    openDevice();
     if (!options.replay.empty()) replay_.emplace(loadReplayFile(options.replay));
     if (live_.valid()) camera_ = live_.fileCamera();
     else warn(live_.error());
     watch_.watch(live_.files());
+}
+
+// The window, and the GPU for --device gpu, or auto on a machine with a hardware GPU. auto
+// falls back to the CPU when the window gets no OpenGL 4.5 context.
+void Viewer::openDevice() {
+    const std::string title = "raycast view: " + std::filesystem::path(options_.scene).filename().string();
+    const int width = options_.width.value_or(live_.valid() ? live_.scene().image.width : 640);
+    const int height = options_.height.value_or(live_.valid() ? live_.scene().image.height : 480);
+    const bool gpu = options_.device == "gpu" || (options_.device == "auto" && GpuView::hardwareAvailable());
+    if (gpu) {
+        try {
+            window_ = std::make_unique<Window>(title, width, height, Window::Mode::OpenGl);
+            gpu_ = GpuView::create();
+        } catch (const Error&) {
+            gpu_.reset();
+            window_.reset();
+            if (options_.device == "gpu") throw;
+        }
+    }
+    if (!window_) window_ = std::make_unique<Window>(title, width, height);
+    window_->setPresenter(gpu_.get());
+    if (options_.stats) say(gpu_ ? "device GPU: " + gpu_->device() : std::string("device CPU"));
+    if (gpu_ && live_.valid()) setGpuScene();
+}
+
+void Viewer::setGpuScene() {
+    try {
+        gpu_->setScene(live_.accel());
+        gpuError_.clear();
+    } catch (const Error& e) {
+        gpuError_ = e.what();
+        warn(gpuError_);
+    }
 }
 
 int Viewer::targetSamples() const {
@@ -102,7 +139,7 @@ int Viewer::run() {
     while (!quit_) {
         const double time = now();
         std::vector<InputEvent> events;
-        window_.poll(events);
+        window_->poll(events);
         if (replay_) {
             ReplayPlayer::Frame frame = replay_->advance({time, refinement_.done(), reloads_});
             for (const ReplayStep& step : frame.actions) act(step);
@@ -116,16 +153,16 @@ int Viewer::run() {
         }
 
         bool moved = false;
-        for (const InputEvent& event : events) command(controls_.handle(event, camera_, window_.height(), moved), moved);
+        for (const InputEvent& event : events) command(controls_.handle(event, camera_, window_->height(), moved), moved);
         if (quit_) break;
         // Replays fly at a fixed 30 frames per second, so that they move the camera the same way every run.
         const double seconds = replay_ ? 1.0 / 30 : std::min(time - lastFrame, 0.1);
         lastFrame = time;
         moved = controls_.fly(seconds, camera_) || moved;
         // A resize is answered like a move: quick previews until the size settles.
-        const bool resized = window_.width() != renderWidth_ || window_.height() != renderHeight_;
-        renderWidth_ = window_.width();
-        renderHeight_ = window_.height();
+        const bool resized = window_->width() != renderWidth_ || window_->height() != renderHeight_;
+        renderWidth_ = window_->width();
+        renderHeight_ = window_->height();
         if (moved || resized) {
             refinement_.restart(true);
             lastMove_ = time;
@@ -138,7 +175,7 @@ int Viewer::run() {
         }
         rendered_ = false;
         if (live_.valid() && !refinement_.done()) renderStep();
-        if (dirty_ || window_.takeRedraw()) draw(now());
+        if (dirty_ || window_->takeRedraw()) draw(now());
         if (rendered_) reportRefinement(now());
 
         if (options_.frames > 0 && (steps_ >= options_.frames || refinement_.done() || !live_.valid())) {
@@ -150,7 +187,7 @@ int Viewer::run() {
         const bool replayBusy = replay_ && !replay_->finished() && !replay_->waitingForReload();
         const bool idle = refinement_.done() || !live_.valid();
         if (idle && events.empty() && !controls_.flying() && !replayBusy)
-            window_.wait(static_cast<int>(watchInterval * 1000));
+            window_->wait(static_cast<int>(watchInterval * 1000));
     }
     return 0;
 }
@@ -207,6 +244,7 @@ void Viewer::reloadIfChanged() {
     }
     say(fmt::format("reload {} {}", reloads_, outcome == LiveScene::Outcome::CameraChanged ? "camera" : "ok"));
     if (watch_.paths() != live_.files()) watch_.watch(live_.files());
+    if (gpu_) setGpuScene();  // the new scene's buffers and kernels
     refinement_.setTarget(targetSamples());
     refinement_.restart(false);
     fullShown_ = stillShown_ = previewShown_ = false;
@@ -217,24 +255,32 @@ void Viewer::renderStep() {
     const Step step = refinement_.next();
     RenderOptions options;
     options.threads = options_.threads;
-    if (step.scale == 1) {
+    // The full-resolution film, or one sample at each pixel centre of a smaller picture,
+    // stretched to the window.
+    const View view = step.scale == 1
+                          ? View{camera_, renderWidth_, renderHeight_, refinement_.target()}
+                          : View{camera_, std::max(1, static_cast<int>(std::ceil(renderWidth_ / step.scale))),
+                                 std::max(1, static_cast<int>(std::ceil(renderHeight_ / step.scale))), 1};
+    const int first = step.scale == 1 ? step.firstSample : 0, end = step.scale == 1 ? step.endSample : 1;
+    if (gpu_) {
+        if (!gpuError_.empty()) return;  // nothing to render with until the scene fits
+        lastPass_ = gpu_->renderPass(view, first, end, options);
+    } else if (step.scale == 1) {
         if (step.firstSample == 0) film_ = Film(renderWidth_, renderHeight_);
-        const View view{camera_, renderWidth_, renderHeight_, refinement_.target()};
-        renderPass(live_.accel(), view, step.firstSample, step.endSample, film_, options, &lastPass_);
+        renderPass(live_.accel(), view, first, end, film_, options, &lastPass_);
         picture_ = film_.resolve();
     } else {
-        // One sample at each pixel centre of a smaller picture, stretched to the window.
-        const View view{camera_, std::max(1, static_cast<int>(std::ceil(renderWidth_ / step.scale))),
-                        std::max(1, static_cast<int>(std::ceil(renderHeight_ / step.scale))), 1};
         Film preview(view.width, view.height);
         renderPass(live_.accel(), view, 0, 1, preview, options, &lastPass_);
         picture_ = preview.resolve();
-        previewShown_ = true;
     }
+    pictureWidth_ = view.width;
+    pictureHeight_ = view.height;
+    if (step.scale != 1) previewShown_ = true;
     refinement_.finished(step, lastPass_.seconds);
     ++steps_;
     rendered_ = true;
-    window_.setPicture(picture_);
+    if (!gpu_) window_->setPicture(picture_);
     dirty_ = true;
 }
 
@@ -244,14 +290,15 @@ void Viewer::draw(double time, Image* capture) {
     if (showHelp_) status.lines.insert(status.lines.end(), controlsHelp.begin(), controlsHelp.end());
     text.push_back(std::move(status));
     if (!live_.error().empty()) text.push_back({TextBlock::Place::BottomLeft, {live_.error()}, 255, 110, 100});
-    window_.draw(text, capture);
+    else if (!gpuError_.empty()) text.push_back({TextBlock::Place::BottomLeft, {gpuError_}, 255, 110, 100});
+    window_->draw(text, capture);
     dirty_ = false;
     if (rendered_ && !capture)
         stats_.add({time, lastPass_.seconds, lastPass_.rays,
-                    static_cast<double>(picture_.width) * picture_.height / (double(renderWidth_) * renderHeight_)});
+                    static_cast<double>(pictureWidth_) * pictureHeight_ / (double(renderWidth_) * renderHeight_)});
     if (time - lastTitle_ >= titleInterval || refinement_.done()) {
         lastTitle_ = time;
-        window_.setTitle(fmt::format("raycast view: {} | {}", std::filesystem::path(options_.scene).filename().string(),
+        window_->setTitle(fmt::format("raycast view: {} | {}", std::filesystem::path(options_.scene).filename().string(),
                                      statusLine()));
     }
 }
@@ -271,6 +318,7 @@ void Viewer::reportRefinement(double time) {
 
 void Viewer::saveScreenshot(const std::string& path) {
     try {
+        if (gpu_) picture_ = gpu_->picture();  // read back only now: the window draws it on the GPU
         writeImage(picture_, path);
         say(fmt::format("screenshot {} {}x{} {} spp", path, picture_.width, picture_.height, refinement_.samples()));
     } catch (const Error& e) {

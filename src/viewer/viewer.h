@@ -22,6 +22,7 @@ struct ViewerOptions {
     std::string        screenshot;     // where --frames and the P key save; default SCENE-view-N.png
     std::string        replay;         // replay file (viewer/event_replay.h)
     bool               stats   = false;// print fps, Mrays/s and the time to a full still
+    std::string        device  = "auto";  // cpu | gpu | auto: a hardware GPU when there is one (viewer/gpu_view.h)
 };
 
 // Runs until the user quits, the replay says quit, or --frames is done. Returns the exit status:

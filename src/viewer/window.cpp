@@ -10,7 +10,6 @@
 
 #include "core/error.h"
 #include "image/srgb.h"
-#include "viewer/bitmap_font.h"
 #include "viewer/srgb_decode.h"
 
 namespace raycast {
@@ -42,20 +41,6 @@ Button buttonOf(std::uint8_t button) {
     return button == SDL_BUTTON_LEFT ? Button::Left : button == SDL_BUTTON_MIDDLE ? Button::Middle : Button::Right;
 }
 
-// Breaks a line at spaces (or anywhere, for a long path) so that it fits `columns` characters.
-std::vector<std::string> wrap(const std::string& line, int columns) {
-    std::vector<std::string> out;
-    std::string rest = line;
-    while (static_cast<int>(rest.size()) > columns) {
-        std::size_t cut = rest.rfind(' ', columns);
-        if (cut == std::string::npos || cut == 0) cut = columns;
-        out.push_back(rest.substr(0, cut));
-        rest = rest.substr(rest[cut] == ' ' ? cut + 1 : cut);
-    }
-    out.push_back(rest);
-    return out;
-}
-
 // Under AddressSanitizer (the asan preset's tests), every library loaded when the window closes
 // is kept loaded until exit. SDL_DestroyWindow and SDL_Quit unload some (the GL driver, X11
 // extensions) after they allocated what they keep until exit; LeakSanitizer reports those
@@ -79,16 +64,35 @@ void keepLibrariesLoaded() {
 
 }  // namespace
 
-Window::Window(const std::string& title, int width, int height) {
+Window::Window(const std::string& title, int width, int height, Mode mode) : mode_(mode) {
     if (SDL_Init(SDL_INIT_VIDEO) != 0) failSdl("start SDL video");
     // Previews are smaller than the window: blend them up rather than show blocks.
     SDL_SetHint(SDL_HINT_RENDER_SCALE_QUALITY, "linear");
-    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height,
-                               SDL_WINDOW_RESIZABLE);
+    Uint32 flags = SDL_WINDOW_RESIZABLE;
+    if (mode == Mode::OpenGl) {
+        SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 4);
+        SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 5);
+        SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+        SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+        flags |= SDL_WINDOW_OPENGL;
+    }
+    window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height, flags);
     if (!window_) {
         keepLibrariesLoaded();
         SDL_Quit();
         failSdl("open a window");
+    }
+    if (mode == Mode::OpenGl) {
+        context_ = SDL_GL_CreateContext(window_);
+        if (!context_) {
+            const std::string why = SDL_GetError();
+            keepLibrariesLoaded();
+            SDL_DestroyWindow(window_);
+            SDL_Quit();
+            throw Error(fmt::format("no usable OpenGL 4.5 device: the window gets no OpenGL 4.5 core context ({})", why));
+        }
+        SDL_GL_SetSwapInterval(0);  // no vsync: the frame rate is the renderer's, as below
+        return;
     }
     // No vsync: the frame rate is the renderer's, which is what the viewer's statistics measure.
     renderer_ = SDL_CreateRenderer(window_, -1, 0);
@@ -104,7 +108,8 @@ Window::Window(const std::string& title, int width, int height) {
 Window::~Window() {
     keepLibrariesLoaded();
     if (texture_) SDL_DestroyTexture(texture_);
-    SDL_DestroyRenderer(renderer_);
+    if (renderer_) SDL_DestroyRenderer(renderer_);
+    if (context_) SDL_GL_DeleteContext(context_);
     SDL_DestroyWindow(window_);
     SDL_Quit();
 }
@@ -148,15 +153,24 @@ void Window::poll(std::vector<InputEvent>& events) {
 
 void Window::wait(int milliseconds) { SDL_WaitEventTimeout(nullptr, milliseconds); }
 
+namespace {
+// The drawable size in pixels (larger than the window's size on high-density screens).
+void drawableSize(SDL_Window* window, SDL_Renderer* renderer, int& w, int& h) {
+    w = h = 0;
+    if (renderer) SDL_GetRendererOutputSize(renderer, &w, &h);
+    else SDL_GL_GetDrawableSize(window, &w, &h);
+}
+}  // namespace
+
 int Window::width() const {
-    int w = 0, h = 0;
-    SDL_GetRendererOutputSize(renderer_, &w, &h);
+    int w, h;
+    drawableSize(window_, renderer_, w, h);
     return std::max(w, 1);
 }
 
 int Window::height() const {
-    int w = 0, h = 0;
-    SDL_GetRendererOutputSize(renderer_, &w, &h);
+    int w, h;
+    drawableSize(window_, renderer_, w, h);
     return std::max(h, 1);
 }
 
@@ -165,6 +179,7 @@ bool Window::takeRedraw() { return std::exchange(redraw_, false); }
 void Window::setTitle(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }
 
 void Window::setPicture(const Image& picture) {
+    if (mode_ != Mode::Software) return;  // the presenter draws OpenGL windows
     if (!texture_ || textureWidth_ != picture.width || textureHeight_ != picture.height) {
         if (texture_) SDL_DestroyTexture(texture_);
         texture_ = SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, picture.width,
@@ -178,12 +193,29 @@ void Window::setPicture(const Image& picture) {
 }
 
 void Window::draw(const std::vector<TextBlock>& text, Image* capture) {
+    const std::vector<OverlayRect> overlay = layOutText(text, width(), height());
+    if (mode_ == Mode::OpenGl) {
+        if (presenter_) presenter_->present(width(), height(), overlay, capture);
+        SDL_GL_SwapWindow(window_);
+        return;
+    }
+    drawSoftware(overlay, capture);
+}
+
+void Window::drawSoftware(const std::vector<OverlayRect>& overlay, Image* capture) {
     SDL_SetRenderDrawColor(renderer_, 0, 0, 0, 255);
     SDL_RenderClear(renderer_);
     if (texture_) SDL_RenderCopy(renderer_, texture_, nullptr, nullptr);
-    // Text at twice the font's size where it fits, so it reads on today's screens.
-    const int scale = width() >= 480 ? 2 : 1;
-    for (const TextBlock& block : text) drawText(block, scale);
+    // Rectangles of one colour in one call (a block's font pixels).
+    std::vector<SDL_Rect> run;
+    for (std::size_t i = 0; i < overlay.size(); ++i) {
+        const OverlayRect& r = overlay[i];
+        run.push_back({r.x, r.y, r.width, r.height});
+        if (i + 1 < overlay.size() && std::equal(r.rgba, r.rgba + 4, overlay[i + 1].rgba)) continue;
+        SDL_SetRenderDrawColor(renderer_, r.rgba[0], r.rgba[1], r.rgba[2], r.rgba[3]);
+        SDL_RenderFillRects(renderer_, run.data(), static_cast<int>(run.size()));
+        run.clear();
+    }
     if (capture) {
         const int w = width(), h = height();
         std::vector<std::uint8_t> codes(static_cast<std::size_t>(w) * h * 3);
@@ -193,38 +225,6 @@ void Window::draw(const std::vector<TextBlock>& text, Image* capture) {
         for (std::size_t i = 0; i < codes.size(); ++i) capture->rgb[i] = linearFromSrgb8(codes[i]);
     }
     SDL_RenderPresent(renderer_);
-}
-
-void Window::drawText(const TextBlock& block, int scale) {
-    if (block.lines.empty()) return;
-    const int margin = 4 * scale;
-    const int columns = std::max(8, (width() - 2 * margin) / (cellWidth * scale));
-    std::vector<std::string> lines;
-    for (const std::string& line : block.lines)
-        for (std::string& part : wrap(line, columns)) lines.push_back(std::move(part));
-
-    int longest = 0;
-    for (const std::string& line : lines) longest = std::max(longest, static_cast<int>(line.size()));
-    const int boxWidth = longest * cellWidth * scale + 2 * margin;
-    const int boxHeight = static_cast<int>(lines.size()) * cellHeight * scale + 2 * margin;
-    const int top = block.place == TextBlock::Place::TopLeft ? 0 : height() - boxHeight;
-    const SDL_Rect box{0, top, boxWidth, boxHeight};
-    SDL_SetRenderDrawColor(renderer_, 0, 0, 0, 170);
-    SDL_RenderFillRect(renderer_, &box);
-
-    // One rectangle per lit font pixel, all drawn in one call.
-    std::vector<SDL_Rect> dots;
-    for (std::size_t row = 0; row < lines.size(); ++row) {
-        const int y0 = top + margin + static_cast<int>(row) * cellHeight * scale;
-        for (std::size_t column = 0; column < lines[row].size(); ++column) {
-            const int x0 = margin + static_cast<int>(column) * cellWidth * scale;
-            for (int y = 0; y < glyphHeight; ++y)
-                for (int x = 0; x < glyphWidth; ++x)
-                    if (glyphPixel(lines[row][column], x, y)) dots.push_back({x0 + x * scale, y0 + y * scale, scale, scale});
-        }
-    }
-    SDL_SetRenderDrawColor(renderer_, block.red, block.green, block.blue, 255);
-    SDL_RenderFillRects(renderer_, dots.data(), static_cast<int>(dots.size()));
 }
 
 }  // namespace raycast
