@@ -8,3 +8,10 @@ foreach(bench IN ITEMS bench/scene_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IM
   target_compile_definitions(raycast_${name} PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(raycast_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shipped_scene.h
 endforeach()
+
+# The GPU benchmark (docs/gpu.md), where the GPU renderer is built; scripts/gpu-check.sh runs it.
+if(RAYCAST_HAVE_GPU)
+  add_executable(raycast_gpu_bench ${PROJECT_SOURCE_DIR}/bench/gpu_bench.cpp)
+  target_link_libraries(raycast_gpu_bench PRIVATE raycast_gpu TBB::tbb raycast_warnings raycast_isa)
+  target_compile_definitions(raycast_gpu_bench PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

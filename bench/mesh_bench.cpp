@@ -35,6 +35,7 @@
 #endif
 
 #include "accel/scene_accel.h"
+#include "bench_meshes.h"
 #include "render/camera.h"
 #include "render/shading.h"
 #include "scene/load_mesh.h"
@@ -47,85 +48,7 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
-// ---- Generated meshes -------------------------------------------------------------------------
-
-// A (2, 3) torus knot tube with bumps: closed, self-occluding, and irregular enough that the
-// BVH has real work, like a scanned model. 875 x 40 x 2 = 70,000 triangles.
-MeshGeometry bumpyKnot() {
-    constexpr int around = 875, tube = 40;
-    auto curve = [](double s) {
-        const double r = 2 + std::cos(3 * s);
-        return Vec3{r * std::cos(2 * s), r * std::sin(2 * s), -std::sin(3 * s)};
-    };
-    MeshGeometry m;
-    for (int i = 0; i < around; ++i) {
-        const double s = 2 * std::numbers::pi * i / around, h = 1e-4;
-        const Vec3 c = curve(s), d1 = (curve(s + h) - curve(s - h)) / (2 * h);
-        const Vec3 d2 = (curve(s + h) - 2.0 * c + curve(s - h)) / (h * h);
-        const Vec3 t = normalize(d1), b = normalize(cross(d1, d2)), n = cross(b, t);  // Frenet frame
-        for (int j = 0; j < tube; ++j) {
-            const double a = 2 * std::numbers::pi * j / tube;
-            const double r = 0.55 * (1 + 0.08 * std::sin(17 * s) * std::sin(5 * a) + 0.04 * std::sin(61 * s + 3 * a));
-            const Vec3 p = c + r * (std::cos(a) * n + std::sin(a) * b);
-            m.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-        }
-    }
-    for (int i = 0; i < around; ++i)
-        for (int j = 0; j < tube; ++j) {
-            const auto at = [&](int a, int b) { return static_cast<std::uint32_t>((a % around) * tube + b % tube); };
-            m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-        }
-    return m;
-}
-
-// 64 copies on a 4 x 4 x 4 grid, each rotated and scaled a little differently.
-MeshGeometry sixtyFourCopies(const MeshGeometry& one) {
-    MeshGeometry m;
-    m.positions.reserve(64 * one.positions.size());
-    m.indices.reserve(64 * one.indices.size());
-    for (int k = 0; k < 64; ++k) {
-        const Affine place = scaleRotateTranslate(Vec3{1, 1, 1} * (0.8 + 0.01 * k), {17.0 * k, 29.0 * k, 41.0 * k},
-                                                  {8.0 * (k % 4) - 12, 8.0 * (k / 4 % 4) - 12, 8.0 * (k / 16) - 12});
-        const auto base = static_cast<std::uint32_t>(m.positions.size());
-        for (const Float3& p : one.positions) {
-            const Vec3 q = place.point({p.x, p.y, p.z});
-            m.positions.push_back({static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)});
-        }
-        for (std::uint32_t i : one.indices) m.indices.push_back(base + i);
-    }
-    return m;
-}
-
-void writeBinaryPly(const MeshGeometry& m, const std::string& path) {
-    std::ofstream out(path, std::ios::binary);
-    out << "ply\nformat binary_little_endian 1.0\ncomment raycast mesh_bench\n"
-        << "element vertex " << m.positions.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
-        << "element face " << m.triangleCount() << "\nproperty list uchar int vertex_indices\nend_header\n";
-    out.write(reinterpret_cast<const char*>(m.positions.data()), static_cast<std::streamsize>(m.positions.size() * sizeof(Float3)));
-    for (std::size_t f = 0; f < m.indices.size(); f += 3) {
-        out.put(3);
-        out.write(reinterpret_cast<const char*>(&m.indices[f]), 3 * sizeof(std::uint32_t));
-    }
-}
-
 // ---- The measured loop --------------------------------------------------------------------------
-
-// Camera and light framing a mesh's bounds the same way whatever its size.
-struct View {
-    CameraSettings camera;
-    Vec3 light;
-};
-View frame(const MeshGeometry& m) {
-    Aabb b;
-    for (const Float3& p : m.positions) b.grow(Vec3{p.x, p.y, p.z});
-    const double radius = 0.5 * length(b.extent());
-    View v;
-    v.camera.lookAt = b.centre();
-    v.camera.position = b.centre() + radius * Vec3{0.35, 0.45, 2.2};
-    v.camera.fovY = 40;
-    v.light = b.centre() + radius * Vec3{-2, 3, 2.5};
-    return v;
-}
 
 struct Figures {
     double build = 0;        // seconds
@@ -196,7 +119,7 @@ void buildScene(Scene& scene, const std::string& file, MeshGeometry geometry) {
 template <class Use>
 void withRaycast(const std::string& file, Figures& f, Use&& use) {
     MeshGeometry geometry = loadMeshFile(file);
-    const View view = frame(geometry);
+    const MeshFraming view = frame(geometry);
     f.triangles = geometry.triangleCount();
     Scene scene;
     const auto start = Clock::now();
@@ -225,7 +148,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
 
 Figures measureRaycast(const std::string& file, int passes) {
     Figures f;
-    withRaycast(file, f, [&](const View& view, auto&& enter, auto&& trace) {
+    withRaycast(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace) {
         f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
     });
     f.peakMiB = peakMiB();
@@ -254,7 +177,7 @@ std::pair<RTCDevice, RTCScene> buildEmbree(const MeshGeometry& geometry) {
 template <class Use>
 void withEmbree(const std::string& file, Figures& f, Use&& use) {
     MeshGeometry geometry = loadMeshFile(file);
-    const View view = frame(geometry);
+    const MeshFraming view = frame(geometry);
     f.triangles = geometry.triangleCount();
     geometry.positions.push_back({0, 0, 0});
     const auto start = Clock::now();
@@ -306,7 +229,7 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
 
 Figures measureEmbree(const std::string& file, int passes) {
     Figures f;
-    withEmbree(file, f, [&](const View& view, auto&& enter, auto&& trace) {
+    withEmbree(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace) {
         f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
     });
     f.peakMiB = peakMiB();
@@ -321,8 +244,8 @@ Figures measureEmbree(const std::string& file, int passes) {
 std::pair<double, double> interleavedRatio(const std::string& file, int passes) {
     Figures fr, fe;
     std::vector<double> ratios, everyRay;
-    withRaycast(file, fr, [&](const View& viewR, auto&& enterR, auto&& traceR) {
-        withEmbree(file, fe, [&](const View& viewE, auto&& enterE, auto&& traceE) {
+    withRaycast(file, fr, [&](const MeshFraming& viewR, auto&& enterR, auto&& traceR) {
+        withEmbree(file, fe, [&](const MeshFraming& viewE, auto&& enterE, auto&& traceE) {
             for (int pass = 0; pass < passes; ++pass) {
                 const double r = medianMrays(1, viewR.camera, enterR, traceR, fr.coverage);
                 const double e = medianMrays(1, viewE.camera, enterE, traceE, fe.coverage);
@@ -409,9 +332,7 @@ int main(int argc, char** argv) {
     const std::string small = (folder / "knot-70k.ply").string(), large = (folder / "knot-64x.ply").string();
     if (!std::filesystem::exists(small) || !std::filesystem::exists(large)) {
         inChild([&] {  // in a child too: the parent stays small and free of threads for the forks below
-            const MeshGeometry one = bumpyKnot();
-            writeBinaryPly(one, small);
-            writeBinaryPly(sixtyFourCopies(one), large);
+            writeBenchMeshes(small, large);
             return Figures{};
         });
     }

@@ -139,20 +139,33 @@ std::vector<Candidate> candidates() {
 
 }  // namespace
 
-std::unique_ptr<GlContext> GlContext::createHeadless() {
-    // libepoxy resolves EGL itself; without libEGL.so.1 on the machine its first call aborts, so look first.
+namespace {
+
+// Makes a GL 4.5 context current on candidate `c`, or says why not.
+std::string tryCandidate(const Candidate& c, Made& made) {
+    std::string failure = makeContext(c.display, made);
+    if (failure.empty() && currentGlVersion() < 45) {
+        failure = fmt::format("OpenGL {}.{} only", currentGlVersion() / 10, currentGlVersion() % 10);
+        eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        if (made.surface != EGL_NO_SURFACE) eglDestroySurface(c.display, made.surface);
+        eglDestroyContext(c.display, made.context);
+    }
+    return failure;
+}
+
+// libepoxy resolves EGL itself; without libEGL.so.1 on the machine its first call aborts, so look first.
+void requireEgl() {
     if (!epoxy_has_egl()) throw GpuError("no usable OpenGL 4.5 device: libEGL.so.1 is not installed");
+}
+
+}  // namespace
+
+std::unique_ptr<GlContext> GlContext::createHeadless() {
+    requireEgl();
     std::vector<std::string> tried;
     for (const Candidate& c : candidates()) {
         Made made;
-        std::string failure = makeContext(c.display, made);
-        if (failure.empty() && currentGlVersion() < 45) {
-            failure = fmt::format("OpenGL {}.{} only", currentGlVersion() / 10, currentGlVersion() % 10);
-            eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            if (made.surface != EGL_NO_SURFACE) eglDestroySurface(c.display, made.surface);
-            eglDestroyContext(c.display, made.context);
-        }
-        if (!failure.empty()) {
+        if (const std::string failure = tryCandidate(c, made); !failure.empty()) {
             tried.push_back(fmt::format("{}: {}", c.name, failure));
             continue;
         }
@@ -165,6 +178,25 @@ std::unique_ptr<GlContext> GlContext::createHeadless() {
     }
     if (tried.empty()) tried.push_back("EGL offers neither EGL_EXT_platform_device nor EGL_MESA_platform_surfaceless");
     throw GpuError(fmt::format("no usable OpenGL 4.5 device ({})", fmt::join(tried, "; ")));
+}
+
+std::vector<std::string> GlContext::surveyDevices() {
+    requireEgl();
+    std::vector<std::string> out;
+    for (const Candidate& c : candidates()) {
+        Made made;
+        const std::string failure = tryCandidate(c, made);
+        if (!failure.empty()) {
+            out.push_back(fmt::format("{}: {}", c.name, failure));
+            continue;
+        }
+        out.push_back(fmt::format("{}: {}, OpenGL {}", c.name, reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+                                  reinterpret_cast<const char*>(glGetString(GL_VERSION))));
+        eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        if (made.surface != EGL_NO_SURFACE) eglDestroySurface(c.display, made.surface);
+        eglDestroyContext(c.display, made.context);
+    }
+    return out;
 }
 
 std::unique_ptr<GlContext> GlContext::adoptCurrent(std::string platform) {

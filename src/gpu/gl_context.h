@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -43,6 +44,9 @@ public:
     // A headless context on the first device that gives GL 4.5 core: hardware first, then
     // software. RAYCAST_EGL_DEVICE=N in the environment picks device N of the enumeration.
     static std::unique_ptr<GlContext> createHeadless();
+    // Every device createHeadless would try, in its order, each with what it gives: the GL
+    // renderer and version, or why it failed (for scripts/gpu-check.sh's report).
+    static std::vector<std::string> surveyDevices();
     // The context current on this thread (made by the viewer's window), which its maker keeps
     // and destroys; `platform` says where it came from. Throws GpuError below GL 4.5.
     static std::unique_ptr<GlContext> adoptCurrent(std::string platform);

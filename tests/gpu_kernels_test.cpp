@@ -1,0 +1,70 @@
+// Pieces of the GPU's kernels checked one at a time against the CPU, and how a shader that does
+// not compile is reported.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "gpu/gl_objects.h"
+#include "gpu/shader_sources.h"
+#include "gpu_compare.h"
+#include "render/sampler.h"
+
+namespace raycast {
+namespace {
+
+std::string testKernel(const std::string& name) {
+    std::ifstream in(std::string(RAYCAST_SOURCE_DIR) + "/tests/gpu/" + name);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Every sample pattern the CPU uses (one sample, square counts, Latin hypercubes up to the
+// largest count), for pixels near 0 and near the largest image's last pixel.
+TEST(GpuKernels, SamplePositionsAreTheCpusToFloatPrecision) {
+    testGpuContext();
+    const gpu::Program program({{GL_COMPUTE_SHADER,
+                                 {{"defines", "#version 450 core\n"},
+                                  {"sampler.glsl", std::string(gpu::shaderSource("sampler.glsl"))},
+                                  {"sample_positions.glsl", testKernel("sample_positions.glsl")}}}});
+    for (const int spp : {1, 2, 3, 4, 5, 7, 9, 16, 60, 64, 100, 65536}) {
+        for (const std::uint32_t firstPixel : {0u, 8192u * 8192u - 64u}) {
+            const std::uint32_t count = spp == 65536 ? 65536 : 64 * static_cast<std::uint32_t>(spp);
+            const gpu::Buffer out(count * 2 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT, "positions");
+            glProgramUniform1ui(program.id(), program.uniform("firstPixel"), firstPixel);
+            glProgramUniform1i(program.id(), program.uniform("spp"), spp);
+            glProgramUniform1ui(program.id(), program.uniform("count"), count);
+            glUseProgram(program.id());
+            out.bindStorage(0);
+            glDispatchCompute((count + 63) / 64, 1, 1);
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            std::vector<float> xy(2 * count);
+            glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(xy.size() * sizeof(float)), xy.data());
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const PixelOffset cpu = samplePosition(firstPixel + i / spp, static_cast<int>(i % spp), spp);
+                // The GPU keeps 24 bits of each hash and rounds (stratum + jitter) / n in float.
+                ASSERT_NEAR(xy[2 * i], cpu.x, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
+                ASSERT_NEAR(xy[2 * i + 1], cpu.y, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
+            }
+        }
+    }
+}
+
+TEST(GpuKernels, AShaderThatDoesNotCompileIsOneLineNamingItsFileAndLine) {
+    testGpuContext();
+    try {
+        gpu::Program({{GL_COMPUTE_SHADER, {{"defines", "#version 450 core\n"}, {"broken.glsl", "layout(local_size_x = 1) in;\n"
+                                                                                             "void main() {\n  float x = ;\n}\n"}}}});
+        FAIL() << "no error";
+    } catch (const gpu::GpuError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("a GPU shader failed to compile: broken.glsl"), std::string::npos) << message;
+        EXPECT_NE(message.find("3"), std::string::npos) << message;  // the line
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+}  // namespace
+}  // namespace raycast
