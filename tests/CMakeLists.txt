@@ -44,7 +44,8 @@ target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_CLI="$<TARGET_FILE:raycast_cli>")
 add_dependencies(raycast_tests raycast_cli)
-gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
+# RAYCAST_GL_DEBUG: the GPU renderer checks every GL call (src/gpu/gl_debug.h), in any build type.
+gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT RAYCAST_GL_DEBUG=1)
 
 # The installed library used from another CMake project (examples/render_from_cpp).
 add_test(NAME InstallExample

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gpu/gl_debug.h"
 #include "gpu/gl_objects.h"
 #include "gpu/shader_sources.h"
 #include "gpu_compare.h"
@@ -64,6 +65,19 @@ TEST(GpuKernels, AShaderThatDoesNotCompileIsOneLineNamingItsFileAndLine) {
         EXPECT_NE(message.find("3"), std::string::npos) << message;  // the line
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }
+}
+
+// With the checks on (RAYCAST_GL_DEBUG=1, which ctest sets, or a debug build), a GL call that
+// raises an error stops the program there, naming the error.
+TEST(GpuKernelsDeathTest, AGlErrorStopsTheProgramAtTheCallThatRaisedIt) {
+    if (!gpu::glDebugChecks()) GTEST_SKIP() << "GL checks are off: run with RAYCAST_GL_DEBUG=1";
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_DEATH(
+        {
+            testGpuContext();
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1u << 20, 0);  // no such binding: GL_INVALID_VALUE
+        },
+        "raycast: GL error");
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -274,6 +276,29 @@ TEST(GpuInterrupt, ACancelledPassThrowsAndTheRendererStaysUsable) {
     options.cancel = &cancel;
     EXPECT_THROW(gpu::renderOnGpu(gpu, scene, options), Interrupted);
     EXPECT_GE(psnr(render(accel), gpu::renderOnGpu(gpu, scene, {})), 40.0);
+}
+
+TEST(GpuInterrupt, ACancelDuringAPassStopsItBetweenDispatches) {
+    // Thousands of dispatches of one sample each; the cancel comes while they run.
+    const Scene scene = shippedScene("notes-example.scene", 32, 32);
+    const SceneAccel accel(scene);
+    gpu::GpuOptions options;
+    options.samplesPerDispatch = 1;
+    gpu::GpuRenderer gpu(accel, testGpuContext(), options);
+    View view = sceneView(scene);
+    view.samplesPerPixel = 20000;
+    std::atomic<bool> cancel{false};
+    RenderOptions render;
+    render.cancel = &cancel;
+    std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        cancel = true;
+    });
+    gpu::GpuPassStats stats;
+    EXPECT_THROW(gpu.accumulate(view, 0, view.samplesPerPixel, render, &stats), Interrupted);
+    canceller.join();
+    gpu.accumulate(view, 0, 4, {}, &stats);  // and the renderer goes on
+    EXPECT_EQ(gpu.filmSamples(), 4);
 }
 
 }  // namespace

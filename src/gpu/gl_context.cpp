@@ -72,7 +72,7 @@ std::string makeContext(EGLDisplay display, Made& made) {
     const EGLint attributes[] = {
         EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-        EGL_CONTEXT_OPENGL_DEBUG, glDebugChecks ? EGL_TRUE : EGL_FALSE,
+        EGL_CONTEXT_OPENGL_DEBUG, glDebugChecks() ? EGL_TRUE : EGL_FALSE,
         EGL_NONE};
     made.context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
     if (made.context == EGL_NO_CONTEXT) return "no OpenGL 4.5 core context: " + eglErrorText();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -14,10 +15,12 @@ namespace raycast::gpu {
 namespace {
 
 // A GL error in a debug build is a bug in the caller: report it where it happened and stop
-// (throwing would unwind through the driver's C frames). Running out of memory is no bug: the
-// error flag stays set for checkGl to report.
-void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message, const void*) {
-    if (type != GL_DEBUG_TYPE_ERROR || std::strstr(message, "OUT_OF_MEMORY") || std::strstr(message, "out of memory")) return;
+// (throwing would unwind through the driver's C frames). Errors of the API only: a shader that
+// does not compile is reported by Program, and running out of memory is no bug (the error flag
+// stays set for checkGl to report).
+void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message, const void*) {
+    if (source != GL_DEBUG_SOURCE_API || type != GL_DEBUG_TYPE_ERROR) return;
+    if (std::strstr(message, "OUT_OF_MEMORY") || std::strstr(message, "out of memory")) return;
     std::fprintf(stderr, "raycast: GL error: %s\n", message);
     std::abort();
 }
@@ -35,8 +38,20 @@ const char* errorName(GLenum e) {
 
 }  // namespace
 
+bool glDebugChecks() {
+#ifdef NDEBUG
+    static const bool on = [] {
+        const char* v = std::getenv("RAYCAST_GL_DEBUG");
+        return v && *v && std::string_view(v) != "0";
+    }();
+    return on;
+#else
+    return true;
+#endif
+}
+
 void enableDebugChecks() {
-    if constexpr (!glDebugChecks) return;
+    if (!glDebugChecks()) return;
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
     glDebugMessageCallback(onDebugMessage, nullptr);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -44,7 +45,6 @@ void setVec3(GLuint program, GLint location, const Vec3& v) {
 }  // namespace
 
 struct GpuRenderer::State {
-    const SceneAccel& accel;
     const GlContext& context;
     GpuOptions options;
     SceneBuffers buffers;
@@ -57,7 +57,7 @@ struct GpuRenderer::State {
     TimestampQuery passStart, passEnd;
 
     State(const SceneAccel& a, const GlContext& c, const GpuOptions& o)
-        : accel(a), context(c), options(o), buffers(layOutScene(a)),
+        : context(c), options(o), buffers(layOutScene(a)),
           scene(buffers, c.limits(), o.maxPageBytes),
           trace({{GL_COMPUTE_SHADER, traceProgramPieces(buffers, scene.paging(), implicitFunctionsGlsl(a.scene(), buffers))}}),
           resolve({{GL_COMPUTE_SHADER, resolveProgramPieces()}}) {
@@ -123,6 +123,8 @@ void GpuRenderer::accumulate(const View& view, int firstSample, int endSample, c
     if (firstSample == 0) {
         s.ensureFilm(view.width, view.height);
         s.samples = 0;
+    } else if (s.film.width() != view.width || s.film.height() != view.height) {
+        throw std::logic_error("GpuRenderer::accumulate: a pass after the first must keep the film's size");
     }
     const int spp = view.samplesPerPixel;
     const Camera camera(view.camera, view.width, view.height);

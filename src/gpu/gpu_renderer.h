@@ -42,7 +42,8 @@ struct GpuPassStats {
 class GpuRenderer {
 public:
     // Lays out and uploads `accel`'s scene and compiles its programs on `context`, which must be
-    // current on this thread whenever the renderer is used. Both must outlive the renderer.
+    // current on this thread whenever the renderer is used and outlive it; `accel` is read during
+    // the construction only.
     // Throws GpuError: a scene beyond the device's limits, a shader that fails to compile.
     GpuRenderer(const SceneAccel& accel, const GlContext& context, const GpuOptions& options = {});
     ~GpuRenderer();
