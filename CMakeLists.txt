@@ -17,6 +17,7 @@ find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp)
 
 # Flags as INTERFACE targets (pbrt's habit): warnings for our own code; the instruction set is
 # fixed at x86-64-v3 (AVX2, FMA) so a binary built here runs on any such machine.
@@ -53,6 +54,7 @@ add_library(raycast
   src/render/sampler.cpp
   src/render/shading.cpp
   src/render/renderer.cpp
+  src/render/render_aov_layers.cpp
   src/render/progress.cpp
   src/image/srgb.cpp
   src/image/rows8.cpp
@@ -61,6 +63,8 @@ add_library(raycast
   src/image/write_tga.cpp
   src/image/write_ppm.cpp
   src/image/write_pfm.cpp
+  src/image/write_exr.cpp
+  src/image/read_exr.cpp
   src/image/write_jpeg.cpp
   src/image/read_image.cpp
 )
@@ -71,7 +75,7 @@ target_include_directories(raycast PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(raycast
   PUBLIC fmt::fmt
-  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG raycast_warnings raycast_isa)
+  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG OpenEXR::OpenEXR raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
 include(cmake/sources_gpu.cmake)
@@ -132,6 +136,9 @@ target_compile_definitions(raycast_cli PRIVATE RAYCAST_VIEWER_MODULE_FROM_BIN="$
 
 if(RAYCAST_BUILD_TESTS)
   enable_testing()
+endif()
+include(cmake/python.cmake)
+if(RAYCAST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(RAYCAST_BUILD_BENCH)

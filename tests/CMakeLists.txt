@@ -12,6 +12,7 @@ add_executable(raycast_tests
   triangle_test.cpp
   quadric_test.cpp
   image_test.cpp
+  exr_test.cpp
   bvh_test.cpp
   wide_bvh_test.cpp
   frustum_test.cpp
@@ -32,7 +33,7 @@ target_sources(raycast_tests PRIVATE
   bad_inputs_test.cpp
   robustness_test.cpp
 )
-target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest TBB::tbb raycast_warnings raycast_isa)
+target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest TBB::tbb OpenEXR::OpenEXR raycast_warnings raycast_isa)
 # The GPU renderer's tests (on Mesa's llvmpipe where there is no GPU), when it is built.
 if(RAYCAST_HAVE_GPU)
   foreach(test IN LISTS RAYCAST_GPU_TESTS)
@@ -48,9 +49,17 @@ add_dependencies(raycast_tests raycast_cli)
 gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT RAYCAST_GL_DEBUG=1)
 
 # The installed library used from another CMake project (examples/render_from_cpp).
+# With the Python module, it imports from the prefix it was installed to.
+set(python_install)
+if(TARGET raycast_python)
+  string(JOIN "|" python_env ${RAYCAST_PYTHON_TEST_ENV})  # "|": a list would split the argument
+  set(python_install -DPYTHON=${RAYCAST_PYTHON} -DPYTHON_DIR=${RAYCAST_PYTHON_INSTALL_DIR}
+                     -DDEFAULT_PREFIX=${CMAKE_INSTALL_PREFIX} "-DPYTHON_ENV=${python_env}")
+endif()
 add_test(NAME InstallExample
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-example ${python_install}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
 
 # The viewer in a real SDL window on a virtual display (tests/view_cli_test.cpp); those tests skip
 # where there is no display, as in the plain run above. A 24-bit screen: xvfb-run's default is 8.

@@ -52,7 +52,7 @@ protected:
 const std::string example = std::string(RAYCAST_SOURCE_DIR) + "/scenes/notes-example.scene";
 
 TEST_F(Cli, RendersTheExampleToEveryFormat) {
-    for (const char* ext : {"png", "tga", "ppm", "pfm"}) {
+    for (const char* ext : {"png", "tga", "ppm", "pfm", "exr"}) {
         const std::string out = path(std::string("example.") + ext);
         const Result r = run(example + " -o " + out + " --width 64 --height 48");
         // The subcommand is required: the call above lacks it and must fail with usage help.
@@ -219,6 +219,9 @@ TEST_F(Cli, GpuRendersTheSamePictureAndReportsItsDevice) {
     ASSERT_EQ(run("render " + example + " -o " + path("cpu.pfm") + size).status, 0);
     ASSERT_EQ(run("render " + example + " -o " + path("gpu.pfm") + size + " --device gpu").status, 0);
     EXPECT_GE(psnr(readImage(path("cpu.pfm")), readImage(path("gpu.pfm"))), 40.0);
+    // --aov all: the four layers from the GPU's passes, in one EXR whose colour is the CPU's too.
+    ASSERT_EQ(run("render " + example + " -o " + path("gpu.exr") + size + " --device gpu --aov all").status, 0);
+    EXPECT_GE(psnr(readImage(path("cpu.pfm")), readImage(path("gpu.exr"))), 40.0);
 }
 
 TEST_F(Cli, NoGlDeviceIsOneLineAndExitOneAndAutoFallsBackToTheCpu) {

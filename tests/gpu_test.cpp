@@ -242,6 +242,13 @@ TEST(GpuAov, NormalDepthAndIdMatchTheCpu) {
         options.aov = aov;
         EXPECT_GE(psnr(render(accel, options), gpu::renderOnGpu(gpu, scene, options)), 40.0);
     }
+    // The object index (--aov all's id layer) is exact: the same objects in the same pixels.
+    RenderOptions index;
+    index.aov = Aov::ObjectIndex;
+    const Image cpu = render(accel, index), onGpu = gpu::renderOnGpu(gpu, scene, index);
+    long different = 0;
+    for (std::size_t i = 0; i < cpu.rgb.size(); ++i) different += cpu.rgb[i] != onGpu.rgb[i];
+    EXPECT_LE(different, static_cast<long>(cpu.rgb.size() / 1000)) << different << " values differ";
 }
 
 TEST(GpuPasses, TwoPassesSumToOneAndTheCodesAreTheCpusEncoding) {

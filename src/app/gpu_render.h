@@ -8,6 +8,7 @@
 #include <string>
 
 #include "accel/scene_accel.h"
+#include "image/aov_layers.h"
 #include "image/image.h"
 #include "render/renderer.h"
 
@@ -24,15 +25,17 @@ struct GpuRenderReport {
 };
 
 struct GpuRender {
-    Image image;    // floats (PFM outputs)
-    Image8 codes;   // 8-bit outputs
+    Image image;       // floats (PFM and EXR outputs)
+    Image8 codes;      // 8-bit outputs
+    AovLayers layers;  // --aov all
     GpuRenderReport report;
 };
 
 // Renders on the GPU when `device` asks for it: "gpu" always (a GpuError, one line, when no GL 4.5
 // device works, a shader fails to compile or the scene exceeds the device), "auto" when a
-// hardware GPU is found; std::nullopt means render on the CPU. `floats` picks the output.
-std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel& accel, bool floats,
+// hardware GPU is found; std::nullopt means render on the CPU. `floats` and `allLayers` pick the
+// output.
+std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel& accel, bool floats, bool allLayers,
                                         Encoding encoding, const RenderOptions& options);
 
 }  // namespace raycast

@@ -5,7 +5,8 @@
 
 namespace raycast {
 
-std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel&, bool, Encoding, const RenderOptions&) {
+std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel&, bool, bool, Encoding,
+                                        const RenderOptions&) {
     if (device == "gpu")
         throw Error("this raycast was built without the GPU renderer (libepoxy with EGL was not found at build time); "
                     "use --device cpu");

@@ -34,6 +34,7 @@ int aovCode(Aov aov) {
         case Aov::Normal: return 1;
         case Aov::Depth: return 2;
         case Aov::Id: return 3;
+        case Aov::ObjectIndex: return 4;
     }
     return 0;
 }

@@ -73,7 +73,7 @@ SurfacePoint surfacePoint(Ray ray, Hit hit) {
     return sp;
 }
 
-uniform int aov;  // 0 colour, 1 normal, 2 depth, 3 object id (src/render/renderer.h's Aov)
+uniform int aov;  // 0 colour, 1 normal, 2 depth, 3 object id colour, 4 object index (src/render/renderer.h's Aov)
 
 // src/render/renderer.cpp's objectIdColour: golden-ratio hue steps, in double as there.
 vec3 objectIdColour(uint id) {
@@ -134,6 +134,7 @@ vec3 radiance(Ray ray, inout uint rays) {
             if (aov == 1) return 0.5 * (sp.geometricNormal + vec3(1.0));
             if (aov == 2) return vec3(hit.t);
             if (aov == 3) return objectIdColour(hit.object);
+            if (aov == 4) return vec3(float(hit.object + 1u));  // exact: fewer than 2^24 objects
             m = materials[objects[hit.object].z];
             origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
             V = -ray.dir;
