@@ -64,7 +64,7 @@ layout(std430, binding = 15) readonly buffer MeshPage7 { uvec4 meshPage7[]; };
 
 const uint MESH_LEAF_BIT = 0x80000000u;
 const uint MESH_EMPTY = 0xffffffffu;
-const uint NODE_WORDS = 16u, PACK_WORDS = 20u, PACK_LANES = 8u;
+const uint NODE_WORDS = 16u, PACK_WORDS = 20u;
 
 WideNode meshNode(uint nodeWord, uint node) {
     WideNode n;
@@ -133,16 +133,14 @@ TriangleRay triangleRay(Ray r) {
     return t;
 }
 
-// The vertices and the triangle index of lane `lane` of the pack at word `w`: coordinate `axis`
-// of vertex k is the float v[k][axis][lane], word 2 (3 k + axis) + lane / 4; the indices follow
-// in words 18 and 19.
-void packTriangle(uint w, uint lane, out vec3 a, out vec3 b, out vec3 c, out uint id) {
-    const uint high = lane >> 2, component = lane & 3u;
+// Half `side` of the pack at word `w` (lanes 4 side to 4 side + 3): coordinate `axis` of vertex k
+// of the pack's lane l is the float v[k][axis][l], component l % 4 of word 2 (3 k + axis) + l / 4,
+// so the half's nine words hold its four triangles' vertices; word 18 + side their indices. Nine
+// loads for four triangles, where a load per coordinate read each word four times.
+void packHalf(uint w, uint side, out uvec4 coordinates[9], out uvec4 ids) {
 #define MESH_READ(page, at) \
-    a = uintBitsToFloat(uvec3(page[(at) + high][component], page[(at) + 2u + high][component], page[(at) + 4u + high][component])); \
-    b = uintBitsToFloat(uvec3(page[(at) + 6u + high][component], page[(at) + 8u + high][component], page[(at) + 10u + high][component])); \
-    c = uintBitsToFloat(uvec3(page[(at) + 12u + high][component], page[(at) + 14u + high][component], page[(at) + 16u + high][component])); \
-    id = page[(at) + 18u + high][component];
+    for (uint k = 0u; k < 9u; ++k) coordinates[k] = page[(at) + 2u * k + side]; \
+    ids = page[(at) + 18u + side];
     MESH_READ_PAGES(w)
 #undef MESH_READ
 }
@@ -201,22 +199,32 @@ bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, i
             const uint pack = ref & ~MESH_LEAF_BIT;
             const uint w = packWord + PACK_WORDS * pack;
             uint previous = MESH_EMPTY;
-            for (uint lane = 0u; lane < PACK_LANES; ++lane) {
-                vec3 a, b, c;
-                uint id;
-                packTriangle(w, lane, a, b, c, id);
-                if (id == previous) break;  // lanes past the last triangle repeat it
-                previous = id;
-                float t, u, v;
-                if (!watertight(tr, a, b, c, tMin, tFar, t, u, v)) continue;
-                found = true;
-                if (anyHit) return true;
-                tFar = t;
-                hit.t = t;
-                hit.part = id;
-                hit.u = u;
-                hit.v = v;
-                hit.face = vec4(cross(b - a, c - a), max(maxComponent(abs(a)), max(maxComponent(abs(b)), maxComponent(abs(c)))));
+            bool last = false;  // lanes past the pack's last triangle repeat it
+            for (uint side = 0u; side < 2u && !last; ++side) {
+                uvec4 v[9];
+                uvec4 ids;
+                packHalf(w, side, v, ids);
+                for (uint l = 0u; l < 4u; ++l) {
+                    const uint id = ids[l];
+                    if (id == previous) {
+                        last = true;
+                        break;
+                    }
+                    previous = id;
+                    const vec3 a = uintBitsToFloat(uvec3(v[0][l], v[1][l], v[2][l]));
+                    const vec3 b = uintBitsToFloat(uvec3(v[3][l], v[4][l], v[5][l]));
+                    const vec3 c = uintBitsToFloat(uvec3(v[6][l], v[7][l], v[8][l]));
+                    float t, u, bv;
+                    if (!watertight(tr, a, b, c, tMin, tFar, t, u, bv)) continue;
+                    found = true;
+                    if (anyHit) return true;
+                    tFar = t;
+                    hit.t = t;
+                    hit.part = id;
+                    hit.u = u;
+                    hit.v = bv;
+                    hit.face = vec4(cross(b - a, c - a), max(maxComponent(abs(a)), max(maxComponent(abs(b)), maxComponent(abs(c)))));
+                }
             }
         } else {
             const WideNode n = meshNode(nodeWord, ref);
