@@ -10,7 +10,7 @@ install(TARGETS raycast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS raycast_viewer_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raycast)
 # Headers keep their folders (core/, scene/, ...) under include/raycast, next to raycast.h.
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycast
-  FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE PATTERN "viewer" EXCLUDE)
+  FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE PATTERN "viewer" EXCLUDE PATTERN "gpu" EXCLUDE)
 
 install(EXPORT raycastTargets NAMESPACE raycast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycast)
 configure_package_config_file(cmake/raycastConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/raycastConfig.cmake

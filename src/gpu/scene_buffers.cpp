@@ -25,6 +25,27 @@ std::uint32_t checked32(std::size_t n, const char* what) {
     return static_cast<std::uint32_t>(n);
 }
 
+// The most supports that hold one term's centre: how many terms a ray meets at once near there,
+// which sizes the GPU's list of a ray's terms (trace_program.h).
+int overlapAtCentres(const Blob& blob) {
+    int most = 0;
+    for (const BlobTermGroup& g : blob.groups)
+        for (std::size_t lane = 0; lane < WideBvh::groupSize; ++lane) {
+            if (!(g.cutoff[lane] > -INFINITY)) continue;  // an unused lane
+            const Vec3 p{g.cx[lane], g.cy[lane], g.cz[lane]};
+            int count = 0;
+            blob.bvh.forEachAt(p, [&](std::uint32_t group) {
+                const BlobTermGroup& t = blob.groups[group];
+                for (std::size_t k = 0; k < WideBvh::groupSize; ++k) {
+                    const Vec3 d = p - Vec3{t.cx[k], t.cy[k], t.cz[k]};
+                    count += t.kx[k] * d.x * d.x + t.ky[k] * d.y * d.y + t.kz[k] * d.z * d.z < t.cutoff[k];
+                }
+            });
+            most = std::max(most, count);
+        }
+    return most;
+}
+
 // Levels of a binary BVH (nodes[0] the root): the scene traversal's stack holds one entry per level.
 int depthOf(const std::vector<BvhNode>& nodes) {
     if (nodes.empty()) return 0;
@@ -222,6 +243,7 @@ private:
                                           const bool empty = nodes[n].bounds[0][slot] > nodes[n].bounds[1][slot];
                                           return empty ? WideBvh::leafBit : nodes[n].child[slot];
                                       }));
+        out_.blobOverlap = std::max(out_.blobOverlap, overlapAtCentres(blob));
         push({f(blob.threshold), blob.byElement ? 1.0f : 0.0f, blob.anyNegative ? 1.0f : 0.0f, blob.isotropic ? 1.0f : 0.0f});
         push({f(blob.scale), bits(termBase), bits(nodeBase), bits(checked32(nodes.size(), "blob BVH nodes"))});
     }

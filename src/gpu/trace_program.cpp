@@ -1,5 +1,7 @@
 #include "gpu/trace_program.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "geometry/blob.h"
@@ -34,11 +36,13 @@ std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     // The CPU's root-finding resolutions, relative to the surface's size (geometry/blob.h, implicit.h).
     h += fmt::format("#define BLOB_MIN_WIDTH {:e}\n#define BLOB_TOLERANCE {:e}\n", blobMinWidth, blobTolerance);
     h += fmt::format("#define IMPLICIT_MIN_WIDTH {:e}\n#define IMPLICIT_TOLERANCE {:e}\n", implicitMinWidth, implicitTolerance);
-    h += fmt::format("#define BLOB_TERMS {}\n", blobTermsPerWindow);
+    h += fmt::format("#define BLOB_TERMS {}\n", blobTermsPerWindow(b.blobOverlap));
     return h;
 }
 
 }  // namespace
+
+int blobTermsPerWindow(int overlap) { return std::clamp((overlap * 3 / 2 + 7) / 8 * 8, 16, 256); }
 
 std::vector<ShaderPiece> traceProgramPieces(const SceneBuffers& b, const HeapPaging& paging, const std::string& implicitGlsl) {
     std::vector<ShaderPiece> pieces{{"defines", header(b, paging)}, file("common.glsl"), file("sampler.glsl"),

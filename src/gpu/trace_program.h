@@ -15,9 +15,10 @@ namespace raycast::gpu {
 
 inline constexpr int groupWidth = 8, groupHeight = 8;  // pixels per work group: 64 invocations
 inline constexpr int maxMeshPages = 8;                   // shader storage bindings 8 to 15
-// Blob terms one window of a ray holds (src/gpu/shaders/blob_field.glsl): more overlapping at one
-// point of a ray is beyond the GPU renderer's limits.
-inline constexpr int blobTermsPerWindow = 32;
+// Blob terms one window of a ray holds (src/gpu/shaders/blob_field.glsl): half as many again as
+// the most supports that hold one term's centre (SceneBuffers::blobOverlap), in multiples of 8,
+// from 16 to 256. More overlapping at one point of a ray is beyond the GPU renderer's limits.
+int blobTermsPerWindow(int overlap);
 
 // How the mesh heap is split into buffers: word w is word w % pageWords of page w / pageWords.
 // Pages hold a multiple of heapAlignWords, at which every array of the heap starts, so that no
