@@ -8,7 +8,7 @@ namespace raycast {
 std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel&, bool, bool, Encoding,
                                         const RenderOptions&) {
     if (device == "gpu")
-        throw Error("this raycast was built without the GPU renderer (libepoxy with EGL was not found at build time); "
+        throw Error("this raycast was built without the GPU renderer (it needs libepoxy with EGL at build time); "
                     "use --device cpu");
     return std::nullopt;
 }

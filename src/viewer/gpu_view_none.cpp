@@ -6,7 +6,7 @@
 namespace raycast {
 
 std::unique_ptr<GpuView> GpuView::create() {
-    throw Error("this raycast was built without the GPU renderer (libepoxy with EGL was not found at build time); "
+    throw Error("this raycast was built without the GPU renderer (it needs libepoxy with EGL at build time); "
                 "use --device cpu");
 }
 
