@@ -233,6 +233,20 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
+TEST(GpuPasses, TilesAndSampleChunksCoverThePictureOnce) {
+    // Two tiles across (512 pixels each), and dispatches of one sample: 2 x 4 dispatches.
+    Scene scene = shippedScene("notes-example.scene", 520, 40);
+    scene.image.samples = 4;
+    const SceneAccel accel(scene);
+    gpu::GpuOptions options;
+    options.samplesPerDispatch = 1;
+    gpu::GpuRenderer gpu(accel, testGpuContext(), options);
+    gpu::GpuPassStats stats;
+    const Image picture = gpu::renderOnGpu(gpu, scene, {}, &stats);
+    EXPECT_EQ(stats.dispatches, 8);
+    EXPECT_GE(psnr(render(accel), picture), 40.0);
+}
+
 TEST(GpuAov, NormalDepthAndIdMatchTheCpu) {
     const Scene scene = shippedScene("gallery.scene", 80, 45);
     const SceneAccel accel(scene);
