@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -113,12 +114,26 @@ int run(const Options& o) {
         if (o.only.empty() || o.only == s.name) rows.push_back(measure(s.name, loadSceneFile(scenes + s.file), *context, o));
     if (o.only.empty() || o.only == "mesh-4.5M") rows.push_back(measure("mesh-4.5M", meshScene(o), *context, o));
 
-    fmt::print("\n{:<14} {:>10} {:>10} {:>10} {:>11} {:>10} {:>9}\n", "scene", "setup ms", "GPU ms", "fps", "GPU Mrays/s",
-               "CPU ms", "GPU/CPU");
-    for (const Row& r : rows)
-        fmt::print("{:<14} {:>10.1f} {:>10.3f} {:>10.1f} {:>11.1f} {:>10.1f} {:>8.2f}x\n", r.name, r.setupMs, r.gpuMs,
-                   r.gpuMs > 0 ? 1e3 / r.gpuMs : 0.0, r.gpuMs > 0 ? r.raysPerFrame / (r.gpuMs * 1e3) : 0.0, r.cpuMs,
-                   r.gpuMs > 0 ? r.cpuMs / r.gpuMs : 0.0);
+    // Issue 13's bar, judged on frames of 1920 x 1080 only: frames per second (or Mrays/s for the
+    // mesh) and at least 20 times the CPU on the same machine.
+    const auto bar = [](const std::string& name) -> std::pair<double, bool> {  // the figure, and whether it is Mrays/s
+        if (name == "mesh-4.5M") return {2000, true};
+        if (name == "cluster-10000") return {100, false};
+        if (name == "torus") return {300, false};
+        return {1000, false};
+    };
+    const bool judged = o.width == 1920 && o.height == 1080;
+    fmt::print("\n{:<14} {:>10} {:>10} {:>10} {:>11} {:>10} {:>9}  {:<26} {}\n", "scene", "setup ms", "GPU ms", "fps",
+               "GPU Mrays/s", "CPU ms", "GPU/CPU", "bar (1920x1080)", "met");
+    for (const Row& r : rows) {
+        const double fps = r.gpuMs > 0 ? 1e3 / r.gpuMs : 0.0, mrays = r.gpuMs > 0 ? r.raysPerFrame / (r.gpuMs * 1e3) : 0.0;
+        const double ratio = r.gpuMs > 0 ? r.cpuMs / r.gpuMs : 0.0;
+        const auto [figure, isMrays] = bar(r.name);
+        const bool met = (isMrays ? mrays : fps) >= figure && ratio >= 20;
+        fmt::print("{:<14} {:>10.1f} {:>10.3f} {:>10.1f} {:>11.1f} {:>10.1f} {:>8.2f}x  {:<26} {}\n", r.name, r.setupMs,
+                   r.gpuMs, fps, mrays, r.cpuMs, ratio, fmt::format(">= {} {}, >= 20x CPU", figure, isMrays ? "Mrays/s" : "fps"),
+                   judged ? (met ? "yes" : "NO") : "-");
+    }
     return 0;
 }
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The GPU renderer on whatever GL device this machine has (docs/gpu.md, "Checking a GPU"): builds,
 # reports the EGL devices it finds, runs the GPU tests, then the GPU benchmark, and prints one
-# table. What to run when a machine with a real GPU is at hand; bounded to 8 minutes.
+# table. What to run when a machine with a real GPU is at hand; bounded to 8 minutes. Needs what
+# scripts/install-deps.sh installs (the build's libraries, libepoxy, EGL, and xvfb for the viewer's
+# test); a machine without xvfb-run skips the viewer.
 #
 #   bash scripts/gpu-check.sh [BUILD_DIR]       (default build-gpu-check)
 #
@@ -48,10 +50,26 @@ software=0
 "$build/bench/raycast_gpu_bench" --devices 2>/dev/null | grep -q '^chosen: .*software' && software=1
 
 echo "== GPU tests"
-timeout "$(left)" "$build/tests/raycast_tests" --gtest_filter='*Gpu*:Cli.Gpu*:Cli.NoGl*:Cli.Device*' --gtest_brief=1 >"$log/tests" 2>&1
+timeout "$(left)" "$build/tests/raycast_tests" --gtest_filter='*Gpu*:Cli.Gpu*:Cli.NoGl*:Cli.Device*:-*ViewCliOn*' --gtest_brief=1 >"$log/tests" 2>&1
 tests=$?
 grep -E '^\[  (PASSED|FAILED)  \]|FAILED ' "$log/tests" | sed 's/^/   /'
 [[ $tests -eq 0 ]] || { echo "   (the log: $log/tests)"; }
+
+# The viewer's window tests on the GPU device need an X server: Xvfb's GLX context is Mesa's, or
+# NVIDIA's with __GLX_VENDOR_LIBRARY_NAME=nvidia where the driver's GLX library is installed.
+echo "== viewer on the GPU (Xvfb)"
+viewer=skipped
+if command -v xvfb-run >/dev/null; then
+  if command -v nvidia-smi >/dev/null && ls /usr/lib/x86_64-linux-gnu/libGLX_nvidia.so.0 >/dev/null 2>&1; then
+    export __GLX_VENDOR_LIBRARY_NAME=nvidia
+  fi
+  timeout "$(left)" xvfb-run -a -s "-screen 0 1280x1024x24" "$build/tests/raycast_tests" --gtest_filter='*ViewCliOn*/gpu' \
+    --gtest_brief=1 >"$log/viewer" 2>&1
+  if [[ $? -eq 0 ]]; then viewer=passed; else viewer=FAILED; echo "   (the log: $log/viewer)"; fi
+  grep -E '^\[  (PASSED|FAILED)  \]|FAILED ' "$log/viewer" | sed 's/^/   /'
+else
+  echo "   no xvfb-run: skipped"
+fi
 
 echo "== GPU benchmark"
 if [[ $software -eq 1 ]]; then
@@ -64,5 +82,9 @@ timeout "$(left)" "$build/bench/raycast_gpu_bench" --size "$size" --gpu-frames 3
 bench=${PIPESTATUS[0]}
 [[ $bench -eq 0 ]] || echo "   the benchmark stopped (status $bench; 124: the 8-minute bound)"
 
-echo "== done in $SECONDS s: tests $([[ $tests -eq 0 ]] && echo passed || echo FAILED), benchmark $([[ $bench -eq 0 ]] && echo complete || echo incomplete)"
-[[ $tests -eq 0 && $bench -eq 0 ]]
+echo "== summary"
+printf '%-10s %s\n' device "$("$build/bench/raycast_gpu_bench" --devices 2>/dev/null | sed -n 's/^chosen: //p')" \
+  tests "$([[ $tests -eq 0 ]] && echo passed || echo FAILED)" viewer "$viewer" \
+  benchmark "$([[ $bench -eq 0 ]] && echo "complete, $size (the table above; 'met' judged at 1920x1080 only)" || echo incomplete)" \
+  time "$SECONDS s"
+[[ $tests -eq 0 && $bench -eq 0 && $viewer != FAILED ]]

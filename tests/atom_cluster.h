@@ -76,4 +76,19 @@ inline CameraSettings camera(int n, double scale = 1) {
     return c;
 }
 
+// make_cluster.py --dense's scene: n atoms, sigma 0.6 to 1.0, T = 0.6, every length times
+// `scale`, two lights.
+inline Scene denseScene(int n, double scale, int width, int height) {
+    Scene scene;
+    scene.image.width = width;
+    scene.image.height = height;
+    scene.camera = camera(n, scale);
+    const Vec3 eye = scene.camera.position;
+    scene.lights.push_back({Light::Kind::Directional, {}, normalize(Vec3{-1, -1, 1}), {0.8, 0.8, 0.8}});
+    scene.lights.push_back({Light::Kind::Point, {-eye.z, eye.y, eye.x}, {}, {0.5, 0.5, 0.5}});
+    scene.blobs.push_back(makeBlob(denseTerms(n, 0.6, 1.0, scale), 0.6, false));
+    scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
+    return scene;
+}
+
 }  // namespace raycast::cluster

@@ -20,6 +20,7 @@
 #include "render/shading.h"
 #include "scene/load_scene.h"
 #include "surface_defects.h"
+#include "uncut_sum.h"
 
 namespace raycast {
 namespace {
@@ -30,20 +31,6 @@ SurfaceDefects defectsOf(const Scene& scene) {
     normal.aov = Aov::Normal;
     depth.aov = Aov::Depth;
     return findSurfaceDefects(scene, accel, render(accel), render(accel, normal), render(accel, depth));
-}
-
-// make_cluster.py --dense's scene: n atoms, sigma 0.6 to 1.0, T = 0.6, every length times `scale`.
-Scene denseCluster(int n, double scale, int width, int height) {
-    Scene scene;
-    scene.image.width = width;
-    scene.image.height = height;
-    scene.camera = cluster::camera(n, scale);
-    const Vec3 eye = scene.camera.position;
-    scene.lights.push_back({Light::Kind::Directional, {}, normalize(Vec3{-1, -1, 1}), {0.8, 0.8, 0.8}});
-    scene.lights.push_back({Light::Kind::Point, {-eye.z, eye.y, eye.x}, {}, {0.5, 0.5, 0.5}});
-    scene.blobs.push_back(makeBlob(cluster::denseTerms(n, 0.6, 1.0, scale), 0.6, false));
-    scene.objects.push_back({{ShapeKind::Blob, 0}, 0});
-    return scene;
 }
 
 // PDB entry 1TII (5,684 atoms; scenes/molecules/1tii.pdb) as a new user would first try it:
@@ -64,59 +51,11 @@ TEST(MoleculeSurface, ARealProteinShowsNoHole) {
 }
 
 TEST(MoleculeSurface, ADenseClusterShowsNoHole) {
-    const SurfaceDefects d = defectsOf(denseCluster(1000, 1, 400, 300));
+    const SurfaceDefects d = defectsOf(cluster::denseScene(1000, 1, 400, 300));
     EXPECT_GT(d.hits, 40000);
     EXPECT_EQ(d.backFacing, 0);
     EXPECT_EQ(d.isolatedDark, 0);
     EXPECT_EQ(d.unexplainedDark, 0);
-}
-
-// The uncut Gaussian sum along a ray, every term with libm's exp:
-// g(t) = sum_i a_i exp(-(A_i (t - tv_i)^2 + qmin_i)) - T, and L >= |g'| everywhere.
-struct UncutSum {
-    std::vector<double> tv, A, qMin, a;
-    double threshold, lipschitz = 0;
-
-    UncutSum(const std::vector<BlobTerm>& terms, double T, const Ray& ray) : threshold(T) {
-        for (const BlobTerm& term : terms) {
-            const Vec3 k{0.5 / (term.sigma.x * term.sigma.x), 0.5 / (term.sigma.y * term.sigma.y),
-                         0.5 / (term.sigma.z * term.sigma.z)};
-            const Vec3 d = ray.origin - term.centre;
-            const double Ai = dot(k * ray.dir, ray.dir), tvi = -dot(k * ray.dir, d) / Ai;
-            const Vec3 e = d + tvi * ray.dir;
-            tv.push_back(tvi);
-            A.push_back(Ai);
-            qMin.push_back(dot(k * e, e));
-            a.push_back(term.strength);
-            lipschitz += std::fabs(term.strength) * std::exp(-qMin.back()) * std::sqrt(2 * Ai) * std::exp(-0.5);
-        }
-    }
-    double operator()(double t) const {
-        double f = 0;
-        for (std::size_t i = 0; i < tv.size(); ++i) f += a[i] * std::exp(-(A[i] * (t - tv[i]) * (t - tv[i]) + qMin[i]));
-        return f - threshold;
-    }
-};
-
-// The first t in [t0, t1] where g turns >= 0, by marching with steps of at most h, longer only
-// where |g| / L says g cannot reach 0 within the step (Hart 1996, "Sphere tracing"), then
-// bisecting the step that holds the sign change.
-bool marchFirstRoot(const UncutSum& g, double t0, double t1, double h, double& root) {
-    double t = t0, value = g(t0);
-    if (value >= 0) return false;  // the rays start outside
-    while (t < t1) {
-        const double step = std::max(h, -value / g.lipschitz);
-        const double next = std::min(t + step, t1), nextValue = g(next);
-        if (nextValue >= 0) {
-            double lo = t, hi = next;
-            for (int i = 0; i < 80; ++i) (g(0.5 * (lo + hi)) >= 0 ? hi : lo) = 0.5 * (lo + hi);
-            root = hi;
-            return true;
-        }
-        t = next;
-        value = nextValue;
-    }
-    return false;
 }
 
 class MoleculeSurfaceScales : public testing::TestWithParam<double> {};

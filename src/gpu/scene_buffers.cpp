@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "gpu/gl_context.h"
-#include "gpu/trace_program.h"
 #include "scene/shape_dispatch.h"
 
 namespace raycast::gpu {
@@ -26,11 +25,9 @@ std::uint32_t checked32(std::size_t n, const char* what) {
     return static_cast<std::uint32_t>(n);
 }
 
-// The most strong supports (where a term reaches blobStrongShare T) that hold one term's centre:
-// how many strong terms a ray meets at once near there, which sizes the GPU's list of a ray's
-// terms (trace_program.h).
+// The most supports that hold one term's centre: how many terms a ray meets at once near there,
+// which sizes the GPU's list of a ray's terms (trace_program.h).
 int overlapAtCentres(const Blob& blob) {
-    const double strongDepth = std::log(blobStrongShare / blobCutoff);
     int most = 0;
     for (const BlobTermGroup& g : blob.groups)
         for (std::size_t lane = 0; lane < WideBvh::groupSize; ++lane) {
@@ -41,7 +38,7 @@ int overlapAtCentres(const Blob& blob) {
                 const BlobTermGroup& t = blob.groups[group];
                 for (std::size_t k = 0; k < WideBvh::groupSize; ++k) {
                     const Vec3 d = p - Vec3{t.cx[k], t.cy[k], t.cz[k]};
-                    count += t.kx[k] * d.x * d.x + t.ky[k] * d.y * d.y + t.kz[k] * d.z * d.z < t.cutoff[k] - strongDepth;
+                    count += t.kx[k] * d.x * d.x + t.ky[k] * d.y * d.y + t.kz[k] * d.z * d.z < t.cutoff[k];
                 }
             });
             most = std::max(most, count);

@@ -75,7 +75,7 @@ struct SceneBuffers {
     std::vector<GpuBlobTerm> blobTerms;
     std::vector<WideBvh::Node> blobNodes;
     int blobDepth = 0;                  // the deepest blob BVH's levels
-    int blobOverlap = 0;                // the most strong supports that hold one term's centre (trace_program.h)
+    int blobOverlap = 0;                // the most terms whose supports hold one term's centre
 
     std::vector<HeapSegment> meshHeap;  // in order; word offsets in the mesh records
     std::deque<std::array<std::uint8_t, 16>> heapTails;  // last part words of arrays, padded (stable addresses)

@@ -37,7 +37,6 @@ std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     h += fmt::format("#define BLOB_MIN_WIDTH {:e}\n#define BLOB_TOLERANCE {:e}\n", blobMinWidth, blobTolerance);
     h += fmt::format("#define IMPLICIT_MIN_WIDTH {:e}\n#define IMPLICIT_TOLERANCE {:e}\n", implicitMinWidth, implicitTolerance);
     h += fmt::format("#define BLOB_TERMS {}\n", blobTermsPerWindow(b.blobOverlap));
-    h += fmt::format("#define BLOB_CUTOFF {:e}\n#define STRONG_SHARE {:e}\n", blobCutoff, blobStrongShare);
     return h;
 }
 

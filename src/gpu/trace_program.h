@@ -15,13 +15,9 @@ namespace raycast::gpu {
 
 inline constexpr int groupWidth = 8, groupHeight = 8;  // pixels per work group: 64 invocations
 inline constexpr int maxMeshPages = 8;                   // shader storage bindings 8 to 15
-// A blob term is strong in a window where it reaches this share of the threshold there, as on the
-// CPU: strong terms are kept and bounded exactly per piece of the ray, weak ones bounded once per
-// window (src/gpu/shaders/blob_field.glsl). A choice of bounds, not of the surface.
-inline constexpr double blobStrongShare = 1e-2;
-// Strong blob terms one window of a ray holds: half as many again as the most strong supports
-// that hold one term's centre (SceneBuffers::blobOverlap), in multiples of 8, from 16 to 256.
-// More overlapping at one point of a ray is beyond the GPU renderer's limits.
+// Blob terms one window of a ray holds (src/gpu/shaders/blob_field.glsl): half as many again as
+// the most supports that hold one term's centre (SceneBuffers::blobOverlap), in multiples of 8,
+// from 16 to 256. More overlapping at one point of a ray is beyond the GPU renderer's limits.
 int blobTermsPerWindow(int overlap);
 
 // How the mesh heap is split into buffers: word w is word w % pageWords of page w / pageWords.

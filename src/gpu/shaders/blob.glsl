@@ -1,32 +1,28 @@
 // Ray-blob intersection and shading (src/geometry/blob.cpp): windows of gathered terms
-// (src/gpu/shaders/blob_field.glsl) searched by the root isolation; the field, its gradient and
-// the ByElement colour at a point from the terms whose supports hold it.
+// (src/gpu/shaders/blob_field.glsl) searched by the root isolation, and the normal -grad f and the
+// ByElement colour from the terms whose supports hold the hit point.
 
 bool intersectBlob(uint object, Ray ray, float tMin, float tMax, inout Hit hit) {
     const vec4 head = record(object, 0u), sizes = record(object, 1u);
     if (floatBitsToUint(sizes.w) == 0u) return false;  // no term is kept
     blobThreshold = head.x;
     blobKappa = record(object, 2u).x;
-    blobObject = object;
-    blobRay = ray;
     const float scale = sizes.x / length(ray.dir);
     float tStart = tMin;
     // One window suffices unless the ray starts inside the blob or the list fills; each further
     // window starts where the last ended, which must move on.
     while (tStart < tMax) {
-        float windowEnd = tMax, tFirst = INF, tLast = -INF;
-        for (int pass = 0; pass < 2; ++pass) {  // find the window, then keep its terms
-            float first, last;
-            const float t0 = max(tStart, tFirst), t1 = min(windowEnd, tLast);
-            if (!gatherTerms(object, ray, tStart, pass == 1, t0, t1, windowEnd, first, last)) return false;
-            if (pass == 0) {
-                tFirst = first;
-                tLast = last;
-            }
-        }
+        float windowEnd = tMax;
+        gatherTerms(object, ray, tStart, windowEnd);
+        if (termCount == 0) return false;
         if (termCount == BLOB_TERMS && !(windowEnd > tStart)) {
-            atomicOr(status, STATUS_BLOB_TERMS);  // more strong terms overlap at tStart than the list holds
+            atomicOr(status, STATUS_BLOB_TERMS);  // more terms overlap at tStart than the list holds
             return false;
+        }
+        float tFirst = INF, tLast = -INF;
+        for (int k = 0; k < termCount; ++k) {
+            tFirst = min(tFirst, termIn[k]);
+            tLast = max(tLast, termOut[k]);
         }
         const float t0 = max(tStart, tFirst), t1 = min(windowEnd, tLast);
         const float finest = 4.0 * ULP * max(abs(t0), abs(t1));
@@ -43,18 +39,18 @@ bool intersectBlob(uint object, Ray ray, float tMin, float tMax, inout Hit hit) 
     return false;
 }
 
-// Every term whose support holds p, from the BVH's leaves whose boxes hold it: the field f(p),
-// its gradient sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) (the cut term's, e_i =
-// a_i exp(-q_i), k_i the falloff per axis), and, with `colours`, the terms' colours weighted by
-// e_i over the positive terms (a term without one gives `diffuse`), into `diffuse`.
-float blobPoint(uint object, vec3 p, bool colours, out vec3 gradient, inout vec3 diffuse) {
+// The outward normal -grad f / |grad f| (f grows inwards) from the gradient of the cut terms,
+// sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) (e_i = a_i exp(-q_i), k_i the falloff per
+// axis), and with ByElement the terms' colours weighted by e_i over the positive terms (a term
+// without one gives the material's), from the BVH's leaves whose boxes hold p.
+void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
     const vec4 head = record(object, 0u);
+    const bool colours = head.y != 0.0;
     const uvec4 bases = recordBits(object, 1u);
     const uint termBase = bases.y, nodeBase = bases.z;
     const float kappa = record(object, 2u).x;
-    float f = -head.x, weight = 0.0;
-    vec3 colour = vec3(0.0);
-    gradient = vec3(0.0);
+    float weight = 0.0;
+    vec3 colour = vec3(0.0), gradient = vec3(0.0);
     // A point query: every child whose box holds p; one stack entry per level (the node and the
     // mask of its children still to visit).
     uvec2 stack[BLOB_STACK];
@@ -71,7 +67,6 @@ float blobPoint(uint object, vec3 p, bool colours, out vec3 gradient, inout vec3
                 const float q = dot(falloffCore.xyz * d, d);
                 if (!(q < centreCutoff.w)) continue;
                 const float w = blobTerms[s + 2u].x * exp(-q), r = kappa / w;
-                f += w - kappa * r;
                 gradient -= (2.0 * w * (1.0 + r * r)) * (falloffCore.xyz * d);
                 if (!colours || w <= 0.0) continue;
                 const vec3 c = blobTerms[s + 3u].xyz;
@@ -103,20 +98,6 @@ float blobPoint(uint object, vec3 p, bool colours, out vec3 gradient, inout vec3
         ref = blobNodes[16u * (nodeBase + e.x) + 12u + uint(slot >> 2)][slot & 3];
     }
     if (weight > 0.0) diffuse = colour / weight;
-    return f;
-}
-
-// f and df/dt at p along v.
-vec2 blobFieldAt(uint object, vec3 p, vec3 v) {
-    vec3 gradient, unused = vec3(0.0);
-    const float f = blobPoint(object, p, false, gradient, unused);
-    return vec2(f, dot(gradient, v));
-}
-
-// The outward normal -grad f / |grad f| (f grows inwards), and the ByElement colour.
-void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
-    vec3 gradient;
-    blobPoint(object, p, record(object, 0u).y != 0.0, gradient, diffuse);
     const float len = length(gradient);
     normal = len > 0.0 ? -gradient / len : vec3(0.0);
 }
