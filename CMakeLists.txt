@@ -19,14 +19,20 @@ find_package(JPEG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp)
 
-# Flags as INTERFACE targets (pbrt's habit): warnings for our own code; the instruction set is
-# fixed at x86-64-v3 (AVX2, FMA) so a binary built here runs on any such machine.
+# Flags as INTERFACE targets (pbrt's habit): warnings for our own code, and the instruction set.
+# The BVH traversals, the triangle test and the blob's sums are written in AVX2 intrinsics
+# (<immintrin.h>) with no portable fallback, so raycast builds for x86-64 only, with the
+# instruction set fixed at x86-64-v3 (AVX2, FMA): a binary built here runs on any such machine
+# and on no older one.
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  message(FATAL_ERROR "raycast needs an x86-64 target with AVX2 and FMA (x86-64-v3): its BVH traversals "
+                      "and intersection kernels are AVX2 intrinsics without a portable fallback, so "
+                      "'${CMAKE_SYSTEM_PROCESSOR}' is not supported")
+endif()
 add_library(raycast_warnings INTERFACE)
 target_compile_options(raycast_warnings INTERFACE -Wall -Wextra)
 add_library(raycast_isa INTERFACE)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
-endif()
+target_compile_options(raycast_isa INTERFACE -march=x86-64-v3)
 
 include(cmake/sources_mesh.cmake)
 include(cmake/sources_implicit.cmake)
@@ -35,12 +41,21 @@ add_library(raycast
   ${RAYCAST_MESH_SOURCES}
   ${RAYCAST_IMPLICIT_SOURCES}
   src/core/error.cpp
+  src/core/srgb_curve.cpp
+  src/core/suggest.cpp
+  src/core/transform.cpp
   src/scene/lexer.cpp
   src/scene/parser.cpp
-  src/scene/suggest.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
+  src/scene/block_checks.cpp
+  src/scene/blocks/plane.cpp
+  src/scene/blocks/sphere.cpp
+  src/scene/blocks/cylinder.cpp
+  src/scene/blocks/triangle.cpp
+  src/scene/blocks/quadric.cpp
   src/scene/load_scene.cpp
+  src/scene/read_file.cpp
   src/geometry/plane.cpp
   src/geometry/sphere.cpp
   src/geometry/cylinder.cpp
@@ -53,6 +68,12 @@ add_library(raycast
   src/render/camera.cpp
   src/render/sampler.cpp
   src/render/shading.cpp
+  src/render/aov.cpp
+  src/render/view.cpp
+  src/render/film.cpp
+  src/render/backend.cpp
+  src/render/tbb_tile_scheduler.cpp
+  src/render/cpu_renderer.cpp
   src/render/renderer.cpp
   src/render/render_aov_layers.cpp
   src/render/progress.cpp

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "raycast.h"
+#include "render/cpu_renderer.h"
 #include "scene/limits.h"
 
 namespace py = pybind11;
@@ -45,10 +46,12 @@ Image renderScene(Scene scene, const Overrides& o, const std::atomic<bool>& canc
             throw Error(fmt::format("{} must be between {} and {}, found {}", b.name, b.least, b.most, *b.value));
     if (std::string problem = imageSizeProblem(scene.image); !problem.empty()) throw Error(problem);
     const SceneAccel accel(scene);
+    TbbTileScheduler scheduler;
+    const CpuRenderer backend(accel, scheduler);
     RenderOptions options;
     options.threads = o.threads;
     options.cancel = &cancel;
-    return render(accel, options);
+    return render(backend, sceneView(scene), options);
 }
 
 // Runs `work` on a thread of its own while this one waits without the GIL, waking every 50 ms

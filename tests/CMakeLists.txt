@@ -14,11 +14,13 @@ add_executable(raycast_tests
   image_test.cpp
   exr_test.cpp
   bvh_test.cpp
+  transform_test.cpp
   wide_bvh_test.cpp
   frustum_test.cpp
   camera_test.cpp
   shading_test.cpp
   render_test.cpp
+  seams_test.cpp
   cli_test.cpp
   viewer_test.cpp
   view_cli_test.cpp
@@ -47,6 +49,16 @@ target_compile_definitions(raycast_tests PRIVATE
 add_dependencies(raycast_tests raycast_cli)
 # RAYCAST_GL_DEBUG: the GPU renderer checks every GL call (src/gpu/gl_debug.h), in any build type.
 gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT RAYCAST_GL_DEBUG=1)
+
+# The layers of src/ (docs/architecture.md): no folder includes one above it, and neither render
+# nor accel names a shape kind. The second test runs the checker on a tree that crosses them.
+add_test(NAME IncludeRules
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/check.cmake)
+add_test(NAME IncludeRulesCatchCrossings
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include_rules/crossed
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/check.cmake)
+set_tests_properties(IncludeRulesCatchCrossings PROPERTIES
+  PASS_REGULAR_EXPRESSION "include rules: 4 violations")
 
 # The installed library used from another CMake project (examples/render_from_cpp).
 # With the Python module, it imports from the prefix it was installed to.

@@ -15,6 +15,7 @@
 #include "atom_cluster.h"
 #include "geometry_expect.h"
 #include "geometry/implicit.h"
+#include "placed_blob.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "render/shading.h"
@@ -65,9 +66,9 @@ TEST_P(MoleculeSurfaceScales, FirstRootIsTheUncutSumsFirstRoot) {
     const double scale = GetParam(), T = 0.6;
     const int n = 200;
     const std::vector<BlobTerm> terms = cluster::denseTerms(n, 0.6, 1.0, scale);
-    const Blob blob = makeBlob(terms, T, false);
+    const PlacedBlob blob(makeBlob(terms, T, false));
     const Camera camera(cluster::camera(n, scale), 480, 360);
-    const double h = blob.scale / 20000, tolerance = 1e-7 * blob.scale;
+    const double h = blob.shape().scale / 20000, tolerance = 1e-7 * blob.shape().scale;
     std::mt19937 rng(12);
     std::uniform_int_distribution<int> column(120, 360), row(60, 300);
     int hits = 0, missed = 0, later = 0, offSurface = 0, facingAway = 0;
@@ -110,7 +111,7 @@ TEST_P(MoleculeSilhouette, AFewAtomsHaveTheUncutSumsSilhouette) {
     for (const BlobTerm& t : terms)
         sum += fmt::format(" - exp(-((x - {:.17g})^2 + (y - {:.17g})^2 + (z - {:.17g})^2) / {:.17g})", t.centre.x,
                            t.centre.y, t.centre.z, 2 * t.sigma.x * t.sigma.x);
-    const Blob blob = makeBlob(terms, T, false);
+    const PlacedBlob blob(makeBlob(terms, T, false));
     const Implicit uncut{compileExpression(sum, {"sum", 1, 1}), Aabb{s * Vec3{-5, -5, -5}, s * Vec3{5, 5, 5}}};
     CameraSettings settings;
     settings.position = s * Vec3{1, 1.5, -9};
@@ -126,7 +127,7 @@ TEST_P(MoleculeSilhouette, AFewAtomsHaveTheUncutSumsSilhouette) {
             const bool hitB = intersect(blob, ray, 0, test::inf, b), hitU = intersect(uncut, ray, 0, test::inf, u);
             covered += hitU;
             different += hitB != hitU;
-            deeper += hitB && hitU && std::fabs(b.t - u.t) > 1e-6 * blob.scale;
+            deeper += hitB && hitU && std::fabs(b.t - u.t) > 1e-6 * blob.shape().scale;
         }
     }
     EXPECT_GT(covered, 8000);

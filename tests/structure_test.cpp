@@ -166,7 +166,7 @@ TEST_F(StructureFiles, SceneKeys) {
               "s.scene:2:73: 'Waters' needs a file with residues (.pdb or .cif); an .xyz file has none");
     const Scene hydrogenFree =
         loadSceneText(base + "Blob { File = \"glycine.pdb\"; Threshold = 0.1; Hydrogens = false; }", "s.scene", molecules);
-    EXPECT_EQ(hydrogenFree.blobs[0].termCount, 5u);  // N, CA, C, O, OXT
+    EXPECT_EQ(hydrogenFree.blobs[0].terms.size(), 5u);  // N, CA, C, O, OXT
 }
 
 // More atoms than a PDB file can number: an mmCIF file of 100,008 carbon atoms in residues of
@@ -192,7 +192,7 @@ TEST_F(StructureFiles, AnMmcifOfOverAHundredThousandAtomsLoads) {
     EXPECT_EQ(last.position.z, 1.5 * ((atoms - 1) / (47 * 47)));
     EXPECT_EQ(last.chain, static_cast<std::uint32_t>((atoms - 1) / 8 / 1000));
     const Scene scene = loadSceneText("Blob { File = \"big.cif.gz\"; Threshold = 0.1; Colour = ByChain; }", "big.scene", dir_.string());
-    EXPECT_EQ(scene.blobs[0].termCount, static_cast<std::size_t>(atoms));
+    EXPECT_EQ(scene.blobs[0].terms.size(), static_cast<std::size_t>(atoms));
 }
 
 TEST(StructureErrors, GemmiErrorsNameTheFileAndLine) {

@@ -26,7 +26,6 @@
 #include "render/camera.h"
 #include "render/shading.h"
 #include "scene/scene.h"
-#include "scene/shape_dispatch.h"
 
 namespace raycast {
 
@@ -39,9 +38,11 @@ struct SurfaceDefects {
 
 namespace detail {
 
-inline bool insideSomeSurface(const Scene& scene, const Vec3& p) {
-    for (const Blob& blob : scene.blobs)
-        if (field(blob, p) >= 0) return true;
+// Blobs and implicits are never transformed, so their own coordinates are the world's.
+inline bool insideSomeSurface(const SceneAccel& accel, const Vec3& p) {
+    const Scene& scene = accel.scene();
+    for (std::uint32_t i = 0; i < scene.blobs.size(); ++i)
+        if (accel.inner().blobs.field(scene.blobs[i], i, p) >= 0) return true;
     for (const Implicit& implicit : scene.implicits) {
         const Aabb& b = implicit.box;
         const bool inBox = p.x >= b.lo.x && p.y >= b.lo.y && p.z >= b.lo.z && p.x <= b.hi.x && p.y <= b.hi.y && p.z <= b.hi.z;
@@ -51,9 +52,9 @@ inline bool insideSomeSurface(const Scene& scene, const Vec3& p) {
 }
 
 // The first t in (t0, t1) where the ray is inside a surface, by steps of h; t1 if none.
-inline double marchInside(const Scene& scene, const Ray& ray, double t0, double t1, double h) {
+inline double marchInside(const SceneAccel& accel, const Ray& ray, double t0, double t1, double h) {
     for (double t = t0 + h; t < t1; t += h)
-        if (insideSomeSurface(scene, ray.at(t))) return t;
+        if (insideSomeSurface(accel, ray.at(t))) return t;
     return t1;
 }
 
@@ -61,8 +62,8 @@ inline double marchInside(const Scene& scene, const Ray& ray, double t0, double 
 inline bool shadedAsBruteForceSays(const Scene& scene, const SceneAccel& accel, const Camera& camera, int x, int y) {
     Aabb box;
     double step = 0;
-    for (const Object& object : scene.objects) {
-        const Aabb b = shapeBounds(scene, object.shape);
+    for (std::uint32_t object = 0; object < scene.objects.size(); ++object) {
+        const Aabb b = accel.worldBounds(object);
         box.grow(b);
         step = std::max(step, 1e-4 * length(b.extent()));
     }
@@ -70,8 +71,8 @@ inline bool shadedAsBruteForceSays(const Scene& scene, const SceneAccel& accel, 
     Hit hit;
     double t0 = 0, t1 = INFINITY;
     if (!accel.intersect(ray, 0, INFINITY, hit) || !clipToBox(box, ray, t0, t1)) return false;
-    if (marchInside(scene, ray, t0, hit.surface.t, step) < hit.surface.t - 2 * step) return false;  // an earlier surface
-    const SurfacePoint sp = surfacePoint(scene, ray, hit);
+    if (marchInside(accel, ray, t0, hit.surface.t, step) < hit.surface.t - 2 * step) return false;  // an earlier surface
+    const SurfacePoint sp = surfacePoint(accel, ray, hit);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // as Shader::shade spawns it
     for (const Light& light : scene.lights) {
         const Vec3 towards = light.kind == Light::Kind::Point ? light.position - sp.p : -light.direction;
@@ -81,7 +82,7 @@ inline bool shadedAsBruteForceSays(const Scene& scene, const SceneAccel& accel, 
         double s0 = 0, s1 = INFINITY;
         clipToBox(box, shadow, s0, s1);
         const double end = std::min(distance, s1);
-        if (accel.occluded(shadow, 0, distance) != (marchInside(scene, shadow, 0, end, step) < end)) return false;
+        if (accel.occluded(shadow, 0, distance) != (marchInside(accel, shadow, 0, end, step) < end)) return false;
     }
     return true;
 }

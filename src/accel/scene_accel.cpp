@@ -1,13 +1,39 @@
 #include "accel/scene_accel.h"
 
-#include "scene/shape_dispatch.h"
+#include <type_traits>
 
 namespace raycast {
 
-SceneAccel::SceneAccel(const Scene& scene) : scene_(scene) {
+using namespace shape_queries;
+
+// The one place where an object's transform is applied to a ray: into the shape's own space by
+// objectFromWorld (the direction is not renormalised, so t is the world's t); an untransformed
+// object's rays are used as they are.
+template <class Query>
+decltype(auto) SceneAccel::inObjectSpace(const Object& object, const Ray& ray, Query&& query) const {
+    if (object.transform == Object::untransformed) return query(ray);
+    const Transform& t = scene_.transforms[object.transform];
+    if (t.identity) return query(ray);
+    return query(t.rayToObject(ray));
+}
+
+Aabb SceneAccel::worldBounds(std::uint32_t object) const {
+    const Object& o = scene_.objects[object];
+    const Transform& t = transformOf(o);
+    return visitShape(scene_, o.shape, [&](const auto& shape) {
+        using Shape = std::remove_cvref_t<decltype(shape)>;
+        if (t.identity) return bounds(shape);
+        if constexpr (requires { inner_.of<Shape>().worldBounds(shape, o.shape.index, t); })
+            return inner_.of<Shape>().worldBounds(shape, o.shape.index, t);
+        else
+            return t.boundsToWorld(bounds(shape));
+    });
+}
+
+SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
-        const Aabb b = shapeBounds(scene, scene.objects[i].shape);
+        const Aabb b = worldBounds(i);
         if (b.finite()) {
             bounded_.push_back(i);
             boxes.push_back(b);
@@ -18,26 +44,44 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene) {
     bvh_ = Bvh(boxes);
 }
 
-// A scene of one bounded object skips its BVH (see occluded); for a mesh the entry is then
-// where the tile's rays enter the mesh's own BVH (TriangleBvh::entryFor, whose emptyChild is
-// TileEntry::nothing, as Bvh::noNode is), 0 standing for its root as it does for the scene's.
+// A scene of one bounded object skips its BVH (see occluded); for a kind with tile entries the
+// entry is then where the tile's rays enter the object's inner structure, 0 standing for its
+// root as it does for the scene BVH's, and TileEntry::nothing for nothing, as Bvh::noNode does.
 static_assert(TileEntry::nothing == Bvh::noNode);
 
 TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
     TileEntry entry;
     entry.ref = bvh_.entryFor(frustum);
     if (entry.ref == Bvh::noNode || bounded_.size() != 1) return entry;
-    const ShapeRef shape = scene_.objects[bounded_[0]].shape;
-    if (shape.kind != ShapeKind::Mesh) return entry;
-    entry = raycast::entryFor(scene_.meshes[shape.index], meshOf(scene_, shape), frustum);
-    if (entry.ref == meshOf(scene_, shape).bvh.root()) entry.ref = 0;
-    return entry;
+    // A transformed object's rays start at its root: the frustum would have to be taken into the
+    // object's space first.
+    const Object& object = scene_.objects[bounded_[0]];
+    if (!transformOf(object).identity) return entry;
+    const ShapeRef ref = object.shape;
+    return visitShape(scene_, ref, [&](const auto& shape) {
+        using Shape = std::remove_cvref_t<decltype(shape)>;
+        if constexpr (hasTileEntries<Shape>)
+            return inner_.of<Shape>().entryFor(shape, ref.index, frustum);
+        else
+            return entry;
+    });
 }
 
-bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry) const {
+bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                           TraversalScratch& scratch) const {
+    // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
+    // tile's rays, from `start`.
+    const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
+        const Object& o = scene_.objects[object];
+        return inObjectSpace(o, ray, [&](const Ray& r) {
+            return visitShape(scene_, o.shape, [&](const auto& shape) {
+                return intersectShape(inner_, shape, o.shape.index, r, tMin, tFar, into, start, scratch);
+            });
+        });
+    };
     bool found = false;
     for (std::uint32_t object : unbounded_) {
-        if (intersectShape(scene_, scene_.objects[object].shape, ray, tMin, tMax, hit.surface)) {
+        if (test(object, tMax, hit.surface, rootEntry)) {
             tMax = hit.surface.t;
             hit.object = object;
             found = true;
@@ -45,18 +89,8 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
     }
     if (bounded_.size() == 1) {  // see occluded and entryFor
         if (entry.ref == TileEntry::nothing) return found;
-        const ShapeRef shape = scene_.objects[bounded_[0]].shape;
         SurfaceHit candidate;
-        bool hitOne;
-        if (shape.kind != ShapeKind::Mesh) {
-            hitOne = intersectShape(scene_, shape, ray, tMin, tMax, candidate);
-        } else {
-            const MeshInstance& instance = scene_.meshes[shape.index];
-            const TriangleMesh& mesh = meshOf(scene_, shape);
-            hitOne = entry.ref == 0 ? raycast::intersect(instance, mesh, ray, tMin, tMax, candidate)
-                                    : raycast::intersect(instance, mesh, ray, tMin, tMax, candidate, entry);
-        }
-        if (!hitOne) return found;
+        if (!test(bounded_[0], tMax, candidate, entry)) return found;
         hit.surface = candidate;
         hit.object = bounded_[0];
         return true;
@@ -64,7 +98,7 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
     found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t prim, double& tFar) {
         const std::uint32_t object = bounded_[prim];
         SurfaceHit candidate;
-        if (!intersectShape(scene_, scene_.objects[object].shape, ray, tMin, tFar, candidate)) return false;
+        if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
         hit.surface = candidate;
         hit.object = object;
@@ -73,15 +107,21 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
     return found;
 }
 
-bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax) const {
+bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const {
+    const auto blocks = [&](std::uint32_t object) {
+        const Object& o = scene_.objects[object];
+        return inObjectSpace(o, ray, [&](const Ray& r) {
+            return visitShape(scene_, o.shape, [&](const auto& shape) {
+                return occludedShape(inner_, shape, o.shape.index, r, tMin, tMax, scratch);
+            });
+        });
+    };
     for (std::uint32_t object : unbounded_)
-        if (occludedShape(scene_, scene_.objects[object].shape, ray, tMin, tMax)) return true;
+        if (blocks(object)) return true;
     // A lone object (a scene of one mesh) goes straight to its own test: the BVH's box test
-    // would only repeat the object's first cull, and it cost a sixth of a mesh ray's time.
-    if (bounded_.size() == 1) return occludedShape(scene_, scene_.objects[bounded_[0]].shape, ray, tMin, tMax);
-    return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) {
-        return occludedShape(scene_, scene_.objects[bounded_[prim]].shape, ray, tMin, tMax);
-    });
+    // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
+    if (bounded_.size() == 1) return blocks(bounded_[0]);
+    return bvh_.occluded(ray, tMin, tMax, [&](std::uint32_t prim) { return blocks(bounded_[prim]); });
 }
 
 }  // namespace raycast

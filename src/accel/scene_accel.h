@@ -1,11 +1,15 @@
 // Ray queries against a whole scene: a BVH over the objects with finite bounds, plus a short
-// list of unbounded ones (planes, unclipped quadrics) tested for every ray.
+// list of unbounded ones (planes, unclipped quadrics) tested for every ray. Each object is asked
+// through the registry of kinds (geometry/registry.h): its geometry functions, or, for a kind
+// with an inner structure of its own, the structure built here for it (accel/inner_structures.h).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/inner_structures.h"
+#include "accel/shape_queries.h"
 #include "accel/tile_entry.h"
 #include "scene/scene.h"
 
@@ -23,26 +27,68 @@ public:
 
     const Scene& scene() const { return scene_; }
     const Bvh& bvh() const { return bvh_; }
-    // The objects the BVH holds (BVH primitive i is boundedObjects()[i]) and the unbounded ones.
-    const std::vector<std::uint32_t>& boundedObjects() const { return bounded_; }
-    const std::vector<std::uint32_t>& unboundedObjects() const { return unbounded_; }
 
     // Where the rays inside `frustum` (a tile's primary rays) enter the BVH: pass it to
     // intersect() for those rays. Its ref is a node of the BVH, or TileEntry::nothing when no
-    // bounded object lies in the frustum. In a scene of one mesh, which has no BVH of its own,
-    // it is where they enter the mesh's BVH, possibly a synthetic node (TriangleBvh::entryFor).
+    // bounded object lies in the frustum. In a scene of one object, which needs no BVH, it is
+    // where they enter that object's inner structure when its kind has one (a mesh's BVH,
+    // possibly a synthetic node: TriangleBvh::entryFor).
     TileEntry entryFor(const Frustum& frustum) const;
     // Whether rays entering at `entry` can hit nothing at all: they see the background.
     bool nothingAt(const TileEntry& entry) const { return entry.ref == TileEntry::nothing && unbounded_.empty(); }
 
+    // The queries take the calling thread's TraversalScratch (accel/inner_structures.h); each
+    // has a form without it, for a query or two, that uses a scratch of its own.
+    //
     // Nearest hit with tMin < t < tMax; `entry` as entryFor() gave it for a bundle holding the
     // ray (rootEntry for any ray).
-    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const;
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                   TraversalScratch& scratch) const;
+    bool intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry = rootEntry) const {
+        TraversalScratch scratch;
+        return intersect(ray, tMin, tMax, hit, entry, scratch);
+    }
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
-    bool occluded(const Ray& ray, double tMin, double tMax) const;
+    bool occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const;
+    bool occluded(const Ray& ray, double tMin, double tMax) const {
+        TraversalScratch scratch;
+        return occluded(ray, tMin, tMax, scratch);
+    }
+    // The surface of the object hit at p (the hit's point on its ray), in world space: normals,
+    // the least spawn offset, the diffuse colour (the object's material's, unless the surface
+    // has its own). With the scratch of the intersection that found the hit, a kind may reuse
+    // what that intersection found (a blob its terms).
+    [[gnu::always_inline]] SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p, TraversalScratch& scratch) const {
+        const Object& object = scene_.objects[hit.object];
+        const Colour& material = scene_.materials[object.material].diffuse;
+        const Transform& t = transformOf(object);
+        const Vec3 local = t.pointToObject(p);
+        return visitShape(scene_, object.shape, [&](const auto& shape) {
+            return shape_queries::surfaceOf(inner_, shape, object.shape.index, local, hit.surface, material, t, scratch);
+        });
+    }
+    SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const {
+        TraversalScratch scratch;
+        return surfaceAt(hit, p, scratch);
+    }
+    // Object `object`'s box in world space, as the BVH holds it (infinite for unbounded ones).
+    Aabb worldBounds(std::uint32_t object) const;
+    // The objects the BVH holds (BVH primitive i is boundedObjects()[i]) and the unbounded ones.
+    const std::vector<std::uint32_t>& boundedObjects() const { return bounded_; }
+    const std::vector<std::uint32_t>& unboundedObjects() const { return unbounded_; }
+    // The structures of the kinds with an inner structure (a mesh file's BVH: inner().meshes.bvh(m)).
+    const InnerStructures& inner() const { return inner_; }
 
 private:
+    template <class Query>
+    decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
+    const Transform& transformOf(const Object& object) const {
+        return object.transform == Object::untransformed ? shape_queries::identityTransform
+                                                         : scene_.transforms[object.transform];
+    }
+
     const Scene& scene_;
+    InnerStructures inner_;
     Bvh bvh_;                           // primitive i is object bounded_[i]
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;

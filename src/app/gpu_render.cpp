@@ -5,57 +5,51 @@
 #include <fmt/format.h>
 
 #include "gpu/gpu_renderer.h"
-#include "render/render_aov_layers.h"
 
 namespace raycast {
 namespace {
-using Clock = std::chrono::steady_clock;
-double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The GPU renderer with the headless context it renders on (declared first: destroyed last).
+struct GpuBackend final : RenderBackend {
+    std::unique_ptr<gpu::GlContext> context;
+    std::unique_ptr<gpu::GpuRenderer> renderer;
+
+    void renderPass(const View& view, int firstSample, int endSample, Film& film, const RenderOptions& options,
+                    RenderStats* stats) const override {
+        renderer->renderPass(view, firstSample, endSample, film, options, stats);
+    }
+    Image8 renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
+                         RenderStats* stats) const override {
+        return renderer->renderEncoded(view, encoding, options, stats);
+    }
+};
+
 }  // namespace
 
-std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel& accel, bool floats, bool allLayers,
-                                        Encoding encoding, const RenderOptions& options) {
-    if (device == "cpu") return std::nullopt;
-    const auto start = Clock::now();
-    std::unique_ptr<gpu::GlContext> context;
+ChosenBackend chooseBackend(const std::string& device, const SceneAccel& accel, TileScheduler& scheduler) {
+    if (device == "cpu") return cpuBackend(accel, scheduler);
+    const auto start = std::chrono::steady_clock::now();
+    auto gpu = std::make_unique<GpuBackend>();
     try {
-        context = gpu::GlContext::createHeadless();
+        gpu->context = gpu::GlContext::createHeadless();
     } catch (const gpu::GpuError&) {
-        if (device == "auto") return std::nullopt;
+        if (device == "auto") return cpuBackend(accel, scheduler);
         throw;
     }
     // `auto` wants a GPU that outruns the CPU: a software rasteriser (llvmpipe) is the CPU again.
-    if (device == "auto" && context->info().software) return std::nullopt;
-    gpu::GpuRenderer renderer(accel, *context);
-    GpuRender out;
-    out.report.device = fmt::format("{}, {}; {}", context->info().renderer, context->info().version, context->info().platform);
-    out.report.setupMs = millisecondsSince(start);
-    const auto renderStart = Clock::now();
-    // Every pass's figures add up (--aov all renders four).
-    const auto add = [&](const gpu::GpuPassStats& stats) {
-        out.report.gpuMs += stats.gpuSeconds * 1e3;
-        out.report.rays += stats.rays;
-        out.report.dispatches += stats.dispatches;
-    };
-    gpu::GpuPassStats stats;
-    if (allLayers) {
-        out.layers = renderAovLayers(
-            [&](const RenderOptions& o, RenderStats*) {
-                gpu::GpuPassStats pass;
-                Image image = gpu::renderOnGpu(renderer, accel.scene(), o, &pass);
-                add(pass);
-                return image;
-            },
-            options);
-    } else if (floats) {
-        out.image = gpu::renderOnGpu(renderer, accel.scene(), options, &stats);
-        add(stats);
-    } else {
-        out.codes = gpu::renderEncodedOnGpu(renderer, accel.scene(), encoding, options, &stats);
-        add(stats);
-    }
-    out.report.renderMs = millisecondsSince(renderStart);
-    return out;
+    if (device == "auto" && gpu->context->info().software) return cpuBackend(accel, scheduler);
+    gpu->renderer = std::make_unique<gpu::GpuRenderer>(accel, *gpu->context);
+    const double setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const gpu::DeviceInfo& info = gpu->context->info();
+    const std::string name = fmt::format("{}, {}; {}", info.renderer, info.version, info.platform);
+    const gpu::GpuRenderer& renderer = *gpu->renderer;
+    return {std::move(gpu), [name, setupMs, &renderer] {
+                const gpu::GpuPassStats t = renderer.totals();
+                return std::vector<std::string>{
+                    fmt::format("device  GPU: {}", name),
+                    fmt::format("setup   {:9.2f} ms  GL context, scene buffers, shader compilation", setupMs),
+                    fmt::format("gpu     {:9.2f} ms  GPU time (timer queries), {} dispatches", t.gpuSeconds * 1e3, t.dispatches)};
+            }};
 }
 
 }  // namespace raycast

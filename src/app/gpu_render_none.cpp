@@ -1,16 +1,15 @@
-// The render command's GPU entry in a build without the GPU renderer (libepoxy was not found).
+// The render backend choice in a build without the GPU renderer (libepoxy was not found).
 #include "app/gpu_render.h"
 
 #include "core/error.h"
 
 namespace raycast {
 
-std::optional<GpuRender> renderOnDevice(const std::string& device, const SceneAccel&, bool, bool, Encoding,
-                                        const RenderOptions&) {
+ChosenBackend chooseBackend(const std::string& device, const SceneAccel& accel, TileScheduler& scheduler) {
     if (device == "gpu")
         throw Error("this raycast was built without the GPU renderer (it needs libepoxy with EGL at build time); "
                     "use --device cpu");
-    return std::nullopt;
+    return cpuBackend(accel, scheduler);
 }
 
 }  // namespace raycast

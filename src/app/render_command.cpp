@@ -14,6 +14,7 @@
 #include "app/gpu_render.h"
 #include "raycast.h"
 #include "render/render_aov_layers.h"
+#include "render/tbb_tile_scheduler.h"
 #include "scene/limits.h"
 
 namespace raycast {
@@ -151,22 +152,17 @@ int RenderCommand::run() const {
     Image image;
     Image8 image8;
     AovLayers layers;
-    std::optional<GpuRender> gpu;
+    TbbTileScheduler scheduler;
+    const ChosenBackend chosen = chooseBackend(device, accel, scheduler);
+    const RenderBackend& backend = *chosen.backend;
+    const View view = renderedView(s, options.aov);
     try {
-        gpu = renderOnDevice(device, accel, floats, allLayers, codes, options);
-        if (gpu) {
-            image = std::move(gpu->image);
-            image8 = std::move(gpu->codes);
-            layers = std::move(gpu->layers);
-            renderStats.seconds = gpu->report.renderMs * 1e-3;
-            renderStats.rays = gpu->report.rays;
-        } else if (allLayers) {
-            layers = renderAovLayers(accel, options, &renderStats);
-        } else if (floats) {
-            image = render(accel, options, &renderStats);
-        } else {
-            image8 = renderEncoded(accel, codes, options, &renderStats);
-        }
+        if (allLayers)
+            layers = renderAovLayers(backend, view, options, &renderStats);
+        else if (floats)
+            image = render(backend, view, options, &renderStats);
+        else
+            image8 = backend.renderEncoded(view, codes, options, &renderStats);
     } catch (const Interrupted&) {
         return reportInterrupted(out);
     }
@@ -186,19 +182,17 @@ int RenderCommand::run() const {
 
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
-        fmt::print("build   {:9.2f} ms  BVH of {} nodes\n", buildMs, accel.bvh().nodes().size());
-        if (gpu) {
-            fmt::print("device  GPU: {}\n", gpu->report.device);
-            fmt::print("setup   {:9.2f} ms  GL context, scene buffers, shader compilation\n", gpu->report.setupMs);
-        } else {
-            fmt::print("device  CPU\n");
-        }
+        fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
+                   accel.bvh().nodes().size());
+        for (const std::string& line : chosen.report()) fmt::print("{}\n", line);
         fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
                    options.aov == Aov::Colour ? s.image.samples : 1);
-        if (gpu) fmt::print("gpu     {:9.2f} ms  GPU time (timer queries), {} dispatches\n", gpu->report.gpuMs, gpu->report.dispatches);
         fmt::print("write   {:9.2f} ms  {}\n", writeMs, out);
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
                    renderStats.seconds > 0 ? renderStats.rays / renderStats.seconds * 1e-6 : 0.0);
+        if (renderStats.background > 0)
+            fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
+                       renderStats.background);
         fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
     }
     return 0;

@@ -55,6 +55,7 @@ struct GpuRenderer::State {
     Texture film;        // rgba32f sums
     Texture codes;       // rgba8 codes of the mean
     int samples = 0;     // summed into the film so far
+    GpuPassStats totals; // every pass since the renderer was made
     TimestampQuery passStart, passEnd;
 
     State(const SceneAccel& a, const GlContext& c, const GpuOptions& o)
@@ -118,7 +119,7 @@ int GpuRenderer::filmSamples() const { return state_->samples; }
 unsigned GpuRenderer::displayTexture() const { return state_->codes.id(); }
 
 void GpuRenderer::accumulate(const View& view, int firstSample, int endSample, const RenderOptions& options,
-                             GpuPassStats* stats) {
+                             GpuPassStats* stats) const {
     State& s = *state_;
     const auto start = std::chrono::steady_clock::now();
     if (firstSample == 0) {
@@ -189,13 +190,36 @@ void GpuRenderer::accumulate(const View& view, int firstSample, int endSample, c
         throw GpuError("the scene exceeds the GPU renderer's limits: more blob terms overlap at one point of a ray than it "
                        "holds (docs/gpu.md, \"Limits\")");
     s.samples = (firstSample == 0 ? 0 : s.samples) + endSample - firstSample;
-    if (stats) {
-        stats->gpuSeconds = static_cast<double>(s.passEnd.nanoseconds() - s.passStart.nanoseconds()) * 1e-9;
-        stats->rays = counters.rays;
-        stats->dispatches = static_cast<int>(dispatches);
-        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
+    GpuPassStats pass;
+    pass.gpuSeconds = static_cast<double>(s.passEnd.nanoseconds() - s.passStart.nanoseconds()) * 1e-9;
+    pass.rays = counters.rays;
+    pass.dispatches = static_cast<int>(dispatches);
+    pass.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.totals.gpuSeconds += pass.gpuSeconds;
+    s.totals.rays += pass.rays;
+    s.totals.dispatches += pass.dispatches;
+    s.totals.seconds += pass.seconds;
+    if (stats) *stats = pass;
 }
+
+void GpuRenderer::renderPass(const View& view, int firstSample, int endSample, Film& film, const RenderOptions& options,
+                             RenderStats* stats) const {
+    GpuPassStats pass;
+    accumulate(view, firstSample, endSample, options, &pass);
+    readFilm(film);
+    if (stats) *stats = RenderStats{pass.seconds, pass.rays, 0};
+}
+
+Image8 GpuRenderer::renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
+                                  RenderStats* stats) const {
+    GpuPassStats pass;
+    accumulate(view, 0, view.samplesPerPixel, options, &pass);
+    Image8 codes = readCodes(encoding);
+    if (stats) *stats = RenderStats{pass.seconds, pass.rays, 0};
+    return codes;
+}
+
+GpuPassStats GpuRenderer::totals() const { return state_->totals; }
 
 void GpuRenderer::readFilm(Film& film) const {
     const State& s = *state_;
@@ -208,7 +232,7 @@ void GpuRenderer::readFilm(Film& film) const {
         for (int c = 0; c < 3; ++c) film.sum[3 * i + c] = rgba[4 * i + c];
 }
 
-void GpuRenderer::resolve(Encoding encoding) {
+void GpuRenderer::resolve(Encoding encoding) const {
     State& s = *state_;
     const GLuint p = s.resolve.id();
     glProgramUniform2i(p, s.resolve.uniform("viewSize"), s.film.width(), s.film.height());
@@ -224,7 +248,7 @@ void GpuRenderer::resolve(Encoding encoding) {
     checkGl("resolving the picture");
 }
 
-Image8 GpuRenderer::readCodes(Encoding encoding) {
+Image8 GpuRenderer::readCodes(Encoding encoding) const {
     resolve(encoding);
     const State& s = *state_;
     Image8 image(s.codes.width(), s.codes.height(), encoding);

@@ -17,6 +17,7 @@
 #include "gpu/gl_context.h"
 #include "image/image.h"
 #include "image/write_image.h"
+#include "render/backend.h"
 #include "render/renderer.h"
 
 namespace raycast::gpu {
@@ -39,7 +40,8 @@ struct GpuPassStats {
     int           dispatches = 0;
 };
 
-class GpuRenderer {
+// The render backend seam's second implementation (render/backend.h), beside the CPU renderer.
+class GpuRenderer final : public RenderBackend {
 public:
     // Lays out and uploads `accel`'s scene and compiles its programs on `context`, which must be
     // current on this thread whenever the renderer is used and outlive it; `accel` is read during
@@ -54,14 +56,23 @@ public:
     // sample 0 starts it afresh at the view's size), as renderPass does on the CPU: colour, or
     // options.aov. Throws Interrupted when options.cancel turns true.
     void accumulate(const View& view, int firstSample, int endSample, const RenderOptions& options,
-                    GpuPassStats* stats = nullptr);
+                    GpuPassStats* stats = nullptr) const;
+
+    // The seam: a pass accumulates on the device and reads the sums back into `film`; the whole
+    // picture in codes is resolved on the GPU and only the codes are read back.
+    void renderPass(const View& view, int firstSample, int endSample, Film& film, const RenderOptions& options,
+                    RenderStats* stats) const override;
+    Image8 renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
+                         RenderStats* stats) const override;
+    // Every pass's figures added up since the renderer was made (--stats).
+    GpuPassStats totals() const;
 
     // The film's sums, as renderPass leaves them in a CPU Film.
     void readFilm(Film& film) const;
     // The film's mean per pixel, 8-bit codes through `encoding` (the same codes encode8Bit gives
     // for the floats the CPU's Film would hold), resolved on the GPU into displayTexture().
-    void resolve(Encoding encoding);
-    Image8 readCodes(Encoding encoding);  // resolve, then read back
+    void resolve(Encoding encoding) const;
+    Image8 readCodes(Encoding encoding) const;  // resolve, then read back
     // The GL name of the resolved codes' texture (GL_RGBA8, the film's size), for the viewer.
     unsigned displayTexture() const;
 

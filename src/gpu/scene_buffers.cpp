@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "gpu/gl_context.h"
-#include "scene/shape_dispatch.h"
 
 namespace raycast::gpu {
 namespace {
@@ -27,7 +26,7 @@ std::uint32_t checked32(std::size_t n, const char* what) {
 
 // The most supports that hold one term's centre: how many terms a ray meets at once near there,
 // which sizes the GPU's list of a ray's terms (trace_program.h).
-int overlapAtCentres(const Blob& blob) {
+int overlapAtCentres(const BlobBvh& blob) {
     int most = 0;
     for (const BlobTermGroup& g : blob.groups)
         for (std::size_t lane = 0; lane < WideBvh::groupSize; ++lane) {
@@ -101,7 +100,9 @@ public:
             out_.objects.push_back({static_cast<std::uint32_t>(o.shape.kind), checked32(out_.shapeData.size(), "shape records"),
                                     o.material});
             out_.kinds |= 1u << static_cast<int>(o.shape.kind);
-            addRecord(i, o.shape);
+            if (o.transform != Object::untransformed && o.shape.kind != ShapeKind::Mesh)
+                throw GpuError("the GPU renderer places only meshes by a transform");
+            addRecord(i, o);
         }
         const Bvh& bvh = accel_.bvh();
         out_.sceneNodes = bvh.nodes();
@@ -116,7 +117,8 @@ public:
 private:
     void push(const Vec4& v) { out_.shapeData.push_back(v); }
 
-    void addRecord(std::uint32_t object, ShapeRef s) {
+    void addRecord(std::uint32_t object, const Object& o) {
+        const ShapeRef s = o.shape;
         switch (s.kind) {
             case ShapeKind::Plane: {
                 const Plane& p = scene_.planes[s.index];
@@ -148,8 +150,8 @@ private:
                 push(vec4(q.clipped ? q.box.hi : Vec3{}, 0));
                 break;
             }
-            case ShapeKind::Mesh: addMesh(scene_.meshes[s.index]); break;
-            case ShapeKind::Blob: addBlob(scene_.blobs[s.index]); break;
+            case ShapeKind::Mesh: addMesh(scene_.meshes[s.index], o); break;
+            case ShapeKind::Blob: addBlob(scene_.blobs[s.index], accel_.inner().blobs.structure(s.index)); break;
             case ShapeKind::Implicit: {
                 const Implicit& m = scene_.implicits[s.index];
                 push(vec4(m.box.lo, bits(checked32(out_.implicitObjects.size(), "implicit surfaces"))));
@@ -186,10 +188,10 @@ private:
         return static_cast<std::uint32_t>(word);
     }
 
-    void addMesh(const MeshInstance& instance) {
+    void addMesh(const MeshInstance& instance, const Object& object) {
         const TriangleMesh& mesh = scene_.meshData[instance.mesh];
         MeshWords& w = meshWords_[instance.mesh];
-        const TriangleBvh& bvh = mesh.bvh;
+        const TriangleBvh& bvh = accel_.inner().meshes.bvh(instance.mesh);
         const bool smooth = !mesh.geometry.normals.empty();
         if (!w.placed) {
             w.placed = true;
@@ -206,18 +208,20 @@ private:
                                           return bvh.node(n).child[slot];
                                       }));
         }
-        const Affine& m = instance.objectFromWorld;
+        static const Transform untransformed;
+        const Transform& t = object.transform == Object::untransformed ? untransformed : scene_.transforms[object.transform];
+        const Affine& m = t.objectFromWorld;
         for (int r = 0; r < 3; ++r) push({f(m.linear[r][0]), f(m.linear[r][1]), f(m.linear[r][2]), f(m.offset[r])});
-        push({f(instance.worldScale), instance.identity ? 1.0f : 0.0f, 0, 0});
+        push({f(t.scale), t.identity ? 1.0f : 0.0f, 0, 0});
         push({bits(w.nodes), bits(w.packs), bits(bvh.root()), bits(smooth ? 1u : 0u)});
         push({bits(w.indices), bits(w.normals), 0, 0});
     }
 
-    void addBlob(const Blob& blob) {
+    void addBlob(const Blob& blob, const BlobBvh& structure) {
         const auto termBase = checked32(out_.blobTerms.size(), "blob terms");
         const auto nodeBase = checked32(out_.blobNodes.size(), "blob BVH nodes");
-        for (std::size_t slot = 0; slot < blob.groups.size() * WideBvh::groupSize; ++slot) {
-            const BlobTermGroup& g = blob.groups[slot / WideBvh::groupSize];
+        for (std::size_t slot = 0; slot < structure.groups.size() * WideBvh::groupSize; ++slot) {
+            const BlobTermGroup& g = structure.groups[slot / WideBvh::groupSize];
             const std::size_t lane = slot % WideBvh::groupSize;
             GpuBlobTerm t{};
             t.centre[0] = f(g.cx[lane]);
@@ -230,20 +234,20 @@ private:
             t.core = f(g.core[lane]);
             t.strength = f(g.strength[lane]);
             t.inverseK = f(g.inverseK[lane]);
-            const Colour c = blob.byElement ? blob.colour[slot] : Colour{-1, -1, -1};
+            const Colour c = blob.byElement ? structure.colour[slot] : Colour{-1, -1, -1};
             t.colour[0] = f(c.x);
             t.colour[1] = f(c.y);
             t.colour[2] = f(c.z);
             out_.blobTerms.push_back(t);
         }
-        const auto nodes = blob.bvh.nodes();
+        const auto nodes = structure.bvh.nodes();
         out_.blobNodes.insert(out_.blobNodes.end(), nodes.begin(), nodes.end());
         if (!nodes.empty())
             out_.blobDepth = std::max(out_.blobDepth, wideDepthOf(0, WideBvh::leafBit, [&](std::uint32_t n, int slot) {
                                           const bool empty = nodes[n].bounds[0][slot] > nodes[n].bounds[1][slot];
                                           return empty ? WideBvh::leafBit : nodes[n].child[slot];
                                       }));
-        out_.blobOverlap = std::max(out_.blobOverlap, overlapAtCentres(blob));
+        out_.blobOverlap = std::max(out_.blobOverlap, overlapAtCentres(structure));
         push({f(blob.threshold), blob.byElement ? 1.0f : 0.0f, blob.anyNegative ? 1.0f : 0.0f, blob.isotropic ? 1.0f : 0.0f});
         push({f(blob.scale), bits(termBase), bits(nodeBase), bits(checked32(nodes.size(), "blob BVH nodes"))});
         push({f(blob.kappa), 0, 0, 0});

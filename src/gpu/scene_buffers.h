@@ -73,7 +73,7 @@ struct SceneBuffers {
     int sceneDepth = 0;                 // levels of the scene's BVH (the traversal's stack)
 
     std::vector<GpuBlobTerm> blobTerms;
-    std::vector<WideBvh::Node> blobNodes;
+    std::vector<WideNode> blobNodes;
     int blobDepth = 0;                  // the deepest blob BVH's levels
     int blobOverlap = 0;                // the most terms whose supports hold one term's centre
 

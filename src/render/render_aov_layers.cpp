@@ -2,22 +2,24 @@
 
 #include <cmath>
 
+#include "render/cpu_renderer.h"
+
 namespace raycast {
 
-AovLayers renderAovLayers(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {
-    return renderAovLayers([&](const RenderOptions& o, RenderStats* s) { return render(accel, o, s); }, options, stats);
-}
-
-AovLayers renderAovLayers(const AovRender& render, const RenderOptions& options, RenderStats* stats) {
+AovLayers renderAovLayers(const RenderBackend& backend, const View& view, const RenderOptions& options,
+                          RenderStats* stats) {
     RenderStats total;
     auto pass = [&](Aov aov) {
         RenderOptions o = options;
         o.aov = aov;
         o.progress = options.progress && aov == Aov::Colour;  // the AOV passes take a fraction of its time
+        View v = view;
+        if (aov != Aov::Colour) v.samplesPerPixel = 1;
         RenderStats s;
-        Image image = render(o, &s);
+        Image image = render(backend, v, o, &s);
         total.seconds += s.seconds;
         total.rays += s.rays;
+        total.background += s.background;
         return image;
     };
     AovLayers layers;
@@ -38,6 +40,11 @@ AovLayers renderAovLayers(const AovRender& render, const RenderOptions& options,
     }
     if (stats) *stats = total;
     return layers;
+}
+
+AovLayers renderAovLayers(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {
+    TbbTileScheduler scheduler;
+    return renderAovLayers(CpuRenderer(accel, scheduler), sceneView(accel.scene()), options, stats);
 }
 
 }  // namespace raycast

@@ -1,8 +1,7 @@
 #include "render/shading.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "scene/shape_dispatch.h"
 
 namespace raycast {
 namespace {
@@ -17,47 +16,32 @@ constexpr double relativeOffset = 0x1.0p-28;
 
 }  // namespace
 
-SurfacePoint surfacePoint(const Scene& scene, const Ray& ray, const Hit& hit) {
+SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
     SurfacePoint sp;
-    const ShapeRef shape = scene.objects[hit.object].shape;
     sp.p = ray.at(hit.surface.t);
-    sp.diffuse = scene.materials[scene.objects[hit.object].material].diffuse;
-    if (shape.kind == ShapeKind::Blob) {
-        const BlobShading shading = shadingAt(scene.blobs[shape.index], sp.p, sp.diffuse);
-        sp.geometricNormal = shading.normal;
-        sp.diffuse = shading.diffuse;
-    } else {
-        sp.geometricNormal = shapeNormal(scene, shape, sp.p, hit.surface);
-    }
+    const SurfaceDetail surface = accel.surfaceAt(hit, sp.p, scratch);
+    sp.geometricNormal = surface.normal;
+    sp.diffuse = surface.diffuse;
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0 ? -sp.geometricNormal : sp.geometricNormal;
-    sp.normal = sp.spawnNormal;
-    sp.offset = relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir));
-    if (shape.kind == ShapeKind::Mesh) {
-        // Smooth shading from the file's vertex normals, on the side the ray came from; spawned
-        // rays still leave along the triangle's own normal, by the float test's margin.
-        const MeshInstance& instance = scene.meshes[shape.index];
-        const TriangleMesh& mesh = scene.meshData[instance.mesh];
-        const Vec3 n = shadingNormalAt(instance, mesh, hit.surface, sp.geometricNormal);
-        sp.normal = dot(n, sp.spawnNormal) < 0 ? -n : n;
-        sp.offset = std::max(sp.offset, spawnOffset(instance, mesh, sp.p, hit.surface));
-    } else if (shape.kind == ShapeKind::Blob) {
-        sp.offset = std::max(sp.offset, spawnOffset(scene.blobs[shape.index]));
-    } else if (shape.kind == ShapeKind::Implicit) {
-        sp.offset = std::max(sp.offset, spawnOffset(scene.implicits[shape.index]));
-    }
+    // The shading normal (smooth, for a mesh with vertex normals) on the side the ray came from;
+    // spawned rays still leave along the geometric normal.
+    sp.normal = dot(surface.shadingNormal, sp.spawnNormal) < 0 ? -surface.shadingNormal : surface.shadingNormal;
+    sp.offset = std::max(relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir)),
+                         surface.offset);
     return sp;
 }
 
-Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry) const {
+Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
+                     TraversalScratch& scratch) const {
     ++rays;
     Hit hit;
-    if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry)) return scene_.image.background;
-    return shade(ray, hit, depth, rays);
+    if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry, scratch)) return scene_.image.background;
+    return shade(ray, hit, depth, rays, scratch);
 }
 
-Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays) const {
+Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch) const {
     const Material& m = scene_.materials[scene_.objects[hit.object].material];
-    const SurfacePoint sp = surfacePoint(scene_, ray, hit);
+    const SurfacePoint sp = surfacePoint(accel_, ray, hit, scratch);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
 
@@ -76,7 +60,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
         const double nDotL = dot(sp.normal, L);
         if (nDotL <= 0) continue;  // the light is behind the surface: the surface itself shadows it
         ++rays;
-        if (accel_.occluded({origin, L}, 0.0, distance)) continue;
+        if (accel_.occluded({origin, L}, 0.0, distance, scratch)) continue;
         colour += sp.diffuse * light.intensity * nDotL;
         if (m.specular != Colour{}) {
             const Vec3 R = 2.0 * nDotL * sp.normal - L;
@@ -86,7 +70,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     }
     if (m.reflection > 0 && depth < scene_.image.maxDepth) {
         const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
-        colour += m.reflection * trace(reflected, depth + 1, rays);
+        colour += m.reflection * trace(reflected, depth + 1, rays, rootEntry, scratch);
     }
     return colour;
 }

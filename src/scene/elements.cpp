@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "image/srgb.h"
+#include "core/srgb_curve.h"
 #include "scene/load_molecule.h"
 
 namespace raycast {

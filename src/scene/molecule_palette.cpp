@@ -3,7 +3,7 @@
 // of a colour category it meets (a chain, a residue name) colour id k mod 32, its count of
 // visible colours (MoleculeList.C, add_color_names); a file's own order of first appearance
 // stands in for VMD's session-wide one. The values are display values, decoded here from sRGB.
-#include "image/srgb.h"
+#include "core/srgb_curve.h"
 #include "scene/load_molecule.h"
 
 namespace raycast {

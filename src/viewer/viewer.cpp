@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "image/write_image.h"
-#include "render/renderer.h"
+#include "render/backend.h"
 #include "viewer/controls.h"
 #include "viewer/event_replay.h"
 #include "viewer/file_watch.h"
@@ -267,11 +267,11 @@ void Viewer::renderStep() {
         lastPass_ = gpu_->renderPass(view, first, end, options);
     } else if (step.scale == 1) {
         if (step.firstSample == 0) film_ = Film(renderWidth_, renderHeight_);
-        renderPass(live_.accel(), view, first, end, film_, options, &lastPass_);
+        live_.backend().renderPass(view, first, end, film_, options, &lastPass_);
         picture_ = film_.resolve();
     } else {
         Film preview(view.width, view.height);
-        renderPass(live_.accel(), view, 0, 1, preview, options, &lastPass_);
+        live_.backend().renderPass(view, 0, 1, preview, options, &lastPass_);
         picture_ = preview.resolve();
     }
     pictureWidth_ = view.width;

@@ -1,4 +1,4 @@
-// Ray-blob intersection in three steps.
+// Ray-blob intersection through the term BVH, in three steps (docs/implicit-surfaces.md, "Blob").
 //
 // 1. Gather. Along the ray x(t) = o + t v each term is a_i exp(-q_i(t)) with q_i quadratic in t,
 //    written q_i(t) = A_i (t - tv_i)^2 + qmin_i (A_i = sum_j k_j v_j^2, tv_i the closest
@@ -19,7 +19,7 @@
 //    are bounded once per window instead (RayTerms). f is continuous and every bound encloses
 //    it as computed, so no sign change is skipped: no crack between close atoms, no ray that
 //    passes through the nearest surface.
-#include "geometry/blob.h"
+#include "accel/blob_accel.h"
 
 #include <immintrin.h>
 
@@ -43,16 +43,17 @@ struct RayTerm {
     double strongReach;  // |a_i| exp(-q_i(t)) >= strongShare T where A (t - tv)^2 <= strongReach
 };
 
-// The terms at the last hit point this thread found, for the shading that follows: the gather
-// has just found every term whose support holds the hit point, and finding them again in the
-// BVH cost 9% of a 10,000-atom render. Keyed by the blob's id (not its address, which a later
-// blob may reuse) and the exact point, so a stale entry is never used for another point.
+// The terms at the last hit point an intersection found with a scratch, for the shading that
+// follows: the gather has just found every term whose support holds the hit point, and finding
+// them again in the BVH cost a noticeable part of a many-atom render (docs/speed.md). Keyed by
+// the structure's build (not its address, which a later one may reuse), the blob and the exact
+// point, so a stale entry is never used for another point.
 struct HitTerms {
-    std::uint64_t blob = 0;
+    std::uint64_t build = 0;  // InnerAccel<Blob>::build_; 0: none
+    std::uint32_t blob = 0;
     Vec3 p;
-    std::vector<std::pair<std::uint32_t, Int4>> groups;  // a group of Blob::groups, and its lanes whose support holds p
+    std::vector<std::pair<std::uint32_t, Int4>> groups;  // a group of BlobBvh::groups, and its lanes whose support holds p
 };
-thread_local HitTerms lastHit;
 
 // The window end is moved this fraction of the core's half-width past the core's entry, so
 // that f there is positive beyond rounding error and the sign change is seen.
@@ -265,7 +266,7 @@ struct RayFunction {
 // Calls fn(group, q, in) for every group of terms that may hold p in its supports: q_i(p) per
 // lane, and `in` true in the lanes whose support holds p.
 template <class Fn>
-void forEachGroupAt(const Blob& blob, const Vec3& p, Fn&& fn) {
+void forEachGroupAt(const BlobBvh& blob, const Vec3& p, Fn&& fn) {
     blob.bvh.forEachAt(p, [&](std::uint32_t g) {
         const BlobTermGroup& t = blob.groups[g];
         const Double4 dx = p.x - t.cx, dy = p.y - t.cy, dz = p.z - t.cz;
@@ -275,33 +276,15 @@ void forEachGroupAt(const Blob& blob, const Vec3& p, Fn&& fn) {
     });
 }
 
-}  // namespace
-
-Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement) {
-    // The terms that count, with their supports' boxes.
-    std::vector<std::uint32_t> kept;
-    std::vector<double> cutoffs;
-    std::vector<Aabb> supports;
-    for (std::uint32_t i = 0; i < terms.size(); ++i) {
-        const double cutoff = std::log(std::fabs(terms[i].strength) / (blobCutoff * threshold));
-        if (!(cutoff > 0)) continue;  // below the cut-off everywhere
-        const Vec3 half = std::sqrt(2 * cutoff) * terms[i].sigma;  // q = cutoff on the axes
-        kept.push_back(i);
-        cutoffs.push_back(cutoff);
-        supports.push_back({terms[i].centre - half, terms[i].centre + half});
-    }
+// The terms of `source` in the BVH's leaf order, four to a group, and the BVH.
+BlobBvh buildBlobBvh(const Blob& source) {
+    const double threshold = source.threshold;
+    const bool byElement = source.byElement;
+    const std::span<const double> cutoffs = source.cutoff;
+    BlobBvh blob;
+    blob.bvh = WideBvh(Bvh(source.support));
     // Inside term i's core, where e_i >= coreValue, its cut value e_i - kappa^2 / e_i >= T.
-    const double kappa = blobCutoff * threshold;
     const double coreValue = threshold * 0.5 * (1 + std::sqrt(1 + 4 * blobCutoff * blobCutoff));  // no T^2 to underflow
-    static std::atomic<std::uint64_t> blobs{0};
-    Blob blob;
-    blob.kappa = kappa;
-    const double largestCutoff = cutoffs.empty() ? 0.0 : *std::max_element(cutoffs.begin(), cutoffs.end());
-    blob.roundoff = 2 * fastExpError + (6 * largestCutoff + 12) * 0x1p-53;
-    blob.id = ++blobs;
-    blob.threshold = threshold;
-    blob.byElement = byElement;
-    blob.bvh = WideBvh(Bvh(supports));
     const auto slots = blob.bvh.slots();
     blob.groups.resize(blob.bvh.groupCount());
     if (byElement) blob.colour.assign(slots.size(), Colour{-1, -1, -1});
@@ -314,7 +297,7 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
             continue;
         }
         const std::uint32_t k = slots[slot];
-        const BlobTerm& term = terms[kept[k]];
+        const BlobTerm& term = source.terms[k];
         const Vec3 s = term.sigma;
         g.cx[lane] = term.centre.x;
         g.cy[lane] = term.centre.y;
@@ -327,21 +310,39 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         g.core[lane] = term.strength > coreValue ? std::log(term.strength / coreValue) : 0.0;
         g.strength[lane] = term.strength;
         if (byElement) blob.colour[slot] = term.colour;
-        blob.anyNegative |= term.strength < 0;
-        blob.isotropic &= s.x == s.y && s.y == s.z;
-        blob.box.grow(supports[k]);
-        ++blob.termCount;
     }
-    blob.scale = blob.box.empty() ? 1.0 : length(blob.box.extent());
     return blob;
 }
 
-Aabb bounds(const Blob& blob) { return blob.box; }
+// A serial number per build, so that a scratch outliving its structure never takes another
+// build's terms for its own (HitTerms).
+std::atomic<std::uint64_t> builds{0};
 
-bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
-    thread_local std::vector<RayTerm> terms;
-    thread_local std::vector<std::uint32_t> gathered;  // the groups that gave terms, in the order they did
-    thread_local RayTerms soa;
+}  // namespace
+
+// The buffers of one thread's blob queries.
+struct InnerAccel<Blob>::Scratch::Buffers {
+    std::vector<RayTerm> terms;  // gathered along the ray
+    std::vector<std::uint32_t> gathered;  // the groups that gave terms, in the order they did
+    RayTerms soa;
+    HitTerms lastHit;
+};
+
+void InnerAccel<Blob>::Scratch::destroy(Buffers* buffers) { delete buffers; }
+
+InnerAccel<Blob>::InnerAccel(const Scene& scene) : build_(++builds) {
+    blobs_.reserve(scene.blobs.size());
+    for (const Blob& blob : scene.blobs) blobs_.push_back(buildBlobBvh(blob));
+}
+
+bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
+                                 SurfaceHit& hit, Scratch& scratch) const {
+    if (!scratch.buffers_) scratch.buffers_.reset(new Scratch::Buffers);
+    Scratch::Buffers& buffers = *scratch.buffers_;
+    std::vector<RayTerm>& terms = buffers.terms;
+    std::vector<std::uint32_t>& gathered = buffers.gathered;
+    RayTerms& soa = buffers.soa;
+    const BlobBvh& structure = blobs_[index];
     const double scale = blob.scale / length(ray.dir);
     const Double4 ox = splat(ray.origin.x), oy = splat(ray.origin.y), oz = splat(ray.origin.z);
     const Double4 vx = splat(ray.dir.x), vy = splat(ray.dir.y), vz = splat(ray.dir.z);
@@ -355,8 +356,8 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
         terms.clear();
         gathered.clear();
         double tEnd = tMax;
-        blob.bvh.gather(ray, tStart, tEnd, [&](std::uint32_t group, double& tFar) {
-            const BlobTermGroup& g = blob.groups[group];
+        structure.bvh.gather(ray, tStart, tEnd, [&](std::uint32_t group, double& tFar) {
+            const BlobTermGroup& g = structure.groups[group];
             const Double4 dx = ox - g.cx, dy = oy - g.cy, dz = oz - g.cz;
             Double4 A, tv, inverseA;
             if (blob.isotropic) {  // A = k |v|^2 and tv = -(v . d) / |v|^2: no division
@@ -378,11 +379,11 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
             if (!keep) return;
             const Double4 coef = g.strength * expNonPositive(-qMin);
             const Double4 strongReach = g.cutoff - strongDepth - qMin;
-            const auto index = static_cast<std::uint32_t>(gathered.size());
+            const auto number = static_cast<std::uint32_t>(gathered.size());
             gathered.push_back(group);
             for (unsigned k = keep; k; k &= k - 1) {
                 const auto lane = static_cast<std::uint32_t>(__builtin_ctz(k));
-                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane], index, lane,
+                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane], number, lane,
                                  strongReach[lane]});
             }
             if (blob.anyNegative) return;
@@ -409,7 +410,9 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
                                  blobTolerance * scale, t) && t > tMin && t < tMax) {
             hit.t = t;
             hit.part = 0;
-            lastHit.blob = blob.id;
+            HitTerms& lastHit = buffers.lastHit;
+            lastHit.build = build_;
+            lastHit.blob = index;
             lastHit.p = ray.at(t);
             lastHit.groups.clear();
             for (const std::uint32_t group : gathered) lastHit.groups.push_back({group, Int4{}});
@@ -424,10 +427,17 @@ bool intersect(const Blob& blob, const Ray& ray, double tMin, double tMax, Surfa
     return false;
 }
 
-double field(const Blob& blob, const Vec3& p) {
+bool InnerAccel<Blob>::occluded(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
+                                Scratch& scratch) const {
+    SurfaceHit ignored;
+    return intersect(blob, index, ray, tMin, tMax, ignored, scratch);
+}
+
+double InnerAccel<Blob>::field(const Blob& blob, std::uint32_t index, const Vec3& p) const {
+    const BlobBvh& structure = blobs_[index];
     Double4 f{};
-    forEachGroupAt(blob, p, [&](std::uint32_t g, Double4 q, Int4 in) {
-        f += in ? cut(blob.groups[g].strength * expNonPositive(-q), blob.kappa) : Double4{};
+    forEachGroupAt(structure, p, [&](std::uint32_t g, Double4 q, Int4 in) {
+        f += in ? cut(structure.groups[g].strength * expNonPositive(-q), blob.kappa) : Double4{};
     });
     return sum(f) - blob.threshold;
 }
@@ -436,12 +446,14 @@ double field(const Blob& blob, const Vec3& p) {
 // the falloff per axis (the gradient of the cut term); the colour is the terms' colours weighted
 // by e_i over the positive terms. Four terms at a time: a hit point lies in about a hundred
 // supports.
-BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
+BlobShading InnerAccel<Blob>::shadingAt(const Blob& blob, std::uint32_t index, const Vec3& p, const Colour& material,
+                                        const Scratch* scratch) const {
+    const BlobBvh& structure = blobs_[index];
     Double4 gx{}, gy{}, gz{};
     Colour blend;
     double weight = 0;
     const auto addGroup = [&](std::uint32_t group, Double4 q, Int4 in) {
-        const BlobTermGroup& t = blob.groups[group];
+        const BlobTermGroup& t = structure.groups[group];
         const Double4 w = t.strength * expNonPositive(-q), r = blob.kappa / w;
         const Double4 factor = in ? 2 * w * (1 + r * r) : Double4{};
         gx -= factor * t.kx * (p.x - t.cx);
@@ -450,31 +462,37 @@ BlobShading shadingAt(const Blob& blob, const Vec3& p, const Colour& material) {
         if (!blob.byElement) return;
         for (unsigned m = lanes(in & (w > 0)); m; m &= m - 1) {
             const auto lane = static_cast<std::uint32_t>(__builtin_ctz(m));
-            const Colour& c = blob.colour[WideBvh::groupSize * group + lane];
+            const Colour& c = structure.colour[WideBvh::groupSize * group + lane];
             blend += w[lane] * (c.x < 0 ? material : c);
             weight += w[lane];
         }
     };
-    if (lastHit.blob == blob.id && lastHit.p == p) {
-        for (const auto& [group, mask] : lastHit.groups) {
-            const BlobTermGroup& t = blob.groups[group];
+    const HitTerms* lastHit = scratch && scratch->buffers_ ? &scratch->buffers_->lastHit : nullptr;
+    if (lastHit && lastHit->build == build_ && lastHit->blob == index && lastHit->p == p) {
+        for (const auto& [group, mask] : lastHit->groups) {
+            const BlobTermGroup& t = structure.groups[group];
             const Double4 dx = p.x - t.cx, dy = p.y - t.cy, dz = p.z - t.cz;
             const Double4 q = t.kx * dx * dx + t.ky * dy * dy + t.kz * dz * dz;
             addGroup(group, q, (q < t.cutoff) & mask);
         }
     } else {
-        forEachGroupAt(blob, p, addGroup);
+        forEachGroupAt(structure, p, addGroup);
     }
     const Vec3 g{sum(gx), sum(gy), sum(gz)};
     const double len = length(g);
     return {len > 0 ? -g / len : Vec3{}, weight > 0 ? blend / weight : material};
 }
 
-Vec3 normalAt(const Blob& blob, const Vec3& p, const SurfaceHit&) { return shadingAt(blob, p, {}).normal; }
-
-Colour diffuseAt(const Blob& blob, const Vec3& p, const Colour& material) {
-    if (!blob.byElement) return material;
-    return shadingAt(blob, p, material).diffuse;
+SurfaceDetail InnerAccel<Blob>::surfaceAt(const Blob& blob, std::uint32_t index, const Vec3& p, const SurfaceHit&,
+                                          const Colour& material, const Transform& worldFromObject,
+                                          const Scratch& scratch) const {
+    const BlobShading shading = shadingAt(blob, index, p, material, &scratch);
+    SurfaceDetail d;
+    d.normal = worldFromObject.unitNormalToWorld(shading.normal);
+    d.shadingNormal = d.normal;
+    d.offset = spawnOffset(blob) * (worldFromObject.identity ? 1 : worldFromObject.scale);
+    d.diffuse = shading.diffuse;
+    return d;
 }
 
 }  // namespace raycast
