@@ -12,28 +12,16 @@
 
 #include "image/psnr.h"
 #include "image/read_image.h"
+#include "run_command.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr together
-};
+using Result = CommandResult;
 
-Result run(const std::string& args) {
-    const std::string command = std::string(RAYCAST_CLI) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+Result run(const std::string& args) { return runCommand(std::string(RAYCAST_CLI) + " " + args); }
 
 class Cli : public testing::Test {
 protected:

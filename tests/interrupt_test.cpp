@@ -2,11 +2,8 @@
 // number, and the destination keeps its previous contents, with no temporary file left beside it.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,17 +14,12 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "run_command.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // True once the process has a handler for both signals (SigCgt in /proc/PID/status), so the
 // signal is not sent before the command could catch it.
@@ -61,19 +53,10 @@ TEST_P(Interrupt, LeavesTheDestinationUntouched) {
     { std::ofstream(out) << "previous picture"; }
     // Far more work than the test waits for: 1024 x 1024 pixels at 1024 samples each.
     const std::string scene = std::string(RAYCAST_SOURCE_DIR) + "/scenes/gallery.scene";
-    std::vector<std::string> args = {RAYCAST_CLI, "render", scene, "-o", out.string(), "--width", "1024",
-                                     "--height", "1024", "--spp", "1024", "--quiet"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
-
+    const pid_t pid = spawnLogged({RAYCAST_CLI, "render", scene, "-o", out.string(), "--width", "1024", "--height", "1024",
+                                   "--spp", "1024", "--quiet"},
+                                  log);
+    ASSERT_NE(pid, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!catchesSignals(pid) && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
