@@ -266,8 +266,7 @@ int RenderCommand::run(Job& job) const {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
         fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
                    accel.wideBvh().nodeCount());
-        for (const std::string& line : chosen.report()) fmt::print("{}
-", line);
+        for (const std::string& line : chosen.report()) fmt::print("{}\n", line);
         if (job.ranks() > 1)
             fmt::print("ranks   {:12}  MPI processes, {} dealt\n", job.ranks(), dealFrames ? "frames" : "tiles");
         if (animated)
