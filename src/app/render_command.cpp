@@ -230,9 +230,9 @@ int RenderCommand::run(Job& job) const {
     // over the job's scheduler.
     const bool dealFrames = job.ranks() > 1 && plan.todo.size() >= static_cast<std::size_t>(job.ranks());
     TbbTileScheduler local;
+    const ChosenBackend chosen = chooseBackend(device, accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles());
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
-    const ChosenBackend chosen = chooseBackend(device, accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles());
     FrameWork work(accel, *chosen.backend, renderedView(s, options.aov), options, output, frameBar);
     try {
         if (dealFrames) {
