@@ -13,3 +13,10 @@ endforeach()
 add_executable(raycast_surface_defects ${PROJECT_SOURCE_DIR}/bench/surface_defects.cpp)
 target_link_libraries(raycast_surface_defects PRIVATE raycast raycast_warnings raycast_isa)
 target_include_directories(raycast_surface_defects PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The GPU benchmark (docs/gpu.md), where the GPU renderer is built; scripts/gpu-check.sh runs it.
+if(RAYCAST_HAVE_GPU)
+  add_executable(raycast_gpu_bench ${PROJECT_SOURCE_DIR}/bench/gpu_bench.cpp)
+  target_link_libraries(raycast_gpu_bench PRIVATE raycast_gpu TBB::tbb raycast_warnings raycast_isa)
+  target_compile_definitions(raycast_gpu_bench PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -10,6 +10,7 @@ packages=(
   libopenexr-dev python3-imath        # EXR output and input; libimath-dev's CMake files name a library python3-imath ships
   python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
   libsdl2-dev xvfb xauth        # the viewer (raycast view) and its tests on a virtual display
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri  # the GPU renderer: GL loader, EGL, Mesa's llvmpipe for its tests
   libopenmpi-dev openmpi-bin    # rendering across MPI ranks (src/cluster/) and its tests with mpirun
   clang libclang-rt-14-dev llvm  # the fuzz build: clang, libFuzzer and the sanitizer runtimes, llvm-symbolizer
 )

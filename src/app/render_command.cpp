@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "app/gpu_render.h"
 #include "raycast.h"
 #include "render/tbb_tile_scheduler.h"
 #include "scene/limits.h"
@@ -99,6 +100,10 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
                     "Write a debugging channel instead of colour: normal, depth (use .pfm or .exr) or id; or "
                     "all: colour, Z, N and id layers in one OpenEXR file")
         ->check(CLI::IsMember({"colour", "normal", "depth", "id", "all"}));
+    cmd->add_option("--device", device,
+                    "Where to render: cpu (default, the bit-reproducible reference), gpu (OpenGL 4.5 compute "
+                    "shaders) or auto (a hardware GPU when there is one, else the CPU)")
+        ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
     cmd->add_option("--frames", frames, "Render frames A to B-1 of the animation only (A:B)")
         ->check(CLI::Validator(
             [](const std::string& value) {
@@ -112,7 +117,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
             },
             "A:B"));
     cmd->add_flag("--resume", resume, "Skip the frames whose pictures are on disk already (after an interrupted render)");
-    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
+    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s (GPU: its renderer and GPU time)");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
     cmd->footer(R"(Examples:
   raycast render scenes/notes-example.scene                     writes notes-example.png here
@@ -122,6 +127,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
   raycast render scene.scene -o shot.exr --aov all              colour, depth Z, normals N, object id
+  raycast render scene.scene --device gpu --stats               on the GPU (docs/gpu.md); GPU time
   raycast render turntable.scene -o frames/shot-%04d.png        an animation: one picture per frame
   raycast render turntable.scene -o f/%04d.png --frames 0:10    its first ten frames; --resume skips done ones
   mpirun -np 4 raycast render scene.scene -o out.png            tiles (or frames) dealt over 4 processes
@@ -224,10 +230,10 @@ int RenderCommand::run(Job& job) const {
     // over the job's scheduler.
     const bool dealFrames = job.ranks() > 1 && plan.todo.size() >= static_cast<std::size_t>(job.ranks());
     TbbTileScheduler local;
+    const ChosenBackend chosen = chooseBackend(device, accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles());
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
-    FrameWork work(accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles(), renderedView(s, options.aov),
-                   options, output, frameBar);
+    FrameWork work(accel, *chosen.backend, renderedView(s, options.aov), options, output, frameBar);
     try {
         if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
@@ -260,6 +266,7 @@ int RenderCommand::run(Job& job) const {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
         fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
                    accel.wideBvh().nodeCount());
+        for (const std::string& line : chosen.report()) fmt::print("{}\n", line);
         if (job.ranks() > 1)
             fmt::print("ranks   {:12}  MPI processes, {} dealt\n", job.ranks(), dealFrames ? "frames" : "tiles");
         if (animated)

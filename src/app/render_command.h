@@ -23,6 +23,7 @@ struct RenderCommand {
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id | all
+    std::string device = "cpu";         // cpu | gpu | auto (app/gpu_render.h)
     std::string frames;                 // "A:B": frames A to B-1 of the animation; empty: all
     bool resume = false;                // skip frames whose pictures exist
     bool stats = false;
