@@ -134,8 +134,8 @@ TEST(MeshLoader, ReadsNormalsAndSkipsWhatItDoesNotUse) {
     EXPECT_EQ(obj.positions.size(), 6u);
     ASSERT_EQ(obj.normals.size(), 6u);
     EXPECT_EQ(obj.normals[5].z, -1.0f);
-    // tinyobjloader's own `vw` (skinning weights) is ignored, even with a joint id no int holds
-    // (tinyobjloader alone converts it with undefined behaviour; found by fuzz_obj).
+    // `vw` (skinning weights) is ignored, even with a joint id no int holds (tinyobjloader, the
+    // parser before this one, converted it with undefined behaviour; found by fuzz_obj).
     const MeshGeometry weighted = loadMeshFile(dir.write("w.obj",
         "v 0 0 0\nv 1 0 0\nv 0 1 0\n  vw 0 99999999999999999999999999999999999990 -1\rvw\t1 5e15 0.5\nf 1 2 3\n"));
     EXPECT_EQ(weighted.triangleCount(), 1u);
@@ -163,12 +163,12 @@ TEST(MeshLoader, MalformedFilesAreErrorsNamingFileAndPlace) {
         {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 9\n", ":5:", "out of range"},
         {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", ":2:", "finite"},
         {"text.obj", "v 0 zero 0\n", ":1:", "three numbers"},
-        // Lines ending at a lone '\r' (old Mac files), as tinyobjloader reads them; "\r\n" is one end.
+        // Lines ending at a lone '\r' (old Mac files); "\r\n" is one end.
         {"missing-cr.obj", "v 0 0 0\rv 1 0 0\r\nv 0 1 0\rf 1 2\r", ":4:", "at least 3"},
         {"nan-cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\r\nv 0 0 nan\rf 1 2 3\rf 1 2 4\r", ":4:", "finite"},
         {"range-cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r\nf 1 2 9\r", ":5:", "out of range"},
-        // Corners tinyobjloader would read as another vertex (atoi: 0 is no index, 1.5 is 1,
-        // 4294967299 wraps to 3) or reject without a line.
+        // Corners an atoi-based parser (tinyobjloader) would read as another vertex (atoi: 0 is
+        // no index, 1.5 is 1, 4294967299 wraps to 3) or reject without a line.
         {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4:", "nonzero integer indices, found '0'"},
         {"fraction.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1.5\n", ":4:", "found '1.5'"},
         {"wraps.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n", ":4:", "found '4294967299'"},
@@ -211,6 +211,75 @@ TEST(MeshLoader, EveryTruncationOfABinaryPlyIsAnError) {
         const std::string full = cubePlyBinary(big);
         for (std::size_t n = 0; n < full.size(); ++n)
             EXPECT_THROW(loadMeshFile(dir.write("t.ply", full.substr(0, n))), Error) << n;
+    }
+}
+
+// A grid of n x n vertices over the unit square, two triangles per cell, as an OBJ text whose
+// faces name their corners by relative indices (counted back from the last vertex so far) when
+// `relative`, with normals (each vertex its own, named as v//vn) when `normals`, and its lines
+// ended by `end`. Large grids span many of the loader's chunks (about 1 MiB each).
+std::string gridObj(int n, bool relative, bool normals, const std::string& end) {
+    std::string text;
+    auto index = [&](int i, int j) {
+        const int k = i * n + j + 1;
+        return relative ? k - n * n - 1 : k;
+    };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            text += fmt::format("v {} {} {}{}", i / double(n), j / double(n), (i * 7 + j * 3) % 11 / 50.0, end);
+            if (normals) text += fmt::format("vn {} {} 1{}", i % 3 * 0.1, j % 5 * 0.1, end);
+        }
+    for (int i = 0; i + 1 < n; ++i)
+        for (int j = 0; j + 1 < n; ++j) {
+            const int c[4] = {index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)};
+            if (normals) text += fmt::format("f {0}//{0} {1}//{1} {2}//{2} {3}//{3}{4}", c[0], c[1], c[2], c[3], end);
+            else text += fmt::format("f {} {} {} {}{}", c[0], c[1], c[2], c[3], end);
+        }
+    return text;
+}
+
+// The parser reads large files in chunks on several threads: relative indices, normals, line
+// numbers and "\r\n" ends must come out as if it had read the file in one piece.
+TEST(MeshLoader, LargeObjFilesReadInChunksGiveTheWholeFilesMesh) {
+    TempDir dir;
+    constexpr int n = 220;  // 48,400 vertices, 96,138 triangles, 2 to 4 MiB of text
+    for (bool normals : {false, true}) {
+        SCOPED_TRACE(normals ? "normals" : "positions only");
+        const std::string absolute = gridObj(n, false, normals, "\n");
+        ASSERT_GT(absolute.size(), 2u << 20);
+        const MeshGeometry a = loadMeshFile(dir.write("a.obj", absolute));
+        ASSERT_EQ(a.triangleCount(), 2u * (n - 1) * (n - 1));
+        ASSERT_EQ(a.positions.size(), std::size_t{n} * n);
+        EXPECT_EQ(a.normals.size(), normals ? a.positions.size() : 0u);
+        if (!normals) {  // smooth meshes number their vertices in the order the faces name them
+            // Quad (i, j) is triangles 2k and 2k + 1, its first corner vertex i * n + j.
+            const std::size_t last = a.triangleCount() - 2;
+            EXPECT_EQ(a.indices[3 * last], static_cast<std::uint32_t>((n - 2) * n + n - 2)) << "no quad lost or moved";
+            EXPECT_EQ(a.positions[n * n - 1].x, static_cast<float>((n - 1) / double(n)));
+        }
+        for (const std::string& end : {std::string("\n"), std::string("\r\n")}) {
+            const MeshGeometry r = loadMeshFile(dir.write("r.obj", gridObj(n, true, normals, end)));
+            expectSameGeometry(r, a);
+            ASSERT_EQ(r.normals.size(), a.normals.size());
+            for (std::size_t i = 0; i < a.normals.size(); ++i) EXPECT_EQ(r.normals[i].y, a.normals[i].y) << i;
+        }
+    }
+    // Errors name the line where they are, however far into the file: a malformed statement
+    // anywhere before an index out of range anywhere.
+    const std::string grid = gridObj(n, false, false, "\r\n");
+    const int lines = n * n + (n - 1) * (n - 1);
+    for (const auto& [text, where, problem] :
+         {std::tuple{grid + "f 1 2 999999\n", lines + 1, "out of range"},
+          std::tuple{grid + "f 1 2 99999999\nv 1 2\n", lines + 2, "three numbers after 'v'"},
+          std::tuple{"f 1 2 -99999999\n" + grid, 1, "vertex index -99999998 is out of range"},
+          std::tuple{grid + "vn 0 0 z\n", lines + 1, "three numbers after 'vn'"}}) {
+        try {
+            loadMeshFile(dir.write("bad.obj", text));
+            ADD_FAILURE() << "no error";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(fmt::format("bad.obj:{}:", where)), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+        }
     }
 }
 

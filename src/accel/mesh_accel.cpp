@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "core/float_round.h"
@@ -68,8 +69,22 @@ bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const FloatRay& r,
 }  // namespace
 
 InnerAccel<MeshInstance>::InnerAccel(const Scene& scene) : meshes_(scene.meshData) {
+    const auto start = std::chrono::steady_clock::now();
     bvhs_.reserve(meshes_.size());
     for (const TriangleMesh& mesh : meshes_) bvhs_.emplace_back(mesh.geometry);
+    buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::size_t InnerAccel<MeshInstance>::triangleCount() const {
+    std::size_t n = 0;
+    for (const TriangleMesh& mesh : meshes_) n += mesh.geometry.triangleCount();
+    return n;
+}
+
+std::size_t InnerAccel<MeshInstance>::memoryBytes() const {
+    std::size_t n = 0;
+    for (const TriangleBvh& bvh : bvhs_) n += bvh.memoryBytes();
+    return n;
 }
 
 bool InnerAccel<MeshInstance>::intersectFrom(const MeshInstance& instance, const Ray& ray, double tMin, double tMax,

@@ -27,6 +27,10 @@ public:
     explicit InnerAccel(const Scene& scene);  // builds every mesh file's BVH, each in parallel on oneTBB
 
     const TriangleBvh& bvh(std::uint32_t mesh) const { return bvhs_[mesh]; }  // of Scene::meshData[mesh]
+    // What the build took, for --stats: seconds (wall clock), triangles, bytes of nodes and leaves.
+    double buildSeconds() const { return buildSeconds_; }
+    std::size_t triangleCount() const;
+    std::size_t memoryBytes() const;
 
     bool intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax,
                    SurfaceHit& hit) const;
@@ -51,6 +55,7 @@ private:
 
     const std::vector<TriangleMesh>& meshes_;
     std::vector<TriangleBvh> bvhs_;  // bvhs_[m] holds meshes_[m]'s triangles
+    double buildSeconds_ = 0;
 };
 
 }  // namespace raycast

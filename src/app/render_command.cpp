@@ -2,6 +2,7 @@
 #include "app/threads_option.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -20,6 +21,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// getrusage's ru_maxrss, which Linux gives in KiB.
+double peakResidentMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024;
+}
 
 Aov parseAov(const std::string& name) {
     if (name == "normal") return Aov::Normal;
@@ -163,8 +171,15 @@ int RenderCommand::run() const {
     const double writeMs = millisecondsSince(writeStart);
 
     if (stats) {
-        fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
-        fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
+        // One line per phase before the first ray: reading the scene and the files it names, the
+        // meshes' triangle BVHs, then the scene's BVH (with the blobs' term BVHs).
+        const auto& meshes = accel.inner().meshes;
+        const double meshMs = meshes.buildSeconds() * 1e3;
+        fmt::print("parse   {:9.2f} ms  {} and the mesh and molecule files it names ({} objects, {} lights)\n", loadMs, scene,
+                   s.objects.size(), s.lights.size());
+        fmt::print("mesh    {:9.2f} ms  build of the triangle BVHs: {} triangles in {} files, {:.1f} MiB\n", meshMs,
+                   meshes.triangleCount(), s.meshData.size(), meshes.memoryBytes() / 1048576.0);
+        fmt::print("scene   {:9.2f} ms  build of the scene's BVH ({} nodes) and the blobs' term BVHs\n", buildMs - meshMs,
                    accel.bvh().nodes().size());
         fmt::print("render  {:9.2f} ms  {}x{}, {} spp\n", renderStats.seconds * 1e3, s.image.width, s.image.height,
                    options.aov == Aov::Colour ? s.image.samples : 1);
@@ -175,6 +190,7 @@ int RenderCommand::run() const {
             fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
                        renderStats.background);
         fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
+        fmt::print("peak    {:9.1f} MiB memory: the largest resident set of the process so far\n", peakResidentMiB());
     }
     return 0;
 }

@@ -1,5 +1,5 @@
-// Wavefront OBJ through tinyobjloader (Debian's libtinyobjloader-dev): `v` positions, `vn`
-// normals, `f` faces (polygons, with negative indices counted from the end). Materials,
+// Wavefront OBJ, parsed on oneTBB's threads (load_obj.cpp): `v` positions, `vn` normals, `f`
+// faces (polygons, with negative indices counted from the end). Materials,
 // texture coordinates, lines and points are ignored. The file has smooth normals when every
 // face corner names one; corners that pair one position with different normals become
 // separate vertices.

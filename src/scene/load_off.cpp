@@ -7,7 +7,8 @@
 namespace raycast {
 
 MeshGeometry loadOff(const std::string& path) {
-    const std::string text = readWholeFile(path);
+    const MeshFileBytes file(path);
+    const std::string_view text = file.text();
     LineReader lines(text, '#');
     std::string_view line;
     auto nextLine = [&](const char* what) {

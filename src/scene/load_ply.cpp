@@ -225,7 +225,8 @@ int findProperty(const Element& e, std::string_view name) {
 }  // namespace
 
 MeshGeometry loadPly(const std::string& path) {
-    const std::string text = readWholeFile(path);
+    const MeshFileBytes file(path);
+    const std::string_view text = file.text();
     const Header header = readHeader(path, text);
     DataReader data(path, std::string_view(text).substr(header.dataOffset), header.dataOffset, header.format);
     data.setHeaderLines(header.lines);

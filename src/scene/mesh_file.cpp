@@ -1,5 +1,11 @@
 #include "scene/mesh_file.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -11,18 +17,51 @@
 
 namespace raycast {
 
-std::string readWholeFile(const std::string& path) {
+namespace {
+
+[[noreturn]] void failToOpen(const std::string& path, int error) {
+    throw Error(SourceLocation{path, 0, 0}, fmt::format("cannot open mesh file: {}", std::generic_category().message(error)));
+}
+[[noreturn]] void failTooLarge(const std::string& path) {
+    throw Error(SourceLocation{path, 0, 0}, fmt::format("mesh file is larger than the limit of {} MiB", maxMeshFileBytes >> 20));
+}
+
+}  // namespace
+
+MeshFileBytes::MeshFileBytes(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) failToOpen(path, errno);
+    struct stat status {};
+    const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+    if (regular && static_cast<std::uintmax_t>(status.st_size) > maxMeshFileBytes) {
+        ::close(fd);
+        failTooLarge(path);
+    }
+    if (regular && status.st_size > 0) {
+        mapped_ = static_cast<std::size_t>(status.st_size);
+        void* map = ::mmap(nullptr, mapped_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        ::close(fd);
+        if (map == MAP_FAILED) failToOpen(path, errno);
+        map_ = map;
+        ::madvise(map_, mapped_, MADV_SEQUENTIAL);
+        text_ = std::string_view(static_cast<const char*>(map_), mapped_);
+        return;
+    }
+    ::close(fd);
+    if (regular) return;  // empty
     FileBytes file = readFile(path, maxMeshFileBytes);
-    const SourceLocation at{path, 0, 0};
     switch (file.problem) {
         case FileBytes::Problem::None: break;
-        case FileBytes::Problem::TooLarge:
-            throw Error(at, fmt::format("mesh file is larger than the limit of {} MiB", maxMeshFileBytes >> 20));
-        case FileBytes::Problem::CannotOpen:
-            throw Error(at, fmt::format("cannot open mesh file: {}", std::generic_category().message(file.error)));
-        case FileBytes::Problem::CannotRead: throw Error(at, "cannot read mesh file");
+        case FileBytes::Problem::TooLarge: failTooLarge(path);
+        case FileBytes::Problem::CannotOpen: failToOpen(path, file.error);
+        case FileBytes::Problem::CannotRead: throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
     }
-    return std::move(file.bytes);
+    read_ = std::move(file.bytes);
+    text_ = read_;
+}
+
+MeshFileBytes::~MeshFileBytes() {
+    if (map_) ::munmap(map_, mapped_);
 }
 
 void failAtLine(const std::string& path, int line, const std::string& message) {
@@ -58,10 +97,9 @@ constexpr std::string_view blanks = " \t\r\v\f";
 
 bool LineReader::next(std::string_view& line) {
     while (!rest_.empty()) {
-        const std::size_t end = ends_ == LineEnds::Newline ? rest_.find('\n') : rest_.find_first_of("\r\n");
+        const std::size_t end = rest_.find('\n');
         line = rest_.substr(0, end);
-        const std::size_t width = end != std::string_view::npos && rest_.substr(end, 2) == "\r\n" ? 2 : 1;
-        rest_ = end == std::string_view::npos ? std::string_view{} : rest_.substr(end + width);
+        rest_ = end == std::string_view::npos ? std::string_view{} : rest_.substr(end + 1);
         ++line_;
         if (comment_) line = line.substr(0, line.find(comment_));
         const std::size_t first = line.find_first_not_of(blanks);

@@ -13,8 +13,26 @@
 
 namespace raycast {
 
-// The file's bytes; an Error naming the file when it cannot be read.
-std::string readWholeFile(const std::string& path);
+// The bytes of a mesh file, for as long as this object lives; an Error naming the file when it
+// cannot be read or is larger than the limit (scene/limits.h). A regular file is mapped read-only:
+// its pages are the kernel's page cache, so a loader reads them with no copy and no fresh memory
+// to fault in, and they are let go as soon as the loader is done (docs/meshes.md, "Loading").
+// Anything else (a pipe, a device) is read into memory.
+class MeshFileBytes {
+public:
+    explicit MeshFileBytes(const std::string& path);
+    ~MeshFileBytes();
+    MeshFileBytes(const MeshFileBytes&) = delete;
+    MeshFileBytes& operator=(const MeshFileBytes&) = delete;
+
+    std::string_view text() const { return text_; }
+
+private:
+    void*            map_ = nullptr;  // the mapping, when the file is mapped
+    std::size_t      mapped_ = 0;
+    std::string      read_;           // the bytes, when it is not
+    std::string_view text_;
+};
 
 [[noreturn]] void failAtLine(const std::string& path, int line, const std::string& message);
 [[noreturn]] void failAtByte(const std::string& path, std::size_t offset, const std::string& message);
@@ -27,15 +45,10 @@ std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertex
 std::string badCoordinates(double x, double y, double z);
 
 // The lines of a text, with what follows `comment` (when not 0) and surrounding blanks removed;
-// lines left empty are skipped. Lines end at '\n'; with `LineEnds::AsTinyObj` also at a lone
-// '\r' ("\r\n" still one end), as tinyobjloader splits them, so that a scan of an OBJ file sees
-// the statements tinyobjloader will parse.
-enum class LineEnds { Newline, AsTinyObj };
-
+// lines left empty are skipped. Lines end at '\n'.
 class LineReader {
 public:
-    explicit LineReader(std::string_view text, char comment = 0, LineEnds ends = LineEnds::Newline)
-        : rest_(text), comment_(comment), ends_(ends) {}
+    explicit LineReader(std::string_view text, char comment = 0) : rest_(text), comment_(comment) {}
 
     bool next(std::string_view& line);  // false at the end of the text
     int lineNumber() const { return line_; }  // 1-based number of the line last returned
@@ -44,7 +57,6 @@ public:
 private:
     std::string_view rest_;
     char comment_;
-    LineEnds ends_;
     int line_ = 0;
 };
 
