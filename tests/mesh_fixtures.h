@@ -34,7 +34,7 @@ inline MeshGeometry icosphere(int subdivisions, bool withNormals = false) {
             }
             return it->second;
         };
-        std::vector<std::uint32_t> next;
+        MeshArray<std::uint32_t> next;
         for (std::size_t f = 0; f < m.indices.size(); f += 3) {
             const std::uint32_t a = m.indices[f], b = m.indices[f + 1], c = m.indices[f + 2];
             const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);

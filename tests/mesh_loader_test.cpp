@@ -141,7 +141,7 @@ TEST(MeshLoader, ReadsNormalsAndSkipsWhatItDoesNotUse) {
     EXPECT_EQ(weighted.triangleCount(), 1u);
     const MeshGeometry off = loadMeshFile(dir.write("n.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2 255 0 0\n"));
     ASSERT_EQ(off.normals.size(), 3u);
-    EXPECT_EQ(off.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+    EXPECT_EQ(off.indices, (MeshArray<std::uint32_t>{0, 1, 2}));
 }
 
 struct BadFile {

@@ -4,10 +4,16 @@
 //
 // Float keeps millions of triangles small and fast; the scene stays double elsewhere, and a mesh
 // is placed in the scene by a double-precision transform (geometry/mesh.h).
+//
+// The arrays are in huge pages and `resize` leaves new elements unset (LargeBufferAllocator): a
+// loader sizes them once and its threads write every element, so the pages are first touched in
+// parallel rather than zeroed on one thread beforehand (docs/meshes.md, "Loading").
 #pragma once
 
 #include <cstdint>
 #include <vector>
+
+#include "core/large_buffer_allocator.h"
 
 namespace raycast {
 
@@ -17,10 +23,13 @@ struct Float3 {
     constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
+template <class T>
+using MeshArray = std::vector<T, LargeBufferAllocator<T>>;
+
 struct MeshGeometry {
-    std::vector<Float3>        positions;
-    std::vector<Float3>        normals;  // empty (flat shading) or one per position (smooth shading)
-    std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
+    MeshArray<Float3>        positions;
+    MeshArray<Float3>        normals;  // empty (flat shading) or one per position (smooth shading)
+    MeshArray<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };

@@ -14,11 +14,12 @@
 // '\n', '\r\n' or a lone '\r' (old Mac files); `#` starts a comment.
 #include "scene/load_obj.h"
 
+#include <immintrin.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -35,25 +36,33 @@ constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
+// The first of the bytes a, b, c in [p, end), or end: 32 bytes at a time (AVX2), since lines of
+// OBJ text are about that long, and a library search (memchr) per byte sought costs a call each.
+const char* firstOf(const char* p, const char* end, char a, char b, char c) {
+    const __m256i va = _mm256_set1_epi8(a), vb = _mm256_set1_epi8(b), vc = _mm256_set1_epi8(c);
+    for (; end - p >= 32; p += 32) {
+        const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+        const __m256i hit = _mm256_or_si256(_mm256_or_si256(_mm256_cmpeq_epi8(v, va), _mm256_cmpeq_epi8(v, vb)),
+                                            _mm256_cmpeq_epi8(v, vc));
+        if (const unsigned mask = static_cast<unsigned>(_mm256_movemask_epi8(hit))) return p + std::countr_zero(mask);
+    }
+    while (p < end && *p != a && *p != b && *p != c) ++p;
+    return p;
+}
+
 // Calls f(line, number) for each line of `text` left non-empty once its comment and surrounding
 // blanks are removed, `number` counting every line from 1, until f returns false. Returns the
-// number of lines.
+// number of lines. A line ends at '\n', "\r\n" or a lone '\r'.
 template <class F>
 std::size_t forEachLine(std::string_view text, F&& f) {
     const char* p = text.data();
     const char* const end = p + text.size();
     std::size_t number = 0;
     while (p < end) {
-        const char* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-        if (!newline) newline = end;
-        const char* stop = newline;
-        const char* next = newline < end ? newline + 1 : end;
-        if (const char* cr = static_cast<const char*>(std::memchr(p, '\r', static_cast<std::size_t>(newline - p)))) {
-            stop = cr;
-            if (cr + 1 != newline) next = cr + 1;  // a lone '\r' ends the line; "\r\n" is one end
-        }
+        const char* stop = firstOf(p, end, '\n', '\r', '#');
+        const char* lineEnd = stop < end && *stop == '#' ? firstOf(stop, end, '\n', '\r', '\n') : stop;
+        const char* next = lineEnd == end ? end : lineEnd + (*lineEnd == '\r' && lineEnd + 1 < end && lineEnd[1] == '\n' ? 2 : 1);
         ++number;
-        if (const char* hash = static_cast<const char*>(std::memchr(p, '#', static_cast<std::size_t>(stop - p)))) stop = hash;
         const char* first = p;
         while (first < stop && isBlank(*first)) ++first;
         while (stop > first && isBlank(stop[-1])) --stop;
@@ -105,27 +114,33 @@ bool threeNumbers(Words& words, double (&p)[3]) {
     return true;
 }
 
+// A nonzero integer that fits an int, from p up to the first '/' or `end`; p is left there.
+bool index(const char*& p, const char* end, int& value) {
+    const bool negative = p < end && *p == '-';
+    const char* digits = p + negative;
+    std::int64_t v = 0;
+    for (p = digits; p < end && *p != '/'; ++p) {
+        const unsigned d = static_cast<unsigned>(*p - '0');
+        if (d > 9 || v > std::numeric_limits<int>::max()) return false;
+        v = 10 * v + d;
+    }
+    if (p == digits || v == 0 || v > std::int64_t{std::numeric_limits<int>::max()} + negative) return false;
+    value = static_cast<int>(negative ? -v : v);
+    return true;
+}
+
 // A face corner `v`, `v/vt`, `v//vn` or `v/vt/vn`, each index a nonzero integer that fits an int;
 // `normal` is 0 when the corner names none.
 bool parseCorner(std::string_view corner, int& vertex, int& normal) {
-    int values[3] = {0, 0, 0};
-    std::size_t begin = 0;
-    for (int field = 0; field < 3; ++field) {
-        const std::size_t end = std::min(corner.find('/', begin), corner.size());
-        const std::string_view index = corner.substr(begin, end - begin);
-        if (!(field == 1 && index.empty())) {  // vt may be left out (v//vn)
-            const auto [stop, ec] = std::from_chars(index.data(), index.data() + index.size(), values[field]);
-            if (ec != std::errc{} || stop != index.data() + index.size() || values[field] == 0) return false;
-        }
-        if (end == corner.size()) {
-            if (field == 1 && index.empty()) return false;  // "v/" ends without vt
-            vertex = values[0];
-            normal = values[2];
-            return true;
-        }
-        begin = end + 1;
-    }
-    return false;  // a fourth field
+    const char* p = corner.data();
+    const char* const end = p + corner.size();
+    normal = 0;
+    if (!index(p, end, vertex)) return false;
+    if (p == end) return true;                             // v
+    int texture = 0;
+    if (++p < end && *p != '/' && !index(p, end, texture)) return false;
+    if (p == end) return texture != 0;                     // v/vt ("v/" has none)
+    return ++p < end && index(p, end, normal) && p == end;  // v//vn, v/vt/vn
 }
 
 // An OBJ index made 0-based: 1 is the first of its kind, -1 the last defined before the line.
@@ -267,9 +282,9 @@ void parse(Chunk& chunk, const Totals& totals, const Arrays& out) {
 // Smooth shading: each distinct (position, normal) pair of the corners becomes one vertex, in the
 // order the corners first name it, and the indices are renumbered to those vertices. Most files
 // give a position one normal: a table per position holds the first pair, a hash map the others.
-void makeSmoothVertices(std::vector<Float3>& positions, std::vector<Float3>& normals, std::vector<std::uint32_t>& indices,
-                        const std::vector<std::uint32_t>& cornerNormals) {
-    std::vector<Float3> vertexPositions, vertexNormals;
+void makeSmoothVertices(MeshArray<Float3>& positions, MeshArray<Float3>& normals, MeshArray<std::uint32_t>& indices,
+                        const MeshArray<std::uint32_t>& cornerNormals) {
+    MeshArray<Float3> vertexPositions, vertexNormals;
     vertexPositions.reserve(positions.size());
     vertexNormals.reserve(positions.size());
     std::vector<std::uint32_t> firstNormal(positions.size(), none), firstVertex(positions.size());
@@ -317,7 +332,7 @@ MeshGeometry loadObj(const std::string& path) {
     mesh.positions.resize(totals.positions);
     mesh.normals.resize(totals.normals);
     mesh.indices.resize(3 * totals.triangles);
-    std::vector<std::uint32_t> cornerNormals(totals.normals > 0 ? 3 * totals.triangles : 0);
+    MeshArray<std::uint32_t> cornerNormals(totals.normals > 0 ? 3 * totals.triangles : 0);
     const Arrays out{mesh.positions.data(), mesh.normals.data(), mesh.indices.data(),
                      cornerNormals.empty() ? nullptr : cornerNormals.data()};
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) { parse(chunks[c], totals, out); });

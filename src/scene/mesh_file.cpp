@@ -72,7 +72,7 @@ void failAtByte(const std::string& path, std::size_t offset, const std::string& 
     throw Error(SourceLocation{path, 0, 0}, fmt::format("at byte offset {}: {}", offset, message));
 }
 
-std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertexCount, std::vector<std::uint32_t>& indices) {
+std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertexCount, MeshArray<std::uint32_t>& indices) {
     if (corners.size() < 3) return fmt::format("a face needs at least 3 vertex indices, found {}", corners.size());
     for (std::int64_t c : corners)
         if (c < 0 || static_cast<std::uint64_t>(c) >= vertexCount)

@@ -39,7 +39,7 @@ private:
 
 // Appends the fan (c0, c1, c2), (c0, c2, c3), ... of one polygon to `indices`. Returns an empty
 // string, or what is wrong: fewer than three corners, or an index outside [0, vertexCount).
-std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertexCount, std::vector<std::uint32_t>& indices);
+std::string addPolygon(std::span<const std::int64_t> corners, std::size_t vertexCount, MeshArray<std::uint32_t>& indices);
 
 // An empty string, or why (x, y, z) cannot be a vertex: NaN, infinite, or beyond float's range.
 std::string badCoordinates(double x, double y, double z);
