@@ -17,6 +17,7 @@ find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp)
 
 # Flags as INTERFACE targets (pbrt's habit): warnings for our own code, and the instruction set.
 # The BVH traversals, the triangle test and the blob's sums are written in AVX2 intrinsics
@@ -40,6 +41,7 @@ add_library(raycast
   ${RAYCAST_MESH_SOURCES}
   ${RAYCAST_IMPLICIT_SOURCES}
   src/core/error.cpp
+  src/core/srgb_curve.cpp
   src/core/suggest.cpp
   src/core/transform.cpp
   src/scene/lexer.cpp
@@ -73,6 +75,7 @@ add_library(raycast
   src/render/tbb_tile_scheduler.cpp
   src/render/cpu_renderer.cpp
   src/render/renderer.cpp
+  src/render/render_aov_layers.cpp
   src/render/progress.cpp
   src/image/srgb.cpp
   src/image/rows8.cpp
@@ -81,6 +84,8 @@ add_library(raycast
   src/image/write_tga.cpp
   src/image/write_ppm.cpp
   src/image/write_pfm.cpp
+  src/image/write_exr.cpp
+  src/image/read_exr.cpp
   src/image/write_jpeg.cpp
   src/image/read_image.cpp
 )
@@ -91,7 +96,7 @@ target_include_directories(raycast PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(raycast
   PUBLIC fmt::fmt
-  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG raycast_warnings raycast_isa)
+  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG OpenEXR::OpenEXR raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
 # The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here alone, so the core
@@ -136,6 +141,9 @@ target_compile_definitions(raycast_cli PRIVATE RAYCAST_VIEWER_MODULE_FROM_BIN="$
 
 if(RAYCAST_BUILD_TESTS)
   enable_testing()
+endif()
+include(cmake/python.cmake)
+if(RAYCAST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(RAYCAST_BUILD_BENCH)

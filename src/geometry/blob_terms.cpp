@@ -1,7 +1,10 @@
 // Which of a blob's terms count, and their supports (geometry/blob.h).
 #include "geometry/blob.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "geometry/fast_exp.h"
 
 namespace raycast {
 
@@ -23,6 +26,9 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
         blob.box.grow(blob.support.back());
     }
     blob.scale = blob.box.empty() ? 1.0 : length(blob.box.extent());
+    blob.kappa = blobCutoff * threshold;
+    const double largestCutoff = blob.cutoff.empty() ? 0.0 : *std::max_element(blob.cutoff.begin(), blob.cutoff.end());
+    blob.roundoff = 2 * fastExpError + (6 * largestCutoff + 12) * 0x1p-53;
     return blob;
 }
 
