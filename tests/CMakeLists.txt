@@ -18,6 +18,9 @@ add_executable(raycast_tests
   frustum_test.cpp
   camera_test.cpp
   shading_test.cpp
+  glass_test.cpp
+  area_light_test.cpp
+  depth_of_field_test.cpp
   render_test.cpp
   seams_test.cpp
   cli_test.cpp

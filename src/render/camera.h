@@ -2,10 +2,16 @@
 //   x[i,j] = o + d l + ((j + 0.5)/W - 0.5) w right + (0.5 - (i + 0.5)/H) h up,  v = normalize(x - o)
 // with right = normalize(l x u), up = right x l, h = 2 d tan(theta), w = h W / H. The distance d
 // cancels in v, so d = 1.
+//
+// With an aperture the camera is a thin lens (docs/scene-format.md, "Depth of field"; pbrt-v4
+// 5.2.3): a sample's ray starts at a point a of the lens disc (diameter Aperture, in the plane of
+// right and up around o) and passes through the point where the pinhole ray of the same image
+// sample meets the plane at FocalDistance along l, so that plane is in focus.
 #pragma once
 
 #include "accel/frustum.h"
 #include "core/ray.h"
+#include "render/sampler.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -18,6 +24,18 @@ public:
     // of pixel row i, column j is (j + 0.5, i + 0.5).
     Ray rayThrough(double px, double py) const { return {origin_, normalize(planePoint(px, py) - origin_)}; }
     Ray pixelCentreRay(int row, int column) const { return rayThrough(column + 0.5, row + 0.5); }
+
+    // Whether the camera is a thin lens rather than a pinhole: its rays do not all start at o.
+    bool hasLens() const { return lensRadius_ > 0; }
+    // The ray through (px, py) from the lens point `lens` (of the unit disc, scaled to the lens):
+    // from a = o + lensRadius (lens.x right + lens.y up) towards f = o + FocalDistance (x - o),
+    // where x - o has length 1 along l. Without a lens, rayThrough(px, py).
+    Ray rayThrough(double px, double py, DiscPoint lens) const {
+        if (!hasLens()) return rayThrough(px, py);
+        const Vec3 focus = origin_ + focalDistance_ * (planePoint(px, py) - origin_);
+        const Vec3 start = origin_ + lensRadius_ * (lens.x * right_ + lens.y * up_);
+        return {start, normalize(focus - start)};
+    }
 
     // The pyramid holding every ray through the image-plane rectangle [px0, px1] x [py0, py1].
     Frustum frustumThrough(double px0, double py0, double px1, double py1) const {
@@ -34,7 +52,10 @@ private:
     Vec3 screenCentre_;  // o + d l
     Vec3 horizontal_;    // w right
     Vec3 vertical_;      // h up
+    Vec3 right_, up_;    // unit vectors of the lens plane
     double invWidth_, invHeight_;
+    double lensRadius_;     // Aperture / 2
+    double focalDistance_;  // FocalDistance, |LookAt - Position| by default
 };
 
 }  // namespace raycast

@@ -42,14 +42,18 @@ public:
     TileCounts render(const Tile& tile, std::span<Colour> pixels) const override {
         TraversalScratch& scratch = scratch_.local();
         TileCounts counts;
-        // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane.
-        const TileEntry entry = accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
-        const bool empty = accel_.nothingAt(entry);
+        // Every sample of the tile lies in [x0, x1] x [y0, y1] of the image plane; a lens's rays
+        // do not start at the pyramid's apex, so they enter at the root.
+        const TileEntry entry = camera_.hasLens()
+                                    ? rootEntry
+                                    : accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
+        const bool empty = !camera_.hasLens() && accel_.nothingAt(entry);
         const Colour missed = options_.aov == Aov::Colour ? accel_.scene().image.background : Colour{};
         Colour* sum = pixels.data();
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
                 const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
+                const std::uint64_t pixelKey = pixelPatternKey(pixel);
                 for (int s = firstSample_; s < endSample_; ++s) {
                     if (empty) {  // the same sum the rays would give, without casting them
                         *sum += missed;
@@ -57,9 +61,9 @@ public:
                         continue;
                     }
                     const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
-                    const Ray ray = camera_.rayThrough(x + at.x, y + at.y);
+                    const Ray ray = camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s));
                     *sum += options_.aov == Aov::Colour
-                                ? shader_.trace(ray, 0, counts.rays, entry, scratch)
+                                ? shader_.trace(ray, 0, counts.rays, entry, scratch, {pixelKey, s})
                                 : aovValue(accel_, ray, options_.aov, counts.rays, entry, scratch);
                 }
             }
@@ -74,6 +78,12 @@ public:
         rays_.fetch_add(counts.rays, std::memory_order_relaxed);
         background_.fetch_add(counts.background, std::memory_order_relaxed);
         progress_.advance(1);
+    }
+
+    // The lens point of sample s: stratified with the pixel's samples, in a pattern of its own.
+    DiscPoint lensPoint(std::uint64_t pixelKey, int s) const {
+        if (!camera_.hasLens()) return {0, 0};
+        return concentricDisc(stratifiedPoint(derivedPatternKey(pixelKey, lensPattern, 0), s, view_.samplesPerPixel));
     }
 
     std::uint64_t rays() const { return rays_.load(); }

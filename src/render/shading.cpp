@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "render/optics.h"
+#include "render/sampler.h"
 
 namespace raycast {
 namespace {
@@ -13,6 +17,25 @@ namespace {
 // few ulps of max(|o|, t) <= |p| + t; the root solvers add more near tangency, so the margin is
 // generous (2^-28 relative, ~10^7 double ulps) yet far below any visible feature.
 constexpr double relativeOffset = 0x1.0p-28;
+
+// Two unit vectors completing the unit vector n to an orthonormal basis, without a branch
+// on an arbitrary threshold (Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017).
+struct Orthonormal {
+    Vec3 u, v;
+};
+Orthonormal orthonormalAround(const Vec3& n) {
+    const double sign = std::copysign(1.0, n.z);
+    const double a = -1.0 / (sign + n.z);
+    const double b = n.x * n.y * a;
+    return {{1 + sign * n.x * n.x * a, sign * b, -sign * n.x}, {b, sign + n.y * n.y * a, -n.y}};
+}
+
+// Light that reached a hit from inside an absorbing object travelled the ray's way inside it
+// (the hit is met from the side the geometric normal points away from): Beer's law over it.
+Colour absorbed(const Colour& colour, const Material& m, const Ray& ray, const Hit& hit, const SurfacePoint& sp) {
+    if (m.absorption == Colour{} || dot(sp.geometricNormal, ray.dir) <= 0) return colour;
+    return colour * beerTransmittance(m.absorption, hit.surface.t * length(ray.dir));
+}
 
 }  // namespace
 
@@ -31,22 +54,95 @@ SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hi
     return sp;
 }
 
+Shader::Shader(const SceneAccel& accel)
+    : accel_(accel), scene_(accel.scene()),
+      transmissive_(std::any_of(scene_.materials.begin(), scene_.materials.end(),
+                                [](const Material& m) { return m.transmission != Colour{}; })) {}
+
 Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
-                     TraversalScratch& scratch) const {
+                     TraversalScratch& scratch, SampleId sample) const {
     ++rays;
     Hit hit;
     if (!accel_.intersect(ray, 0.0, INFINITY, hit, entry, scratch)) return scene_.image.background;
-    return shade(ray, hit, depth, rays, scratch);
+    return shade(ray, hit, depth, rays, scratch, sample);
 }
 
-Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch) const {
+Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, std::uint64_t& rays,
+                          TraversalScratch& scratch) const {
+    ++rays;
+    if (!transmissive_) return accel_.occluded({origin, L}, 0.0, distance, scratch) ? Colour{} : Colour{1, 1, 1};
+    // Surface after surface, nearest first, as POV-Ray's shadow rays without photons: straight on
+    // through each transmissive one, each spawned beyond the surface by its own offset.
+    Colour through{1, 1, 1};
+    Ray shadow{origin, L};
+    for (;;) {
+        const double left = distance - dot(shadow.origin - origin, L);
+        Hit hit;
+        if (!(left > 0) || !accel_.intersect(shadow, 0.0, left, hit, rootEntry, scratch)) return through;
+        const Material& m = scene_.materials[scene_.objects[hit.object].material];
+        if (m.transmission == Colour{}) return {};
+        const SurfacePoint sp = surfacePoint(accel_, shadow, hit, scratch);
+        through = through * m.transmission;
+        // Met from inside (the side the geometric normal points away from): the way here was inside.
+        if (dot(sp.geometricNormal, L) > 0 && m.absorption != Colour{})
+            through = through * beerTransmittance(m.absorption, hit.surface.t);
+        if (maxComponent(through) <= 0) return {};
+        shadow.origin = sp.p - sp.offset * sp.spawnNormal;
+        ++rays;
+    }
+}
+
+void Shader::addLight(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& origin, const Vec3& V,
+                      const Vec3& L, double distance, const Colour& intensity, std::uint64_t& rays,
+                      TraversalScratch& scratch) const {
+    const double nDotL = dot(sp.normal, L);
+    if (nDotL <= 0) return;  // the light is behind the surface: the surface itself shadows it
+    const Colour through = visibility(origin, L, distance, rays, scratch);
+    if (through == Colour{}) return;
+    const Colour I = intensity * through;  // exactly the intensity when nothing is in the way
+    colour += sp.diffuse * I * nDotL;
+    if (m.specular != Colour{}) {
+        const Vec3 R = 2.0 * nDotL * sp.normal - L;
+        const double rDotV = dot(R, V);
+        if (rDotV > 0) colour += m.specular * I * std::pow(rDotV, m.shininess);
+    }
+}
+
+Colour Shader::discLight(const Light& light, std::size_t index, const Material& m, const SurfacePoint& sp,
+                         const Vec3& origin, const Vec3& V, SampleId sample, std::uint64_t& rays,
+                         TraversalScratch& scratch) const {
+    // The disc faces the shaded point: its plane is perpendicular to the way from p to its centre.
+    const Vec3 towards = light.position - sp.p;
+    const double centreDistance = length(towards);
+    if (!(centreDistance > 0)) return {};
+    const Orthonormal disc = orthonormalAround(towards / centreDistance);
+    const std::uint64_t key = derivedPatternKey(derivedPatternKey(sample.pixelKey, shadowPattern, index),
+                                                shadowPattern, static_cast<std::uint64_t>(sample.sample));
+    Colour sum;
+    for (int k = 0; k < light.samples; ++k) {
+        const DiscPoint d = concentricDisc(stratifiedPoint(key, k, light.samples));
+        Vec3 L = light.position + light.radius * (d.x * disc.u + d.y * disc.v) - sp.p;
+        const double distance = length(L);
+        L = L / distance;
+        addLight(sum, m, sp, origin, V, L, distance, light.intensity, rays, scratch);
+    }
+    return sum / light.samples;
+}
+
+Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch,
+                     SampleId sample) const {
     const Material& m = scene_.materials[scene_.objects[hit.object].material];
     const SurfacePoint sp = surfacePoint(accel_, ray, hit, scratch);
     const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
     const Vec3 V = -ray.dir;
 
     Colour colour = m.ambient;
-    for (const Light& light : scene_.lights) {
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+        const Light& light = scene_.lights[i];
+        if (light.kind == Light::Kind::Point && light.radius > 0) {
+            colour += discLight(light, i, m, sp, origin, V, sample, rays, scratch);
+            continue;
+        }
         Vec3 L;
         double distance;
         if (light.kind == Light::Kind::Point) {
@@ -57,22 +153,36 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
             L = -light.direction;
             distance = INFINITY;
         }
-        const double nDotL = dot(sp.normal, L);
-        if (nDotL <= 0) continue;  // the light is behind the surface: the surface itself shadows it
-        ++rays;
-        if (accel_.occluded({origin, L}, 0.0, distance, scratch)) continue;
-        colour += sp.diffuse * light.intensity * nDotL;
-        if (m.specular != Colour{}) {
-            const Vec3 R = 2.0 * nDotL * sp.normal - L;
-            const double rDotV = dot(R, V);
-            if (rDotV > 0) colour += m.specular * light.intensity * std::pow(rDotV, m.shininess);
+        addLight(colour, m, sp, origin, V, L, distance, light.intensity, rays, scratch);
+    }
+    if (depth >= scene_.image.maxDepth) return absorbed(colour, m, ray, hit, sp);
+
+    Colour kr{m.reflection, m.reflection, m.reflection};
+    Colour refracted;
+    if (m.transmission != Colour{}) {
+        // Entering when the ray meets the side the geometric normal points to.
+        const double eta = dot(sp.geometricNormal, ray.dir) < 0 ? 1 / m.ior : m.ior;
+        if (const std::optional<Refraction> t = refract(ray.dir, sp.normal, eta)) {
+            Colour kt = m.transmission;
+            if (m.fresnel) {
+                const double f = fresnelReflectance(t->cosI, t->cosT, eta);
+                kr += f * kt;
+                kt = (1 - f) * kt;
+            }
+            const Vec3 dir = normalize(t->direction);
+            // Beyond the surface (the shading normal may tilt a direction back over it: then not).
+            const Vec3 side = dot(dir, sp.spawnNormal) < 0 ? -sp.spawnNormal : sp.spawnNormal;
+            refracted = kt * trace({sp.p + sp.offset * side, dir}, depth + 1, rays, rootEntry, scratch, sample);
+        } else {
+            kr += m.transmission;  // total internal reflection
         }
     }
-    if (m.reflection > 0 && depth < scene_.image.maxDepth) {
+    if (maxComponent(kr) > 0) {
         const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
-        colour += m.reflection * trace(reflected, depth + 1, rays, rootEntry, scratch);
+        colour += kr * trace(reflected, depth + 1, rays, rootEntry, scratch, sample);
     }
-    return colour;
+    colour += refracted;
+    return absorbed(colour, m, ray, hit, sp);
 }
 
 }  // namespace raycast

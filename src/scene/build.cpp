@@ -111,6 +111,8 @@ private:
         auto lookAt = r.vec3("LookAt");
         auto up = r.vec3("Up");
         auto fov = r.number("FieldOfView");
+        auto aperture = r.number("Aperture");
+        auto focalDistance = r.number("FocalDistance");
         r.finish();
         CameraSettings& camera = scene_.camera;
         camera.position = position.value_or(Vec3{0, 0, 0});
@@ -129,12 +131,20 @@ private:
                 r.failAtBlock("the default 'Up' (0, 1, 0) is parallel to the view direction; give an 'Up'");
             r.fail("Up", "'Up' must not be parallel to the view direction (from 'Position' to 'LookAt')");
         }
+        camera.aperture = aperture.value_or(0);
+        checkNonNegative(r, "Aperture", camera.aperture);
+        if (focalDistance) {
+            camera.focalDistance = *focalDistance;
+            checkPositive(r, "FocalDistance", camera.focalDistance);
+        }
     }
 
     void light(BlockReader& r) {
         auto position = r.vec3("Position");
         auto direction = r.vec3("Direction");
         auto intensity = r.colour("Intensity");
+        auto radius = r.number("Radius");
+        auto samples = r.integer("Samples");
         r.finish();
         if (position && direction)
             r.fail("Direction", "a Light takes 'Position' (point light) or 'Direction' (directional light), not both");
@@ -149,9 +159,16 @@ private:
             if (!unit) r.fail("Direction", "'Direction' must not be zero-length");
             light.kind = Light::Kind::Directional;
             light.direction = unit->unit;
+            if (radius) r.fail("Radius", "'Radius' makes a point light a disc; a directional light has no size");
+            if (samples) r.fail("Samples", "'Samples' counts a disc light's shadow rays; a directional light has no size");
         }
         light.intensity = intensity.value_or(light.intensity);
+        light.radius = radius.value_or(light.radius);
+        light.samples = samples.value_or(light.samples);
         checkNonNegative(r, "Intensity", light.intensity);
+        checkNonNegative(r, "Radius", light.radius);
+        checkPositive(r, "Samples", light.samples);
+        checkAtMost(r, "Samples", light.samples, maxSamples, "the samples limit");
         if (scene_.lights.size() == maxLights)
             r.failAtBlock(fmt::format("too many lights: the limit is {} Light blocks", maxLights));
         scene_.lights.push_back(light);
@@ -164,6 +181,10 @@ private:
         auto specular = r.colour("Specular");
         auto shininess = r.number("Shininess");
         auto reflection = r.number("Reflection");
+        auto transmission = r.colour("Transmission");
+        auto ior = r.number("IOR");
+        auto fresnel = r.boolean("Fresnel");
+        auto absorption = r.colour("Absorption");
         r.finish();
         Material m;
         m.id = r.require(id, "Id");
@@ -184,6 +205,13 @@ private:
         checkNonNegative(r, "Shininess", m.shininess);
         if (!(m.reflection >= 0 && m.reflection <= 1))
             r.fail("Reflection", fmt::format("'Reflection' must be between 0 and 1, found {}", m.reflection));
+        m.transmission = transmission.value_or(m.transmission);
+        m.ior = ior.value_or(m.ior);
+        m.fresnel = fresnel.value_or(m.fresnel);
+        m.absorption = absorption.value_or(m.absorption);
+        checkNonNegative(r, "Transmission", m.transmission);
+        checkPositive(r, "IOR", m.ior);
+        checkNonNegative(r, "Absorption", m.absorption);
         scene_.materials.push_back(m);
     }
 

@@ -25,6 +25,8 @@ struct CameraSettings {
     Vec3   lookAt   = {0, 0, -1};  // l = normalize(lookAt - position)
     Vec3   up       = {0, 1, 0};   // approximate up u
     double fovY     = 60;          // full vertical field of view in degrees (2 theta)
+    double aperture = 0;           // thin lens diameter (0: pinhole)
+    double focalDistance = 0;      // distance along l of the plane in focus (0: |lookAt - position|)
 };
 
 struct Light {
@@ -33,6 +35,8 @@ struct Light {
     Vec3   position  = {};         // point lights
     Vec3   direction = {0, -1, 0}; // directional lights: unit direction the light travels
     Colour intensity = {1, 1, 1};  // I, no falloff
+    double radius    = 0;          // point lights: > 0 makes a disc facing the shaded point
+    int    samples   = 16;         // shadow rays per shading point to a disc light
 };
 
 struct Material {
@@ -42,6 +46,10 @@ struct Material {
     Colour specular   = {0, 0, 0};
     double shininess  = 32;
     double reflection = 0;                // 0..1
+    Colour transmission = {0, 0, 0};      // weight of the refracted ray
+    double ior          = 1;              // index of refraction of the inside
+    bool   fresnel      = false;          // weights from the dielectric Fresnel equations
+    Colour absorption   = {0, 0, 0};      // Beer's law inside, per unit length
 };
 
 struct Object {
