@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Renders each scene with raycast and with its POV-Ray 3.7 twin (bench/povray/NAME.pov) at the
 # same size and threads, both linear (POV-Ray File_Gamma=1.0, raycast --encoding linear), one
-# sample per pixel, and prints the picture difference (PSNR) and the whole-process times
+# sample per pixel (or the count a twin names in a line `// raycast-spp: N`, for a lens whose
+# POV-Ray twin takes N blur samples), and prints the picture difference (PSNR) and the whole-process times
 # (median of RUNS alternating runs, image encoding included) with their ratio.
 #   bench/compare_povray.sh [BUILD_DIR] [RUNS] [NAME...]   needs: povray, imagemagick (compare)
 # NAMEs pick twins (notes-example, gallery, ...); the default is every bench/povray/*.pov (the
@@ -25,9 +26,10 @@ printf '%-16s %10s %12s %12s %8s\n' scene PSNR_dB raycast_s povray_s speedup
 for pov in "${twins[@]}"; do
   name=$(basename "$pov" .pov)
   scene="$root/scenes/$name.scene"
+  spp=$(sed -n 's|^// raycast-spp: *\([0-9]*\).*|\1|p' "$pov")
   rc=( "$build/raycast" render "$scene" -o "$out/$name-raycast.png" --width $width --height $height
-       --spp 1 --threads $threads --encoding linear --quiet )
-  pv=( povray "+I$pov" "+O$out/$name-povray.png" +W$width +H$height -D -GA +WT$threads File_Gamma=1.0 -A )
+       --spp "${spp:-1}" --threads $threads --encoding linear --quiet )
+  pv=( povray "+I$pov" "+L$root/bench/povray" "+O$out/$name-povray.png" +W$width +H$height -D -GA +WT$threads File_Gamma=1.0 -A )
   # Runs alternate, so that a change in the machine's load falls on both renderers alike.
   : > "$out/times"
   for _ in $(seq "$runs"); do echo "$(seconds "${rc[@]}") $(seconds "${pv[@]}")" >> "$out/times"; done

@@ -64,10 +64,10 @@ def main():
         inc.write("// The drinking glass of scenes/meshes/tumbler.obj, written by make_tumbler.py\n")
         inc.write("#declare Tumbler = mesh {\n")
         for tri in triangles:
-XX
+            # The same coordinates: the twins' cameras negate POV-Ray's right vector instead.
             inc.write("  smooth_triangle { " + ", ".join(f"<{fmt(p).replace(' ', ', ')}>, <{fmt(n).replace(' ', ', ')}>"
                                                       for p, n in tri) + " }\n")
-        inc.write("}\n")
+        inc.write("  inside_vector <0, 0, 1>\n}\n")
 
 
 if __name__ == "__main__":

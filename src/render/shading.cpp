@@ -137,7 +137,10 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     const Vec3 V = -ray.dir;
 
     Colour colour = m.ambient;
-    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+    // A surface with neither diffuse nor specular colour (clear glass) takes nothing from the
+    // lights: its shadow rays are not cast.
+    const bool lit = sp.diffuse != Colour{} || m.specular != Colour{};
+    for (std::size_t i = 0; lit && i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
         if (light.kind == Light::Kind::Point && light.radius > 0) {
             colour += discLight(light, i, m, sp, origin, V, sample, rays, scratch);
