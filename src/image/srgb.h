@@ -6,14 +6,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/srgb_curve.h"
 #include "image/image.h"
 #include "image/write_image.h"
 
 namespace raycast {
 
-// The IEC 61966-2-1 encoding curve for a linear value in [0,1]: the reference formula, exact
-// but slow (one pow per value); the 8-bit paths below use a table that reproduces it.
-double srgbFromLinear(double linear);
+// srgbFromLinear (core/srgb_curve.h) is the reference curve, exact but slow; the 8-bit paths
+// below use a table that reproduces it.
 
 // round(255 * srgbFromLinear(x)) with x clipped to [0,1]; NaN gives 0.
 std::uint8_t srgb8FromLinear(float linear);
