@@ -126,6 +126,12 @@ private:
                 r.failAtBlock("the default 'Up' (0, 1, 0) is parallel to the view direction; give an 'Up'");
             r.fail(key, problem);
         }
+        camera.aperture = aperture.value_or(0);
+        checkNonNegative(r, "Aperture", camera.aperture);
+        if (focalDistance) {
+            camera.focalDistance = *focalDistance;
+            checkPositive(r, "FocalDistance", camera.focalDistance);
+        }
     }
 
     void animation(BlockReader& r) {
@@ -190,12 +196,6 @@ private:
                                        [&](const KeyframeBlock& k) { return k.frame >= frame; });
             if (blamed == keyframes_.end()) --blamed;
             throw Error(blamed->where, fmt::format("the camera of frame {} is not valid: {}", frame, problem));
-        }
-        camera.aperture = aperture.value_or(0);
-        checkNonNegative(r, "Aperture", camera.aperture);
-        if (focalDistance) {
-            camera.focalDistance = *focalDistance;
-            checkPositive(r, "FocalDistance", camera.focalDistance);
         }
     }
 
