@@ -233,6 +233,34 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
+// What the shaders do not draw yet (glass, disc lights, a lens, patterns, the new kinds and CSG)
+// is refused by name in one line, never drawn differently from the CPU.
+TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
+    const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
+    const std::pair<Scene, std::string> cases[] = {
+        {shippedScene("glass.scene", 32, 18), "transmission"},
+        {shippedScene("soft-shadows.scene", 32, 18), "disc lights"},
+        {shippedScene("depth-of-field.scene", 32, 18), "depth of field"},
+        {shippedScene("csg.scene", 32, 18), "patterns"},
+        {shippedScene("primitives.scene", 32, 18), "patterns"},
+        {sceneFrom(withCamera(box), 32, 18), "Box surfaces"},
+        {sceneFrom(withCamera("Union {\n" + box + box + "}\n"), 32, 18), "Csg surfaces"},
+    };
+    for (const auto& [scene, what] : cases) {
+        const SceneAccel accel(scene);
+        try {
+            gpu::GpuRenderer gpu(accel, testGpuContext());
+            gpu::renderOnGpu(gpu, scene, {});
+            ADD_FAILURE() << what << ": no error";
+        } catch (const gpu::GpuError& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find("does not draw"), std::string::npos) << message;
+            EXPECT_NE(message.find(what), std::string::npos) << what << ": " << message;
+            EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        }
+    }
+}
+
 TEST(GpuPasses, TilesAndSampleChunksCoverThePictureOnce) {
     // Two tiles across (512 pixels each), and dispatches of one sample: 2 x 4 dispatches.
     Scene scene = shippedScene("notes-example.scene", 520, 40);

@@ -129,6 +129,8 @@ void GpuRenderer::accumulate(const View& view, int firstSample, int endSample, c
         throw std::logic_error("GpuRenderer::accumulate: a pass after the first must keep the film's size");
     }
     const int spp = view.samplesPerPixel;
+    if (view.camera.aperture > 0)
+        throw GpuError("the GPU renderer does not draw depth of field yet; --device cpu renders this scene");
     const Camera camera(view.camera, view.width, view.height);
     const GLuint p = s.trace.id();
     setVec3(p, s.trace.uniform("cameraOrigin"), camera.origin());

@@ -86,6 +86,7 @@ public:
     explicit Builder(const SceneAccel& accel) : accel_(accel), scene_(accel.scene()) {}
 
     SceneBuffers build() {
+        refuseWhatTheShadersDoNotDraw();
         for (const Material& m : scene_.materials)
             out_.materials.push_back({{f(m.diffuse.x), f(m.diffuse.y), f(m.diffuse.z)}, f(m.shininess),
                                       {f(m.ambient.x), f(m.ambient.y), f(m.ambient.z)}, f(m.reflection),
@@ -115,6 +116,37 @@ public:
     }
 
 private:
+    // The second round's materials, lights and surface kinds that the shaders do not draw yet
+    // are refused by name, so that --device gpu never shows a picture that differs from the CPU's.
+    void refuseWhatTheShadersDoNotDraw() const {
+        const auto refuse = [](std::string_view what) {
+            throw GpuError(fmt::format("the GPU renderer does not draw {} yet; --device cpu renders this scene", what));
+        };
+        for (const Material& m : scene_.materials) {
+            if (!(m.transmission == Colour{})) refuse("transmission (glass)");
+            if (m.pattern != Material::Pattern::None) refuse("patterns");
+            if (m.diffuseMap != Material::noMap) refuse("image maps");
+        }
+        for (const Light& l : scene_.lights)
+            if (l.radius > 0) refuse("disc lights");
+        for (const Object& o : scene_.objects) {
+            switch (o.shape.kind) {
+                case ShapeKind::Plane:
+                case ShapeKind::Sphere:
+                case ShapeKind::Cylinder:
+                case ShapeKind::Triangle:
+                case ShapeKind::Quadric:
+                case ShapeKind::Mesh:
+                case ShapeKind::Blob:
+                case ShapeKind::Implicit: break;
+                default:
+                    visitShape(scene_, o.shape, [&]<class Shape>(const Shape&) {
+                        refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
+                    });
+            }
+        }
+    }
+
     void push(const Vec4& v) { out_.shapeData.push_back(v); }
 
     void addRecord(std::uint32_t object, const Object& o) {
