@@ -155,6 +155,17 @@ CameraSettings lookingDownZ() {
     return s;
 }
 
+// A scene of nothing but planes has an empty tree: a tile's entry is found, and its rays find
+// nothing, without touching a node (the fuzz gate's empty scene, under UBSan, once formed the
+// empty node array's [0]).
+TEST(SceneBvhEntry, AnEmptyTreeGivesTilesThatFindNothing) {
+    const SceneBvh bvh(std::span<const Aabb>{}, {});
+    const Camera camera(lookingDownZ(), 32, 32);
+    const TileEntry entry = bvh.entryFor(camera.frustumThrough(0, 0, 16, 16));
+    double tMax = INFINITY;
+    EXPECT_FALSE(bvh.intersect(Ray{{0, 0, 0}, {0, 0, 1}}, 0, tMax, [](std::uint32_t, double&) { return true; }, entry));
+}
+
 TEST(SceneBvhEntry, RaysOfATileFindFromTheEntryWhatTheyFindFromTheRoot) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> pos(-30, 30), rad(0.3, 1.5);

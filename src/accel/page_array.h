@@ -49,6 +49,9 @@ public:
         capacity_ = size;
     }
 
+    // The elements' start; null while there are none (so no empty array's [0] is ever formed).
+    T* data() { return data_; }
+    const T* data() const { return data_; }
     T& operator[](std::size_t i) { return data_[i]; }
     const T& operator[](std::size_t i) const { return data_[i]; }
     std::size_t size() const { return capacity_; }

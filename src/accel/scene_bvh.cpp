@@ -46,7 +46,7 @@ SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> i
 }
 
 TileEntry SceneBvh::entryFor(const Frustum& frustum) const {
-    TileEntry entry = wide_traverse::entryFor(&nodes_[0], root_, frustum);
+    TileEntry entry = wide_traverse::entryFor(nodes_.data(), root_, frustum);
     if (entry.ref == root_) entry.ref = 0;
     return entry;
 }

@@ -98,7 +98,7 @@ bool SceneBvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test,
     bool found = false;
     const WideNode* entryNode = entry.ref == TileEntry::synthetic ? &entry.node : nullptr;
     const std::uint32_t start = entry.ref == 0 ? root_ : entry.ref;
-    wide_traverse::closest(&nodes_[0], r, static_cast<float>(tMin), tFar, entryNode, start, [&](std::uint32_t ref) {
+    wide_traverse::closest(nodes_.data(), r, static_cast<float>(tMin), tFar, entryNode, start, [&](std::uint32_t ref) {
         forLeaf(ref, [&](std::uint32_t prim) {
             if (test(prim, tMax)) {
                 found = true;
@@ -112,7 +112,7 @@ bool SceneBvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test,
 template <class Test>
 bool SceneBvh::occluded(const Ray& ray, double tMin, double tMax, Test&& test) const {
     const WideRay r = wideRay(ray);
-    return wide_traverse::any(&nodes_[0], r, static_cast<float>(tMin), cullDistance(tMax), root_, [&](std::uint32_t ref) {
+    return wide_traverse::any(nodes_.data(), r, static_cast<float>(tMin), cullDistance(tMax), root_, [&](std::uint32_t ref) {
         bool hit = false;
         forLeaf(ref, [&](std::uint32_t prim) { hit = hit || test(prim); });
         return hit;

@@ -26,7 +26,7 @@ bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float
     const WatertightRay triRay(origin, dir);
     std::uint32_t bestPack = 0;
     PackHit best{-1, tMax, 0, 0};
-    wide_traverse::closest(&nodes_[0], nodeRay, tMin, best.t, entryNode, start, [&](std::uint32_t ref) {
+    wide_traverse::closest(nodes_.data(), nodeRay, tMin, best.t, entryNode, start, [&](std::uint32_t ref) {
         PackHit candidate{-1, 0, 0, 0};
         const std::uint32_t p = ref & ~leafBit;
         if (intersectPack(packs_[p], triRay, tMin, best.t, candidate) && candidate.t < best.t) {
@@ -41,13 +41,13 @@ bool TriangleBvh::intersectFrom(const float origin[3], const float dir[3], float
 }
 
 TileEntry TriangleBvh::entryFor(const Frustum& frustum) const {
-    return wide_traverse::entryFor(&nodes_[0], root_, frustum);
+    return wide_traverse::entryFor(nodes_.data(), root_, frustum);
 }
 
 bool TriangleBvh::occluded(const float origin[3], const float dir[3], float tMin, float tMax) const {
     const WideRay nodeRay(origin, dir);
     const WatertightRay triRay(origin, dir);
-    return wide_traverse::any(&nodes_[0], nodeRay, tMin, tMax, root_, [&](std::uint32_t ref) {
+    return wide_traverse::any(nodes_.data(), nodeRay, tMin, tMax, root_, [&](std::uint32_t ref) {
         return occludesPack(packs_[ref & ~leafBit], triRay, tMin, tMax);
     });
 }
