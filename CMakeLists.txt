@@ -176,6 +176,7 @@ add_executable(raycast_cli
   src/app/main.cpp
   src/app/job.cpp
   src/app/frame_pattern.cpp
+  src/app/frame_scene.cpp
   src/app/frame_work.cpp
   src/app/render_command.cpp
   src/app/threads_option.cpp

@@ -34,6 +34,7 @@ add_executable(raycast_tests
   view_cli_test.cpp
   animation_test.cpp
   animation_cli_test.cpp
+  trajectory_test.cpp
   ${PROJECT_SOURCE_DIR}/src/app/frame_pattern.cpp
 )
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)

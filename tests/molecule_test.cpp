@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "accel/scene_accel.h"
+#include "error_text.h"
 #include "scene/load_molecule.h"
 #include "scene/load_scene.h"
 
@@ -58,25 +59,42 @@ TEST(MoleculeLoad, ShippedMoleculesHaveTheRightAtoms) {
 }
 
 TEST(MoleculeLoad, XyzDetails) {
-    // Atomic numbers for elements, extra columns, CRLF, and only the first frame.
-    const auto atoms = parseXyz("2\r\nco\r\n6 0 0 0 extra\r\n8 1.128 0 0\r\n1\nnext frame\nH 0 0 0\n", "co.xyz");
+    // Atomic numbers for elements, extra columns, CRLF, and a second frame: its positions only
+    // (the atoms are the first frame's), blank lines after it.
+    const Molecule co =
+        parseXyz("2\r\nco\r\n6 0 0 0 extra\r\n8 1.128 0 0\r\n2\nnext frame\nC 0 0 1\nO 1.2 0 1\n\n \n", "co.xyz");
+    const auto& atoms = co.atoms;
     ASSERT_EQ(atoms.size(), 2u);
+    ASSERT_EQ(co.laterModels.size(), 1u);
+    EXPECT_EQ(co.laterModels[0], (std::vector<Vec3>{{0, 0, 1}, {1.2, 0, 1}}));
     EXPECT_EQ(atoms[0].element->symbol, "C");
     EXPECT_EQ(atoms[1].element->symbol, "O");
     EXPECT_EQ(atoms[1].position.x, 1.128);
 }
 
-TEST(MoleculeLoad, PdbReadsTheFirstModelAndCalciumNotAlphaCarbon) {
-    const std::string text =
+// A second model after ENDMDL (without MODEL records) gives positions only: its atoms are the
+// first model's; one of another atom count is an error at its first record.
+TEST(MoleculeLoad, PdbReadsTheModelsAndCalciumNotAlphaCarbon) {
+    const std::string first =
         "ATOM      1  CA  GLY A   1       1.000   2.000   3.000  1.00  0.00\n"
         "HETATM    2 CA    CA A   2       4.000   5.000   6.000  1.00  0.00\n"
-        "ENDMDL\n"
-        "ATOM      3  N   GLY A   1       1.000   2.000   3.000  1.00  0.00           N\n";
-    const auto atoms = parseStructure(text, MoleculeFormat::Pdb, "m.pdb").atoms;
+        "ENDMDL\n";
+    const Molecule m = parseStructure(first +
+                                          "ATOM      3  N   GLY A   1       1.000   2.000   3.500  1.00  0.00           N\n"
+                                          "ATOM      4  N   GLY A   1       1.000   2.000   4.500  1.00  0.00           N\n",
+                                      MoleculeFormat::Pdb, "m.pdb");
+    const auto& atoms = m.atoms;
     ASSERT_EQ(atoms.size(), 2u);
     EXPECT_EQ(atoms[0].element->symbol, "C");
     EXPECT_EQ(atoms[1].element->symbol, "Ca");
     EXPECT_EQ(atoms[1].position.z, 6);
+    ASSERT_EQ(m.laterModels.size(), 1u);
+    EXPECT_EQ(m.laterModels[0][1], (Vec3{1, 2, 4.5}));
+    EXPECT_EQ(errorText([&] {
+                  parseStructure(first + "ATOM      3  N   GLY A   1       1.000   2.000   3.500  1.00  0.00           N\n",
+                                 MoleculeFormat::Pdb, "m.pdb");
+              }),
+              "m.pdb:4:1: error: model 2 has 1 atom, model 1 has 2: every model of a trajectory holds the same atoms");
 }
 
 TEST(MoleculeElements, TableLookups) {

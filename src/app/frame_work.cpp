@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "accel/scene_accel.h"
+#include "app/frame_scene.h"
 #include "render/cpu_renderer.h"
 #include "render/render_aov_layers.h"
 #include "scene/animation.h"
@@ -19,16 +19,16 @@ void append(std::vector<std::byte>& bytes, const T* data, std::size_t count) {
 
 }  // namespace
 
-FrameWork::FrameWork(const SceneAccel& accel, const RenderBackend& backend, const View& view, const RenderOptions& options,
-                     const Output& output, Progress& progress)
-    : accel_(accel), backend_(backend), view_(view), options_(options), output_(output), progress_(progress) {}
+FrameWork::FrameWork(FrameScene& scene, const View& view, const RenderOptions& options, const Output& output,
+                     Progress& progress)
+    : scene_(scene), view_(view), options_(options), output_(output), progress_(progress) {}
 
 // A frame travels as its RenderStats, then its codes or floats row by row (the layers one after
 // another).
 void FrameWork::produce(int frame, std::vector<std::byte>& result) const {
+    const RenderBackend& backend = scene_.backendFor(frame);
     View view = view_;
-    view.camera = cameraAtFrame(accel_.scene(), frame);
-    const RenderBackend& backend = backend_;
+    view.camera = cameraAtFrame(scene_.accel().scene(), frame);
     RenderStats stats;
     const std::size_t at = result.size();
     append(result, &stats, 1);  // its figures once it is rendered

@@ -17,7 +17,7 @@
 
 namespace raycast {
 
-class SceneAccel;
+class FrameScene;
 
 class FrameWork : public DealtWork {
 public:
@@ -33,9 +33,10 @@ public:
         std::function<std::string(int)> path;       // of frame k
     };
     // Keeps references to all but `view` (the camera of frame 0; each frame gets its own); frames
-    // render through `backend` (the CPU on a tile scheduler, or the GPU: app/gpu_render.h).
-    FrameWork(const SceneAccel& accel, const RenderBackend& backend, const View& view, const RenderOptions& options,
-              const Output& output, Progress& progress);
+    // render through the backend `scene` gives for each (the CPU on a tile scheduler, or the
+    // GPU: app/gpu_render.h), one frame at a time.
+    FrameWork(FrameScene& scene, const View& view, const RenderOptions& options, const Output& output,
+              Progress& progress);
 
     void produce(int frame, std::vector<std::byte>& result) const override;
     void consume(int frame, std::span<const std::byte> result) override;
@@ -44,8 +45,7 @@ public:
     RenderStats totals() const;  // of the frames written; seconds: their render times summed
 
 private:
-    const SceneAccel& accel_;
-    const RenderBackend& backend_;
+    FrameScene& scene_;
     const View view_;
     const RenderOptions& options_;
     const Output& output_;

@@ -1,5 +1,6 @@
 #include "app/render_command.h"
 #include "app/frame_pattern.h"
+#include "app/frame_scene.h"
 #include "app/frame_work.h"
 #include "app/job.h"
 #include "app/threads_option.h"
@@ -216,9 +217,6 @@ int RenderCommand::run(Job& job) const {
     const FramePlan plan = planFrames(*this, out, s, job);
     const double loadMs = millisecondsSince(start);
 
-    const auto buildStart = Clock::now();
-    const SceneAccel accel(s);
-    const double buildMs = millisecondsSince(buildStart);
 
     RenderOptions options;
     options.threads = threads;
@@ -238,10 +236,15 @@ int RenderCommand::run(Job& job) const {
     // over the job's scheduler.
     const bool dealFrames = job.ranks() > 1 && plan.todo.size() >= static_cast<std::size_t>(job.ranks());
     TbbTileScheduler local;
-    const ChosenBackend chosen = chooseBackend(device, accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles());
+    TileScheduler& scheduler = dealFrames ? static_cast<TileScheduler&>(local) : job.tiles();
+    const auto buildStart = Clock::now();
+    FrameScene frameScene(
+        s, [&](const SceneAccel& accel) { return chooseBackend(device, accel, scheduler); },
+        plan.todo.empty() ? 0 : plan.todo.front());
+    const double buildMs = millisecondsSince(buildStart);
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
-    FrameWork work(accel, *chosen.backend, renderedView(s, options.aov), options, output, frameBar);
+    FrameWork work(frameScene, renderedView(s, options.aov), options, output, frameBar);
     try {
         if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
@@ -273,6 +276,7 @@ int RenderCommand::run(Job& job) const {
     if (stats) {
         // One line per phase before the first ray: reading the scene and the files it names, the
         // meshes' triangle BVHs, then the scene's BVH (with the blobs' term BVHs).
+        const SceneAccel& accel = frameScene.accel();
         const auto& meshes = accel.inner().meshes;
         const double meshMs = meshes.buildSeconds() * 1e3;
         fmt::print("parse   {:9.2f} ms  {} and the mesh and molecule files it names ({} objects, {} lights)\n", loadMs, scene,
@@ -281,7 +285,11 @@ int RenderCommand::run(Job& job) const {
                    meshes.triangleCount(), s.meshData.size(), meshes.memoryBytes() / 1048576.0);
         fmt::print("scene   {:9.2f} ms  build of the scene's BVH ({} nodes) and the blobs' term BVHs\n", buildMs - meshMs,
                    accel.wideBvh().nodeCount());
-        for (const std::string& line : chosen.report()) fmt::print("{}\n", line);
+        if (frameScene.rebuilds() > 0)
+            fmt::print("models  {:9.2f} ms  per frame: a trajectory's model put in place, its blob's term BVH and the "
+                       "scene's BVH built again ({} times on rank 0)\n",
+                       frameScene.rebuildSeconds() * 1e3 / frameScene.rebuilds(), frameScene.rebuilds());
+        for (const std::string& line : frameScene.chosen().report()) fmt::print("{}\n", line);
         if (job.ranks() > 1)
             fmt::print("ranks   {:12}  MPI processes, {} dealt\n", job.ranks(), dealFrames ? "frames" : "tiles");
         if (animated)

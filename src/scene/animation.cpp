@@ -55,6 +55,25 @@ CameraSettings cameraAtFrame(const Scene& scene, int frame) {
     return camera;
 }
 
+int trajectoryModel(const Scene& scene, int frame) {
+    if (scene.trajectories.empty()) return 0;
+    return std::min(frame, static_cast<int>(scene.trajectories.front().models()) - 1);
+}
+
+void showFrame(Scene& scene, int frame) {
+    const int model = trajectoryModel(scene, frame);
+    std::vector<BlobTerm> terms;
+    for (const BlobTrajectory& t : scene.trajectories) {
+        terms = t.terms;
+        if (model > 0) {
+            const std::vector<Vec3>& centres = t.laterModels[static_cast<std::size_t>(model) - 1];
+            for (std::size_t i = 0; i < centres.size(); ++i) terms[t.firstAtom + i].centre = centres[i];
+        }
+        Blob& blob = scene.blobs[t.blob];
+        blob = makeBlob(terms, blob.threshold, blob.byElement);
+    }
+}
+
 std::string cameraProblem(const CameraSettings& camera, std::string* key) {
     const auto fail = [&](const char* name, std::string message) {
         if (key) *key = name;

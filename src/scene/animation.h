@@ -1,6 +1,7 @@
 // An animation's frames as plain data (the Animation and Keyframe blocks) and the camera each
 // frame looks through: keys interpolated linearly between the keyframes that set them, held
-// before the first and after the last, then turned about the look-at point by the orbit.
+// before the first and after the last, then turned about the look-at point by the orbit; and
+// the model of a molecular trajectory that each frame shows.
 #pragma once
 
 #include <string>
@@ -34,6 +35,15 @@ struct AnimationSettings {
 
 // The camera of frame `frame` (0 .. frames - 1) of the scene's animation.
 CameraSettings cameraAtFrame(const Scene& scene, int frame);
+
+// The model of the scene's molecular trajectories (Scene::trajectories) that frame `frame`
+// shows: `frame`, or the last model past the end; 0 in a scene without trajectories.
+int trajectoryModel(const Scene& scene, int frame);
+
+// Puts the model that frame `frame` shows into each blob that follows a trajectory (its terms,
+// supports and box, as makeBlob makes them). The scene's acceleration structures are then to be
+// built again (accel/scene_accel.h).
+void showFrame(Scene& scene, int frame);
 
 // "" for a camera that gives a view, else what is wrong with it, naming the scene file's key
 // (FieldOfView, LookAt or Up); `key` receives that key.

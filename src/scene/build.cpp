@@ -38,6 +38,7 @@ public:
     Scene run() {
         for (const ast::Block& block : document_.blocks) dispatch(block);
         resolveMaterials();
+        resolveTrajectories();
         resolveKeyframes();
         return std::move(scene_);
     }
@@ -152,10 +153,31 @@ private:
         auto orbit = r.number("Orbit");
         r.finish();
         AnimationSettings& animation = scene_.animation;
+        framesGiven_ = frames.has_value();
         animation.frames = frames.value_or(animation.frames);
         animation.orbit = orbit.value_or(animation.orbit);
         checkPositive(r, "Frames", animation.frames);
         checkAtMost(r, "Frames", animation.frames, maxFrames, "the frames limit");
+    }
+
+    // A molecule file holding a trajectory numbers the frames unless the Animation block does
+    // (frame k shows model k). A trajectory's blob moves and so must be an object of its own: a
+    // CSG node's box is its operands' boxes, computed once.
+    void resolveTrajectories() {
+        if (scene_.trajectories.empty()) return;
+        for (const BlobTrajectory& t : scene_.trajectories) {
+            const bool object = std::any_of(scene_.objects.begin(), scene_.objects.end(), [&](const Object& o) {
+                return o.shape.kind == ShapeKind::Blob && o.shape.index == t.blob;
+            });
+            if (!object)
+                throw Error(t.where, "a Blob whose file holds a trajectory (several models) cannot be a CSG operand");
+        }
+        const BlobTrajectory& first = scene_.trajectories.front();
+        if (framesGiven_) return;
+        if (first.models() > static_cast<std::size_t>(maxFrames))
+            throw Error(first.where, fmt::format("the file holds {} models, more than the frames limit of {}",
+                                                 first.models(), maxFrames));
+        scene_.animation.frames = static_cast<int>(first.models());
     }
 
     // Kept until every block has been read: the Animation block, which numbers the frames, may
@@ -393,6 +415,7 @@ private:
     std::string                 baseDir_;   // resolves relative File paths
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_, firstAnimation_;
+    bool framesGiven_ = false;  // the Animation block sets Frames
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
     std::map<std::string, std::uint32_t> meshFiles_;  // mesh file -> index into Scene::meshData
     std::map<std::string, std::uint32_t> textureFiles_;  // image file -> index into Scene::textures

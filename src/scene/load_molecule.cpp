@@ -1,6 +1,7 @@
 // XYZ: the atom count, a comment line, then one `Element x y z` line per atom (the element may
-// be an atomic number; further columns are ignored); only the first frame of a multi-frame
-// file is read. XYZ is parsed here: gemmi, which reads PDB and mmCIF (load_structure.cpp), does
+// be an atomic number; further columns are ignored). Frames of a trajectory follow one another
+// in the same form, each with the first frame's number of atoms (as VMD's xyzplugin reads them);
+// blank lines may end the file. XYZ is parsed here: gemmi, which reads PDB and mmCIF (load_structure.cpp), does
 // not read it, and Open Babel, which does, is a large GPL library for a format this small.
 // Reading the file, gzip included, and the atom selection are here too.
 #include "scene/load_molecule.h"
@@ -82,24 +83,29 @@ const Element& element(std::string_view name, const std::string& file, int line,
     return *e;
 }
 
-}  // namespace
-
-std::vector<MoleculeAtom> parseXyz(std::string_view text, const std::string& file) {
-    const std::vector<Line> lines = splitLines(text);
-    if (lines.empty() || trim(lines[0].text).empty()) fail(file, 1, 1, "expected the number of atoms on the first line");
-    const std::vector<Field> head = splitFields(lines[0].text);
+// The frame whose count line is lines[at]: its atoms appended to `atoms`; `expected` atoms (the
+// first frame's) unless it is the first (expected 0). Returns the index of the line after it.
+std::size_t parseXyzFrame(const std::vector<Line>& lines, std::size_t at, std::size_t expected, int frame,
+                          const std::string& file, std::vector<MoleculeAtom>& atoms) {
+    const Line& countLine = lines[at];
+    const std::vector<Field> head = splitFields(countLine.text);
     long count = 0;
     auto [end, ec] = std::from_chars(head[0].text.data(), head[0].text.data() + head[0].text.size(), count);
     if (ec != std::errc{} || end != head[0].text.data() + head[0].text.size() || count < 0)
-        fail(file, 1, head[0].column, fmt::format("expected the number of atoms, found '{}'", head[0].text));
-    if (count == 0) fail(file, 1, head[0].column, "the file has no atoms");
-    std::vector<MoleculeAtom> atoms;
+        fail(file, countLine.number, head[0].column,
+             fmt::format("expected the number of atoms{}, found '{}'", frame > 1 ? fmt::format(" of frame {}", frame) : "",
+                         head[0].text));
+    if (count == 0) fail(file, countLine.number, head[0].column, "the file has no atoms");
+    if (expected != 0 && static_cast<std::size_t>(count) != expected)
+        fail(file, countLine.number, head[0].column,
+             fmt::format("frame {} has {} atom{}, frame 1 has {}: every frame of a trajectory holds the same atoms",
+                         frame, count, count == 1 ? "" : "s", expected));
     for (long k = 0; k < count; ++k) {
-        const std::size_t index = 2 + static_cast<std::size_t>(k);
+        const std::size_t index = at + 2 + static_cast<std::size_t>(k);
         if (index >= lines.size() || trim(lines[index].text).empty()) {
-            const int at = index < lines.size() ? lines[index].number : static_cast<int>(lines.size()) + 1;
-            fail(file, at, 1, fmt::format("expected atom {} of {} ('Element x y z'), found {}", k + 1, count,
-                                          index < lines.size() ? "an empty line" : "the end of the file"));
+            const int line = index < lines.size() ? lines[index].number : lines.back().number + 1;
+            fail(file, line, 1, fmt::format("expected atom {} of {} ('Element x y z'), found {}", k + 1, count,
+                                            index < lines.size() ? "an empty line" : "the end of the file"));
         }
         const Line& line = lines[index];
         const std::vector<Field> f = splitFields(line.text);
@@ -116,7 +122,30 @@ std::vector<MoleculeAtom> parseXyz(std::string_view text, const std::string& fil
         }
         atoms.push_back({&e, p});
     }
-    return atoms;
+    return at + 2 + static_cast<std::size_t>(count);
+}
+
+}  // namespace
+
+Molecule parseXyz(std::string_view text, const std::string& file) {
+    const std::vector<Line> lines = splitLines(text);
+    if (lines.empty() || trim(lines[0].text).empty()) fail(file, 1, 1, "expected the number of atoms on the first line");
+    Molecule molecule;
+    std::size_t at = parseXyzFrame(lines, 0, 0, 1, file, molecule.atoms);
+    std::vector<MoleculeAtom> frame;
+    for (int number = 2;; ++number) {
+        std::size_t next = at;
+        while (next < lines.size() && trim(lines[next].text).empty()) ++next;
+        if (next == lines.size()) break;  // blank lines to the end
+        if (next != at)
+            fail(file, lines[at].number, 1, fmt::format("expected the number of atoms of frame {}, found an empty line", number));
+        frame.clear();
+        at = parseXyzFrame(lines, at, molecule.atoms.size(), number, file, frame);
+        std::vector<Vec3>& positions = molecule.laterModels.emplace_back();
+        positions.reserve(frame.size());
+        for (const MoleculeAtom& atom : frame) positions.push_back(atom.position);
+    }
+    return molecule;
 }
 
 MoleculeFormat moleculeFormat(const std::string& path, const std::string& shownName) {
@@ -134,15 +163,21 @@ MoleculeFormat moleculeFormat(const std::string& path, const std::string& shownN
 }
 
 Molecule parseStructure(std::string_view text, MoleculeFormat format, const std::string& fileName) {
+    const StructureModels structure = readStructure(text, format, fileName, [](int z) { return findElement(z) != nullptr; });
     Molecule molecule;
     molecule.hasResidues = true;
-    for (const StructureAtom& a : readStructure(text, format, fileName, [](int z) { return findElement(z) != nullptr; }))
+    for (const StructureAtom& a : structure.atoms)
         molecule.atoms.push_back({findElement(a.element), {a.x, a.y, a.z}, a.chain, a.residue, a.water});
+    for (const std::vector<StructureModels::Position>& model : structure.laterModels) {
+        std::vector<Vec3>& positions = molecule.laterModels.emplace_back();
+        positions.reserve(model.size());
+        for (const StructureModels::Position& p : model) positions.push_back({p.x, p.y, p.z});
+    }
     return molecule;
 }
 
 Molecule parseMolecule(std::string_view text, MoleculeFormat format, const std::string& fileName) {
-    if (format == MoleculeFormat::Xyz) return Molecule{parseXyz(text, fileName), false};
+    if (format == MoleculeFormat::Xyz) return parseXyz(text, fileName);
     return parseStructure(text, format, fileName);
 }
 
@@ -189,9 +224,17 @@ std::string readMoleculeFile(const std::string& path, const std::string& shownNa
 Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection) {
     const MoleculeFormat format = moleculeFormat(path, shownName);
     Molecule molecule = parseMolecule(readMoleculeFile(path, shownName), format, shownName);
-    std::erase_if(molecule.atoms, [&](const MoleculeAtom& atom) {
-        return (!selection.waters && atom.water) || (!selection.hydrogens && atom.element->number == 1);
-    });
+    std::vector<bool> dropped(molecule.atoms.size());
+    for (std::size_t i = 0; i < dropped.size(); ++i) {
+        const MoleculeAtom& atom = molecule.atoms[i];
+        dropped[i] = (!selection.waters && atom.water) || (!selection.hydrogens && atom.element->number == 1);
+    }
+    const auto drop = [&](auto& atoms) {  // the first model's atoms, or a later model's positions of them
+        std::size_t i = 0;
+        std::erase_if(atoms, [&](const auto&) { return dropped[i++]; });
+    };
+    drop(molecule.atoms);
+    for (std::vector<Vec3>& positions : molecule.laterModels) drop(positions);
     if (molecule.atoms.empty())
         throw Error(SourceLocation{shownName, 0, 0}, "no atoms are left once waters and hydrogens are left out");
     if (molecule.atoms.size() > maxAtoms)

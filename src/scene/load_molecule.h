@@ -38,8 +38,13 @@ struct MoleculeAtom {
 };
 
 struct Molecule {
-    std::vector<MoleculeAtom> atoms;
+    std::vector<MoleculeAtom> atoms;  // of the first model (frame)
     bool hasResidues = false;  // chains, residue names and waters are known (PDB, mmCIF; not XYZ)
+    // A trajectory's models after the first (the further frames of an .xyz, MODELs of a PDB,
+    // models of an mmCIF file): each the positions of `atoms` in that model, in their order.
+    // Elements, chains and residues are the first model's, as VMD reads a trajectory's frames.
+    // Empty for a file of one model.
+    std::vector<std::vector<Vec3>> laterModels;
 };
 
 // Which atoms of a file become terms; the defaults keep them all.
@@ -53,12 +58,13 @@ struct MoleculeSelection {
 MoleculeFormat moleculeFormat(const std::string& path, const std::string& shownName);
 
 // Reads the file (gzipped when it starts with gzip's signature, whatever its name) and keeps the
-// atoms of the first model that `selection` keeps; `shownName` is the path for messages.
+// atoms that `selection` keeps, in every model; `shownName` is the path for messages.
 Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection = {});
 
-// Text already in memory (uncompressed), every atom of the first model.
+// Text already in memory (uncompressed), every atom of every model. A later model holding
+// another number of atoms than the first is an error at its first line.
 Molecule parseMolecule(std::string_view text, MoleculeFormat format, const std::string& fileName);
-std::vector<MoleculeAtom> parseXyz(std::string_view text, const std::string& fileName);
+Molecule parseXyz(std::string_view text, const std::string& fileName);
 // readStructure's atoms (scene/read_structure.h) as MoleculeAtoms.
 Molecule parseStructure(std::string_view text, MoleculeFormat format, const std::string& fileName);
 

@@ -262,40 +262,77 @@ private:
     std::map<std::string, std::uint32_t> names_;
 };
 
+// The line of model `index`'s (from 0) first record, for a message about that model: in a PDB
+// text its MODEL record, or without MODEL records the line after the ENDMDL before it; in an
+// mmCIF text the first _atom_site line. 0 if none.
+int modelLine(std::string_view text, MoleculeFormat format, std::size_t index) {
+    int model = 0, end = 0;
+    std::size_t models = 0, ends = 0;
+    forEachLine(text, [&](std::string_view line, int number, bool) {
+        if (format == MoleculeFormat::Mmcif) {
+            if (line.substr(0, 11) == "_atom_site.") model = number;
+        } else if (line.substr(0, 6) == "MODEL " && models++ == index) {
+            model = number;
+        } else if (trim(line.substr(0, 6)) == "ENDMDL" && ++ends == index) {
+            end = number + 1;
+        }
+        return model == 0;
+    });
+    return model ? model : end;
+}
+
 }  // namespace
 
-std::vector<StructureAtom> readStructure(std::string_view text, MoleculeFormat format, const std::string& file,
-                                         bool (*hasElement)(int atomicNumber)) {
+StructureModels readStructure(std::string_view text, MoleculeFormat format, const std::string& file,
+                              bool (*hasElement)(int atomicNumber)) {
     const gemmi::Structure structure = readGemmi(text, format, file, hasElement);
-    std::vector<StructureAtom> atoms;
+    StructureModels result;
+    std::vector<StructureAtom>& atoms = result.atoms;
     if (structure.models.empty()) fail(file, 0, 0, "the file has no atoms");
     NameNumbers chains, residues;
-    for (const gemmi::Chain& chain : structure.models.front().chains) {
-        const std::uint32_t chainNumber = chains(chain.name);
-        for (const gemmi::Residue& residue : chain.residues) {
-            const std::uint32_t residueNumber = residues(residue.name);
-            for (const gemmi::Atom& atom : residue.atoms) {
-                auto where = [&] { return format == MoleculeFormat::Pdb ? pdbLineOfSerial(text, atom.serial) : 0; };
-                auto who = [&] {
-                    return fmt::format("atom {} ('{}' of {} {}{})", atom.serial, atom.name, residue.name, chain.name,
-                                       residue.seqid.str());
-                };
-                if (!(std::isfinite(atom.pos.x) && std::isfinite(atom.pos.y) && std::isfinite(atom.pos.z)))
-                    fail(file, where(), 0, fmt::format("{}: its coordinates are not all numbers", who()));
-                const int number = atom.element.atomic_number();
-                if (atom.element == gemmi::El::X || !hasElement(number)) {
-                    const int line = where();
-                    fail(file, line, line ? 77 : 0,
-                         atom.element == gemmi::El::X
-                             ? fmt::format("{}: unknown element", who())
-                             : fmt::format("{}: no radius and colour for element '{}'", who(), atom.element.name()));
+    for (std::size_t m = 0; m < structure.models.size(); ++m) {
+        std::vector<StructureModels::Position>* positions = m == 0 ? nullptr : &result.laterModels.emplace_back();
+        if (positions) positions->reserve(atoms.size());
+        for (const gemmi::Chain& chain : structure.models[m].chains) {
+            const std::uint32_t chainNumber = chains(chain.name);
+            for (const gemmi::Residue& residue : chain.residues) {
+                const std::uint32_t residueNumber = residues(residue.name);
+                for (const gemmi::Atom& atom : residue.atoms) {
+                    auto where = [&] { return format == MoleculeFormat::Pdb ? pdbLineOfSerial(text, atom.serial) : 0; };
+                    auto who = [&] {
+                        return fmt::format("atom {} ('{}' of {} {}{})", atom.serial, atom.name, residue.name, chain.name,
+                                           residue.seqid.str());
+                    };
+                    if (!(std::isfinite(atom.pos.x) && std::isfinite(atom.pos.y) && std::isfinite(atom.pos.z)))
+                        fail(file, where(), 0, fmt::format("{}: its coordinates are not all numbers", who()));
+                    if (positions) {  // a later model: its atoms are the first model's, moved
+                        positions->push_back({atom.pos.x, atom.pos.y, atom.pos.z});
+                        continue;
+                    }
+                    const int number = atom.element.atomic_number();
+                    if (atom.element == gemmi::El::X || !hasElement(number)) {
+                        const int line = where();
+                        fail(file, line, line ? 77 : 0,
+                             atom.element == gemmi::El::X
+                                 ? fmt::format("{}: unknown element", who())
+                                 : fmt::format("{}: no radius and colour for element '{}'", who(), atom.element.name()));
+                    }
+                    atoms.push_back(
+                        {number, atom.pos.x, atom.pos.y, atom.pos.z, chainNumber, residueNumber, residue.is_water()});
                 }
-                atoms.push_back({number, atom.pos.x, atom.pos.y, atom.pos.z, chainNumber, residueNumber, residue.is_water()});
             }
         }
+        if (m == 0 && atoms.empty())
+            fail(file, 0, 0, "the file has no atoms (no ATOM or HETATM records, or no _atom_site loop)");
+        if (positions && positions->size() != atoms.size()) {
+            const int line = modelLine(text, format, m);
+            fail(file, line, line ? 1 : 0,
+                 fmt::format("model {} has {} atom{}, model 1 has {}: every model of a trajectory holds the same "
+                             "atoms",
+                             m + 1, positions->size(), positions->size() == 1 ? "" : "s", atoms.size()));
+        }
     }
-    if (atoms.empty()) fail(file, 0, 0, "the file has no atoms (no ATOM or HETATM records, or no _atom_site loop)");
-    return atoms;
+    return result;
 }
 
 }  // namespace raycast

@@ -19,10 +19,21 @@ struct StructureAtom {
     bool          water;    // gemmi's Residue::is_water (HOH, WAT, DOD, ...)
 };
 
-// Every atom of the first model of a PDB or mmCIF text (`format` not Xyz), every alternate
-// location included. Throws Error at `file` and the line (and column) where known: gemmi's
-// errors, coordinates that are not numbers, unknown elements and those `hasElement` rejects.
-std::vector<StructureAtom> readStructure(std::string_view text, MoleculeFormat format, const std::string& file,
+struct StructureModels {
+    std::vector<StructureAtom> atoms;  // of the first model
+    // Every later model's positions of the same atoms, angstrom, in the order of `atoms`.
+    struct Position {
+        double x, y, z;
+    };
+    std::vector<std::vector<Position>> laterModels;
+};
+
+// Every atom of every model of a PDB or mmCIF text (`format` not Xyz), every alternate location
+// included. Throws Error at `file` and the line (and column) where known: gemmi's errors,
+// coordinates that are not numbers, unknown elements and those `hasElement` rejects, and a later
+// model with another number of atoms than the first (at its MODEL record; in an mmCIF file at
+// the _atom_site loop).
+StructureModels readStructure(std::string_view text, MoleculeFormat format, const std::string& file,
                                          bool (*hasElement)(int atomicNumber));
 
 }  // namespace raycast

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/transform.h"
 #include "core/vec.h"
 #include "geometry/registry.h"
@@ -71,6 +72,18 @@ struct Object {
                                               // its own coordinates, stands in the world
 };
 
+// A Blob whose File holds a molecular trajectory (several frames of an .xyz, several models of a
+// PDB or mmCIF file): frame k of the animation shows model k, the last model past the end
+// (showFrame, scene/animation.h, puts a frame's model in place).
+struct BlobTrajectory {
+    std::uint32_t  blob;       // index into Scene::blobs, which holds model 1 until showFrame
+    std::vector<BlobTerm> terms;  // the block's terms in model 1, before makeBlob: its Atom blocks', then the file's atoms
+    std::uint32_t  firstAtom;  // terms[firstAtom + i] is the file's atom i
+    std::vector<std::vector<Vec3>> laterModels;  // models 2, 3, ...: the centres of the file's atoms
+    SourceLocation where;      // of the File key, for messages
+    std::size_t models() const { return 1 + laterModels.size(); }
+};
+
 // The surfaces are ShapeArrays' per-kind arrays (geometry/registry.h: scene.spheres, scene.meshes, ...).
 struct Scene : ShapeArrays {
     std::string           file;       // scene file path, for messages
@@ -84,6 +97,7 @@ struct Scene : ShapeArrays {
     std::vector<Transform> transforms;   // of the objects not placed as their shapes are given
     std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances (`meshes`)
     std::vector<Texture>  textures;   // the materials' DiffuseMap images, one per distinct file
+    std::vector<BlobTrajectory> trajectories;  // the blobs that move from frame to frame, each with as many models
 };
 
 }  // namespace raycast

@@ -2,5 +2,6 @@
 #include "fuzz_molecule.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    return raycast::fuzz::fuzzMolecule(data, size, [](const std::string& text) { return raycast::parseXyz(text, "fuzz.xyz"); });
+    return raycast::fuzz::fuzzMolecule(data, size,
+                                       [](const std::string& text) { return raycast::parseXyz(text, "fuzz.xyz").atoms; });
 }

@@ -24,6 +24,24 @@ BlobTerm readAtom(BlockReader&& r) {
     return term;
 }
 
+// The blob about to be added (the kind's next) follows the file's models from frame to frame.
+// Its models must be as many as those of the scene's other trajectories: which count would
+// number the frames is otherwise unclear.
+void addTrajectory(ShapeBlock& block, const std::vector<BlobTerm>& terms, std::uint32_t firstAtom,
+                   std::vector<std::vector<Vec3>> laterModels, const SourceLocation& where) {
+    std::vector<BlobTrajectory>& trajectories = block.scene.trajectories;
+    BlobTrajectory trajectory{static_cast<std::uint32_t>(block.scene.blobs.size()), terms, firstAtom,
+                              std::move(laterModels), where};
+    if (!trajectories.empty() && trajectories.front().models() != trajectory.models()) {
+        const BlobTrajectory& first = trajectories.front();
+        block.keys.fail("File", fmt::format("the file holds {} models, but the trajectory at {}:{}:{} holds {}: the "
+                                            "trajectories of a scene must hold as many models",
+                                            trajectory.models(), first.where.file, first.where.line,
+                                            first.where.column, first.models()));
+    }
+    trajectories.push_back(std::move(trajectory));
+}
+
 }  // namespace
 
 Blob readBlobBlock(ShapeBlock& block) {
@@ -53,7 +71,7 @@ Blob readBlobBlock(ShapeBlock& block) {
         std::filesystem::path path(*file);
         if (path.is_relative()) path = std::filesystem::path(block.baseDir) / path;
         const MoleculeSelection selection{waters.value_or(true), hydrogens.value_or(true)};
-        const Molecule molecule = loadMolecule(path.string(), path.lexically_normal().string(), selection);
+        Molecule molecule = loadMolecule(path.string(), path.lexically_normal().string(), selection);
         if (!molecule.hasResidues) {
             if (waters) r.fail("Waters", "'Waters' needs a file with residues (.pdb or .cif); an .xyz file has none");
             if (colouring == AtomColouring::ByChain || colouring == AtomColouring::ByResidue)
@@ -61,8 +79,11 @@ Blob readBlobBlock(ShapeBlock& block) {
                                              ".xyz file has none",
                                              *colour));
         }
+        const auto firstAtom = static_cast<std::uint32_t>(terms.size());
         for (const MoleculeAtom& atom : molecule.atoms) terms.push_back(atomTerm(atom, T, colouring));
         block.scene.inputs.push_back(path.string());
+        if (!molecule.laterModels.empty())
+            addTrajectory(block, terms, firstAtom, std::move(molecule.laterModels), r.locationOf("File"));
     }
     if (terms.empty()) r.failAtBlock("a Blob needs 'Atom' blocks or a 'File'");
     return makeBlob(terms, T, colouring != AtomColouring::Material);
