@@ -8,17 +8,11 @@
 #include "render/sampler.h"
 #include "render/shading.h"
 #include "scene/load_scene.h"
+#include "render_scene.h"
 #include "shipped_scene.h"
 
 namespace raycast {
 namespace {
-
-Image renderScene(const Scene& scene, int threads = 0) {
-    const SceneAccel accel(scene);
-    RenderOptions options;
-    options.threads = threads;
-    return render(accel, options);
-}
 
 TEST(AreaLight, RadiusZeroIsThePointLightExactly) {
     Scene point = shippedScene("gallery.scene", 64, 36);

@@ -36,22 +36,7 @@ TEST(Bvh, NearestHitMatchesBruteForce) {
 TEST(Bvh, OcclusionMatchesBruteForceWithinSegment) {
     const SphereSet s = randomSpheres(3000, 25, 1.0, 3);
     const Bvh bvh(s.boxes);
-    std::mt19937 rng(4);
-    std::uniform_real_distribution<double> len(1, 60);
-    int blocked = 0;
-    for (int r = 0; r < 4000; ++r) {
-        const Ray ray = randomRay(rng, 25);
-        const double tMax = len(rng);
-        int which;
-        const bool expected = bruteNearest(s, ray, tMax, which) < tMax;
-        const bool got = bvh.occluded(ray, 0, tMax, [&](std::uint32_t prim) {
-            SurfaceHit h;
-            return intersect(s.spheres[prim], ray, 0, tMax, h);
-        });
-        ASSERT_EQ(got, expected) << "ray " << r;
-        blocked += got;
-    }
-    EXPECT_GT(blocked, 200);
+    expectOcclusionMatchesBruteForce(bvh, s, 25);
 }
 
 TEST(Bvh, EveryPrimitiveAppearsOnceAndLeavesAreSmall) {

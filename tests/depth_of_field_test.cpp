@@ -10,17 +10,11 @@
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "render_scene.h"
 #include "shipped_scene.h"
 
 namespace raycast {
 namespace {
-
-Image renderScene(const Scene& scene, int threads = 0) {
-    const SceneAccel accel(scene);
-    RenderOptions options;
-    options.threads = threads;
-    return render(accel, options);
-}
 
 TEST(DepthOfField, ApertureZeroIsThePinholePictureExactly) {
     Scene pinhole = shippedScene("gallery.scene", 64, 36);

@@ -6,19 +6,10 @@
 
 #include "accel/frustum.h"
 #include "core/aabb.h"
-#include "render/camera.h"
+#include "looking_down_z.h"
 
 namespace raycast {
 namespace {
-
-CameraSettings lookingDownZ() {
-    CameraSettings s;
-    s.position = {0, 0, 0};
-    s.lookAt = {0, 0, 1};
-    s.up = {0, 1, 0};
-    s.fovY = 60;
-    return s;
-}
 
 bool overlaps(const Frustum& f, const Aabb& b) {
     const float lo[3] = {float(b.lo.x), float(b.lo.y), float(b.lo.z)};

@@ -12,6 +12,7 @@
 #include "render/renderer.h"
 #include "render/shading.h"
 #include "scene/load_scene.h"
+#include "render_scene.h"
 #include "shipped_scene.h"
 
 namespace raycast {
@@ -28,13 +29,6 @@ Colour traceOne(const Scene& scene, const Ray& ray) {
     const Shader shader(accel);
     std::uint64_t rays = 0;
     return shader.trace(ray, 0, rays);
-}
-
-Image renderScene(const Scene& scene, int threads = 0) {
-    const SceneAccel accel(scene);
-    RenderOptions options;
-    options.threads = threads;
-    return render(accel, options);
 }
 
 // An opaque marker that only its ambient colour lights: what a ray hits is read off the colour.

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "accel/scene_accel.h"
+#include "error_of.h"
 #include "scene/load_molecule.h"
 #include "scene/load_scene.h"
 
@@ -16,15 +17,6 @@ namespace raycast {
 namespace {
 
 const std::string molecules = std::string(RAYCAST_SOURCE_DIR) + "/scenes/molecules/";
-
-std::string errorOf(auto&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return fmt::format("{}:{}:{}: {}", e.where().file, e.where().line, e.where().column, e.message());
-    }
-    return "no error";
-}
 
 int count(const std::vector<MoleculeAtom>& atoms, std::string_view symbol) {
     int n = 0;

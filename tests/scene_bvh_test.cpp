@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "accel/scene_bvh.h"
+#include "looking_down_z.h"
 #include "render/camera.h"
 #include "sphere_set.h"
 
@@ -66,22 +67,7 @@ TEST(SceneBvh, NearestHitMatchesBruteForce) {
 TEST(SceneBvh, OcclusionMatchesBruteForceWithinSegment) {
     const SphereSet s = randomSpheres(3000, 25, 1.0, 3);
     const SceneBvh bvh(s.boxes, {});
-    std::mt19937 rng(4);
-    std::uniform_real_distribution<double> len(1, 60);
-    int blocked = 0;
-    for (int r = 0; r < 4000; ++r) {
-        const Ray ray = randomRay(rng, 25);
-        const double tMax = len(rng);
-        int which;
-        const bool expected = bruteNearest(s, ray, tMax, which) < tMax;
-        const bool got = bvh.occluded(ray, 0, tMax, [&](std::uint32_t prim) {
-            SurfaceHit h;
-            return intersect(s.spheres[prim], ray, 0, tMax, h);
-        });
-        ASSERT_EQ(got, expected) << "ray " << r;
-        blocked += got;
-    }
-    EXPECT_GT(blocked, 200);
+    expectOcclusionMatchesBruteForce(bvh, s, 25);
 }
 
 TEST(SceneBvh, EveryPrimitiveInOneSmallLeafByItsId) {
@@ -144,15 +130,6 @@ TEST(SceneBvh, AxisAlignedRaysThroughBoxFacesHit) {
         bvh.occluded(ray, 0, 10, [&](std::uint32_t) { reached = true; return true; });
         EXPECT_TRUE(reached);
     }
-}
-
-CameraSettings lookingDownZ() {
-    CameraSettings s;
-    s.position = {0, 0, 0};
-    s.lookAt = {0, 0, 1};
-    s.up = {0, 1, 0};
-    s.fovY = 60;
-    return s;
 }
 
 // A scene of nothing but planes has an empty tree: a tile's entry is found, and its rays find

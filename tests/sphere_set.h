@@ -2,6 +2,9 @@
 // brute-force answer a BVH must reproduce.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -40,6 +43,28 @@ inline double bruteNearest(const SphereSet& s, const Ray& ray, double tMax, int&
         if (intersect(s.spheres[i], ray, 0, tMax, h)) { tMax = h.t; which = i; }
     }
     return tMax;
+}
+
+// 4000 random segments of random length through a tree over `s` (a Bvh or a SceneBvh): its
+// occlusion answer must be the brute-force one for each, and enough of them must be blocked.
+template <class Tree>
+void expectOcclusionMatchesBruteForce(const Tree& bvh, const SphereSet& s, double spread) {
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> len(1, 60);
+    int blocked = 0;
+    for (int r = 0; r < 4000; ++r) {
+        const Ray ray = randomRay(rng, spread);
+        const double tMax = len(rng);
+        int which;
+        const bool expected = bruteNearest(s, ray, tMax, which) < tMax;
+        const bool got = bvh.occluded(ray, 0, tMax, [&](std::uint32_t prim) {
+            SurfaceHit h;
+            return intersect(s.spheres[prim], ray, 0, tMax, h);
+        });
+        ASSERT_EQ(got, expected) << "ray " << r;
+        blocked += got;
+    }
+    EXPECT_GT(blocked, 200);
 }
 
 }  // namespace raycast

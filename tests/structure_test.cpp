@@ -16,6 +16,7 @@
 
 #include <fmt/core.h>
 
+#include "error_of.h"
 #include "image/srgb.h"
 #include "render/renderer.h"
 #include "scene/load_molecule.h"
@@ -27,15 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string molecules = std::string(RAYCAST_SOURCE_DIR) + "/scenes/molecules/";
-
-std::string errorOf(auto&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return fmt::format("{}:{}:{}: {}", e.where().file, e.where().line, e.where().column, e.message());
-    }
-    return "no error";
-}
 
 std::string readGzip(const std::string& path) {  // plain files read as they are
     const std::unique_ptr<gzFile_s, int (*)(gzFile)> in(gzopen(path.c_str(), "rb"), &gzclose);

@@ -38,10 +38,7 @@ public:
             // Start from the inverse curve at the rounding midpoint, then step one float at a
             // time until the formula itself agrees: exact by construction, whatever the
             // inverse's accuracy.
-            double y = (k - 0.5) / 255.0;
-            double inverse =
-                y <= 12.92 * 0.0031308 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
-            float t = static_cast<float>(inverse);
+            float t = static_cast<float>(linearFromSrgb((k - 0.5) / 255.0));
             while (referenceCode(t) < k) t = std::nextafter(t, 2.0f);
             while (referenceCode(std::nextafter(t, -1.0f)) >= k) t = std::nextafter(t, -1.0f);
             threshold[k] = std::bit_cast<std::int32_t>(t);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <fmt/core.h>
 
@@ -55,14 +56,18 @@ CameraSettings cameraAtFrame(const Scene& scene, int frame) {
     return camera;
 }
 
+std::string fieldOfViewProblem(double fovY, std::string_view key) {
+    if (fovY > 0 && fovY < 180) return {};
+    return fmt::format("'{}' must be greater than 0 and less than 180 degrees, found {}", key, fovY);
+}
+
 std::string cameraProblem(const CameraSettings& camera, std::string* key) {
     const auto fail = [&](const char* name, std::string message) {
         if (key) *key = name;
         return message;
     };
-    if (!(camera.fovY > 0 && camera.fovY < 180))
-        return fail("FieldOfView",
-                    fmt::format("'FieldOfView' must be greater than 0 and less than 180 degrees, found {}", camera.fovY));
+    if (std::string problem = fieldOfViewProblem(camera.fovY, "FieldOfView"); !problem.empty())
+        return fail("FieldOfView", std::move(problem));
     const auto view = unitVector(camera.lookAt - camera.position);
     if (!view) return fail("LookAt", "'LookAt' must differ from 'Position'");
     const auto up = unitVector(camera.up);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/vec.h"
@@ -38,5 +39,9 @@ CameraSettings cameraAtFrame(const Scene& scene, int frame);
 // "" for a camera that gives a view, else what is wrong with it, naming the scene file's key
 // (FieldOfView, LookAt or Up); `key` receives that key.
 std::string cameraProblem(const CameraSettings& camera, std::string* key = nullptr);
+
+// "" for a vertical field of view in degrees that gives a view (0 < fovY < 180), else the
+// message, naming the scene file's key as `key` (FieldOfView, or a Keyframe's Camera.FieldOfView).
+std::string fieldOfViewProblem(double fovY, std::string_view key);
 
 }  // namespace raycast

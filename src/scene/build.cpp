@@ -172,9 +172,9 @@ private:
         if (!position && !lookAt && !up && !fov)
             r.failAtBlock("a Keyframe sets at least one of Camera.Position, Camera.LookAt, Camera.Up, "
                           "Camera.FieldOfView");
-        if (fov && !(*fov > 0 && *fov < 180))
-            r.fail("Camera.FieldOfView",
-                   fmt::format("'Camera.FieldOfView' must be greater than 0 and less than 180 degrees, found {}", *fov));
+        if (fov)
+            if (std::string problem = fieldOfViewProblem(*fov, "Camera.FieldOfView"); !problem.empty())
+                r.fail("Camera.FieldOfView", problem);
         keyframes_.push_back({at, r.locationOf("Frame"), position, lookAt, up, fov});
     }
 

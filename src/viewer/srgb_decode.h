@@ -3,15 +3,13 @@
 // the same codes, like every other picture the project writes.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
+
+#include "core/srgb_curve.h"
 
 namespace raycast {
 
 // The IEC 61966-2-1 decoding curve at code / 255.
-inline float linearFromSrgb8(std::uint8_t code) {
-    const double c = code / 255.0;
-    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
+inline float linearFromSrgb8(std::uint8_t code) { return static_cast<float>(linearFromSrgb(code / 255.0)); }
 
 }  // namespace raycast

@@ -1,0 +1,17 @@
+// A scene rendered by the CPU renderer with its default options, at a given thread count (0: all
+// cores): the picture the optics tests compare.
+#pragma once
+
+#include "accel/scene_accel.h"
+#include "render/renderer.h"
+
+namespace raycast {
+
+inline Image renderScene(const Scene& scene, int threads = 0) {
+    const SceneAccel accel(scene);
+    RenderOptions options;
+    options.threads = threads;
+    return render(accel, options);
+}
+
+}  // namespace raycast
