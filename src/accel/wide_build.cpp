@@ -100,21 +100,24 @@ public:
 
     std::uint32_t run(const WideRefSource& source) {
         const std::size_t n = count_;
-        Range root = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, n, 4096), Range{},
-            [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
-                source(r.begin(), r.end(), &prims_[r.begin()]);
-                for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                    acc.bounds.grow(prims_[i].negLo, prims_[i].hi);
-                    acc.centroids.growPoint(prims_[i].centroid2());
-                }
-                return acc;
-            },
-            [](Range a, const Range& b) {
-                a.bounds.grow(b.bounds);
-                a.centroids.grow(b.centroids);
-                return a;
-            });
+        const auto gather = [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
+            source(r.begin(), r.end(), &prims_[r.begin()]);
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                acc.bounds.grow(prims_[i].negLo, prims_[i].hi);
+                acc.centroids.growPoint(prims_[i].centroid2());
+            }
+            return acc;
+        };
+        // A tree of one chunk is gathered on this thread: the first parallel call starts oneTBB's
+        // worker threads, which costs a scene of a few objects more than its whole build.
+        constexpr std::size_t chunk = 4096;
+        Range root = n <= chunk ? gather(tbb::blocked_range<std::size_t>(0, n, chunk), Range{})
+                                : tbb::parallel_reduce(tbb::blocked_range<std::size_t>(0, n, chunk), Range{}, gather,
+                                                       [](Range a, const Range& b) {
+                                                           a.bounds.grow(b.bounds);
+                                                           a.centroids.grow(b.centroids);
+                                                           return a;
+                                                       });
         root.begin = 0;
         root.end = n;
         return build(root, 0);
