@@ -9,7 +9,7 @@
 #include <fmt/core.h>
 
 #include "accel/scene_accel.h"
-#include "error_text.h"
+#include "error_of.h"
 #include "scene/load_molecule.h"
 #include "scene/load_scene.h"
 
@@ -17,15 +17,6 @@ namespace raycast {
 namespace {
 
 const std::string molecules = std::string(RAYCAST_SOURCE_DIR) + "/scenes/molecules/";
-
-std::string errorOf(auto&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return fmt::format("{}:{}:{}: {}", e.where().file, e.where().line, e.where().column, e.message());
-    }
-    return "no error";
-}
 
 int count(const std::vector<MoleculeAtom>& atoms, std::string_view symbol) {
     int n = 0;
@@ -90,11 +81,11 @@ TEST(MoleculeLoad, PdbReadsTheModelsAndCalciumNotAlphaCarbon) {
     EXPECT_EQ(atoms[1].position.z, 6);
     ASSERT_EQ(m.laterModels.size(), 1u);
     EXPECT_EQ(m.laterModels[0][1], (Vec3{1, 2, 4.5}));
-    EXPECT_EQ(errorText([&] {
+    EXPECT_EQ(errorOf([&] {
                   parseStructure(first + "ATOM      3  N   GLY A   1       1.000   2.000   3.500  1.00  0.00           N\n",
                                  MoleculeFormat::Pdb, "m.pdb");
               }),
-              "m.pdb:4:1: error: model 2 has 1 atom, model 1 has 2: every model of a trajectory holds the same atoms");
+              "m.pdb:4:1: model 2 has 1 atom, model 1 has 2: every model of a trajectory holds the same atoms");
 }
 
 TEST(MoleculeElements, TableLookups) {
