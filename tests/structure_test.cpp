@@ -16,6 +16,7 @@
 
 #include <fmt/core.h>
 
+#include "atom_site_loop.h"
 #include "error_of.h"
 #include "image/srgb.h"
 #include "render/renderer.h"
@@ -165,11 +166,7 @@ TEST_F(StructureFiles, SceneKeys) {
 // eight, chains of 1,000 residues.
 TEST_F(StructureFiles, AnMmcifOfOverAHundredThousandAtomsLoads) {
     constexpr int atoms = 100'008;
-    std::string text =
-        "data_big\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
-        "_atom_site.label_alt_id\n_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n"
-        "_atom_site.Cartn_x\n_atom_site.Cartn_y\n_atom_site.Cartn_z\n_atom_site.occupancy\n_atom_site.B_iso_or_equiv\n"
-        "_atom_site.auth_seq_id\n_atom_site.auth_asym_id\n_atom_site.pdbx_PDB_model_num\n";
+    std::string text = std::string("data_big\n") + atomSiteLoop;
     for (int i = 0; i < atoms; ++i) {
         const int residue = i / 8, chain = residue / 1000;
         text += fmt::format("HETATM {} C C{} . LIG C{} {} {:.3f} {:.3f} {:.3f} 1 20 {} C{} 1\n", i + 1, i % 8, chain,

@@ -11,6 +11,7 @@
 
 #include <fmt/core.h>
 
+#include "atom_site_loop.h"
 #include "error_text.h"
 #include "run_command.h"
 #include "scene/animation.h"
@@ -63,11 +64,7 @@ std::string pdbModels(int models) {
 }
 
 std::string cifModels(int models) {
-    std::string text =
-        "data_t\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
-        "_atom_site.label_alt_id\n_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n"
-        "_atom_site.Cartn_x\n_atom_site.Cartn_y\n_atom_site.Cartn_z\n_atom_site.occupancy\n_atom_site.B_iso_or_equiv\n"
-        "_atom_site.auth_seq_id\n_atom_site.auth_asym_id\n_atom_site.pdbx_PDB_model_num\n";
+    std::string text = std::string("data_t\n") + atomSiteLoop;
     for (int k = 0; k < models; ++k) {
         const std::vector<TrajectoryAtom> atoms = model(k);
         for (std::size_t i = 0; i < atoms.size(); ++i)
