@@ -5,7 +5,9 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -13,15 +15,31 @@
 #include <vector>
 
 #include "run_command.h"
+#include "scene/load_scene.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
 
-// CI runs as root, which mpirun refuses unless told; --oversubscribe lets 4 ranks share 2 cores.
+// mpirun's options before the command: CI runs as root, which mpirun refuses unless told;
+// --oversubscribe lets 4 ranks share 2 cores. Under AddressSanitizer (the asan test preset sets
+// ASAN_OPTIONS) the ranks unwind the stack of every allocation in full, through Open MPI's
+// libraries, which are built without frame pointers: the frame-pointer unwinder stops in them,
+// and LeakSanitizer's suppressions of them (tests/sanitizers/lsan.supp) could not tell their
+// allocations from raycast's.
+std::vector<std::string> mpirunOptions(int ranks) {
+    std::vector<std::string> options = {RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe"};
+    if (const char* asan = std::getenv("ASAN_OPTIONS"))
+        options.insert(options.end(), {"-x", std::string("ASAN_OPTIONS=") + asan + ":fast_unwind_on_malloc=0"});
+    options.insert(options.end(), {"-np", std::to_string(ranks)});
+    return options;
+}
+
 std::string mpirun(int ranks) {
-    return std::string(RAYCAST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
+    std::string line;
+    for (const std::string& option : mpirunOptions(ranks)) line += "'" + option + "' ";
+    return line;
 }
 
 CommandResult run(const std::string& command) { return runCommand(command); }
@@ -44,10 +62,11 @@ protected:
 const std::string scenes = std::string(RAYCAST_SOURCE_DIR) + "/scenes/";
 
 // 6 x 4 tiles with a cut column and row, 2 samples per pixel: every rank gets tiles to render.
-// One frame of each scene (frame 0 but of the turntable, whose frame 37 is turned), so that
-// the animated scene is rendered as the others.
+// One frame of each scene (frame 0 of a still, frame 37 of an animation, where the camera has
+// turned and a trajectory's model moved), so that an animated scene is rendered as the others.
 TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
-    const int frame = GetParam().find("turntable") != std::string::npos ? 37 : 0;
+    const int frames = loadSceneFile(scenes + GetParam()).animation.frames;
+    const int frame = frames > 1 ? std::min(37, frames - 1) : 0;
     const std::string render = std::string(RAYCAST_CLI) + " render " + scenes + GetParam() +
                                " -W 90 -H 60 -s 2 --quiet --frames " + std::to_string(frame) + ":" +
                                std::to_string(frame + 1) + " -o ";
@@ -75,10 +94,19 @@ TEST_P(Cluster, ShippedSceneHasTheBytesOfOneProcessAtOneToFourRanks) {
     EXPECT_EQ(readAll(path("three" + pfm)), readAll(path("one" + pfm)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Cluster,
-                         testing::Values("notes-example.scene", "gallery.scene", "blobs.scene", "torus.scene",
-                                         "caffeine.scene", "cluster-10000.scene", "caffeine-turntable.scene",
-                                         "enterotoxin.scene"),
+// Every scene the project ships (scenes/*.scene), listed when the tests are: a scene added later
+// is tested too.
+std::vector<std::string> shippedScenes() {
+    std::vector<std::string> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(scenes))
+        if (e.path().extension() == ".scene") names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+TEST(ClusterScenes, AreListed) { EXPECT_GE(shippedScenes().size(), 13u); }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Cluster, testing::ValuesIn(shippedScenes()),
                          [](const testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              std::erase(name, '-');  // a test name holds letters and digits only
@@ -148,10 +176,10 @@ TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
     fs::create_directories(dir);
     const fs::path out = dir / "out.png", log = dir / "log.txt";
     // Far more work than the test waits for.
-    const pid_t pid = spawnLogged({RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3", RAYCAST_CLI,
-                                   "render", scenes + "gallery.scene", "-o", out.string(), "-W", "1024", "-H", "1024",
-                                   "-s", "1024", "-t", "1", "--quiet"},
-                                  log);
+    std::vector<std::string> command = mpirunOptions(3);
+    command.insert(command.end(), {RAYCAST_CLI, "render", scenes + "gallery.scene", "-o", out.string(), "-W", "1024",
+                                   "-H", "1024", "-s", "1024", "-t", "1", "--quiet"});
+    const pid_t pid = spawnLogged(command, log);
     ASSERT_NE(pid, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     pid_t victim = 0;
