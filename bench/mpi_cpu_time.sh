@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# CPU and wall time of one render in one process (1 and 2 threads) and under `mpirun -np 2`
-# (1 thread a rank), alternating, with every picture compared byte for byte (docs/cluster.md).
+# CPU and wall time of one render in one process (1 and 2 threads) and under `mpirun -np 1` and
+# `mpirun -np 2` (1 thread a rank), alternating, with every picture compared byte for byte
+# (docs/cluster.md).
 #   bash bench/mpi_cpu_time.sh build/raycast scenes/gallery.scene 5 -W 960 -H 540 -s 16
 # Prints per run: the render line of --stats, then wall:user:system seconds of each process.
 set -euo pipefail
@@ -21,6 +22,8 @@ for run in $(seq "$runs"); do
   echo "run $run, load $(cut -d' ' -f1 /proc/loadavg)"
   measure "1 thread " "${timed[@]}" "$raycast" render "$scene" "$@" -t 1 -q --stats -o "$out/t1.png"
   measure "2 threads" "${timed[@]}" "$raycast" render "$scene" "$@" -t 2 -q --stats -o "$out/t2.png"
+  measure "1 rank   " "${mpi[@]}" -np 1 "${timed[@]}" "$raycast" render "$scene" "$@" -t 1 -q --stats -o "$out/np1.png"
   measure "2 ranks  " "${mpi[@]}" -np 2 "${timed[@]}" "$raycast" render "$scene" "$@" -t 1 -q --stats -o "$out/np2.png"
-  cmp "$out/t1.png" "$out/t2.png" && cmp "$out/t1.png" "$out/np2.png" || echo "the pictures differ"
+  cmp "$out/t1.png" "$out/t2.png" && cmp "$out/t1.png" "$out/np1.png" && cmp "$out/t1.png" "$out/np2.png" ||
+    echo "the pictures differ"
 done
