@@ -25,7 +25,8 @@ set(RAYCAST_GPU_SHADERS
   root_isolation.glsl blob.glsl implicit_field.glsl implicit.glsl objects.glsl scene_bvh.glsl
   shading.glsl trace.glsl resolve.glsl display_picture.glsl display_overlay.glsl
 )
-set(RAYCAST_GPU_TESTS tests/gpu_test.cpp tests/gpu_surface_test.cpp tests/gpu_layout_test.cpp tests/gpu_kernels_test.cpp)
+set(RAYCAST_GPU_TESTS tests/gpu_test.cpp tests/gpu_surface_test.cpp tests/gpu_layout_test.cpp tests/gpu_kernels_test.cpp
+                      tests/gpu_shading_test.cpp)
 
 if(RAYCAST_HAVE_GPU)
   set(shader_paths "")

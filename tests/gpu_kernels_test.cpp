@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "gpu/gl_debug.h"
 #include "gpu/gl_objects.h"
 #include "gpu/shader_sources.h"
@@ -48,6 +50,46 @@ TEST(GpuKernels, SamplePositionsAreTheCpusToFloatPrecision) {
                 // The GPU keeps 24 bits of each hash and rounds (stratum + jitter) / n in float.
                 ASSERT_NEAR(xy[2 * i], cpu.x, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
                 ASSERT_NEAR(xy[2 * i + 1], cpu.y, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
+            }
+        }
+    }
+}
+
+// The disc lights' shadow points and the lens points: the CPU's patterns (Shader::discLight,
+// the CPU renderer's lens points), each derived key and the concentric map to float precision.
+TEST(GpuKernels, DiscLightAndLensPointsAreTheCpusToFloatPrecision) {
+    testGpuContext();
+    const gpu::Program program({{GL_COMPUTE_SHADER,
+                                 {{"defines", "#version 450 core\n"},
+                                  {"sampler.glsl", std::string(gpu::shaderSource("sampler.glsl"))},
+                                  {"pattern_points.glsl", testKernel("pattern_points.glsl")}}}});
+    for (const int n : {1, 2, 3, 16, 36, 50}) {
+        for (const std::uint32_t firstPixel : {0u, 8192u * 8192u - 64u}) {
+            const std::uint32_t count = 64 * static_cast<std::uint32_t>(n);
+            const gpu::Buffer out(count * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT, "points");
+            glProgramUniform1ui(program.id(), program.uniform("firstPixel"), firstPixel);
+            glProgramUniform1i(program.id(), program.uniform("n"), n);
+            glProgramUniform1ui(program.id(), program.uniform("count"), count);
+            glUseProgram(program.id());
+            out.bindStorage(0);
+            glDispatchCompute((count + 63) / 64, 1, 1);
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            std::vector<float> points(4 * count);
+            glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(points.size() * sizeof(float)), points.data());
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const std::uint64_t pixel = firstPixel + i / n, s = pixel % 5, light = pixel % 3;
+                const int k = static_cast<int>(i % n);
+                const std::uint64_t key = pixelPatternKey(pixel);
+                const DiscPoint disc = concentricDisc(
+                    stratifiedPoint(derivedPatternKey(derivedPatternKey(key, shadowPattern, light), shadowPattern, s), k, n));
+                const DiscPoint lens =
+                    concentricDisc(stratifiedPoint(derivedPatternKey(key, lensPattern, 0), static_cast<int>(s), n));
+                const std::string where = fmt::format("n {} pixel {} point {}", n, pixel, k);
+                // 24 bits of each hash, and float's cos and sin of the concentric map.
+                ASSERT_NEAR(points[4 * i], disc.x, 2e-6) << where;
+                ASSERT_NEAR(points[4 * i + 1], disc.y, 2e-6) << where;
+                ASSERT_NEAR(points[4 * i + 2], lens.x, 2e-6) << where;
+                ASSERT_NEAR(points[4 * i + 3], lens.y, 2e-6) << where;
             }
         }
     }

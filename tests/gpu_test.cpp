@@ -44,18 +44,6 @@ std::string withCamera(const std::string& body, const std::string& camera = "Pos
            " FieldOfView = 45; }\n" + lighting + body;
 }
 
-// An OBJ file in the test's temporary folder, with vertex normals when the geometry has them.
-void writeObj(const MeshGeometry& m, const std::string& name) {
-    std::ofstream out(testing::TempDir() + name);
-    for (const Float3& p : m.positions) out << fmt::format("v {} {} {}\n", p.x, p.y, p.z);
-    for (const Float3& n : m.normals) out << fmt::format("vn {} {} {}\n", n.x, n.y, n.z);
-    for (std::size_t i = 0; i < m.indices.size(); i += 3) {
-        const auto a = m.indices[i] + 1, b = m.indices[i + 1] + 1, c = m.indices[i + 2] + 1;
-        if (m.normals.empty()) out << fmt::format("f {} {} {}\n", a, b, c);
-        else out << fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c);
-    }
-}
-
 TEST(Gpu, ContextIsOpenGL45) {
     const gpu::GlContext& context = testGpuContext();
     EXPECT_FALSE(context.info().renderer.empty());
@@ -120,9 +108,9 @@ TEST(GpuKind, Quadric) {
 TEST(GpuKind, Mesh) {
     // Flat and smooth shading, two instances of one file (one transformed), a cube whose edges
     // and corners axis-aligned rays meet exactly.
-    writeObj(test::icosphere(3), "gpu-flat.obj");
-    writeObj(test::icosphere(2, true), "gpu-smooth.obj");
-    writeObj(test::cube(), "gpu-cube.obj");
+    test::writeObj(test::icosphere(3), "gpu-flat.obj");
+    test::writeObj(test::icosphere(2, true), "gpu-smooth.obj");
+    test::writeObj(test::cube(), "gpu-cube.obj");
     expectGpuMatchesCpu(sceneFrom(withCamera("Mesh { File = \"gpu-flat.obj\"; Translate = -1.8, 0.8, 0; Material.Id = 1; }\n"
                                              "Mesh { File = \"gpu-flat.obj\"; Scale = 0.5, 1, 0.7; Rotate = 20, 30, 0; "
                                              "Translate = 0, 1.5, 2; Material.Id = 2; }\n"
@@ -194,7 +182,7 @@ TEST(GpuThinFeatures, BlobClusterOfTouchingMergingAndCarvedAtoms) {
 
 TEST(GpuThinFeatures, ClosedMeshLetsNoRayThrough) {
     // A closed mesh in front of a plane: a ray slipping between two triangles would see the plane.
-    writeObj(test::icosphere(4), "gpu-closed.obj");
+    test::writeObj(test::icosphere(4), "gpu-closed.obj");
     expectNoPixelLost(sceneFrom(withCamera("Mesh { File = \"gpu-closed.obj\"; Scale = 2; Material.Id = 1; }\n"
                                            "Plane { Normal = 0, 0, -1; Distance = 5; Material.Id = 2; }\n",
                                            "Position = 0, 0, -6; LookAt = 0, 0, 0;"),
@@ -203,7 +191,7 @@ TEST(GpuThinFeatures, ClosedMeshLetsNoRayThrough) {
 }
 
 TEST(GpuMesh, SplitOverSeveralBuffersGivesTheSamePicture) {
-    writeObj(test::icosphere(4, true), "gpu-split.obj");
+    test::writeObj(test::icosphere(4, true), "gpu-split.obj");
     const Scene scene = sceneFrom(withCamera("Mesh { File = \"gpu-split.obj\"; Scale = 2; Material.Id = 1; }\n"));
     const SceneAccel accel(scene);
     const std::int64_t heapBytes = static_cast<std::int64_t>(gpu::layOutScene(accel).meshHeapWords) * 16;
@@ -218,7 +206,7 @@ TEST(GpuMesh, SplitOverSeveralBuffersGivesTheSamePicture) {
 }
 
 TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
-    writeObj(test::icosphere(4), "gpu-large.obj");
+    test::writeObj(test::icosphere(4), "gpu-large.obj");
     const Scene scene = sceneFrom(withCamera("Mesh { File = \"gpu-large.obj\"; Material.Id = 1; }\n"));
     const SceneAccel accel(scene);
     gpu::GpuOptions tiny;
@@ -233,16 +221,13 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (glass, disc lights, a lens, patterns, the new kinds and CSG)
-// is refused by name in one line, never drawn differently from the CPU.
+// What the shaders do not draw yet (image maps, the new kinds and CSG) is refused by name in one
+// line, never drawn differently from the CPU.
 TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
     const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
     const std::pair<Scene, std::string> cases[] = {
-        {shippedScene("glass.scene", 32, 18), "transmission"},
-        {shippedScene("soft-shadows.scene", 32, 18), "disc lights"},
-        {shippedScene("depth-of-field.scene", 32, 18), "depth of field"},
-        {shippedScene("csg.scene", 32, 18), "patterns"},
-        {shippedScene("primitives.scene", 32, 18), "patterns"},
+        {shippedScene("csg.scene", 32, 18), "Csg surfaces"},
+        {shippedScene("primitives.scene", 32, 18), "Box surfaces"},
         {sceneFrom(withCamera(box), 32, 18), "Box surfaces"},
         {sceneFrom(withCamera("Union {\n" + box + box + "}\n"), 32, 18), "Csg surfaces"},
     };

@@ -3,9 +3,15 @@
 // axis-aligned rays can meet exactly).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <string>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "geometry/mesh_geometry.h"
 
@@ -52,6 +58,18 @@ inline MeshGeometry cube() {
     m.positions = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
     m.indices = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 2, 3, 7, 2, 7, 6, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
     return m;
+}
+
+// An OBJ file in the test's temporary folder, with vertex normals when the geometry has them.
+inline void writeObj(const MeshGeometry& m, const std::string& name) {
+    std::ofstream out(testing::TempDir() + name);
+    for (const Float3& p : m.positions) out << fmt::format("v {} {} {}\n", p.x, p.y, p.z);
+    for (const Float3& n : m.normals) out << fmt::format("vn {} {} {}\n", n.x, n.y, n.z);
+    for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+        const auto a = m.indices[i] + 1, b = m.indices[i + 1] + 1, c = m.indices[i + 2] + 1;
+        if (m.normals.empty()) out << fmt::format("f {} {} {}\n", a, b, c);
+        else out << fmt::format("f {0}//{0} {1}//{1} {2}//{2}\n", a, b, c);
+    }
 }
 
 }  // namespace raycast::test

@@ -238,6 +238,9 @@ void GlContext::describe(std::string platform) {
     glGetIntegerv(GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS, &limits_.maxComputeStorageBlocks);
     glGetIntegerv(GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, &limits_.maxComputeInvocations);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limits_.maxTextureSize);
+    GLint64 texels = 0;
+    glGetInteger64v(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    limits_.maxTextureBufferTexels = texels;
     enableDebugChecks();
 }
 

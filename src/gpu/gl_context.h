@@ -37,6 +37,7 @@ struct DeviceLimits {
     int maxComputeStorageBlocks = 0;        // GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS
     int maxComputeInvocations = 0;          // GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS
     int maxTextureSize = 0;                 // GL_MAX_TEXTURE_SIZE
+    std::int64_t maxTextureBufferTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
 };
 
 class GlContext {

@@ -24,6 +24,14 @@ void Buffer::bindStorage(GLuint index, std::size_t offset, std::size_t size) con
     glBindBufferRange(GL_SHADER_STORAGE_BUFFER, index, id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(size));
 }
 
+BufferTexture::BufferTexture(const Buffer& buffer, GLenum internalFormat, const char* what) {
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &id);
+    name_ = GlObject<TextureKind>(id);
+    glTextureBuffer(id, internalFormat, buffer.id());
+    checkGl(what);
+}
+
 Texture::Texture(GLenum internalFormat, int width, int height, const char* what)
     : width_(width), height_(height), format_(internalFormat) {
     GLuint id = 0;

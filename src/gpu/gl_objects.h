@@ -82,6 +82,20 @@ private:
     GLenum format_ = 0;
 };
 
+// A buffer texture (GL_TEXTURE_BUFFER) over the whole of `buffer`, read as `internalFormat`
+// texels (texelFetch of a samplerBuffer); the buffer must outlive it.
+class BufferTexture {
+public:
+    BufferTexture() = default;
+    BufferTexture(const Buffer& buffer, GLenum internalFormat, const char* what);
+
+    GLuint id() const { return name_.id(); }
+    void bind(GLuint unit) const { glBindTextureUnit(unit, name_.id()); }
+
+private:
+    GlObject<TextureKind> name_;
+};
+
 // One piece of a shader's source: its name (a file under src/gpu/shaders/, or what generated it)
 // for error messages, and its text.
 struct ShaderPiece {

@@ -129,14 +129,16 @@ void GpuRenderer::accumulate(const View& view, int firstSample, int endSample, c
         throw std::logic_error("GpuRenderer::accumulate: a pass after the first must keep the film's size");
     }
     const int spp = view.samplesPerPixel;
-    if (view.camera.aperture > 0)
-        throw GpuError("the GPU renderer does not draw depth of field yet; --device cpu renders this scene");
     const Camera camera(view.camera, view.width, view.height);
     const GLuint p = s.trace.id();
     setVec3(p, s.trace.uniform("cameraOrigin"), camera.origin());
     setVec3(p, s.trace.uniform("cameraLook"), camera.look());
     setVec3(p, s.trace.uniform("cameraHorizontal"), camera.horizontal());
     setVec3(p, s.trace.uniform("cameraVertical"), camera.vertical());
+    glProgramUniform1i(p, s.trace.uniform("cameraHasLens"), camera.hasLens());
+    setVec3(p, s.trace.uniform("cameraLensRight"), camera.lensRight());
+    setVec3(p, s.trace.uniform("cameraLensUp"), camera.lensUp());
+    glProgramUniform1f(p, s.trace.uniform("cameraFocalDistance"), static_cast<float>(camera.focalDistance()));
     glProgramUniform2f(p, s.trace.uniform("inverseViewSize"), static_cast<float>(1.0 / view.width),
                        static_cast<float>(1.0 / view.height));
     glProgramUniform2i(p, s.trace.uniform("viewSize"), view.width, view.height);

@@ -46,6 +46,11 @@ GpuScene::GpuScene(const SceneBuffers& b, const DeviceLimits& limits, std::int64
     sceneRefs_ = arrayBuffer(b.sceneRefs, limits, "scene references");
     blobTerms_ = arrayBuffer(b.blobTerms, limits, "blob terms");
     blobNodes_ = arrayBuffer(b.blobNodes, limits, "blob BVH nodes");
+    if (static_cast<std::int64_t>(b.texels.size()) > limits.maxTextureBufferTexels)
+        throw GpuError(fmt::format("the scene exceeds this GPU's limits: its image maps have {} pixels, a buffer texture holds {}",
+                                   b.texels.size(), limits.maxTextureBufferTexels));
+    texels_ = arrayBuffer(b.texels, limits, "image map texels");
+    texelTexture_ = BufferTexture(texels_, GL_RGBA32F, "the image maps");
 
     if (b.meshHeapWords == 0) return;
     // Pages of a multiple of heapAlignWords words, within one buffer's reach.
@@ -93,6 +98,7 @@ void GpuScene::bind() const {
     sceneRefs_.bindStorage(5);
     blobTerms_.bindStorage(6);
     blobNodes_.bindStorage(7);
+    texelTexture_.bind(0);
     for (std::size_t p = 0; p < pages_.size(); ++p) pages_[p].bindStorage(firstMeshPageBinding + static_cast<GLuint>(p));
 }
 

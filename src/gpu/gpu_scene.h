@@ -31,7 +31,8 @@ public:
     KernelCounters readCounters() const;
 
 private:
-    Buffer objects_, shapeData_, materials_, lights_, sceneNodes_, sceneRefs_, blobTerms_, blobNodes_;
+    Buffer objects_, shapeData_, materials_, lights_, sceneNodes_, sceneRefs_, blobTerms_, blobNodes_, texels_;
+    BufferTexture texelTexture_;  // the image maps' texels, at texture unit 0
     std::vector<Buffer> pages_;
     HeapPaging paging_;
 };

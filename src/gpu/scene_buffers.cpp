@@ -87,14 +87,28 @@ public:
 
     SceneBuffers build() {
         refuseWhatTheShadersDoNotDraw();
-        for (const Material& m : scene_.materials)
-            out_.materials.push_back({{f(m.diffuse.x), f(m.diffuse.y), f(m.diffuse.z)}, f(m.shininess),
-                                      {f(m.ambient.x), f(m.ambient.y), f(m.ambient.z)}, f(m.reflection),
-                                      {f(m.specular.x), f(m.specular.y), f(m.specular.z)}, 0});
+        std::vector<std::uint32_t> firstTexel;  // of each of the scene's textures
+        for (const raycast::Texture& t : scene_.textures) {
+            firstTexel.push_back(checked32(out_.texels.size(), "image map texels"));
+            for (std::size_t i = 0; i < t.rgb.size(); i += 3) out_.texels.push_back({t.rgb[i], t.rgb[i + 1], t.rgb[i + 2], 0});
+        }
+        checked32(out_.texels.size(), "image map texels");
+        for (const Material& m : scene_.materials) {
+            out_.materials.push_back(material(m));
+            if (m.diffuseMap != Material::noMap) {
+                const raycast::Texture& t = scene_.textures[m.diffuseMap];
+                out_.materials.back().mapTexel = firstTexel[m.diffuseMap];
+                out_.materials.back().mapWidth = static_cast<std::uint32_t>(t.width);
+                out_.materials.back().mapHeight = static_cast<std::uint32_t>(t.height);
+            }
+            out_.transmissive |= m.transmission != Colour{};
+        }
+        out_.maxDepth = scene_.image.maxDepth;
         for (const Light& l : scene_.lights)
             out_.lights.push_back({{f(l.position.x), f(l.position.y), f(l.position.z)}, l.kind == Light::Kind::Point ? 0.0f : 1.0f,
-                                   {f(l.direction.x), f(l.direction.y), f(l.direction.z)}, 0,
-                                   {f(l.intensity.x), f(l.intensity.y), f(l.intensity.z)}, 0});
+                                   {f(l.direction.x), f(l.direction.y), f(l.direction.z)}, f(l.radius),
+                                   {f(l.intensity.x), f(l.intensity.y), f(l.intensity.z)}, static_cast<float>(l.samples)});
+        for (const Light& l : scene_.lights) out_.discLights |= l.kind == Light::Kind::Point && l.radius > 0;
         meshWords_.assign(scene_.meshData.size(), MeshWords{});
         for (std::uint32_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];
@@ -116,19 +130,12 @@ public:
     }
 
 private:
-    // The second round's materials, lights and surface kinds that the shaders do not draw yet
+    // The second round's surface kinds that the shaders do not draw yet
     // are refused by name, so that --device gpu never shows a picture that differs from the CPU's.
     void refuseWhatTheShadersDoNotDraw() const {
         const auto refuse = [](std::string_view what) {
             throw GpuError(fmt::format("the GPU renderer does not draw {} yet; --device cpu renders this scene", what));
         };
-        for (const Material& m : scene_.materials) {
-            if (!(m.transmission == Colour{})) refuse("transmission (glass)");
-            if (m.pattern != Material::Pattern::None) refuse("patterns");
-            if (m.diffuseMap != Material::noMap) refuse("image maps");
-        }
-        for (const Light& l : scene_.lights)
-            if (l.radius > 0) refuse("disc lights");
         for (const Object& o : scene_.objects) {
             switch (o.shape.kind) {
                 case ShapeKind::Plane:
@@ -145,6 +152,30 @@ private:
                     });
             }
         }
+    }
+
+    static GpuMaterial material(const Material& m) {
+        GpuMaterial g{};
+        const auto put = [](float* to, const Colour& c) {
+            to[0] = f(c.x);
+            to[1] = f(c.y);
+            to[2] = f(c.z);
+        };
+        put(g.diffuse, m.diffuse);
+        g.shininess = f(m.shininess);
+        put(g.ambient, m.ambient);
+        g.reflection = f(m.reflection);
+        put(g.specular, m.specular);
+        g.ior = f(m.ior);
+        put(g.transmission, m.transmission);
+        g.fresnel = m.fresnel ? 1.0f : 0.0f;
+        put(g.absorption, m.absorption);
+        g.checker = m.pattern == Material::Pattern::Checker ? 1.0f : 0.0f;
+        put(g.diffuse2, m.diffuse2);
+        g.patternScale = f(m.patternScale);
+        g.mapTexel = Material::noMap;
+        g.mapScale = f(m.mapScale);
+        return g;
     }
 
     void push(const Vec4& v) { out_.shapeData.push_back(v); }

@@ -32,13 +32,19 @@ struct GpuObject {
 struct GpuMaterial {
     float diffuse[3], shininess;
     float ambient[3], reflection;
-    float specular[3], unused;
+    float specular[3], ior;
+    float transmission[3], fresnel;      // fresnel: 1 when the Fresnel equations split the weights
+    float absorption[3], checker;        // checker: 1 for Pattern = Checker
+    float diffuse2[3], patternScale;
+    std::uint32_t mapTexel;              // the DiffuseMap's first texel in SceneBuffers::texels, Material::noMap for none
+    float mapScale;
+    std::uint32_t mapWidth, mapHeight;   // its size in pixels
 };
 
 struct GpuLight {
     float position[3], kind;  // kind 0: point, 1: directional
-    float direction[3], unused0;
-    float intensity[3], unused1;
+    float direction[3], radius;
+    float intensity[3], samples;
 };
 
 // One blob term slot (group * 4 + lane of the CPU's BlobTermGroup), four vec4s.
@@ -83,6 +89,12 @@ struct SceneBuffers {
     int meshDepth = 0;                  // the deepest mesh BVH's levels
 
     std::vector<std::uint32_t> implicitObjects;  // objects of kind Implicit, in program order
+
+    std::vector<std::array<float, 4>> texels;  // the DiffuseMap images, linear rgb, rows from the top, one after another
+
+    bool transmissive = false;  // a material has Transmission: the kernel refracts, shadow rays pass glass
+    bool discLights = false;    // a light has a Radius
+    int maxDepth = 0;           // Image.MaxDepth: the refracted rays waiting at once (transmissive scenes)
 
     bool has(ShapeKind kind) const { return (kinds >> static_cast<int>(kind)) & 1u; }
     std::uint32_t kinds = 0;  // bit k: the scene holds an object of ShapeKind k

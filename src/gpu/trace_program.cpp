@@ -37,6 +37,10 @@ std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     h += fmt::format("#define BLOB_MIN_WIDTH {:e}\n#define BLOB_TOLERANCE {:e}\n", blobMinWidth, blobTolerance);
     h += fmt::format("#define IMPLICIT_MIN_WIDTH {:e}\n#define IMPLICIT_TOLERANCE {:e}\n", implicitMinWidth, implicitTolerance);
     h += fmt::format("#define BLOB_TERMS {}\n", blobTermsPerWindow(b.blobOverlap));
+    // Glass: a stack of the refracted rays waiting, one per level of the ray tree (shading.glsl).
+    h += fmt::format("#define HAS_TRANSMISSION {}\n#define RAY_STACK {}\n", b.transmissive ? 1 : 0,
+                     b.transmissive ? std::max(1, stack(b.maxDepth - 1)) : 1);
+    h += fmt::format("#define HAS_DISC_LIGHTS {}\n", b.discLights ? 1 : 0);
     return h;
 }
 

@@ -48,6 +48,9 @@ public:
     Vec3 look() const { return screenCentre_ - origin_; }    // d l, d = 1
     const Vec3& horizontal() const { return horizontal_; }   // w right
     const Vec3& vertical() const { return vertical_; }       // h up
+    Vec3 lensRight() const { return lensRadius_ * right_; }  // the lens's radius along right
+    Vec3 lensUp() const { return lensRadius_ * up_; }        // and along up
+    double focalDistance() const { return focalDistance_; }
 
 private:
     Vec3 planePoint(double px, double py) const {  // x[i,j] of the formula above

@@ -8,5 +8,5 @@ uniform uint count;
 void main() {
     const uint i = gl_GlobalInvocationID.x;
     if (i >= count) return;
-    positions[i] = samplePosition(firstPixel + i / uint(spp), int(i % uint(spp)), spp);
+    positions[i] = samplePosition(pixelPatternKey(firstPixel + i / uint(spp)), int(i % uint(spp)), spp);
 }

@@ -18,15 +18,19 @@ struct Hit {
 };
 
 struct Material {
-    vec4 diffuseShininess;   // diffuse rgb, shininess
-    vec4 ambientReflection;  // ambient rgb, reflection
-    vec4 specular;           // specular rgb, unused
+    vec4 diffuseShininess;     // diffuse rgb, shininess
+    vec4 ambientReflection;    // ambient rgb, reflection
+    vec4 specularIor;          // specular rgb, IOR of the inside
+    vec4 transmissionFresnel;  // transmission rgb; w: 1 when the Fresnel equations split the weights
+    vec4 absorptionPattern;    // Beer's law's absorption per unit length rgb; w: 1 checker pattern
+    vec4 diffuse2Scale;        // the checker's odd cells rgb, its cell size
+    vec4 map;                  // the DiffuseMap: its first texel (bits; 0xffffffff none), MapScale, width, height (bits)
 };
 
 struct Light {
-    vec4 positionKind;  // point lights: position; w: 0 point, 1 directional
-    vec4 direction;     // directional lights: the unit direction the light travels
-    vec4 intensity;
+    vec4 positionKind;      // point lights: position; w: 0 point, 1 directional
+    vec4 directionRadius;   // directional lights: the unit direction the light travels; w: a disc light's radius
+    vec4 intensitySamples;  // intensity rgb; w: a disc light's shadow samples
 };
 
 // The header counts the rays cast (a 64-bit sum in two words) and records what a shader could not

@@ -48,21 +48,42 @@ uint gcd(uint a, uint b) {
 
 const uvec2 SAMPLE_SEED = uvec2(0x61737421u, 0x72617963u);
 
-// Where sample `s` of `spp` lies in pixel `pixel` (row * width + column), in [0, 1)^2 from the
-// pixel's top-left corner.
-vec2 samplePosition(uint pixel, int s, int spp) {
-    if (spp <= 1) return vec2(0.5);
-    const uvec2 base = mix64(uvec2(pixel, 0u) ^ SAMPLE_SEED);
+// The pattern keys of render/sampler.h: the pixel's own, and one derived from a key for another
+// use of the same sample (purpose LENS_PATTERN or SHADOW_PATTERN, index the light or the sample).
+const uint LENS_PATTERN = 1u;
+const uint SHADOW_PATTERN = 2u;
+uvec2 pixelPatternKey(uint pixel) { return mix64(uvec2(pixel, 0u) ^ SAMPLE_SEED); }
+uvec2 derivedPatternKey(uvec2 key, uint purpose, uint index) {
+    return mix64(add64(mix64(key ^ mix64(uvec2(purpose, 0u))), uvec2(index, 0u)));
+}
+
+// Point s of n stratified points in [0, 1)^2 of the pattern `base` (the CPU's stratifiedPoint).
+vec2 stratifiedPoint(uvec2 base, int s, int n) {
     const uint sample2 = 2u * uint(s);
     const float jx = unitFloat(mix64(add64(base, uvec2(sample2, 0u))));
     const float jy = unitFloat(mix64(add64(base, uvec2(sample2 + 1u, 0u))));
-    const int side = int(round(sqrt(float(spp))));
-    if (side * side == spp) return vec2((float(s % side) + jx) / float(side), (float(s / side) + jy) / float(side));
+    const int side = int(round(sqrt(float(n))));
+    if (side * side == n) return vec2((float(s % side) + jx) / float(side), (float(s / side) + jy) / float(side));
     // Latin hypercube: the y stratum is the affine permutation (a s + b) mod n, a coprime to n.
-    const uint n = uint(spp);
-    uint a = mod64(mix64(base ^ uvec2(0x5bd1e995u, 0u)), n) | 1u;
-    while (gcd(a, n) != 1u) a += 2u;
-    const uint b = mod64(mix64(base ^ uvec2(0x1b873593u, 0u)), n);
-    const uint ys = ((a % n) * uint(s) + b) % n;
-    return vec2((float(s) + jx) / float(spp), (float(ys) + jy) / float(spp));
+    const uint count = uint(n);
+    uint a = mod64(mix64(base ^ uvec2(0x5bd1e995u, 0u)), count) | 1u;
+    while (gcd(a, count) != 1u) a += 2u;
+    const uint b = mod64(mix64(base ^ uvec2(0x1b873593u, 0u)), count);
+    const uint ys = ((a % count) * uint(s) + b) % count;
+    return vec2((float(s) + jx) / float(n), (float(ys) + jy) / float(n));
+}
+
+// Where sample `s` of `spp` lies in the pixel whose pattern key is `pixelKey`, in [0, 1)^2 from
+// the pixel's top-left corner.
+vec2 samplePosition(uvec2 pixelKey, int s, int spp) { return spp <= 1 ? vec2(0.5) : stratifiedPoint(pixelKey, s, spp); }
+
+// The unit square onto the unit disc (Shirley and Chiu 1997), as the CPU's concentricDisc.
+vec2 concentricDisc(vec2 square) {
+    const float a = 2.0 * square.x - 1.0, b = 2.0 * square.y - 1.0;
+    if (a == 0.0 && b == 0.0) return vec2(0.0);
+    const float quarter = 0.78539816339744831;
+    const bool wide = abs(a) > abs(b);
+    const float r = wide ? a : b;
+    const float phi = wide ? quarter * (b / a) : 2.0 * quarter - quarter * (a / b);
+    return r * vec2(cos(phi), sin(phi));
 }

@@ -19,11 +19,19 @@ uniform vec3 cameraLook;        // l, unit
 uniform vec3 cameraHorizontal;  // w right
 uniform vec3 cameraVertical;    // h up
 uniform vec2 inverseViewSize;   // 1 / W, 1 / H
+// The thin lens (src/render/camera.h): a sample's ray starts at a = o + lensRadius (x right + y up)
+// for its lens point (x, y) of the unit disc, and passes through o + FocalDistance (x[i,j] - o).
+uniform bool  cameraHasLens;
+uniform vec3  cameraLensRight;   // lensRadius right
+uniform vec3  cameraLensUp;      // lensRadius up
+uniform float cameraFocalDistance;
 
-Ray cameraRay(vec2 position) {
+Ray cameraRay(vec2 position, vec2 lens) {
     const vec3 d = cameraLook + (position.x * inverseViewSize.x - 0.5) * cameraHorizontal +
                    (0.5 - position.y * inverseViewSize.y) * cameraVertical;
-    return Ray(cameraOrigin, normalize(d));
+    if (!cameraHasLens) return Ray(cameraOrigin, normalize(d));
+    const vec3 start = lens.x * cameraLensRight + lens.y * cameraLensUp;  // a - o
+    return Ray(cameraOrigin + start, normalize(cameraFocalDistance * d - start));
 }
 
 shared uint groupRays;
@@ -36,9 +44,13 @@ void main() {
     if (all(lessThan(pixel, viewSize))) {
         const uint index = uint(pixel.y) * uint(viewSize.x) + uint(pixel.x);
         vec3 sum = vec3(0.0);
+        const uvec2 pixelKey = pixelPatternKey(index);
+        // The lens points: stratified with the pixel's samples, in a pattern of their own.
+        const uvec2 lensKey = derivedPatternKey(pixelKey, LENS_PATTERN, 0u);
         for (int s = firstSample; s < endSample; ++s) {
-            const Ray ray = cameraRay(vec2(pixel) + samplePosition(index, s, samplesPerPixel));
-            sum += radiance(ray, rays);
+            const vec2 lens = cameraHasLens ? concentricDisc(stratifiedPoint(lensKey, s, samplesPerPixel)) : vec2(0.0);
+            const Ray ray = cameraRay(vec2(pixel) + samplePosition(pixelKey, s, samplesPerPixel), lens);
+            sum += radiance(ray, pixelKey, s, rays);
         }
         if (firstSample > 0) sum += imageLoad(film, pixel).rgb;
         imageStore(film, pixel, vec4(sum, 1.0));
