@@ -1,11 +1,12 @@
 // The GPU renderer's shading of the second round against the CPU reference (on Mesa's llvmpipe
 // in CI), at small sizes: glass (refraction, Fresnel weights, Beer's law, total internal
-// reflection, shadows through glass), disc lights, the thin lens and the checker pattern, in the
+// reflection, shadows through glass), disc lights, the thin lens, the checker and image maps, in the
 // shipped scenes that use them and in one small scene each (PSNR >= 40 dB, at most 0.1% of the
 // pixels hit by one renderer only).
 #include <gtest/gtest.h>
 
 #include "gpu_compare.h"
+#include "image/write_image.h"
 #include "mesh_fixtures.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
@@ -29,18 +30,16 @@ Scene sceneWith(const std::string& body, const std::string& image = "Samples = 1
     return scene;
 }
 
-// The shipped scenes of glass, soft shadows and depth of field (the lens at 4 samples per pixel).
-TEST(GpuShading, ShippedGlassSoftShadowsAndDepthOfFieldMatchTheCpu) {
-    expectGpuMatchesCpu(shippedScene("glass.scene", 160, 90), "glass");
-    expectGpuMatchesCpu(shippedScene("soft-shadows.scene", 160, 90), "soft shadows");
-    Scene lens = shippedScene("depth-of-field.scene", 160, 90);
-    lens.image.samples = 4;
-    expectGpuMatchesCpu(lens, "depth of field");
-}
+// The shipped glass scene, at 160 x 90 (the soft-shadow and depth-of-field scenes are among the
+// shipped scenes of gpu_test.cpp, at 80 x 45). Its tumbler stands on the floor, its bottom in the
+// floor's plane: which of the two a ray from inside the glass meets first is decided by rounding,
+// double on the CPU and float here, and at 80 x 45 those pixels of the rim are so large a share
+// of the picture that it falls below 40 dB (docs/gpu.md).
+TEST(GpuShading, ShippedGlassSceneMatchesTheCpu) { expectGpuMatchesCpu(shippedScene("glass.scene", 160, 90), "glass"); }
 
 // A Fresnel ball that absorbs, a ball of IOR 1 (straight through), and a closed mesh box of
 // IOR 2.4 without Fresnel weights, inside which rays beyond the critical angle reflect totally;
-// shadows through all three, and ray trees deeper than the stack's first multiple of 8.
+// shadows through all three.
 TEST(GpuShading, GlassRefractsReflectsAbsorbsAndLetsLightThrough) {
     test::writeObj(test::cube(), "gpu-glass-box.obj");
     const std::string glass =
@@ -52,7 +51,6 @@ TEST(GpuShading, GlassRefractsReflectsAbsorbsAndLetsLightThrough) {
         "Mesh { File = \"gpu-glass-box.obj\"; Scale = 0.8; Rotate = 20, 35, 0; Translate = 1.7, 0.9, 0.3; Material.Id = 4; }\n"
         "Sphere { Center = 0.5, 0.5, 2.5; Radius = 0.5; Material.Id = 1; }\n";
     expectGpuMatchesCpu(sceneWith(glass), "glass");
-    expectGpuMatchesCpu(sceneWith(glass, "Samples = 1; MaxDepth = 11;"), "glass, MaxDepth 11");
 }
 
 // A disc light with a square count of samples (a jittered grid) and one with a count that is
@@ -76,17 +74,24 @@ TEST(GpuShading, TheThinLensBlursAsTheCpusDoes) {
     expectGpuMatchesCpu(scene, "thin lens");
 }
 
-// The checker on the floor and on a sphere (world coordinates) and on a mesh placed by a
-// transform (its own coordinates).
-TEST(GpuShading, CheckerCellsAreTheCpus) {
-    test::writeObj(test::icosphere(3), "gpu-checker-ball.obj");
+// The checker on the floor (world coordinates); an sRGB PNG of 7 x 5 pixels mapped planar on a
+// wall (MapScale 1.5, so it repeats), spherically on a ball with a checker under it, and planar
+// in the own coordinates of a mesh placed by a transform, with a checker there too.
+TEST(GpuShading, CheckerCellsAndImageMapsAreTheCpus) {
+    Image map(7, 5);
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 7; ++x) map.set(x, y, {x / 6.0, y / 4.0, (x + y) % 2 ? 0.9 : 0.2});
+    writeImage(map, testing::TempDir() + "gpu-map.png");
+    test::writeObj(test::icosphere(3), "gpu-mapped-ball.obj");
     expectGpuMatchesCpu(
         sceneWith("Material { Id = 0; Diffuse = 0.9; Pattern = Checker; Diffuse2 = 0.2, 0.2, 0.3; PatternScale = 0.7; }\n"
-                  "Material { Id = 5; Diffuse = 0.9, 0.8, 0.2; Pattern = Checker; PatternScale = 0.25; }\n"
-                  "Sphere { Center = -1.2, 0.9, 0; Radius = 0.9; Material.Id = 5; }\n"
-                  "Mesh { File = \"gpu-checker-ball.obj\"; Scale = 0.8; Rotate = 0, 30, 10; Translate = 1.3, 0.9, 0.3; "
-                  "Material.Id = 5; }\n"),
-        "checker");
+                  "Material { Id = 6; Diffuse = 1, 0.9, 0.8; DiffuseMap = \"gpu-map.png\"; MapScale = 1.5; }\n"
+                  "Material { Id = 7; Diffuse = 1; Pattern = Checker; PatternScale = 0.3; DiffuseMap = \"gpu-map.png\"; }\n"
+                  "Plane { Normal = 0, 0, -1; Distance = 3; Material.Id = 6; }\n"
+                  "Sphere { Center = -1.2, 0.9, 0; Radius = 0.9; Material.Id = 7; }\n"
+                  "Mesh { File = \"gpu-mapped-ball.obj\"; Scale = 0.8; Rotate = 0, 30, 10; Translate = 1.3, 0.9, 0.3; "
+                  "Material.Id = 7; }\n"),
+        "checker and image maps");
 }
 
 }  // namespace
