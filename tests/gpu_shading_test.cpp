@@ -74,9 +74,9 @@ TEST(GpuShading, TheThinLensBlursAsTheCpusDoes) {
     expectGpuMatchesCpu(scene, "thin lens");
 }
 
-// The checker on the floor (world coordinates); an sRGB PNG of 7 x 5 pixels mapped planar on a
-// wall (MapScale 1.5, so it repeats), spherically on a ball with a checker under it, and planar
-// in the own coordinates of a mesh placed by a transform, with a checker there too.
+// An sRGB PNG of 7 x 5 pixels mapped planar on a wall (MapScale 1.5, so it repeats); a checker
+// times the same map on a ball (cells in world coordinates, the map spherical) and on a mesh
+// placed by a transform (cells and the planar map in its own coordinates).
 TEST(GpuShading, CheckerCellsAndImageMapsAreTheCpus) {
     Image map(7, 5);
     for (int y = 0; y < 5; ++y)
@@ -84,9 +84,9 @@ TEST(GpuShading, CheckerCellsAndImageMapsAreTheCpus) {
     writeImage(map, testing::TempDir() + "gpu-map.png");
     test::writeObj(test::icosphere(3), "gpu-mapped-ball.obj");
     expectGpuMatchesCpu(
-        sceneWith("Material { Id = 0; Diffuse = 0.9; Pattern = Checker; Diffuse2 = 0.2, 0.2, 0.3; PatternScale = 0.7; }\n"
-                  "Material { Id = 6; Diffuse = 1, 0.9, 0.8; DiffuseMap = \"gpu-map.png\"; MapScale = 1.5; }\n"
-                  "Material { Id = 7; Diffuse = 1; Pattern = Checker; PatternScale = 0.3; DiffuseMap = \"gpu-map.png\"; }\n"
+        sceneWith("Material { Id = 6; Diffuse = 1, 0.9, 0.8; DiffuseMap = \"gpu-map.png\"; MapScale = 1.5; }\n"
+                  "Material { Id = 7; Diffuse = 1; Pattern = Checker; Diffuse2 = 0.2, 0.2, 0.3; PatternScale = 0.3;\n"
+                  "           DiffuseMap = \"gpu-map.png\"; }\n"
                   "Plane { Normal = 0, 0, -1; Distance = 3; Material.Id = 6; }\n"
                   "Sphere { Center = -1.2, 0.9, 0; Radius = 0.9; Material.Id = 7; }\n"
                   "Mesh { File = \"gpu-mapped-ball.obj\"; Scale = 0.8; Rotate = 0, 30, 10; Translate = 1.3, 0.9, 0.3; "
