@@ -30,13 +30,6 @@ Scene sceneWith(const std::string& body, const std::string& image = "Samples = 1
     return scene;
 }
 
-// The shipped glass scene, at 160 x 90 (the soft-shadow and depth-of-field scenes are among the
-// shipped scenes of gpu_test.cpp, at 80 x 45). Its tumbler stands on the floor, its bottom in the
-// floor's plane: which of the two a ray from inside the glass meets first is decided by rounding,
-// double on the CPU and float here, and at 80 x 45 those pixels of the rim are so large a share
-// of the picture that it falls below 40 dB (docs/gpu.md).
-TEST(GpuShading, ShippedGlassSceneMatchesTheCpu) { expectGpuMatchesCpu(shippedScene("glass.scene", 160, 90), "glass"); }
-
 // A Fresnel ball that absorbs, a ball of IOR 1 (straight through), and a closed mesh box of
 // IOR 2.4 without Fresnel weights, inside which rays beyond the critical angle reflect totally;
 // shadows through all three.

@@ -58,7 +58,7 @@ TEST_P(GpuShippedScene, MatchesTheCpu) { expectGpuMatchesCpu(shippedScene(GetPar
 INSTANTIATE_TEST_SUITE_P(Scenes, GpuShippedScene,
                          testing::Values("notes-example.scene", "gallery.scene", "caffeine.scene", "blobs.scene",
                                          "torus.scene", "cluster-10000.scene", "enterotoxin.scene", "soft-shadows.scene",
-                                         "depth-of-field.scene"),
+                                         "depth-of-field.scene", "glass.scene"),
                          [](const testing::TestParamInfo<const char*>& info) {
                              std::string name = std::filesystem::path(info.param).stem().string();
                              std::erase(name, '-');

@@ -42,7 +42,7 @@ cylinder { <-4.5, 0.2, 2.2>, <4.5, 0.2, 2.2>, 0.2 texture { Yellow } }
 
 #include "tumbler.inc"
 sphere   { <2.5, 1.1, 0>, 1.1 texture { Glass } interior { ior 1.5 } }
-object   { Tumbler translate <0.2, 0, 0.4> texture { Glass } interior { ior 1.5 } }
-cylinder { <0.2, 0.185, 0.4>, <0.2, 1.5, 0.4>, 0.825 texture { Glass }
+object   { Tumbler translate <0.2, 0.002, 0.4> texture { Glass } interior { ior 1.5 } }
+cylinder { <0.2, 0.187, 0.4>, <0.2, 1.5, 0.4>, 0.825 texture { Glass }
            interior { ior 1.33 Absorbing(<0.12, 0.05, 0.03>) } }
 sphere   { <-2.6, 0.9, -0.5>, 0.9 texture { Glass } interior { ior 1.5 Absorbing(<0.1, 1.4, 1.8>) } }
