@@ -151,6 +151,40 @@ TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
     fs::remove_all(dir);
 }
 
+// A molecular trajectory of 4 models dealt over 2 and 3 ranks, each rank building the models of
+// the frames it gets: every frame has the bytes of the frames rendered one by one.
+TEST(ClusterAnimation, TrajectoryFramesAcrossRanksAreTheFramesRenderedOneByOne) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-trajectory-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    {
+        std::ofstream xyz(dir / "t.xyz");
+        for (int k = 0; k < 4; ++k)
+            xyz << "3\nmodel " << k + 1 << "\nC " << 0.3 * k << " 0 0\nO 1.3 " << 0.2 * k << " 0\nN -1.2 0 " << 0.4 * k << "\n";
+    }
+    std::ofstream(dir / "t.scene") << "Image { Width = 40; Height = 30; Samples = 2; }\n"
+                                      "Camera { Position = 0, 1, -8; LookAt = 0, 0, 0; }\n"
+                                      "Light { Position = 5, 20, -20; }\n"
+                                      "Blob { Threshold = 0.3; File = \"t.xyz\"; }\n";
+    const std::string render = std::string(RAYCAST_CLI) + " render " + (dir / "t.scene").string() + " -q -t 1 -o ";
+    for (int k = 0; k < 4; ++k)
+        ASSERT_EQ(run(render + (dir / "one-%d.png").string() + " --frames " + std::to_string(k) + ":" +
+                      std::to_string(k + 1))
+                      .status,
+                  0);
+    for (int ranks : {2, 3}) {
+        const std::string prefix = "ranks" + std::to_string(ranks) + "-";
+        const CommandResult r = run(mpirun(ranks) + render + (dir / (prefix + "%d.png")).string());
+        ASSERT_EQ(r.status, 0) << r.output;
+        for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(readAll(dir / (prefix + std::to_string(k) + ".png")),
+                      readAll(dir / ("one-" + std::to_string(k) + ".png")))
+                << ranks << " ranks, frame " << k;
+    }
+    EXPECT_NE(readAll(dir / "one-0.png"), readAll(dir / "one-3.png"));
+    fs::remove_all(dir);
+}
+
 // The pid of the rank `rank` among mpirun's children (each has OMPI_COMM_WORLD_RANK set), or 0.
 pid_t rankProcess(pid_t mpirunPid, int rank) {
     const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
