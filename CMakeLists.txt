@@ -18,6 +18,7 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp)
+find_path(STB_IMAGE_DIR stb/stb_image.h REQUIRED)  # TGA and PPM input (image/read_stb.cpp); Debian's libstb-dev
 
 # Flags as INTERFACE targets (pbrt's habit): warnings for our own code, and the instruction set.
 # The BVH traversals, the triangle test and the blob's sums are written in AVX2 intrinsics
@@ -104,12 +105,14 @@ add_library(raycast
   src/image/read_exr.cpp
   src/image/write_jpeg.cpp
   src/image/read_image.cpp
+  src/image/read_stb.cpp
 )
 add_library(raycast::raycast ALIAS raycast)
 target_include_directories(raycast PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:include/raycast>
   $<INSTALL_INTERFACE:include>)
+target_include_directories(raycast PRIVATE ${STB_IMAGE_DIR})
 target_link_libraries(raycast
   PUBLIC fmt::fmt
   PRIVATE TBB::tbb PNG::PNG JPEG::JPEG OpenEXR::OpenEXR raycast_warnings raycast_isa)

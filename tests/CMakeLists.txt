@@ -15,6 +15,7 @@ add_executable(raycast_tests
   csg_test.cpp
   object_transform_test.cpp
   texture_test.cpp
+  mesh_texcoords_test.cpp
   image_test.cpp
   exr_test.cpp
   bvh_test.cpp

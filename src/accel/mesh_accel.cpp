@@ -147,6 +147,12 @@ SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, 
     return d;
 }
 
+TextureCoordinates InnerAccel<MeshInstance>::textureCoordinates(const MeshInstance& instance, std::uint32_t,
+                                                                const Vec3& p, const SurfaceHit& hit) const {
+    const MeshGeometry& mesh = meshes_[instance.mesh].geometry;
+    return mesh.texcoords.empty() ? planarCoordinates(p) : interpolatedTexcoords(mesh, hit);
+}
+
 Aabb InnerAccel<MeshInstance>::worldBounds(const MeshInstance& instance, std::uint32_t,
                                            const Transform& worldFromObject) const {
     Aabb box;

@@ -46,6 +46,10 @@ public:
     // when the file has none, or where they cancel); the spawn offset of the float test.
     SurfaceDetail surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
                             const Colour& material, const Transform& worldFromObject) const;
+    // The file's texture coordinates interpolated with the barycentrics, or the planar map of p
+    // (the mesh's own x and y) when the file has none.
+    TextureCoordinates textureCoordinates(const MeshInstance& instance, std::uint32_t, const Vec3& p,
+                                          const SurfaceHit& hit) const;
     // The world box of the transformed vertices, tighter than that of the transformed box.
     Aabb worldBounds(const MeshInstance& instance, std::uint32_t, const Transform& worldFromObject) const;
 

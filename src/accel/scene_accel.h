@@ -77,7 +77,9 @@ public:
         if (detail.material == SurfaceDetail::objectMaterial) detail.material = object.material;
         const Material& m = scene_.materials[detail.material];
         if (hasTexture(m)) [[unlikely]]
-            detail.diffuse = texturedDiffuse(m, scene_.textures, local, textureCoordinatesAt(object.shape, local));
+            detail.diffuse = texturedDiffuse(m, scene_.textures, local, visitShape(scene_, object.shape, [&](const auto& shape) {
+                return shape_queries::textureOf(inner_, shape, object.shape.index, local, hit.surface);
+            }));
         return detail;
     }
     SurfaceDetail surfaceAt(const Hit& hit, const Vec3& p) const {
@@ -93,16 +95,6 @@ public:
     const InnerStructures& inner() const { return inner_; }
 
 private:
-    // The kind's own texture coordinates at p (in its coordinates), or the planar map's: x and y.
-    TextureCoordinates textureCoordinatesAt(ShapeRef ref, const Vec3& p) const {
-        return visitShape(scene_, ref, [&](const auto& shape) {
-            if constexpr (requires { textureCoordinates(shape, p); })
-                return textureCoordinates(shape, p);
-            else
-                return TextureCoordinates{p.x, p.y};
-        });
-    }
-
     template <class Query>
     decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
     const Transform& transformOf(const Object& object) const {

@@ -101,6 +101,19 @@ SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::u
     }
 }
 
+// The texture coordinates at p (in the shape's coordinates) of the hit: the inner structure's
+// (a mesh's own), the kind's own mapping, or the planar map.
+template <class Shape>
+TextureCoordinates textureOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
+                             const SurfaceHit& hit) {
+    if constexpr (requires { inner.of<Shape>().textureCoordinates(shape, index, p, hit); })
+        return inner.of<Shape>().textureCoordinates(shape, index, p, hit);
+    else if constexpr (requires { textureCoordinates(shape, p); })
+        return textureCoordinates(shape, p);
+    else
+        return planarCoordinates(p);
+}
+
 // The signed distance of p (in the shape's coordinates) from a solid's surface, negative inside
 // (geometry/csg.h): the kind's solidDistance, or for a kind whose inner structure gives its
 // function f (positive inside: a blob's field), -f / |grad f| with the gradient by central

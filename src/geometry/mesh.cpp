@@ -21,4 +21,11 @@ Vec3 interpolatedNormal(const MeshGeometry& mesh, const SurfaceHit& hit) {
            hit.v * toVec3(mesh.normals[idx[2]]);
 }
 
+TextureCoordinates interpolatedTexcoords(const MeshGeometry& mesh, const SurfaceHit& hit) {
+    const std::uint32_t* idx = &mesh.indices[3 * std::size_t{hit.part}];
+    const Float2 &t0 = mesh.texcoords[idx[0]], &t1 = mesh.texcoords[idx[1]], &t2 = mesh.texcoords[idx[2]];
+    const double w0 = 1 - hit.u - hit.v;
+    return {w0 * t0.u + hit.u * t1.u + hit.v * t2.u, w0 * t0.v + hit.u * t1.v + hit.v * t2.v};
+}
+
 }  // namespace raycast

@@ -50,6 +50,9 @@ TriangleCorners cornersOf(const MeshGeometry& mesh, std::uint32_t triangle);
 // smooth shading normal in the mesh's coordinates, not normalised. The mesh must have normals.
 Vec3 interpolatedNormal(const MeshGeometry& mesh, const SurfaceHit& hit);
 
+// The file's texture coordinates at the hit, weighted by its barycentrics. The mesh must have them.
+TextureCoordinates interpolatedTexcoords(const MeshGeometry& mesh, const SurfaceHit& hit);
+
 inline Vec3 toVec3(const Float3& p) { return {p.x, p.y, p.z}; }
 
 }  // namespace raycast

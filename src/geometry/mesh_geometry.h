@@ -1,5 +1,5 @@
-// What a mesh file holds once read: float vertex positions, optional per-vertex normals and an
-// index triple per triangle. Loaders (scene/load_mesh.h) produce it and have already checked it:
+// What a mesh file holds once read: float vertex positions, optional per-vertex normals and
+// texture coordinates, and an index triple per triangle. Loaders (scene/load_mesh.h) produce it and have already checked it:
 // every index is in range and every position is finite.
 //
 // Float keeps millions of triangles small and fast; the scene stays double elsewhere, and a mesh
@@ -23,12 +23,17 @@ struct Float3 {
     constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
+struct Float2 {
+    float u, v;
+};
+
 template <class T>
 using MeshArray = std::vector<T, LargeBufferAllocator<T>>;
 
 struct MeshGeometry {
     MeshArray<Float3>        positions;
-    MeshArray<Float3>        normals;  // empty (flat shading) or one per position (smooth shading)
+    MeshArray<Float3>        normals;    // empty (flat shading) or one per position (smooth shading)
+    MeshArray<Float2>        texcoords;  // empty (planar map) or one per position (OBJ vt, PLY u v)
     MeshArray<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
 
     std::size_t triangleCount() const { return indices.size() / 3; }

@@ -56,10 +56,12 @@ struct SurfaceDetail {
 
 // Texture coordinates on a surface, for image maps: u to the right of the image, v up it, 1 the
 // image's size. A kind may give its own (`TextureCoordinates textureCoordinates(const Kind&, p)`,
-// the sphere's spherical map); any other is mapped planar, u and v being its own x and y.
+// the sphere's spherical map; or its inner structure may, from the hit: a mesh's file's own);
+// any other is mapped planar, u and v being its own x and y.
 struct TextureCoordinates {
     double u = 0, v = 0;
 };
+inline TextureCoordinates planarCoordinates(const Vec3& p) { return {p.x, p.y}; }
 
 // Whether a kind has an inner structure of its own (see above); kinds that do specialise it.
 template <class Shape>

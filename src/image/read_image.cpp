@@ -21,6 +21,7 @@
 #include "image/jpeg_error.h"
 #include "image/png_error.h"
 #include "image/read_exr.h"
+#include "image/read_stb.h"
 
 namespace raycast {
 namespace {
@@ -250,17 +251,20 @@ Image decodeJpeg(const Bytes& bytes) {
 
 }  // namespace
 
-Image readImage(const std::string& path) {
+DecodedImage readImageFile(const std::string& path) {
     Bytes bytes = readFile(path);
     try {
-        if (bytes.size() >= 8 && png_sig_cmp(bytes.data(), 0, 8) == 0) return decodePng(bytes);
-        if (isPfm(bytes)) return decodePfm(bytes);
-        if (isJpeg(bytes)) return decodeJpeg(bytes);
-        if (isExr(bytes.data(), bytes.size())) return decodeExr(bytes.data(), bytes.size(), kMaxPixels);
-        throw Error("not a PNG, PFM, JPEG or EXR file");
+        if (bytes.size() >= 8 && png_sig_cmp(bytes.data(), 0, 8) == 0) return {decodePng(bytes), false};
+        if (isPfm(bytes)) return {decodePfm(bytes), true};
+        if (isJpeg(bytes)) return {decodeJpeg(bytes), false};
+        if (isExr(bytes.data(), bytes.size())) return {decodeExr(bytes.data(), bytes.size(), kMaxPixels), true};
+        if (isPnmOrTga(bytes.data(), bytes.size())) return {decodePnmOrTga(bytes.data(), bytes.size(), kMaxPixels), false};
+        throw Error("not a PNG, PFM, JPEG, EXR, TGA or PPM file");
     } catch (const Error& e) {
         throw Error(fmt::format("cannot read '{}': {}", path, e.message()));
     }
 }
+
+Image readImage(const std::string& path) { return readImageFile(path).image; }
 
 }  // namespace raycast

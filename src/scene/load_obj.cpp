@@ -5,12 +5,15 @@
 // statement in a pass of its own. On a 4.8M-triangle file that was most of the load time and
 // twice the final mesh in memory (docs/meshes.md, "Loading"). This one reads the mapped file in
 // chunks of whole lines on oneTBB's threads, twice: the first pass counts each chunk's vertices,
-// normals, triangles and lines, so that the second parses every chunk straight into its place in
+// normals, texture coordinates, triangles and lines, so that the second parses every chunk straight into its place in
 // the final arrays, with relative indices and line numbers known from the counts before it.
 //
 // What is read: `v x y z` (anything after the three numbers, a w or a colour, is ignored),
-// `vn x y z` and `f` with corners `v`, `v/vt`, `v//vn` or `v/vt/vn` (negative indices count back
-// from the last vertex or normal defined so far). Other statements are skipped. A line ends at
+// `vn x y z`, `vt u [v [w]]` (v is 0 when absent, w is ignored) and `f` with corners `v`, `v/vt`,
+// `v//vn` or `v/vt/vn` (negative indices count back from the last vertex, normal or texture
+// coordinate defined so far). A mesh is smooth when every corner names a normal and textured when
+// every corner names texture coordinates; each distinct combination of what the corners name
+// becomes one vertex. Other statements are skipped. A line ends at
 // '\n', '\r\n' or a lone '\r' (old Mac files); `#` starts a comment.
 #include "scene/load_obj.h"
 
@@ -20,6 +23,8 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -91,11 +96,12 @@ private:
     const char* end_;
 };
 
-enum class Statement { Vertex, Normal, Face, Other };
+enum class Statement { Vertex, Normal, Texcoord, Face, Other };
 
 Statement statementOf(std::string_view keyword) {
     if (keyword == "v") return Statement::Vertex;
     if (keyword == "vn") return Statement::Normal;
+    if (keyword == "vt") return Statement::Texcoord;
     if (keyword == "f") return Statement::Face;
     return Statement::Other;
 }
@@ -130,14 +136,13 @@ bool index(const char*& p, const char* end, int& value) {
 }
 
 // A face corner `v`, `v/vt`, `v//vn` or `v/vt/vn`, each index a nonzero integer that fits an int;
-// `normal` is 0 when the corner names none.
-bool parseCorner(std::string_view corner, int& vertex, int& normal) {
+// `texture` and `normal` are 0 when the corner names none.
+bool parseCorner(std::string_view corner, int& vertex, int& texture, int& normal) {
     const char* p = corner.data();
     const char* const end = p + corner.size();
-    normal = 0;
+    texture = normal = 0;
     if (!index(p, end, vertex)) return false;
     if (p == end) return true;                             // v
-    int texture = 0;
     if (++p < end && *p != '/' && !index(p, end, texture)) return false;
     if (p == end) return texture != 0;                     // v/vt ("v/" has none)
     return ++p < end && index(p, end, normal) && p == end;  // v//vn, v/vt/vn
@@ -156,16 +161,18 @@ struct Failure {
 
 // One chunk of whole lines, its counts (the first pass) and what its parse found wrong (the
 // second). Syntax errors stop the chunk; an index out of range is noted and the parse goes on,
-// since whether a normal index matters is known only once every chunk is read.
+// since whether a normal or texture index matters is known only once every chunk is read.
 struct Chunk {
     std::string_view text;
-    std::size_t lines = 0, positions = 0, normals = 0, triangles = 0;
+    std::size_t lines = 0, positions = 0, normals = 0, texcoords = 0, triangles = 0;
     // Where the chunk's counts start in the whole file (prefix sums of the counts above).
-    std::size_t firstLine = 0, firstPosition = 0, firstNormal = 0, firstTriangle = 0;
+    std::size_t firstLine = 0, firstPosition = 0, firstNormal = 0, firstTexcoord = 0, firstTriangle = 0;
     bool cornerWithoutNormal = false;      // a corner names no normal, or one before the first
+    bool cornerWithoutTexcoord = false;    // likewise for texture coordinates
     std::optional<Failure> syntax;         // the chunk's first malformed statement
     std::optional<Failure> vertexRange;    // its first vertex index out of range
-    std::optional<Failure> indexRange;     // its first vertex or normal index out of range
+    std::optional<Failure> normalRange;    // its first normal index out of range
+    std::optional<Failure> texcoordRange;  // its first texture coordinate index out of range
 };
 
 std::vector<Chunk> splitIntoChunks(std::string_view text) {
@@ -189,6 +196,7 @@ void count(Chunk& chunk) {
         switch (statementOf(word)) {
             case Statement::Vertex: ++chunk.positions; break;
             case Statement::Normal: ++chunk.normals; break;
+            case Statement::Texcoord: ++chunk.texcoords; break;
             case Statement::Face: {
                 std::size_t corners = 0;
                 while (words.next(word)) ++corners;
@@ -202,25 +210,37 @@ void count(Chunk& chunk) {
 }
 
 struct Totals {
-    std::size_t positions = 0, normals = 0, triangles = 0;
+    std::size_t positions = 0, normals = 0, texcoords = 0, triangles = 0;
 };
 
-// Parses a chunk into the arrays, sized by the first pass: positions, normals (when the file has
-// any), the fans' position indices and, when the file has normals, each corner's normal index.
+// Parses a chunk into the arrays, sized by the first pass: positions, normals and texture
+// coordinates (when the file has any), the fans' position indices and, when the file has normals
+// or texture coordinates, each corner's index of them.
 struct Arrays {
     Float3* positions;
     Float3* normals;
+    Float2* texcoords;
     std::uint32_t* indices;
     std::uint32_t* cornerNormals;
+    std::uint32_t* cornerTexcoords;
 };
 
+// A range failure at `at` for an index out of [0, count), noted once per chunk.
+void noteRange(std::optional<Failure>& failure, int at, std::int64_t index, std::size_t count, const char* what) {
+    if (!failure && (index < 0 || static_cast<std::size_t>(index) >= count))
+        failure = Failure{at, fmt::format("{} index {} is out of range (the file has {} {})", what, index + 1, count,
+                                          what == std::string_view("vertex") ? "vertices" : fmt::format("{}s", what))};
+}
+
 void parse(Chunk& chunk, const Totals& totals, const Arrays& out) {
-    std::size_t positions = chunk.firstPosition, normals = chunk.firstNormal;
+    std::size_t positions = chunk.firstPosition, normals = chunk.firstNormal, texcoords = chunk.firstTexcoord;
     std::uint32_t* indices = out.indices + 3 * chunk.firstTriangle;
     std::uint32_t* cornerNormals = out.cornerNormals ? out.cornerNormals + 3 * chunk.firstTriangle : nullptr;
-    std::uint32_t faceVertices[3], faceNormals[3];  // the fan's first corner and the one before
-    forEachLine(chunk.text, [&](std::string_view line, std::size_t number) {
-        const int at = static_cast<int>(chunk.firstLine + number);
+    std::uint32_t* cornerTexcoords = out.cornerTexcoords ? out.cornerTexcoords + 3 * chunk.firstTriangle : nullptr;
+    // The fan's first corner and the one before.
+    std::uint32_t faceVertices[2], faceNormals[2], faceTexcoords[2];
+    forEachLine(chunk.text, [&](std::string_view line, std::size_t lineNumber) {
+        const int at = static_cast<int>(chunk.firstLine + lineNumber);
         auto fail = [&](std::string message) {
             chunk.syntax = Failure{at, std::move(message)};
             return false;
@@ -240,28 +260,39 @@ void parse(Chunk& chunk, const Totals& totals, const Arrays& out) {
                 if (!threeNumbers(words, p)) return fail("expected three numbers after 'vn'");
                 out.normals[normals++] = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
                 return true;
+            case Statement::Texcoord: {
+                double t[2] = {0, 0};
+                if (!words.next(word) || !number(word, t[0]) || (words.next(word) && !number(word, t[1])))
+                    return fail("expected one to three numbers after 'vt'");
+                if (!std::isfinite(static_cast<float>(t[0])) || !std::isfinite(static_cast<float>(t[1])))
+                    return fail(fmt::format("texture coordinates must be finite float numbers, found {}, {}", t[0], t[1]));
+                out.texcoords[texcoords++] = {static_cast<float>(t[0]), static_cast<float>(t[1])};
+                return true;
+            }
             case Statement::Other: return true;
             case Statement::Face: break;
         }
         int corners = 0;
         while (words.next(word)) {
-            int v = 0, n = 0;
-            if (!parseCorner(word, v, n))
+            int v = 0, t = 0, n = 0;
+            if (!parseCorner(word, v, t, n))
                 return fail(fmt::format("expected a face corner 'v', 'v/vt', 'v//vn' or 'v/vt/vn' of nonzero integer indices, found '{}'", word));
             const std::int64_t vertex = zeroBased(v, positions);
+            noteRange(chunk.vertexRange, at, vertex, totals.positions, "vertex");
+            // A corner naming none, or one before the first, leaves the mesh without them.
             const std::int64_t normal = n == 0 ? -1 : zeroBased(n, normals);
-            if ((vertex < 0 || static_cast<std::size_t>(vertex) >= totals.positions) && !chunk.vertexRange) {
-                chunk.vertexRange = Failure{at, fmt::format("vertex index {} is out of range (the file has {} vertices)", vertex + 1, totals.positions)};
-                if (!chunk.indexRange) chunk.indexRange = chunk.vertexRange;
-            }
             if (normal < 0) chunk.cornerWithoutNormal = true;
-            else if (static_cast<std::size_t>(normal) >= totals.normals && !chunk.indexRange)
-                chunk.indexRange = Failure{at, fmt::format("normal index {} is out of range (the file has {} normals)", normal + 1, totals.normals)};
-            const std::uint32_t vi = static_cast<std::uint32_t>(vertex), ni = static_cast<std::uint32_t>(normal);
+            else noteRange(chunk.normalRange, at, normal, totals.normals, "normal");
+            const std::int64_t texcoord = t == 0 ? -1 : zeroBased(t, texcoords);
+            if (texcoord < 0) chunk.cornerWithoutTexcoord = true;
+            else noteRange(chunk.texcoordRange, at, texcoord, totals.texcoords, "texture coordinate");
+            const std::uint32_t vi = static_cast<std::uint32_t>(vertex), ni = static_cast<std::uint32_t>(normal),
+                                ti = static_cast<std::uint32_t>(texcoord);
             // The fan (c0, c1, c2), (c0, c2, c3), ...
             if (corners < 2) {
                 faceVertices[corners] = vi;
                 faceNormals[corners] = ni;
+                faceTexcoords[corners] = ti;
             } else {
                 indices[0] = faceVertices[0], indices[1] = faceVertices[1], indices[2] = vi;
                 indices += 3;
@@ -269,8 +300,13 @@ void parse(Chunk& chunk, const Totals& totals, const Arrays& out) {
                     cornerNormals[0] = faceNormals[0], cornerNormals[1] = faceNormals[1], cornerNormals[2] = ni;
                     cornerNormals += 3;
                 }
+                if (cornerTexcoords) {
+                    cornerTexcoords[0] = faceTexcoords[0], cornerTexcoords[1] = faceTexcoords[1], cornerTexcoords[2] = ti;
+                    cornerTexcoords += 3;
+                }
                 faceVertices[1] = vi;
                 faceNormals[1] = ni;
+                faceTexcoords[1] = ti;
             }
             ++corners;
         }
@@ -279,37 +315,57 @@ void parse(Chunk& chunk, const Totals& totals, const Arrays& out) {
     });
 }
 
-// Smooth shading: each distinct (position, normal) pair of the corners becomes one vertex, in the
-// order the corners first name it, and the indices are renumbered to those vertices. Most files
-// give a position one normal: a table per position holds the first pair, a hash map the others.
-void makeSmoothVertices(MeshArray<Float3>& positions, MeshArray<Float3>& normals, MeshArray<std::uint32_t>& indices,
-                        const MeshArray<std::uint32_t>& cornerNormals) {
-    MeshArray<Float3> vertexPositions, vertexNormals;
-    vertexPositions.reserve(positions.size());
-    vertexNormals.reserve(positions.size());
-    std::vector<std::uint32_t> firstNormal(positions.size(), none), firstVertex(positions.size());
-    std::unordered_map<std::uint64_t, std::uint32_t> others;  // (position, normal) -> vertex
-    auto add = [&](std::uint32_t p, std::uint32_t n) {
-        vertexPositions.push_back(positions[p]);
-        vertexNormals.push_back(normals[n]);
-        return static_cast<std::uint32_t>(vertexPositions.size() - 1);
+// Each distinct combination of what the corners name (a position, with a normal when the mesh is
+// smooth, with texture coordinates when it is textured) becomes one vertex, in the order the
+// corners first name it, and the indices are renumbered to those vertices. Most files give a
+// position one normal and one texture coordinate: a table per position holds the first
+// combination, a hash map the others. An empty corner array is an attribute the mesh goes without.
+struct CornerKey {
+    std::uint32_t position, normal, texcoord;
+    bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+    std::size_t operator()(const CornerKey& k) const {
+        return std::hash<std::uint64_t>{}((std::uint64_t{k.position} << 32 | k.normal) * 0x9e3779b97f4a7c15ull ^ k.texcoord);
+    }
+};
+
+void makeVertices(MeshGeometry& mesh, const MeshArray<std::uint32_t>& cornerNormals,
+                  const MeshArray<std::uint32_t>& cornerTexcoords) {
+    const bool smooth = !cornerNormals.empty(), textured = !cornerTexcoords.empty();
+    const std::size_t n = mesh.positions.size();
+    MeshArray<Float3> positions, normals;
+    MeshArray<Float2> texcoords;
+    positions.reserve(n);
+    if (smooth) normals.reserve(n);
+    if (textured) texcoords.reserve(n);
+    std::vector<std::uint32_t> firstVertex(n, none), firstNormal(smooth ? n : 0), firstTexcoord(textured ? n : 0);
+    std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> others;
+    auto add = [&](const CornerKey& k) {
+        positions.push_back(mesh.positions[k.position]);
+        if (smooth) normals.push_back(mesh.normals[k.normal]);
+        if (textured) texcoords.push_back(mesh.texcoords[k.texcoord]);
+        return static_cast<std::uint32_t>(positions.size() - 1);
     };
-    for (std::size_t i = 0; i < indices.size(); ++i) {
-        const std::uint32_t p = indices[i], n = cornerNormals[i];
-        if (firstNormal[p] == none) {
-            firstNormal[p] = n;
-            firstVertex[p] = add(p, n);
-            indices[i] = firstVertex[p];
-        } else if (firstNormal[p] == n) {
-            indices[i] = firstVertex[p];
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+        const CornerKey k{mesh.indices[i], smooth ? cornerNormals[i] : 0, textured ? cornerTexcoords[i] : 0};
+        const std::uint32_t p = k.position;
+        if (firstVertex[p] == none) {
+            if (smooth) firstNormal[p] = k.normal;
+            if (textured) firstTexcoord[p] = k.texcoord;
+            firstVertex[p] = add(k);
+            mesh.indices[i] = firstVertex[p];
+        } else if ((!smooth || firstNormal[p] == k.normal) && (!textured || firstTexcoord[p] == k.texcoord)) {
+            mesh.indices[i] = firstVertex[p];
         } else {
-            const auto [it, inserted] = others.try_emplace(std::uint64_t{p} << 32 | n, 0);
-            if (inserted) it->second = add(p, n);
-            indices[i] = it->second;
+            const auto [it, inserted] = others.try_emplace(k, 0);
+            if (inserted) it->second = add(k);
+            mesh.indices[i] = it->second;
         }
     }
-    positions = std::move(vertexPositions);
-    normals = std::move(vertexNormals);
+    mesh.positions = std::move(positions);
+    mesh.normals = std::move(normals);
+    mesh.texcoords = std::move(texcoords);
 }
 
 [[noreturn]] void failWith(const std::string& path, const Failure& f) { failAtLine(path, f.line, f.message); }
@@ -324,30 +380,42 @@ MeshGeometry loadObj(const std::string& path) {
     Totals totals;
     std::size_t lines = 0;
     for (Chunk& c : chunks) {
-        c.firstLine = lines, c.firstPosition = totals.positions, c.firstNormal = totals.normals, c.firstTriangle = totals.triangles;
-        lines += c.lines, totals.positions += c.positions, totals.normals += c.normals, totals.triangles += c.triangles;
+        c.firstLine = lines, c.firstPosition = totals.positions, c.firstNormal = totals.normals,
+        c.firstTexcoord = totals.texcoords, c.firstTriangle = totals.triangles;
+        lines += c.lines, totals.positions += c.positions, totals.normals += c.normals, totals.texcoords += c.texcoords,
+            totals.triangles += c.triangles;
     }
 
     MeshGeometry mesh;
     mesh.positions.resize(totals.positions);
     mesh.normals.resize(totals.normals);
+    mesh.texcoords.resize(totals.texcoords);
     mesh.indices.resize(3 * totals.triangles);
     MeshArray<std::uint32_t> cornerNormals(totals.normals > 0 ? 3 * totals.triangles : 0);
-    const Arrays out{mesh.positions.data(), mesh.normals.data(), mesh.indices.data(),
-                     cornerNormals.empty() ? nullptr : cornerNormals.data()};
+    MeshArray<std::uint32_t> cornerTexcoords(totals.texcoords > 0 ? 3 * totals.triangles : 0);
+    const auto dataOrNull = [](auto& array) { return array.empty() ? nullptr : array.data(); };
+    const Arrays out{mesh.positions.data(), mesh.normals.data(), mesh.texcoords.data(), mesh.indices.data(),
+                     dataOrNull(cornerNormals), dataOrNull(cornerTexcoords)};
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) { parse(chunks[c], totals, out); });
 
     // The first problem in the file: a malformed statement anywhere comes before an index out of
-    // range. A normal index matters only when the mesh is smooth: when every corner names one.
+    // range. A normal index matters only when the mesh is smooth (every corner names one), a
+    // texture coordinate index only when it is textured (likewise).
     for (const Chunk& c : chunks)
         if (c.syntax) failWith(path, *c.syntax);
-    bool smooth = totals.normals > 0;
-    for (const Chunk& c : chunks) smooth &= !c.cornerWithoutNormal;
-    for (const Chunk& c : chunks)
-        if (const std::optional<Failure>& f = smooth ? c.indexRange : c.vertexRange) failWith(path, *f);
+    bool smooth = totals.normals > 0, textured = totals.texcoords > 0;
+    for (const Chunk& c : chunks) smooth &= !c.cornerWithoutNormal, textured &= !c.cornerWithoutTexcoord;
+    for (const Chunk& c : chunks) {
+        const Failure* first = nullptr;
+        for (const std::optional<Failure>* f : {&c.vertexRange, smooth ? &c.normalRange : nullptr, textured ? &c.texcoordRange : nullptr})
+            if (f && *f && (!first || (*f)->line < first->line)) first = &**f;
+        if (first) failWith(path, *first);
+    }
 
-    if (smooth) makeSmoothVertices(mesh.positions, mesh.normals, mesh.indices, cornerNormals);
-    else mesh.normals = {};
+    // Moved-from empty arrays, which let go of their memory (assigning `{}` would keep it).
+    if (!smooth) cornerNormals = MeshArray<std::uint32_t>(), mesh.normals = MeshArray<Float3>();
+    if (!textured) cornerTexcoords = MeshArray<std::uint32_t>(), mesh.texcoords = MeshArray<Float2>();
+    if (smooth || textured) makeVertices(mesh, cornerNormals, cornerTexcoords);
     return mesh;
 }
 

@@ -245,6 +245,15 @@ MeshGeometry loadPly(const std::string& path) {
         if (xyz[a] < 0 || vertexElement->properties[xyz[a]].list)
             failAtLine(path, vertexElement->line, fmt::format("the 'vertex' element has no scalar property '{}'", "xyz"[a]));
     const bool normals = nxyz[0] >= 0 && nxyz[1] >= 0 && nxyz[2] >= 0;
+    // Texture coordinates: `u v`, or `s t` where there is no `u v`.
+    int uv[2] = {findProperty(*vertexElement, "u"), findProperty(*vertexElement, "v")};
+    if (uv[0] < 0 || uv[1] < 0) uv[0] = findProperty(*vertexElement, "s"), uv[1] = findProperty(*vertexElement, "t");
+    const bool texcoords = uv[0] >= 0 && uv[1] >= 0;
+    for (int a = 0; a < 2 && texcoords; ++a)
+        if (vertexElement->properties[uv[a]].list)
+            failAtLine(path, vertexElement->line,
+                       fmt::format("the 'vertex' element's texture coordinate '{}' must be a scalar property",
+                                   vertexElement->properties[uv[a]].name));
     int indexList = findProperty(*faceElement, "vertex_indices");
     if (indexList < 0) indexList = findProperty(*faceElement, "vertex_index");
     if (indexList < 0 || !faceElement->properties[indexList].list)
@@ -253,7 +262,7 @@ MeshGeometry loadPly(const std::string& path) {
     MeshGeometry mesh;
     const std::size_t vertexCount = static_cast<std::size_t>(vertexElement->count);
     std::vector<std::int64_t> corners;
-    double values[6] = {};
+    double values[8] = {};  // x, y, z, nx, ny, nz, u, v
     for (const Element& e : header.elements) {
         // Every item takes at least a byte (binary) or a line (ASCII).
         if (static_cast<std::size_t>(e.count) > data.remaining())
@@ -262,6 +271,7 @@ MeshGeometry loadPly(const std::string& path) {
         if (isVertex) {
             mesh.positions.reserve(vertexCount);
             if (normals) mesh.normals.reserve(vertexCount);
+            if (texcoords) mesh.texcoords.reserve(vertexCount);
         }
         if (isFace) mesh.indices.reserve(3 * static_cast<std::size_t>(e.count));
         for (std::int64_t item = 0; item < e.count; ++item) {
@@ -286,11 +296,14 @@ MeshGeometry loadPly(const std::string& path) {
                     }
                 } else {
                     const double v = data.value(p.type);
-                    if (isVertex)
+                    if (isVertex) {
                         for (int a = 0; a < 3; ++a) {
                             if (static_cast<int>(pi) == xyz[a]) values[a] = v;
                             if (static_cast<int>(pi) == nxyz[a]) values[3 + a] = v;
                         }
+                        for (int a = 0; a < 2; ++a)
+                            if (static_cast<int>(pi) == uv[a]) values[6 + a] = v;
+                    }
                 }
             }
             if (isVertex) {
@@ -299,6 +312,13 @@ MeshGeometry loadPly(const std::string& path) {
                 mesh.positions.push_back({static_cast<float>(values[0]), static_cast<float>(values[1]), static_cast<float>(values[2])});
                 if (normals)
                     mesh.normals.push_back({static_cast<float>(values[3]), static_cast<float>(values[4]), static_cast<float>(values[5])});
+                if (texcoords) {
+                    const Float2 t{static_cast<float>(values[6]), static_cast<float>(values[7])};
+                    if (!std::isfinite(t.u) || !std::isfinite(t.v))
+                        data.failAtItem(start, fmt::format("vertex {}: texture coordinates must be finite float numbers, found {}, {}",
+                                                           item, values[6], values[7]));
+                    mesh.texcoords.push_back(t);
+                }
             } else if (isFace) {
                 if (std::string bad = addPolygon(corners, vertexCount, mesh.indices); !bad.empty())
                     data.failAtItem(start, fmt::format("face {}: {}", item, bad));

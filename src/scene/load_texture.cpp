@@ -1,20 +1,16 @@
 #include "scene/load_texture.h"
 
-#include <fstream>
-
-#include "image/read_image.h"
 #include "core/srgb_curve.h"
+#include "image/read_image.h"
 
 namespace raycast {
 
 Texture loadTexture(const std::string& path) {
-    const Image image = readImage(path);  // throws Error naming the file
-    // readImage tells PFM (linear floats) from the 8-bit formats by the signature; so does this.
-    char signature[2] = {};
-    std::ifstream(path, std::ios::binary).read(signature, 2);
-    const bool linear = signature[0] == 'P' && (signature[1] == 'F' || signature[1] == 'f');
+    const DecodedImage decoded = readImageFile(path);  // throws Error naming the file
+    const Image& image = decoded.image;
     Texture texture{image.width, image.height, std::vector<float>(image.rgb.begin(), image.rgb.end())};
-    if (!linear)
+    // Codes of 8- and 16-bit files are sRGB-encoded; float files hold linear values already.
+    if (!decoded.linear)
         for (float& value : texture.rgb) value = static_cast<float>(linearFromSrgb(value));
     return texture;
 }

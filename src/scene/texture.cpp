@@ -12,9 +12,10 @@ Colour sampleBilinear(const Texture& texture, double u, double v) {
     const double x = u * texture.width - 0.5, y = (1 - v) * texture.height - 0.5;
     const double x0 = std::floor(x), y0 = std::floor(y);
     const double fx = x - x0, fy = y - y0;
+    // In double, so that no coordinate, however far out, overflows an integer conversion.
     const auto wrap = [](double i, int n) {
-        const long long k = static_cast<long long>(i) % n;
-        return static_cast<int>(k < 0 ? k + n : k);
+        const double k = i - n * std::floor(i / n);
+        return k >= 0 && k < n ? static_cast<int>(k) : 0;
     };
     const int c0 = wrap(x0, texture.width), c1 = wrap(x0 + 1, texture.width);
     const int r0 = wrap(y0, texture.height), r1 = wrap(y0 + 1, texture.height);
