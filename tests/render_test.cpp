@@ -28,8 +28,9 @@ Image renderWith(const Scene& scene, RenderOptions options) {
 }
 
 TEST(Render, ThreadCountDoesNotChangeASingleByte) {
-    // The caffeine molecule too: its blob keeps per-thread state (the last hit's terms).
-    for (const char* name : {"gallery.scene", "caffeine.scene"}) {
+    // The caffeine molecule too: its blob keeps per-thread state (the last hit's terms), as CSG does
+    // (the operands in flight).
+    for (const char* name : {"gallery.scene", "caffeine.scene", "csg.scene", "textured-mesh.scene"}) {
         const Scene scene = shippedScene(name, 120, 68);
         RenderOptions one, two;
         one.threads = 1;
@@ -63,7 +64,7 @@ TEST_P(Golden, MatchesTheStoredPicture) {
     EXPECT_GT(db, 40.0) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Golden, testing::Values("notes-example", "gallery"));
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden, testing::Values("notes-example", "gallery", "textured-mesh"));
 
 // No shadow acne at any scale: with a single convex or flat surface and one light nothing can
 // shadow a lit point, so every pixel must equal the unshadowed shading computed here by hand.

@@ -89,15 +89,6 @@ struct Classifier {
     }
 };
 
-// One operand's next hit along the ray, and the range its query started from.
-struct Pending {
-    std::uint32_t node;
-    double        from;  // the query's tMin
-    SurfaceHit    hit;
-    int           count = 0;  // hits taken so far
-    bool          live = false;
-};
-
 }  // namespace
 
 bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, double tMin, double tMax,
@@ -108,17 +99,16 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, d
     // The operand's next hit after `from`, into `pending`.
     const auto next = [&](Pending& pending) {
         const CsgNode& n = csg.nodes[pending.node];
-        const Ray local = classify.transformOf(n).rayToObject(ray);
         pending.live = pending.count < maxHitsPerOperand && classify.withOperand(n, [&](const auto& shape, std::uint32_t index) {
-            return shape_queries::intersectShape(inner, shape, index, local, pending.from, tMax, pending.hit, scratch);
+            return shape_queries::intersectShape(inner, shape, index, pending.local, pending.from, tMax, pending.hit, scratch);
         });
     };
-    std::vector<Pending> pending;
-    pending.reserve(csg.leaves.size());
+    std::vector<Pending>& pending = scratch.of<Csg>().pending;
+    pending.clear();
     for (std::uint32_t node : csg.leaves) {
         double a = tMin, b = tMax;
         if (!clipToBox(csg.nodes[node].box, ray, a, b)) continue;  // misses the operand's box
-        Pending p{node, tMin, {}};
+        Pending p{node, classify.transformOf(csg.nodes[node]).rayToObject(ray), tMin};
         next(p);
         if (p.live) pending.push_back(p);
     }
@@ -134,8 +124,7 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, d
             classify.withOperand(n, [&]<class Shape>(const Shape& shape, std::uint32_t index) {
                 if constexpr (hasScratch<Shape>) {
                     SurfaceHit again;
-                    shape_queries::intersectShape(inner, shape, index, classify.transformOf(n).rayToObject(ray),
-                                                  nearest->from, tMax, again, scratch);
+                    shape_queries::intersectShape(inner, shape, index, nearest->local, nearest->from, tMax, again, scratch);
                 }
             });
             hit = nearest->hit;
@@ -148,7 +137,7 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, d
         const double t = nearest->hit.t;
         nearest->from = classify.withOperand(n, [&](const auto& shape, std::uint32_t) {
             if constexpr (requires { spawnOffset(shape); })
-                return t + spawnOffset(shape) / 64 / length(classify.transformOf(n).rayToObject(ray).dir);
+                return t + spawnOffset(shape) / 64 / length(nearest->local.dir);
             else
                 return t;
         });

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "accel/inner_accel.h"
 #include "geometry/csg.h"
@@ -30,6 +31,21 @@ class InnerAccel<Csg> {
 public:
     // Its queries take the other kinds' structures and the whole scratch (accel/shape_queries.h).
     static constexpr bool asksOtherKinds = true;
+
+    // One operand's next hit along the ray being asked: the ray in the operand's coordinates,
+    // the range its query started from and what it found.
+    struct Pending {
+        std::uint32_t node;
+        Ray           local;
+        double        from;       // the query's tMin
+        SurfaceHit    hit{};
+        int           count = 0;  // hits taken so far
+        bool          live = false;
+    };
+    // The thread's operands in flight, kept from query to query so that a query allocates nothing.
+    struct Scratch {
+        std::vector<Pending> pending;
+    };
 
     explicit InnerAccel(const Scene& scene) : scene_(scene) {}
 
