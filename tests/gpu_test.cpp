@@ -222,8 +222,8 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (image maps, the new kinds and CSG) is refused by name in one
-// line, never drawn differently from the CPU.
+// What the shaders do not draw yet (the new kinds, CSG, image maps at a mesh's own texture
+// coordinates) is refused by name in one line, never drawn differently from the CPU.
 TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
     const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
     const std::pair<Scene, std::string> cases[] = {
@@ -231,6 +231,7 @@ TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
         {shippedScene("primitives.scene", 32, 18), "Box surfaces"},
         {sceneFrom(withCamera(box), 32, 18), "Box surfaces"},
         {sceneFrom(withCamera("Union {\n" + box + box + "}\n"), 32, 18), "Csg surfaces"},
+        {shippedScene("textured-mesh.scene", 32, 18), "image maps at a mesh's own texture coordinates"},
     };
     for (const auto& [scene, what] : cases) {
         const SceneAccel accel(scene);

@@ -143,9 +143,14 @@ private:
                 case ShapeKind::Cylinder:
                 case ShapeKind::Triangle:
                 case ShapeKind::Quadric:
-                case ShapeKind::Mesh:
                 case ShapeKind::Blob:
                 case ShapeKind::Implicit: break;
+                case ShapeKind::Mesh:
+                    // The shaders map every mesh planar; the CPU uses the file's own coordinates.
+                    if (scene_.materials[o.material].diffuseMap != Material::noMap &&
+                        !scene_.meshData[scene_.meshes[o.shape.index].mesh].geometry.texcoords.empty())
+                        refuse("image maps at a mesh's own texture coordinates (OBJ vt, PLY u v)");
+                    break;
                 default:
                     visitShape(scene_, o.shape, [&]<class Shape>(const Shape&) {
                         refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
