@@ -54,6 +54,7 @@ add_library(raycast
   src/scene/blocks/quadric.cpp
   src/scene/load_scene.cpp
   src/scene/read_file.cpp
+  src/scene/memory_budget.cpp
   src/geometry/plane.cpp
   src/geometry/sphere.cpp
   src/geometry/cylinder.cpp

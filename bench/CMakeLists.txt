@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # One executable per benchmark file, named after it (scene_bench.cpp -> raycast_scene_bench).
-foreach(bench IN ITEMS bench/scene_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IMPLICIT_BENCH)
+foreach(bench IN ITEMS bench/scene_bench.cpp bench/parse_bench.cpp LISTS RAYCAST_MESH_BENCH RAYCAST_IMPLICIT_BENCH)
   get_filename_component(name ${bench} NAME_WE)
   add_executable(raycast_${name} ${PROJECT_SOURCE_DIR}/${bench})
   target_link_libraries(raycast_${name} PRIVATE raycast benchmark::benchmark raycast_warnings raycast_isa)

@@ -1,6 +1,8 @@
 // The `raycast` command as a user runs it: exit codes, messages, and what it leaves on disk.
 #include <gtest/gtest.h>
 
+#include <fmt/core.h>
+
 #include <sys/wait.h>
 
 #include <array>
@@ -120,6 +122,34 @@ TEST_F(Cli, HelpTeachesTheSubcommandsAndOptions) {
     EXPECT_EQ(sub.output.find("raycast view"), std::string::npos) << sub.output;
 }
 
+// --max-memory bounds the scene's estimate and the picture's memory together; a refusal names
+// both figures and writes nothing.
+TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
+    const std::string out = path("a.png");
+    std::string spheres;
+    for (int i = 0; i < 2000; ++i) spheres += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
+    write("spheres.scene", spheres);
+    const Result tight = run("render " + path("spheres.scene") + " -o " + out + " --max-memory 64k -W 8 -H 8");
+    EXPECT_EQ(tight.status, 1);
+    EXPECT_NE(tight.output.find("error: the scene of "), std::string::npos) << tight.output;
+    EXPECT_NE(tight.output.find("objects needs about "), std::string::npos) << tight.output;
+    EXPECT_NE(tight.output.find(", more than the 64.0 KiB that --max-memory allows"), std::string::npos) << tight.output;
+    EXPECT_FALSE(fs::exists(out));
+    const Result picture = run("render " + example + " -o " + out + " --max-memory 1m -W 1000 -H 1000");
+    EXPECT_EQ(picture.status, 1);
+    EXPECT_NE(picture.output.find("error: the scene with a 1000 x 1000 picture needs about 2.9 MiB of memory, more than "
+                                  "the 1.0 MiB that --max-memory allows"),
+              std::string::npos)
+        << picture.output;
+    EXPECT_FALSE(fs::exists(out));
+    const Result floats = run("render " + example + " -o " + path("a.pfm") + " --max-memory 8m -W 1000 -H 1000");
+    EXPECT_NE(floats.output.find("error: the scene with a 1000 x 1000 picture as floats needs about 11.4 MiB"),
+              std::string::npos)
+        << floats.output;
+    EXPECT_EQ(run("render " + example + " -o " + out + " --max-memory 16m -W 1000 -H 1000 -q").status, 0);
+    EXPECT_TRUE(fs::exists(out));
+}
+
 TEST_F(Cli, BadOptionValuesAreRejected) {
     EXPECT_NE(run("render " + example + " --width 0 -o " + path("a.png")).status, 0);
     EXPECT_NE(run("render " + example + " --encoding gamma -o " + path("a.png")).status, 0);
@@ -140,6 +170,8 @@ TEST_F(Cli, ExitStatusIsTwoForUsageErrorsAndOneForTheRest) {
         "render SCENE --colour red",                       // an unknown option
         "render SCENE --aov shiny",                        // not one of the choices
         "render SCENE --quality 101",                      // JPEG quality out of range
+        "render SCENE --max-memory 2X",                    // not a size
+        "render SCENE --max-memory 0",
         "render SCENE --threads -1",
         "view SCENE --width 1",                            // the viewer's own range
         "view",

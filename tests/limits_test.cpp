@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "geometry/expr.h"
 #include "scene/limits.h"
+#include "scene/memory_budget.h"
 #include "scene/load_mesh.h"
 #include "scene/load_molecule.h"
 #include "scene/load_scene.h"
@@ -29,22 +30,23 @@ std::string errorOf(const std::string& text) {
 }
 
 TEST(Limits, ImageSideSamplesAndDepthNameTheirLimit) {
-    EXPECT_EQ(errorOf("Image { Width = 16385; }"),
-              "l.scene:1:17: error: 'Width' must be at most 16384 (the image size limit), found 16385");
-    EXPECT_EQ(errorOf("Image {\n Height = 100000; }"),
-              "l.scene:2:11: error: 'Height' must be at most 16384 (the image size limit), found 100000");
+    EXPECT_EQ(errorOf("Image { Width = 1000001; }"),
+              "l.scene:1:17: error: 'Width' must be at most 1000000 (the image size limit), found 1000001");
+    EXPECT_EQ(errorOf("Image {\n Height = 2000000; }"),
+              "l.scene:2:11: error: 'Height' must be at most 1000000 (the image size limit), found 2000000");
     EXPECT_EQ(errorOf("Image { Samples = 65537; }"),
               "l.scene:1:19: error: 'Samples' must be at most 65536 (the samples limit), found 65537");
     EXPECT_EQ(errorOf("Image { MaxDepth = 65; }"),
               "l.scene:1:20: error: 'MaxDepth' must be at most 64 (the reflection depth limit), found 65");
     // At the limits themselves, with a small total, everything is accepted.
-    EXPECT_EQ(errorOf("Image { Width = 16384; Height = 1; Samples = 1; MaxDepth = 64; }"), "no error");
+    EXPECT_EQ(errorOf("Image { Width = 1000000; Height = 1; Samples = 1; MaxDepth = 64; }"), "no error");
     EXPECT_EQ(errorOf("Image { Width = 1; Height = 1; Samples = 65536; }"), "no error");
 }
 
-TEST(Limits, PixelsAndSamplesPerImage) {
-    EXPECT_EQ(errorOf("Image { Width = 16384; Height = 16384; }"),
-              "l.scene:1:1: error: an image of 16384 x 16384 = 268435456 pixels exceeds the limit of 67108864 pixels");
+// The picture's memory is the render command's to check (it depends on the output format), so
+// a poster's size is not an error in the scene; samples per image bound the time.
+TEST(Limits, SamplesPerImage) {
+    EXPECT_EQ(errorOf("Image { Width = 32768; Height = 32768; }"), "no error");
     EXPECT_EQ(errorOf("Image { Width = 4096; Height = 4096; Samples = 512; }"),
               "l.scene:1:1: error: 16777216 pixels x 512 samples = 8589934592 samples exceeds the limit of 4294967296 "
               "samples per image");
@@ -60,12 +62,42 @@ TEST(Limits, LightsPerScene) {
                                          maxLights + 1));
 }
 
-TEST(Limits, ObjectsPerScene) {
+// Objects are bounded by the memory estimate, not by a count: the old limit of 100,000 is
+// passed, and a bound of ten objects' estimate refuses the eleventh, at its block.
+TEST(Limits, ObjectsFollowTheMemoryBound) {
     std::string text;
-    text.reserve(24 * (maxObjects + 1));
-    for (std::size_t i = 0; i <= maxObjects; ++i) text += "Plane{Normal=0,1,0;}\n";
-    EXPECT_EQ(errorOf(text), fmt::format("l.scene:{}:1: error: too many objects: the limit is 100000 objects in a scene",
-                                         maxObjects + 1));
+    for (int i = 0; i <= 100'000; ++i) text += "Plane{Normal=0,1,0;}\n";
+    EXPECT_EQ(errorOf(text), "no error");
+    const std::uint64_t perPlane = estimatedObjectBytes(sizeof(Plane));
+    MemoryBudget memory(10 * perPlane);
+    try {
+        loadSceneText(text, "l.scene", ".", memory);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), fmt::format("l.scene:11:1: error: the scene of 11 objects needs about {} of memory, more than "
+                                        "the {} available (--max-memory sets the bound)",
+                                        formatBytes(11 * perPlane), formatBytes(10 * perPlane)));
+    }
+    MemoryBudget option(10 * perPlane, true);  // as --max-memory sets it
+    try {
+        loadSceneText(text, "l.scene", ".", option);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.what(), fmt::format("l.scene:11:1: error: the scene of 11 objects needs about {} of memory, more than "
+                                        "the {} that --max-memory allows",
+                                        formatBytes(11 * perPlane), formatBytes(10 * perPlane)));
+    }
+    MemoryBudget enough(11 * perPlane);
+    EXPECT_NO_THROW(loadSceneText("Plane{Normal=0,1,0;}\n", "l.scene", ".", enough));
+    EXPECT_EQ(enough.estimate(), perPlane);
+}
+
+TEST(Limits, MemoryFigures) {
+    EXPECT_GT(availableMemory(), 0u);
+    EXPECT_EQ(formatBytes(512), "512 B");
+    EXPECT_EQ(formatBytes(1536), "1.5 KiB");
+    EXPECT_EQ(formatBytes(std::uint64_t{3} << 30), "3.0 GiB");
+    EXPECT_EQ(formatBytes((std::uint64_t{1} << 40) * 5 / 2), "2.5 TiB");
 }
 
 TEST(Limits, BlockNesting) {
@@ -74,20 +106,17 @@ TEST(Limits, BlockNesting) {
     EXPECT_EQ(errorOf(text), "l.scene:65:1: error: blocks nested more than 64 deep");
 }
 
-TEST(Limits, SceneFileSize) {
-    const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / "raycast-limits-big.scene";
-    {
-        std::ofstream out(path, std::ios::binary);
-        const std::string line(1023, ' ');
-        for (std::size_t i = 0; i <= maxSceneFileBytes / 1024; ++i) out << line << '\n';
-    }
+// A regular file is mapped, whatever its size; what cannot be mapped (a pipe, a device that
+// never ends) is read within the memory bound.
+TEST(Limits, SceneFileFromADevice) {
+    MemoryBudget memory(1 << 20);
     try {
-        loadSceneFile(path.string());
+        loadSceneFile("/dev/zero", memory);
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
-        EXPECT_EQ(e.what(), path.string() + ": error: scene file is larger than the limit of 16 MiB");
+        EXPECT_STREQ(e.what(), "/dev/zero: error: the scene file needs more memory than the 1.0 MiB available "
+                               "(--max-memory sets the bound)");
     }
-    std::filesystem::remove(path);
 }
 
 // Sparse files: the size is checked before anything is read.

@@ -23,7 +23,8 @@ TEST(Parser, NotesExample) {
     ASSERT_EQ(light.entries.size(), 2u);
     EXPECT_EQ(light.entries[0].key, "Position");
     EXPECT_EQ(light.entries[0].value.kind, ast::Value::Kind::Numbers);
-    EXPECT_EQ(light.entries[0].value.numbers, (std::vector<double>{0, 240, -100}));
+    const std::span<const double> position = light.numbersOf(light.entries[0].value);
+    EXPECT_EQ(std::vector<double>(position.begin(), position.end()), (std::vector<double>{0, 240, -100}));
     EXPECT_EQ(light.entries[0].value.pos.column, 20);
     const ast::Block& sphere = doc.blocks[1];
     EXPECT_EQ(sphere.pos.line, 2);

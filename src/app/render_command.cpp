@@ -14,6 +14,7 @@
 #include "raycast.h"
 #include "render/cpu_renderer.h"
 #include "scene/limits.h"
+#include "scene/memory_budget.h"
 
 namespace raycast {
 namespace {
@@ -69,6 +70,17 @@ int reportInterrupted(const std::string& out) {
     return 128 + interruptSignal.load();
 }
 
+// The picture's memory joins the scene's estimate: a float film (12 bytes a pixel) for PFM, 8-bit
+// codes (3 bytes) for the other formats.
+void reservePicture(MemoryBudget& memory, const ImageSettings& image, bool floats) {
+    const std::uint64_t pixels = static_cast<std::uint64_t>(image.width) * static_cast<std::uint64_t>(image.height);
+    const std::uint64_t bytes = pixels * (floats ? 3 * sizeof(float) : 3);
+    if (!memory.reserve(bytes))
+        throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
+                                               floats ? " as floats" : ""),
+                                   memory.estimate() + bytes));
+}
+
 std::string defaultOutput(const std::string& scene) {
     return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
@@ -84,6 +96,11 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
         ->check(CLI::Range(1, maxImageSide));
     cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")
         ->check(CLI::Range(1, maxImageSide));
+    cmd->add_option("--max-memory", maxMemory,
+                    "Memory the scene and the picture may take, e.g. 2G or 512M (default: what the machine has "
+                    "available); larger scenes and pictures are refused before they are read or rendered")
+        ->transform(CLI::AsSizeValue(false))
+        ->check(CLI::PositiveNumber);
     cmd->add_option("-s,--spp", samples, "Samples per pixel for antialiasing (overrides Image.Samples)")
         ->check(CLI::Range(1, maxSamples));
     addThreadsOption(*cmd, threads);
@@ -115,12 +132,16 @@ int RenderCommand::run() const {
     checkNotScene(out, scene);
     installInterruptHandlers();
 
-    Scene s = loadSceneFile(scene);
+    MemoryBudget memory = maxMemory ? MemoryBudget(*maxMemory, true) : MemoryBudget::ofMachine();
+    Scene s = loadSceneFile(scene, memory);
     checkNotInput(out, s);
     if (width) s.image.width = *width;
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
+    // 8-bit formats get the picture straight in 8-bit codes; PFM needs the floats.
+    const bool floats = formatForPath(out) == ImageFormat::Pfm;
+    reservePicture(memory, s.image, floats);
     const double loadMs = millisecondsSince(start);
 
     const auto buildStart = Clock::now();
@@ -135,8 +156,6 @@ int RenderCommand::run() const {
     RenderStats renderStats;
     const bool linear = encoding == "linear" || options.aov != Aov::Colour;
     const Encoding codes = linear ? Encoding::Linear : Encoding::Srgb;
-    // 8-bit formats get the picture straight in 8-bit codes; PFM needs the floats.
-    const bool floats = formatForPath(out) == ImageFormat::Pfm;
     Image image;
     Image8 image8;
     TbbTileScheduler scheduler;

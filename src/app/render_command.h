@@ -1,6 +1,7 @@
 // `raycast render`: scene file in, picture out.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,7 @@ struct RenderCommand {
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id
+    std::optional<std::uint64_t> maxMemory;  // bytes the scene and the picture may take; default: what is available
     bool stats = false;
     bool quiet = false;
 

@@ -12,9 +12,9 @@ namespace raycast {
 CLI::App* ViewCommand::addTo(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("view", "Open a scene in a window: orbit, fly, edit the file and watch it reload");
     cmd->add_option("scene", options.scene, "Scene file (the block format of docs/scene-format.md)")->required();
-    cmd->add_option("-W,--width", options.width, "Window width in pixels (default Image.Width)")->check(CLI::Range(16, 16384));
+    cmd->add_option("-W,--width", options.width, "Window width in pixels (default Image.Width)")->check(CLI::Range(16, maxWindowSide));
     cmd->add_option("-H,--height", options.height, "Window height in pixels (default Image.Height)")
-        ->check(CLI::Range(16, 16384));
+        ->check(CLI::Range(16, maxWindowSide));
     cmd->add_option("-s,--spp", options.samples,
                     "Samples per pixel of the still picture (default: Image.Samples, at least 8)")
         ->check(CLI::Range(1, 65536));

@@ -1,9 +1,14 @@
 // The scene file as written, before any meaning is given to it: blocks of `Key = value;`
 // entries, possibly with nested blocks. scene/build.h decides which block types, keys and
-// nestings exist.
+// nestings exist. Names and strings point into the scene text, and a block keeps the numbers of
+// all its entries in one array, so a block costs no allocation once the parser's storage has
+// grown to the size of the largest block.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/lexer.h"
@@ -12,23 +17,26 @@ namespace raycast::ast {
 
 struct Value {
     enum class Kind { Numbers, String, Word };
-    Kind                kind = Kind::Numbers;
-    std::vector<double> numbers;  // Kind::Numbers: one number, or a comma-separated vector
-    std::string         text;     // Kind::String: the contents; Kind::Word: the word
-    TextPos             pos;      // first token of the value
+    Kind             kind = Kind::Numbers;
+    std::size_t      first = 0, count = 0;  // Kind::Numbers: its numbers in Block::numbers (one, or a vector)
+    std::string_view text;                  // Kind::String: the contents; Kind::Word: the word
+    TextPos          pos;                   // first token of the value
 };
 
 struct Entry {
-    std::string key;  // may contain dots: `Material.Id`
-    TextPos     pos;  // of the key
-    Value       value;
+    std::string_view key;  // may contain dots: `Material.Id`
+    TextPos          pos;  // of the key
+    Value            value;
 };
 
 struct Block {
-    std::string        type;  // `Sphere`
-    TextPos            pos;   // of the type word
-    std::vector<Entry> entries;
-    std::vector<Block> children;  // nested blocks, in file order
+    std::string_view    type;  // `Sphere`
+    TextPos             pos;   // of the type word
+    std::vector<Entry>  entries;
+    std::vector<Block>  children;  // nested blocks, in file order
+    std::vector<double> numbers;   // the numbers of every entry's value, in order
+
+    std::span<const double> numbersOf(const Value& value) const { return {numbers.data() + value.first, value.count}; }
 };
 
 struct Document {

@@ -3,14 +3,17 @@
 // type knows, finish() can report every other key as unknown, with the nearest known key as a
 // suggestion.
 // Keys given twice are rejected on construction; wrong types and vector lengths by the getters.
+// A reader is made for every block of a scene, so its bookkeeping lives in an arena inside it
+// (std::pmr) and a block of the usual handful of keys costs no allocation.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <memory_resource>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include <fmt/core.h>
@@ -24,6 +27,8 @@ namespace raycast {
 class BlockReader {
 public:
     BlockReader(const ast::Block& block, const std::string& fileName);
+    BlockReader(const BlockReader&) = delete;  // its vectors live in its own arena
+    BlockReader& operator=(const BlockReader&) = delete;
 
     // Each returns nullopt when the key is absent and throws when it is present with a value
     // of the wrong type or length.
@@ -63,14 +68,17 @@ private:
     const ast::Entry* find(std::string_view key);
     const ast::Entry* entry(std::string_view key) const;
     void              expectCount(const ast::Entry& entry, std::size_t count, std::string_view expected) const;
+    void              rejectRepeatedKeys() const;
+    std::span<const double> numbersOf(const ast::Entry& entry) const { return block_.numbersOf(entry.value); }
     SourceLocation    at(TextPos pos) const { return SourceLocation{file_, pos.line, pos.column}; }
 
-    const ast::Block&                                 block_;
-    const std::string&                                file_;
-    std::unordered_map<std::string_view, std::size_t> index_;  // key -> entry
-    std::vector<bool>                                 read_;   // per entry
-    std::vector<std::string_view>                     known_;  // keys asked for, in order
-    std::vector<std::string_view>                     childTypes_;  // nested block types asked for
+    const ast::Block&                           block_;
+    const std::string&                          file_;
+    std::array<std::byte, 512>                  arena_;
+    std::pmr::monotonic_buffer_resource         resource_{arena_.data(), arena_.size()};
+    std::pmr::vector<bool>                      read_;        // per entry
+    std::pmr::vector<std::string_view>          known_;       // keys asked for, in order
+    std::pmr::vector<std::string_view>          childTypes_;  // nested block types asked for
 };
 
 }  // namespace raycast

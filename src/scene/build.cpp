@@ -10,6 +10,7 @@
 #include "scene/block_checks.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
+#include "scene/parser.h"
 #include "scene/shape_block.h"
 #include "core/suggest.h"
 
@@ -28,12 +29,15 @@ struct MaterialUse {
 
 class Builder {
 public:
-    Builder(const ast::Document& document, const std::string& baseDir) : document_(document), baseDir_(baseDir) {
-        scene_.file = document.file;
+    Builder(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory)
+        : parser_(text, fileName), file_(fileName), blocksInText_(static_cast<std::size_t>(std::count(text.begin(), text.end(), '{'))),
+          baseDir_(baseDir), memory_(memory) {
+        scene_.file = fileName;
     }
 
+    // Each top-level block becomes scene data as soon as it is parsed.
     Scene run() {
-        for (const ast::Block& block : document_.blocks) dispatch(block);
+        while (const ast::Block* block = parser_.next()) dispatch(*block);
         resolveMaterials();
         return std::move(scene_);
     }
@@ -55,7 +59,7 @@ private:
             RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)  // the object blocks: one per kind (geometry/registry.h)
 #undef RAYCAST_OBJECT_BLOCK
         };
-        SourceLocation where{document_.file, block.pos.line, block.pos.column};
+        const auto where = [&] { return SourceLocation{file_, block.pos.line, block.pos.column}; };
         auto type = std::find_if(std::begin(types), std::end(types),
                                  [&](const BlockType& t) { return t.name == block.type; });
         if (type == std::end(types)) {
@@ -63,11 +67,11 @@ private:
             for (const BlockType& t : types) names.push_back(t.name);
             std::string hint = didYouMean(block.type, names);
             if (hint.empty()) hint = fmt::format(" (known types: {})", fmt::join(names, ", "));
-            throw Error(where, fmt::format("unknown block type '{}'{}", block.type, hint));
+            throw Error(where(), fmt::format("unknown block type '{}'{}", block.type, hint));
         }
-        if (!type->handler) throw Error(where, fmt::format("'{}' blocks are not supported yet", block.type));
-        BlockReader reader(block, document_.file);
-        currentBlock_ = where;
+        if (!type->handler) throw Error(where(), fmt::format("'{}' blocks are not supported yet", block.type));
+        BlockReader reader(block, file_);
+        ++blocksRead_;
         (this->*type->handler)(reader);
     }
 
@@ -191,11 +195,16 @@ private:
     // the scene's next object.
     template <class Shape, Shape (*read)(ShapeBlock&)>
     void object(BlockReader& r) {
-        ShapeBlock block(r, scene_, baseDir_, document_.file, meshFiles_);
+        ShapeBlock block(r, scene_, baseDir_, file_, meshFiles_, memory_);
         Shape shape = read(block);
         if (scene_.objects.size() == maxObjects)
-            throw Error(currentBlock_, fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
+            r.failAtBlock(fmt::format("too many objects: the limit is {} objects in a scene", maxObjects));
+        if (!memory_.reserve(estimatedObjectBytes(sizeof(Shape))))
+            r.failAtBlock(memory_.refusal(fmt::format("the scene of {} objects", scene_.objects.size() + 1),
+                                          memory_.estimate() + estimatedObjectBytes(sizeof(Shape))));
         std::vector<Shape>& shapes = scene_.of<Shape>();
+        makeRoom(shapes);
+        makeRoom(scene_.objects);
         if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
         Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
         if (!isIdentity(block.worldFromObject)) {
@@ -204,6 +213,16 @@ private:
         }
         scene_.objects.push_back(object);
         shapes.push_back(std::move(shape));
+    }
+
+    // An array about to grow gets room for every block the text may still hold (a scene file of
+    // one kind of object then never grows its arrays by copying them), or double its size. The
+    // room not used is address space, never touched, so it costs no memory.
+    template <class T>
+    void makeRoom(std::vector<T>& array) const {
+        if (array.size() < array.capacity()) return;
+        const std::size_t blocksLeft = blocksInText_ > blocksRead_ ? blocksInText_ - blocksRead_ : 0;
+        array.reserve(array.size() + std::max<std::size_t>({array.size(), blocksLeft + 1, 16}));
     }
 
     // Known ids to list after "unknown material id": all of them, or the nearest few.
@@ -235,9 +254,12 @@ private:
         SourceLocation where;  // of the Id value
     };
 
-    const ast::Document&        document_;
-    SourceLocation              currentBlock_;  // of the top-level block being built
+    Parser                      parser_;
+    const std::string&          file_;
+    std::size_t                 blocksInText_;    // its '{': at least as many as it has blocks
+    std::size_t                 blocksRead_ = 0;  // top-level blocks so far
     std::string                 baseDir_;   // resolves relative File paths
+    MemoryBudget&               memory_;    // what the scene so far is estimated to need
     Scene                       scene_;
     std::optional<SourceLocation> firstImage_, firstCamera_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
@@ -247,6 +269,8 @@ private:
 
 }  // namespace
 
-Scene buildScene(const ast::Document& document, const std::string& baseDir) { return Builder(document, baseDir).run(); }
+Scene buildScene(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory) {
+    return Builder(text, fileName, baseDir, memory).run();
+}
 
 }  // namespace raycast

@@ -1,7 +1,10 @@
 // Scene text -> tokens, the parser's first stage. Hand-written so every token knows the line and
 // column it starts at, and so every malformed number or string is reported where it begins.
+// The lexer is pulled one token at a time and its tokens point into the text, so reading a
+// scene makes no copy of it (docs/limits.md, "Memory").
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,14 +21,47 @@ struct TextPos {
 enum class TokenKind { Number, String, Word, LeftBrace, RightBrace, Equals, Comma, Semicolon, End };
 
 struct Token {
-    TokenKind   kind = TokenKind::End;
-    std::string text;        // as written; a string's contents without the quotes
-    double      number = 0;  // the value of a Number token
-    TextPos     pos;
+    TokenKind        kind = TokenKind::End;
+    std::string_view text;        // as written, in the scanned text; a string's contents without the quotes
+    double           number = 0;  // the value of a Number token
+    TextPos          pos;
 };
 
-// Splits `text` into tokens ending with one End token. Throws Error at `fileName` and the
-// position of the first character that does not start a valid token.
+// Splits text into tokens on demand. The text must outlive the lexer and its tokens.
+class Lexer {
+public:
+    Lexer(std::string_view text, const std::string& fileName);
+
+    // The next token; End at the end of the text, and again on every later call. Throws Error
+    // at the file name and the position of the first character that does not start a valid token.
+    Token next();
+
+    // Bytes of the text consumed so far, for progress and memory estimates.
+    std::size_t offset() const { return static_cast<std::size_t>(p_ - begin_); }
+
+private:
+    [[noreturn]] void fail(TextPos at, const std::string& message) const;
+    void              skipBlanksAndComments();
+    TextPos           here() const;
+    std::string       characterHere() const;
+    TokenKind         punctuation(char c) const;
+    void              readNumber(Token& token);
+    void              readWord(Token& token);
+    void              readString(Token& token);
+    void              skipMalformedTail();
+    char              peek(std::size_t ahead = 0) const { return p_ + ahead < end_ ? p_[ahead] : '\0'; }
+
+    const char*        begin_;
+    const char*        p_;
+    const char*        end_;
+    const std::string& file_;
+    int                line_ = 1;
+    const char*        lineStart_;            // first byte of the current line
+    int                lineContinuations_ = 0;  // UTF-8 continuation bytes between lineStart_ and p_
+};
+
+// Every token of `text`, ending with one End token (for tests and tools; the scene loader pulls
+// tokens from a Lexer instead).
 std::vector<Token> tokenize(std::string_view text, const std::string& fileName);
 
 // " (NaN and infinity are not allowed)" for the words `nan`, `inf` and `infinity` in any case,

@@ -1,10 +1,13 @@
-// The limits that keep a hostile or mistaken input from exhausting memory or time: each is
-// checked where the input is read, and its error names the limit. docs/limits.md lists them all,
-// with their messages and how to raise them (change the constant here and rebuild).
+// The limits that keep a hostile or mistaken input from exhausting memory or time. Sizes (the
+// scene file, objects, atoms, the image) are bounded by memory (scene/memory_budget.h): what
+// they are estimated to need must fit in what is available. What stays a constant here bounds
+// time (samples, lights, reflections) or a count a format or an index type cannot exceed.
+// docs/limits.md lists them all, with their messages.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <fmt/core.h>
@@ -13,11 +16,9 @@
 
 namespace raycast {
 
-inline constexpr std::size_t   maxSceneFileBytes = 16u << 20;      // a scene file's size (16 MiB)
-inline constexpr std::size_t   maxObjects        = 100'000;        // object blocks in one scene
+inline constexpr std::size_t   maxObjects        = std::numeric_limits<std::uint32_t>::max();  // object ids are 32-bit
 inline constexpr std::size_t   maxLights         = 4096;           // Light blocks in one scene
-inline constexpr int           maxImageSide      = 16384;          // Image.Width, Image.Height, --width, --height
-inline constexpr std::int64_t  maxImagePixels    = 8192LL * 8192;  // width * height (a 768 MiB film)
+inline constexpr int           maxImageSide      = 1'000'000;      // Image.Width, Image.Height, --width, --height
 inline constexpr int           maxSamples        = 65536;          // Image.Samples, --spp
 inline constexpr std::int64_t  maxImageSamples   = 1LL << 32;      // width * height * samples
 inline constexpr int           maxReflectionDepth = 64;            // Image.MaxDepth
@@ -26,14 +27,21 @@ inline constexpr std::size_t   maxMeshTriangles  = 50'000'000;     // triangles 
 inline constexpr std::uintmax_t maxMoleculeFileBytes = 256ull << 20;  // a molecule file's size (256 MiB)
 inline constexpr std::size_t   maxAtoms          = 1'000'000;      // atoms of one molecule file
 
+// The memory estimate of one object whose shape takes `shapeBytes`: its Object and shape, the
+// spare capacity of the arrays they grow in (up to twice the size while one is reallocated),
+// and its share of the acceleration structure built over the objects (its world box, its
+// index and BVH nodes). Measured figures are in docs/limits.md.
+inline constexpr std::uint64_t accelBytesPerObject = 96;
+constexpr std::uint64_t estimatedObjectBytes(std::size_t shapeBytes) {
+    return 2 * (sizeof(Object) + shapeBytes) + accelBytesPerObject;
+}
+
 // "" when the image settings are within the limits, else what is wrong. The per-key limits
-// (side, samples, depth) are checked by the scene builder at the key; this checks the products,
-// also after the command line has overridden the size or the samples.
+// (side, samples, depth) are checked by the scene builder at the key; this checks the product,
+// also after the command line has overridden the size or the samples. The memory the picture
+// needs is the render command's to check: it depends on the output (a PNG is rendered in bands).
 inline std::string imageSizeProblem(const ImageSettings& image) {
     const std::int64_t pixels = static_cast<std::int64_t>(image.width) * image.height;
-    if (pixels > maxImagePixels)
-        return fmt::format("an image of {} x {} = {} pixels exceeds the limit of {} pixels", image.width,
-                           image.height, pixels, maxImagePixels);
     if (pixels * image.samples > maxImageSamples)
         return fmt::format("{} pixels x {} samples = {} samples exceeds the limit of {} samples per image", pixels,
                            image.samples, pixels * image.samples, maxImageSamples);

@@ -7,37 +7,44 @@
 
 #include "core/error.h"
 #include "scene/build.h"
-#include "scene/limits.h"
-#include "scene/parser.h"
 #include "scene/read_file.h"
 
 namespace raycast {
-namespace {
 
-std::string readSceneFile(const std::string& path) {
-    FileBytes file = readFile(path, maxSceneFileBytes);
+// The text is mapped, not copied (a pipe is read, within the memory bound), and parsed straight
+// into the scene.
+Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
+    const FileBytes file = mapFile(path, memory.bound() - memory.estimate());
     const SourceLocation at{path, 0, 0};
     switch (file.problem) {
         case FileBytes::Problem::None: break;
         case FileBytes::Problem::TooLarge:
-            throw Error(at, fmt::format("scene file is larger than the limit of {} MiB", maxSceneFileBytes >> 20));
+            throw Error(at, memory.refusal("the scene file", 0));
         case FileBytes::Problem::CannotOpen:
         case FileBytes::Problem::CannotRead:
             throw Error(at, fmt::format("cannot open scene file '{}': {}", path, std::generic_category().message(file.error)));
     }
-    return std::move(file.bytes);
+    // What was read (not mapped) stays in memory while the scene is built.
+    if (!memory.reserve(file.bytes.size())) throw Error(at, memory.refusal("the scene file", file.bytes.size()));
+    std::string baseDir = std::filesystem::path(path).parent_path().string();
+    Scene scene = loadSceneText(file.text(), path, baseDir.empty() ? "." : baseDir, memory);
+    memory.release(file.bytes.size());
+    return scene;
 }
 
-}  // namespace
-
 Scene loadSceneFile(const std::string& path) {
-    std::string baseDir = std::filesystem::path(path).parent_path().string();
-    return loadSceneText(readSceneFile(path), path, baseDir.empty() ? "." : baseDir);
+    MemoryBudget memory = MemoryBudget::ofMachine();
+    return loadSceneFile(path, memory);
 }
 
 // `baseDir` resolves the `File` keys of Mesh and Blob blocks.
-Scene loadSceneText(const std::string& text, const std::string& fileName, const std::string& baseDir) {
-    return buildScene(parseText(text, fileName), baseDir);
+Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory) {
+    return buildScene(text, fileName, baseDir, memory);
+}
+
+Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir) {
+    MemoryBudget memory = MemoryBudget::ofMachine();
+    return buildScene(text, fileName, baseDir, memory);
 }
 
 }  // namespace raycast

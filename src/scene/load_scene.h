@@ -3,16 +3,22 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
+#include "scene/memory_budget.h"
 #include "scene/scene.h"
 
 namespace raycast {
 
-// Reads and validates the scene file at `path`; relative paths inside it are relative to its folder.
+// Reads and validates the scene file at `path`; relative paths inside it are relative to its
+// folder. `memory` receives the estimate of what the scene needs (docs/limits.md, "Memory");
+// without it the bound is the memory the machine has available.
+Scene loadSceneFile(const std::string& path, MemoryBudget& memory);
 Scene loadSceneFile(const std::string& path);
 
 // Validates scene text already in memory; `fileName` is used in messages, `baseDir` resolves
 // relative paths named in the scene.
-Scene loadSceneText(const std::string& text, const std::string& fileName, const std::string& baseDir = ".");
+Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory);
+Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir = ".");
 
 }  // namespace raycast

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "scene/block_reader.h"
+#include "scene/memory_budget.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -20,8 +21,8 @@ namespace raycast {
 class ShapeBlock {
 public:
     ShapeBlock(BlockReader& keys, Scene& scene, const std::string& baseDir, const std::string& sceneFile,
-               std::map<std::string, std::uint32_t>& loadedFiles)
-        : keys(keys), scene(scene), baseDir(baseDir), sceneFile(sceneFile), loadedFiles(loadedFiles) {}
+               std::map<std::string, std::uint32_t>& loadedFiles, MemoryBudget& memory)
+        : keys(keys), scene(scene), baseDir(baseDir), sceneFile(sceneFile), loadedFiles(loadedFiles), memory(memory) {}
 
     BlockReader&       keys;       // the block's typed getters
     Scene&             scene;      // the scene so far: where a kind keeps what its objects share
@@ -30,6 +31,7 @@ public:
     const std::string& sceneFile;  // the scene file's name, for readers of nested blocks
     std::map<std::string, std::uint32_t>& loadedFiles;  // files read by earlier blocks, to their
                                                         // index in Scene::meshData
+    MemoryBudget&      memory;     // the scene's memory estimate, which what a block reads adds to
 
     // Call once the kind's keys have been asked for: reads `Material.Id` and throws for any
     // key or nested block the reader did not ask for (BlockReader::finish).

@@ -27,6 +27,17 @@ using Clock = std::chrono::steady_clock;
 constexpr double watchInterval = 0.1;   // seconds between polls of the scene's files
 constexpr double titleInterval = 0.25;  // seconds between title updates
 
+// The window's width (`side` 0) or height (1): the option's, else the scene's picture, scaled
+// down to at most maxWindowSide on its longer side (a poster's Image is far larger), else 640 x 480.
+int windowSide(const ViewerOptions& options, const LiveScene& live, int side) {
+    const std::optional<int>& option = side == 0 ? options.width : options.height;
+    if (option) return *option;
+    if (!live.valid()) return side == 0 ? 640 : 480;
+    const ImageSettings& image = live.scene().image;
+    const std::int64_t longer = std::max(image.width, image.height), size = side == 0 ? image.width : image.height;
+    return static_cast<int>(longer <= maxWindowSide ? size : std::max<std::int64_t>(16, size * maxWindowSide / longer));
+}
+
 // Lines on stdout are the viewer's events (reloads, screenshots, statistics) that tests and
 // scripts wait for: flushed at once, whatever the buffering of a pipe.
 void say(const std::string& line) {
@@ -83,8 +94,7 @@ Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
       live_(options.scene),
       window_("raycast view: " + std::filesystem::path(options.scene).filename().string(),
-              options.width.value_or(live_.valid() ? live_.scene().image.width : 640),
-              options.height.value_or(live_.valid() ? live_.scene().image.height : 480)),
+              windowSide(options, live_, 0), windowSide(options, live_, 1)),
       refinement_(targetSamples()) {
     if (!options.replay.empty()) replay_.emplace(loadReplayFile(options.replay));
     if (live_.valid()) camera_ = live_.fileCamera();

@@ -13,6 +13,10 @@ namespace raycast {
 // 16 samples were not (docs/viewer.md, "Benchmark").
 inline constexpr int defaultStillSamples = 8;
 
+// The largest window side `--width` and `--height` accept; a larger picture in the scene's
+// Image block opens a window scaled down to it.
+inline constexpr int maxWindowSide = 16384;
+
 struct ViewerOptions {
     std::string        scene;
     std::optional<int> width, height;  // window size; default the scene's Image size
