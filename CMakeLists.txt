@@ -73,6 +73,7 @@ add_library(raycast
   src/render/backend.cpp
   src/render/tbb_tile_scheduler.cpp
   src/render/cpu_renderer.cpp
+  src/render/bands.cpp
   src/render/renderer.cpp
   src/render/progress.cpp
   src/image/srgb.cpp

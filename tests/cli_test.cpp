@@ -135,13 +135,20 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     EXPECT_NE(tight.output.find("objects needs about "), std::string::npos) << tight.output;
     EXPECT_NE(tight.output.find(", more than the 64.0 KiB that --max-memory allows"), std::string::npos) << tight.output;
     EXPECT_FALSE(fs::exists(out));
-    const Result picture = run("render " + example + " -o " + out + " --max-memory 1m -W 1000 -H 1000");
+    // A TGA holds the whole picture in codes; a PNG is rendered in bands (about 64 MiB of codes
+    // each), so a poster too large for the one fits in the other.
+    const Result picture = run("render " + example + " -o " + path("a.tga") + " --max-memory 1m -W 1000 -H 1000");
     EXPECT_EQ(picture.status, 1);
     EXPECT_NE(picture.output.find("error: the scene with a 1000 x 1000 picture needs about 2.9 MiB of memory, more than "
                                   "the 1.0 MiB that --max-memory allows"),
               std::string::npos)
         << picture.output;
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(path("a.tga")));
+    const Result poster = run("render " + example + " -o " + path("a.tga") + " --max-memory 1g -W 32768 -H 32768");
+    EXPECT_NE(poster.output.find("error: the scene with a 32768 x 32768 picture needs about 3.0 GiB of memory, more than "
+                                 "the 1.0 GiB that --max-memory allows"),
+              std::string::npos)
+        << poster.output;
     const Result floats = run("render " + example + " -o " + path("a.pfm") + " --max-memory 8m -W 1000 -H 1000");
     EXPECT_NE(floats.output.find("error: the scene with a 1000 x 1000 picture as floats needs about 11.4 MiB"),
               std::string::npos)

@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "raycast.h"
+#include "render/bands.h"
 #include "render/cpu_renderer.h"
 #include "scene/limits.h"
 #include "scene/memory_budget.h"
@@ -70,11 +71,18 @@ int reportInterrupted(const std::string& out) {
     return 128 + interruptSignal.load();
 }
 
+// A PNG is rendered and written in bands of about this many bytes of codes (one band for any
+// picture up to about 4800 x 4800), so a poster needs memory for a band, not for the picture.
+constexpr std::uint64_t posterBandBytes = 64ull << 20;
+
 // The picture's memory joins the scene's estimate: a float film (12 bytes a pixel) for PFM, 8-bit
-// codes (3 bytes) for the other formats.
-void reservePicture(MemoryBudget& memory, const ImageSettings& image, bool floats) {
-    const std::uint64_t pixels = static_cast<std::uint64_t>(image.width) * static_cast<std::uint64_t>(image.height);
-    const std::uint64_t bytes = pixels * (floats ? 3 * sizeof(float) : 3);
+// codes (3 bytes) for the other formats; for PNG only a band's codes, the deflated bytes of the
+// file's bands in flight (at most as many) and one file band waiting (64 rows or 1 MiB).
+void reservePicture(MemoryBudget& memory, const ImageSettings& image, bool floats, int bandRows) {
+    const std::uint64_t rowBytes = static_cast<std::uint64_t>(image.width) * 3;
+    const std::uint64_t rows = static_cast<std::uint64_t>(bandRows > 0 ? std::min(bandRows, image.height) : image.height);
+    const std::uint64_t bytes =
+        floats ? rowBytes * rows * sizeof(float) : bandRows > 0 ? rowBytes * (2 * rows + 64) + (1u << 20) : rowBytes * rows;
     if (!memory.reserve(bytes))
         throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
                                                floats ? " as floats" : ""),
@@ -139,9 +147,11 @@ int RenderCommand::run() const {
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
-    // 8-bit formats get the picture straight in 8-bit codes; PFM needs the floats.
-    const bool floats = formatForPath(out) == ImageFormat::Pfm;
-    reservePicture(memory, s.image, floats);
+    // 8-bit formats get the picture straight in 8-bit codes, PNG band by band; PFM needs the floats.
+    const ImageFormat format = formatForPath(out);
+    const bool floats = format == ImageFormat::Pfm;
+    const int bandRows = writesInBands(format) ? bandRowsFor(s.image.width, posterBandBytes) : 0;
+    reservePicture(memory, s.image, floats, bandRows);
     const double loadMs = millisecondsSince(start);
 
     const auto buildStart = Clock::now();
@@ -158,28 +168,41 @@ int RenderCommand::run() const {
     const Encoding codes = linear ? Encoding::Linear : Encoding::Srgb;
     Image image;
     Image8 image8;
+    std::optional<ImageStream> stream;  // a PNG, written as its bands are rendered
+    double writeMs = 0;
     TbbTileScheduler scheduler;
     const CpuRenderer backend(accel, scheduler);
     const View view = renderedView(s, options.aov);
+    const WriteOptions writeOptions{quality};
     try {
-        if (floats)
+        if (floats) {
             image = render(backend, view, options, &renderStats);
-        else
+        } else if (bandRows > 0) {
+            stream.emplace(out, view.width, view.height, codes);
+            renderInBands(backend, view, codes, options, bandRows, [&](const Image8& band) {
+                const auto writeStart = Clock::now();
+                stream->write(band);
+                writeMs += millisecondsSince(writeStart);
+            }, &renderStats);
+        } else {
             image8 = backend.renderEncoded(view, codes, options, &renderStats);
+        }
     } catch (const Interrupted&) {
-        return reportInterrupted(out);
+        return reportInterrupted(out);  // an unfinished stream removes its temporary file
     }
     // A signal after the last tile still keeps the destination as it was. One during the write
     // below lets it finish: the write replaces the destination atomically with a complete picture.
     if (interrupted.load()) return reportInterrupted(out);
 
     const auto writeStart = Clock::now();
-    const WriteOptions writeOptions{quality};
     if (floats)
         writeImage(image, out, codes, writeOptions);
+    else if (stream)
+        stream->finish();
     else
         writeImage(image8, out, writeOptions);
-    const double writeMs = millisecondsSince(writeStart);
+    writeMs += millisecondsSince(writeStart);
+
 
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());

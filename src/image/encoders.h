@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include "image/image.h"
 #include "image/rows8.h"
@@ -13,6 +15,29 @@
 namespace raycast {
 
 void writePng(std::FILE* out, const Rows8& rows);
+
+// A PNG written as its rows come, top to bottom, in pieces of any height (the bands of a poster):
+// the same bytes as writePng of the whole picture, since the file's deflate bands depend on the
+// picture's size alone and each is compressed once all its rows have come. The rows of a band
+// that a piece leaves incomplete wait in a buffer of one band (about 1 MiB, at least 64 rows).
+class PngStream {
+public:
+    PngStream(std::FILE* out, int width, int height, Encoding encoding);  // writes the header
+    void write(const Rows8& rows);  // the next rows.height() rows; the last one ends the file
+
+    struct Band;  // one band's deflated bytes
+
+private:
+    void emit(Band& band, int rows);
+
+    std::FILE*                out_;
+    int                       width_, height_, rowsPerBand_ = 0;
+    int                       rowsDone_ = 0;     // rows written to the file
+    int                       pendingRows_ = 0;  // rows waiting in pending_
+    Image8                    pending_;
+    std::vector<std::uint8_t> previous_;         // codes of the row above the next band (zeros at the top)
+    unsigned long             adler_ = 1;        // Adler-32 of the filtered rows written
+};
 void writeTga(std::FILE* out, const Rows8& rows);
 void writePpm(std::FILE* out, const Rows8& rows);
 void writeJpeg(std::FILE* out, const Rows8& rows, int quality);  // quality 1 to 100

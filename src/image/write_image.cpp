@@ -139,19 +139,27 @@ void checkWritable(const std::string& path) {
 
 namespace {
 
+// Runs `step`, naming the path in the message of any Error it throws.
+template <class Step>
+void orCannotWrite(const std::string& path, Step&& step) {
+    try {
+        step();
+    } catch (const Error& e) {
+        throw Error(fmt::format("cannot write '{}': {}", path, e.message()));
+    }
+}
+
 // Writes a width x height picture of `values` channel values through a temporary file:
 // `encode` fills it, then it is renamed into place.
 template <class Encode>
 void writeThroughTemp(const std::string& path, int width, int height, std::size_t values, Encode&& encode) {
     if (width <= 0 || height <= 0 || values != static_cast<std::size_t>(width) * height * 3)
         throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path, width, height));
-    try {
+    orCannotWrite(path, [&] {
         TempFile temp(path);
         encode(temp.stream());
         temp.commit(path);
-    } catch (const Error& e) {
-        throw Error(fmt::format("cannot write '{}': {}", path, e.message()));
-    }
+    });
 }
 
 void write8Bit(std::FILE* out, ImageFormat format, const Rows8& rows, const WriteOptions& options) {
@@ -183,6 +191,42 @@ void writeImage(const Image8& image, const std::string& path, const WriteOptions
         throw Error(fmt::format("cannot write '{}': PFM stores floats, and this picture holds 8-bit codes", path));
     writeThroughTemp(path, image.width, image.height, image.rgb.size(),
                      [&](std::FILE* out) { write8Bit(out, format, Rows8(image), options); });
+}
+
+bool writesInBands(ImageFormat format) { return format == ImageFormat::Png; }
+
+struct ImageStream::State {
+    State(const std::string& path, int width, int height, Encoding encoding)
+        : path(path), temp(path), png(temp.stream(), width, height, encoding), width(width), height(height) {}
+    std::string path;
+    TempFile    temp;
+    PngStream   png;
+    int         width, height, rows = 0;
+};
+
+ImageStream::ImageStream(const std::string& path, int width, int height, Encoding encoding) {
+    if (!writesInBands(formatForPath(path)))
+        throw Error(fmt::format("cannot write '{}' band by band: only PNG can be", path));
+    if (width <= 0 || height <= 0)
+        throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path, width, height));
+    orCannotWrite(path, [&] { state_ = std::make_unique<State>(path, width, height, encoding); });
+}
+
+ImageStream::~ImageStream() = default;
+
+void ImageStream::write(const Image8& rows) {
+    if (rows.width != state_->width || state_->rows + rows.height > state_->height)
+        throw Error(fmt::format("cannot write '{}': a band of {}x{} rows does not fit the {}x{} picture at row {}",
+                                state_->path, rows.width, rows.height, state_->width, state_->height, state_->rows));
+    orCannotWrite(state_->path, [&] { state_->png.write(Rows8(rows)); });
+    state_->rows += rows.height;
+}
+
+void ImageStream::finish() {
+    if (state_->rows != state_->height)
+        throw Error(fmt::format("cannot write '{}': {} of its {} rows were given", state_->path, state_->rows,
+                                state_->height));
+    orCannotWrite(state_->path, [&] { state_->temp.commit(state_->path); });
 }
 
 }  // namespace raycast

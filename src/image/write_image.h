@@ -1,6 +1,7 @@
 // Writing images to files, the format chosen by the output's extension.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "image/image.h"
@@ -29,5 +30,27 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding =
 // The same for a picture already in 8-bit codes (its own encoding): PNG, TGA, PPM or JPEG; a
 // .pfm path is an Error, since the codes cannot give back the floats.
 void writeImage(const Image8& image, const std::string& path, const WriteOptions& options = {});
+
+// Whether `format` can be written band by band (ImageStream): PNG.
+bool writesInBands(ImageFormat format);
+
+// A picture written band by band as it is rendered (a poster larger than memory), rows top to
+// bottom: the same file as writeImage of the whole Image8. It goes to a temporary file beside
+// `path`, renamed into place by finish() after the last row; destroyed before that (an error, an
+// interrupted render), it removes what it wrote and the destination stays as it was.
+class ImageStream {
+public:
+    ImageStream(const std::string& path, int width, int height, Encoding encoding);  // PNG only; throws Error
+    ~ImageStream();
+    ImageStream(const ImageStream&) = delete;
+    ImageStream& operator=(const ImageStream&) = delete;
+
+    void write(const Image8& rows);  // the next rows.height() rows, as wide as the picture
+    void finish();                   // after every row has been written
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 }  // namespace raycast

@@ -62,7 +62,9 @@ void writeChunk(std::FILE* out, const char type[4], const std::uint8_t* data, st
 // trailer, so that the bands go to the file as IDAT chunks with no copy into one stream. The
 // buffer is sized by deflateBound but left uninitialised: a zeroed one cost a memset and a
 // first-touch page fault for every 4 KiB of it, although deflate writes only the first few.
-struct Band {
+}  // namespace
+
+struct PngStream::Band {
     static constexpr std::size_t head = 2, tail = 4;
     std::unique_ptr<std::uint8_t[]> buffer;
     std::size_t deflatedSize = 0;  // bytes from buffer + head
@@ -70,16 +72,22 @@ struct Band {
     std::size_t rawSize = 0;
 };
 
-// Filters rows [y0, y1) with the "up" filter and deflates them; the last band finishes the
-// stream. Rows are filtered a few at a time into a small buffer and fed to deflate as they come,
-// so no band-sized copy of the pixels is ever touched (first-touch page faults are expensive here).
-void compressBand(const Rows8& rows, int y0, int y1, Band& band) {
+namespace {
+
+using Band = PngStream::Band;
+
+// Filters rows [y0, y1) of `rows` with the "up" filter and deflates them; `above` is the row
+// over y0 (null: row y0 - 1 of `rows`), `last` says the band ends the picture, which finishes
+// the stream. Rows are filtered a few at a time into a small buffer and fed to deflate as they
+// come, so no band-sized copy of the pixels is ever touched (first-touch page faults are
+// expensive here).
+void compressBand(const Rows8& rows, int y0, int y1, const std::uint8_t* above, bool last, Band& band) {
     constexpr int rowsPerChunk = 8;
     const std::size_t stride = static_cast<std::size_t>(rows.width()) * 3;
     // Two scratch rows for a float picture's codes, used in turn: the row above stays valid.
-    std::vector<std::uint8_t> zeros(stride, 0), scratch[2] = {std::vector<std::uint8_t>(stride), std::vector<std::uint8_t>(stride)};
+    std::vector<std::uint8_t> scratch[2] = {std::vector<std::uint8_t>(stride), std::vector<std::uint8_t>(stride)};
     std::vector<std::uint8_t> chunk((stride + 1) * rowsPerChunk);
-    const std::uint8_t* previous = y0 > 0 ? rows.row(y0 - 1, scratch[1].data()) : zeros.data();
+    const std::uint8_t* previous = above ? above : rows.row(y0 - 1, scratch[1].data());
     int slot = 0;  // the scratch row the next row may go to: never the one `previous` is in
 
     z_stream z{};
@@ -90,7 +98,6 @@ void compressBand(const Rows8& rows, int y0, int y1, Band& band) {
     band.buffer = std::make_unique_for_overwrite<std::uint8_t[]>(Band::head + capacity + Band::tail);
     z.next_out = band.buffer.get() + Band::head;
     z.avail_out = static_cast<uInt>(capacity);
-    const bool last = y1 == rows.height();
     int status = Z_OK;
     for (int y = y0; y < y1 && status == Z_OK;) {
         std::uint8_t* at = chunk.data();
@@ -114,13 +121,14 @@ void compressBand(const Rows8& rows, int y0, int y1, Band& band) {
 
 }  // namespace
 
-void writePng(std::FILE* out, const Rows8& rows) {
+PngStream::PngStream(std::FILE* out, int width, int height, Encoding encoding)
+    : out_(out), width_(width), height_(height), previous_(static_cast<std::size_t>(width) * 3, 0) {
     static constexpr std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     writeAll(out, signature, 8);
 
     std::uint8_t ihdr[13];
-    putBigEndian(ihdr, static_cast<std::uint32_t>(rows.width()));
-    putBigEndian(ihdr + 4, static_cast<std::uint32_t>(rows.height()));
+    putBigEndian(ihdr, static_cast<std::uint32_t>(width));
+    putBigEndian(ihdr + 4, static_cast<std::uint32_t>(height));
     ihdr[8] = 8;   // bits per channel
     ihdr[9] = 2;   // colour type: RGB
     ihdr[10] = 0;  // deflate
@@ -131,7 +139,7 @@ void writePng(std::FILE* out, const Rows8& rows) {
     // Tag what the bytes mean, so viewers display linear outputs correctly too: sRGB with the
     // gAMA value the PNG specification recommends beside it, or gamma 1.0.
     std::uint8_t gama[4];
-    if (rows.encoding() == Encoding::Srgb) {
+    if (encoding == Encoding::Srgb) {
         const std::uint8_t intent = 0;  // perceptual
         writeChunk(out, "sRGB", &intent, 1);
         putBigEndian(gama, 45455);
@@ -141,30 +149,77 @@ void writePng(std::FILE* out, const Rows8& rows) {
     writeChunk(out, "gAMA", gama, 4);
 
     // Each band costs a deflate state (~300 kB to set up) and restarts the compressor's
-    // dictionary, so bands are large; they are compressed in parallel, on whatever cores there are.
-    const int height = rows.height();
-    const std::size_t filteredRow = static_cast<std::size_t>(rows.width()) * 3 + 1;
+    // dictionary, so bands are large.
+    const std::size_t filteredRow = static_cast<std::size_t>(width) * 3 + 1;
     const std::size_t rowsForBytes = std::max<std::size_t>((bytesPerBand + filteredRow - 1) / filteredRow, minRowsPerBand);
-    const int rowsPerBand = static_cast<int>(std::min<std::size_t>(rowsForBytes, static_cast<std::size_t>(height)));
-    const int bandCount = (height + rowsPerBand - 1) / rowsPerBand;
-    std::vector<Band> bands(static_cast<std::size_t>(bandCount));
-    tbb::parallel_for(0, bandCount, [&](int b) {
-        compressBand(rows, b * rowsPerBand, std::min(height, (b + 1) * rowsPerBand), bands[b]);
-    });
-
-    // One zlib stream over an IDAT chunk per band: the header (deflate, 32 KiB window, fastest)
-    // in front of the first band, the Adler-32 of all rows after the last.
-    uLong adler = 1;
-    for (const Band& band : bands) adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.rawSize));
-    bands.front().buffer[0] = 0x78;
-    bands.front().buffer[1] = 0x01;
-    putBigEndian(bands.back().buffer.get() + Band::head + bands.back().deflatedSize, static_cast<std::uint32_t>(adler));
-    for (std::size_t b = 0; b < bands.size(); ++b) {
-        const bool first = b == 0, last = b + 1 == bands.size();
-        writeChunk(out, "IDAT", bands[b].buffer.get() + (first ? 0 : Band::head),
-                   bands[b].deflatedSize + (first ? Band::head : 0) + (last ? Band::tail : 0));
-    }
-    writeChunk(out, "IEND", nullptr, 0);
+    rowsPerBand_ = static_cast<int>(std::min<std::size_t>(rowsForBytes, static_cast<std::size_t>(height)));
+    pending_ = Image8(width, rowsPerBand_, encoding);
 }
+
+// Bands that lie whole in `rows` are compressed from it in place, in parallel on whatever cores
+// there are; the rows of a band that `rows` begins or ends in the middle of wait in pending_.
+void PngStream::write(const Rows8& rows) {
+    const std::size_t stride = static_cast<std::size_t>(width_) * 3;
+    std::vector<std::uint8_t> scratch(stride);
+    int y = 0;
+    while (y < rows.height()) {
+        const int bandRows = std::min(rowsPerBand_, height_ - rowsDone_);
+        if (pendingRows_ == 0 && rows.height() - y >= bandRows) {
+            struct Span {
+                int y0, y1;
+            };
+            std::vector<Span> spans;  // the whole bands in `rows`
+            for (int at = y, done = rowsDone_; done < height_;) {
+                const int n = std::min(rowsPerBand_, height_ - done);
+                if (rows.height() - at < n) break;
+                spans.push_back({at, at + n});
+                at += n;
+                done += n;
+            }
+            std::vector<Band> bands(spans.size());
+            tbb::parallel_for(std::size_t{0}, spans.size(), [&](std::size_t b) {
+                const bool last = rowsDone_ + (spans[b].y1 - y) == height_;
+                compressBand(rows, spans[b].y0, spans[b].y1, b == 0 ? previous_.data() : nullptr, last, bands[b]);
+            });
+            for (std::size_t b = 0; b < bands.size(); ++b) emit(bands[b], spans[b].y1 - spans[b].y0);
+            y = spans.back().y1;
+            const std::uint8_t* last = rows.row(y - 1, scratch.data());
+            std::copy(last, last + stride, previous_.begin());
+        } else {
+            const int take = std::min(bandRows - pendingRows_, rows.height() - y);
+            for (int i = 0; i < take; ++i, ++y) {
+                const std::uint8_t* row = rows.row(y, scratch.data());
+                std::copy(row, row + stride, pending_.rgb.begin() + static_cast<std::ptrdiff_t>(stride) * (pendingRows_ + i));
+            }
+            pendingRows_ += take;
+            if (pendingRows_ < bandRows) continue;
+            Band band;
+            const Rows8 pending(pending_);
+            compressBand(pending, 0, bandRows, previous_.data(), rowsDone_ + bandRows == height_, band);
+            emit(band, bandRows);
+            std::copy_n(pending_.row(bandRows - 1), stride, previous_.begin());
+            pendingRows_ = 0;
+        }
+    }
+}
+
+// One IDAT chunk per band of a single zlib stream: the header (deflate, 32 KiB window, fastest)
+// in front of the first band, the Adler-32 of all rows after the last.
+void PngStream::emit(Band& band, int rows) {
+    const bool first = rowsDone_ == 0;
+    rowsDone_ += rows;
+    const bool last = rowsDone_ == height_;
+    adler_ = adler32_combine(adler_, band.adler, static_cast<z_off_t>(band.rawSize));
+    if (first) {
+        band.buffer[0] = 0x78;
+        band.buffer[1] = 0x01;
+    }
+    if (last) putBigEndian(band.buffer.get() + Band::head + band.deflatedSize, static_cast<std::uint32_t>(adler_));
+    writeChunk(out_, "IDAT", band.buffer.get() + (first ? 0 : Band::head),
+               band.deflatedSize + (first ? Band::head : 0) + (last ? Band::tail : 0));
+    if (last) writeChunk(out_, "IEND", nullptr, 0);
+}
+
+void writePng(std::FILE* out, const Rows8& rows) { PngStream(out, rows.width(), rows.height(), rows.encoding()).write(rows); }
 
 }  // namespace raycast

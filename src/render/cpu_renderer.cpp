@@ -96,9 +96,8 @@ private:
 }  // namespace
 
 template <class Store>
-void CpuRenderer::renderTiles(const View& view, int firstSample, int endSample, const RenderOptions& options,
-                              RenderStats* stats, Store&& store) const {
-    const TileGrid grid(view.width, view.height);
+void CpuRenderer::renderTiles(const View& view, const TileGrid& grid, int firstSample, int endSample,
+                              const RenderOptions& options, RenderStats* stats, Store&& store) const {
     const auto start = std::chrono::steady_clock::now();
     std::uint64_t rays = 0, background = 0;
     {
@@ -118,7 +117,8 @@ void CpuRenderer::renderTiles(const View& view, int firstSample, int endSample, 
 
 void CpuRenderer::renderPass(const View& view, int firstSample, int endSample, Film& film, const RenderOptions& options,
                              RenderStats* stats) const {
-    renderTiles(view, firstSample, endSample, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+    renderTiles(view, TileGrid(view.width, view.height), firstSample, endSample, options, stats,
+                [&](std::uint64_t pixel, const Colour* sums, int n) {
         float* out = &film.sum[3 * pixel];
         for (int i = 0; i < n; ++i, out += 3) {
             if (firstSample == 0) out[0] = out[1] = out[2] = 0;  // the film starts unset
@@ -132,10 +132,17 @@ void CpuRenderer::renderPass(const View& view, int firstSample, int endSample, F
 
 Image8 CpuRenderer::renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
                                   RenderStats* stats) const {
+    return renderEncodedRows(view, 0, view.height, encoding, options, stats);
+}
+
+Image8 CpuRenderer::renderEncodedRows(const View& view, int rowBegin, int rowEnd, Encoding encoding,
+                                      const RenderOptions& options, RenderStats* stats) const {
     const int spp = view.samplesPerPixel;
-    Image8 image(view.width, view.height, encoding);
+    Image8 image(view.width, rowEnd - rowBegin, encoding);
+    const std::uint64_t first = static_cast<std::uint64_t>(rowBegin) * view.width;  // the band's first pixel
     const float scale = 1.0f / static_cast<float>(spp);
-    renderTiles(view, 0, spp, options, stats, [&](std::uint64_t pixel, const Colour* sums, int n) {
+    renderTiles(view, TileGrid(view.width, view.height, rowBegin, rowEnd), 0, spp, options, stats,
+                [&](std::uint64_t pixel, const Colour* sums, int n) {
         float mean[3 * TileGrid::tileSize];
         for (int i = 0; i < n; ++i) {
             mean[3 * i] = static_cast<float>(sums[i].x);
@@ -144,7 +151,7 @@ Image8 CpuRenderer::renderEncoded(const View& view, Encoding encoding, const Ren
         }
         if (spp > 1)
             for (int i = 0; i < 3 * n; ++i) mean[i] *= scale;
-        encode8Bit(mean, &image.rgb[3 * pixel], 3 * static_cast<std::size_t>(n), encoding);
+        encode8Bit(mean, &image.rgb[3 * (pixel - first)], 3 * static_cast<std::size_t>(n), encoding);
     });
     return image;
 }

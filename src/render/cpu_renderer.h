@@ -23,11 +23,15 @@ public:
     // (docs/speed.md), a quarter of the memory of a float film.
     Image8 renderEncoded(const View& view, Encoding encoding, const RenderOptions& options,
                          RenderStats* stats) const override;
+    // The same for rows [rowBegin, rowEnd) of the picture alone (rowBegin a multiple of the tile
+    // size): one band of a poster, whose bytes are those rows of renderEncoded's.
+    Image8 renderEncodedRows(const View& view, int rowBegin, int rowEnd, Encoding encoding, const RenderOptions& options,
+                             RenderStats* stats) const;
 
 private:
     template <class Store>
-    void renderTiles(const View& view, int firstSample, int endSample, const RenderOptions& options, RenderStats* stats,
-                     Store&& store) const;
+    void renderTiles(const View& view, const TileGrid& grid, int firstSample, int endSample, const RenderOptions& options,
+                     RenderStats* stats, Store&& store) const;
 
     const SceneAccel& accel_;
     TileScheduler& scheduler_;

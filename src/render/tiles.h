@@ -24,20 +24,22 @@ public:
     static constexpr int tileSize = 16;
     static constexpr int maxPixels = tileSize * tileSize;  // of one tile
 
-    TileGrid(int width, int height)
-        : width_(width), height_(height), tilesX_((width + tileSize - 1) / tileSize),
-          tilesY_((height + tileSize - 1) / tileSize) {}
-
+    // The tiles of rows [rowBegin, rowEnd) of a width x height picture (all of them by default):
+    // one band of a poster rendered in bands. rowBegin must be a multiple of tileSize, so that
+    // a band's tiles are those of the picture rendered in one piece.
+    TileGrid(int width, int height, int rowBegin = 0, int rowEnd = -1)
+        : width_(width), height_(height), rowBegin_(rowBegin), rowEnd_(rowEnd < 0 ? height : rowEnd),
+          tilesX_((width + tileSize - 1) / tileSize), tilesY_((rowEnd_ - rowBegin + tileSize - 1) / tileSize) {}
     int count() const { return tilesX_ * tilesY_; }
     Tile tile(int index) const {
-        const int x0 = (index % tilesX_) * tileSize, y0 = (index / tilesX_) * tileSize;
-        return {index, x0, y0, std::min(x0 + tileSize, width_), std::min(y0 + tileSize, height_)};
+        const int x0 = (index % tilesX_) * tileSize, y0 = rowBegin_ + (index / tilesX_) * tileSize;
+        return {index, x0, y0, std::min(x0 + tileSize, width_), std::min(y0 + tileSize, rowEnd_)};
     }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
-    int width_, height_, tilesX_, tilesY_;
+    int width_, height_, rowBegin_, rowEnd_, tilesX_, tilesY_;
 };
 
 }  // namespace raycast
