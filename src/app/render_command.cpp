@@ -14,6 +14,7 @@
 #include "raycast.h"
 #include "render/bands.h"
 #include "render/cpu_renderer.h"
+#include "render/render_aov_layers.h"
 #include "scene/limits.h"
 #include "scene/memory_budget.h"
 
@@ -75,19 +76,11 @@ int reportInterrupted(const std::string& out) {
 // picture up to about 4800 x 4800), so a poster needs memory for a band, not for the picture.
 constexpr std::uint64_t posterBandBytes = 64ull << 20;
 
-// The picture's memory joins the scene's estimate: a float film (12 bytes a pixel) for PFM, 8-bit
-// codes (3 bytes) for the other formats; for PNG only a band's codes, the deflated bytes of the
-// file's bands in flight (at most as many) and one file band waiting (64 rows or 1 MiB).
-void reservePicture(MemoryBudget& memory, const ImageSettings& image, bool floats, int bandRows) {
-    const std::uint64_t rowBytes = static_cast<std::uint64_t>(image.width) * 3;
-    const std::uint64_t rows = static_cast<std::uint64_t>(bandRows > 0 ? std::min(bandRows, image.height) : image.height);
-    const std::uint64_t bytes =
-        floats ? rowBytes * rows * sizeof(float) : bandRows > 0 ? rowBytes * (2 * rows + 64) + (1u << 20) : rowBytes * rows;
-    if (!memory.reserve(bytes))
-        throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
-                                               floats ? " as floats" : ""),
-                                   memory.estimate() + bytes));
-}
+// The memory of one pixel of every AOV layer: colour and normal in floats, depth, the object id.
+struct AovPixelBytes {
+    float colour[3], normal[3], depth;
+    std::uint32_t id;
+};
 
 std::string defaultOutput(const std::string& scene) {
     return std::filesystem::path(scene).filename().replace_extension(".png").string();
@@ -99,7 +92,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene file to a picture");
     cmd->add_option("scene", scene, "Scene file (the block format of docs/scene-format.md)")->required();
     cmd->add_option("-o,--output", output,
-                    "Picture to write: .png, .jpg, .tga, .ppm or .pfm (default: the scene's name with .png, here)");
+                    "Picture to write: .png, .jpg, .tga, .ppm, .pfm or .exr (default: the scene's name with .png, here)");
     cmd->add_option("-W,--width", width, "Image width in pixels (overrides Image.Width)")
         ->check(CLI::Range(1, maxImageSide));
     cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")
@@ -116,8 +109,9 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
         ->check(CLI::IsMember({"srgb", "linear"}));
     cmd->add_option("--quality", quality, "JPEG quality, 1 to 100 (default 92)")->check(CLI::Range(1, 100));
     cmd->add_option("--aov", aov,
-                    "Write a debugging channel instead of colour: normal, depth (use .pfm) or id")
-        ->check(CLI::IsMember({"colour", "normal", "depth", "id"}));
+                    "Write a debugging channel instead of colour: normal, depth (use .pfm or .exr) or id; or "
+                    "all: colour, Z, N and id layers in one OpenEXR file")
+        ->check(CLI::IsMember({"colour", "normal", "depth", "id", "all"}));
     cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
     cmd->footer(R"(Examples:
@@ -127,6 +121,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o normals.png --aov normal        normals as colours; also depth, id
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
+  raycast render scene.scene -o shot.exr --aov all              colour, depth Z, normals N, object id
 
 The output is written to a temporary file and renamed into place, so an interrupted render
 (Ctrl-C) leaves no half-written picture. Scene files: docs/scene-format.md.)");
@@ -137,6 +132,9 @@ int RenderCommand::run() const {
     const auto start = Clock::now();
     const std::string out = output.empty() ? defaultOutput(scene) : output;
     checkWritable(out);  // before any work: a bad destination is reported at once
+    const bool allLayers = aov == "all";
+    if (allLayers && formatForPath(out) != ImageFormat::Exr)
+        throw Error(fmt::format("--aov all writes one multi-layer OpenEXR file; '{}' is not .exr", out));
     checkNotScene(out, scene);
     installInterruptHandlers();
 
@@ -147,11 +145,11 @@ int RenderCommand::run() const {
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
-    // 8-bit formats get the picture straight in 8-bit codes, PNG band by band; PFM needs the floats.
+    // 8-bit formats get the picture straight in 8-bit codes, PNG band by band; PFM and EXR need the floats.
     const ImageFormat format = formatForPath(out);
-    const bool floats = format == ImageFormat::Pfm;
+    const bool floats = storesFloats(format);
     const int bandRows = writesInBands(format) ? bandRowsFor(s.image.width, posterBandBytes) : 0;
-    reservePicture(memory, s.image, floats, bandRows);
+    reservePicture(memory, s.image, allLayers ? sizeof(AovPixelBytes) : floats ? 3 * sizeof(float) : 3, bandRows);
     const double loadMs = millisecondsSince(start);
 
     const auto buildStart = Clock::now();
@@ -168,6 +166,7 @@ int RenderCommand::run() const {
     const Encoding codes = linear ? Encoding::Linear : Encoding::Srgb;
     Image image;
     Image8 image8;
+    AovLayers layers;
     std::optional<ImageStream> stream;  // a PNG, written as its bands are rendered
     double writeMs = 0;
     TbbTileScheduler scheduler;
@@ -175,7 +174,9 @@ int RenderCommand::run() const {
     const View view = renderedView(s, options.aov);
     const WriteOptions writeOptions{quality};
     try {
-        if (floats) {
+        if (allLayers) {
+            layers = renderAovLayers(backend, view, options, &renderStats);
+        } else if (floats) {
             image = render(backend, view, options, &renderStats);
         } else if (bandRows > 0) {
             stream.emplace(out, view.width, view.height, codes);
@@ -195,14 +196,15 @@ int RenderCommand::run() const {
     if (interrupted.load()) return reportInterrupted(out);
 
     const auto writeStart = Clock::now();
-    if (floats)
+    if (allLayers)
+        writeImage(layers, out);
+    else if (floats)
         writeImage(image, out, codes, writeOptions);
     else if (stream)
         stream->finish();
     else
         writeImage(image8, out, writeOptions);
     writeMs += millisecondsSince(writeStart);
-
 
     if (stats) {
         fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());

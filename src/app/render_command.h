@@ -21,7 +21,7 @@ struct RenderCommand {
     int threads = 0;                    // 0: every core
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
-    std::string aov = "colour";         // colour | normal | depth | id
+    std::string aov = "colour";         // colour | normal | depth | id | all
     std::optional<std::uint64_t> maxMemory;  // bytes the scene and the picture may take; default: what is available
     bool stats = false;
     bool quiet = false;

@@ -4,14 +4,18 @@
 #include <memory>
 #include <string>
 
+#include "image/aov_layers.h"
 #include "image/image.h"
 
 namespace raycast {
 
-enum class ImageFormat { Png, Tga, Ppm, Pfm, Jpeg };
+enum class ImageFormat { Png, Tga, Ppm, Pfm, Jpeg, Exr };
 
-// The format for a path's extension (.png, .tga, .ppm, .pfm, .jpg or .jpeg, case-insensitive);
-// throws Error naming the supported extensions otherwise.
+// Whether the format stores floats (PFM, EXR) rather than 8-bit codes.
+bool storesFloats(ImageFormat format);
+
+// The format for a path's extension (.png, .tga, .ppm, .pfm, .jpg or .jpeg, .exr,
+// case-insensitive); throws Error naming the supported extensions otherwise.
 ImageFormat formatForPath(const std::string& path);
 
 // Fails early, before any rendering, when `path` cannot be written: unknown extension, missing
@@ -28,8 +32,10 @@ struct WriteOptions {
 void writeImage(const Image& image, const std::string& path, Encoding encoding = Encoding::Srgb,
                 const WriteOptions& options = {});
 // The same for a picture already in 8-bit codes (its own encoding): PNG, TGA, PPM or JPEG; a
-// .pfm path is an Error, since the codes cannot give back the floats.
+// .pfm or .exr path is an Error, since the codes cannot give back the floats.
 void writeImage(const Image8& image, const std::string& path, const WriteOptions& options = {});
+// The layers of `--aov all` as one multi-layer OpenEXR file; any other extension is an Error.
+void writeImage(const AovLayers& layers, const std::string& path);
 
 // Whether `format` can be written band by band (ImageStream): PNG.
 bool writesInBands(ImageFormat format);

@@ -5,6 +5,7 @@
 // docs/limits.md lists them all, with their messages.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -12,6 +13,8 @@
 
 #include <fmt/core.h>
 
+#include "core/error.h"
+#include "scene/memory_budget.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -46,6 +49,20 @@ inline std::string imageSizeProblem(const ImageSettings& image) {
         return fmt::format("{} pixels x {} samples = {} samples exceeds the limit of {} samples per image", pixels,
                            image.samples, pixels * image.samples, maxImageSamples);
     return {};
+}
+
+// Adds the picture's memory to the scene's estimate, or throws Error naming both figures:
+// `pixelBytes` a pixel (12 for a float film, 3 for 8-bit codes, 32 for all AOV layers); for a PNG
+// rendered in bands of `bandRows` rows (0: in one piece) only a band's codes, the deflated bytes
+// of the file's bands in flight (at most as many) and one file band waiting (64 rows or 1 MiB).
+inline void reservePicture(MemoryBudget& memory, const ImageSettings& image, std::size_t pixelBytes, int bandRows = 0) {
+    const std::uint64_t rowBytes = static_cast<std::uint64_t>(image.width) * pixelBytes;
+    const std::uint64_t rows = static_cast<std::uint64_t>(bandRows > 0 ? std::min(bandRows, image.height) : image.height);
+    const std::uint64_t bytes = bandRows > 0 ? rowBytes * (2 * rows + 64) + (1u << 20) : rowBytes * rows;
+    if (!memory.reserve(bytes))
+        throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
+                                               pixelBytes > 3 ? " as floats" : ""),
+                                   memory.estimate() + bytes));
 }
 
 }  // namespace raycast
