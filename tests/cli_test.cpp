@@ -12,28 +12,16 @@
 
 #include "image/psnr.h"
 #include "image/read_image.h"
+#include "run_command.h"
 
 namespace raycast {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr together
-};
+using Result = CommandResult;
 
-Result run(const std::string& args) {
-    const std::string command = std::string(RAYCAST_CLI) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    Result r{-1, {}};
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+Result run(const std::string& args) { return runCommand(std::string(RAYCAST_CLI) + " " + args); }
 
 class Cli : public testing::Test {
 protected:
@@ -135,8 +123,7 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     EXPECT_NE(tight.output.find("objects needs about "), std::string::npos) << tight.output;
     EXPECT_NE(tight.output.find(", more than the 64.0 KiB that --max-memory allows"), std::string::npos) << tight.output;
     EXPECT_FALSE(fs::exists(out));
-    // A TGA holds the whole picture in codes; a PNG is rendered in bands (about 64 MiB of codes
-    // each), so a poster too large for the one fits in the other.
+    // An 8-bit picture is held whole in codes, 3 bytes a pixel.
     const Result picture = run("render " + example + " -o " + path("a.tga") + " --max-memory 1m -W 1000 -H 1000");
     EXPECT_EQ(picture.status, 1);
     EXPECT_NE(picture.output.find("error: the scene with a 1000 x 1000 picture needs about 2.9 MiB of memory, more than "
