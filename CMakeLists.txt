@@ -55,6 +55,14 @@ add_library(raycast
   src/scene/blocks/cylinder.cpp
   src/scene/blocks/triangle.cpp
   src/scene/blocks/quadric.cpp
+  src/scene/blocks/box.cpp
+  src/scene/blocks/torus.cpp
+  src/scene/blocks/cone.cpp
+  src/scene/blocks/disc.cpp
+  src/scene/blocks/csg.cpp
+  src/scene/shape_block.cpp
+  src/scene/texture.cpp
+  src/scene/load_texture.cpp
   src/scene/load_scene.cpp
   src/scene/read_file.cpp
   src/scene/memory_budget.cpp
@@ -63,12 +71,17 @@ add_library(raycast
   src/geometry/cylinder.cpp
   src/geometry/triangle.cpp
   src/geometry/quadric.cpp
+  src/geometry/box.cpp
+  src/geometry/torus.cpp
+  src/geometry/cone.cpp
+  src/geometry/disc.cpp
   src/accel/bvh_build.cpp
   src/accel/wide_bvh.cpp
   src/accel/wide_build.cpp
   src/accel/wide_entry.cpp
   src/accel/scene_bvh.cpp
   src/accel/scene_accel.cpp
+  src/accel/csg_accel.cpp
   src/render/camera.cpp
   src/render/sampler.cpp
   src/render/shading.cpp
@@ -104,6 +117,8 @@ target_link_libraries(raycast
   PRIVATE TBB::tbb PNG::PNG JPEG::JPEG OpenEXR::OpenEXR raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
 
+include(cmake/sources_gpu.cmake)
+
 # The interactive viewer (`raycast view`, docs/viewer.md): SDL2 lives here alone, so the core
 # library, the command and programs linking the library stay free of any window system. Only
 # window.cpp includes SDL; the rest is plain logic the unit tests link.
@@ -117,10 +132,18 @@ add_library(raycast_viewer STATIC
   src/viewer/event_replay.cpp
   src/viewer/live_scene.cpp
   src/viewer/bitmap_font.cpp
+  src/viewer/overlay.cpp
   src/viewer/window.cpp
   src/viewer/viewer.cpp
 )
 target_link_libraries(raycast_viewer PUBLIC raycast PRIVATE SDL2::SDL2 raycast_warnings raycast_isa)
+# The viewer on the GPU (viewer/gpu_view.h) where the GPU renderer is built.
+if(RAYCAST_HAVE_GPU)
+  target_sources(raycast_viewer PRIVATE src/viewer/gl_display.cpp src/viewer/gpu_view.cpp)
+  target_link_libraries(raycast_viewer PRIVATE raycast_gpu)
+else()
+  target_sources(raycast_viewer PRIVATE src/viewer/gpu_view_none.cpp)
+endif()
 
 # ... and the command loads it as a module only for `raycast view` (src/viewer/module_entry.cpp
 # says why). --exclude-libs keeps the module's copy of the library to itself.
@@ -163,6 +186,12 @@ add_executable(raycast_cli
 )
 set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
 target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 ${CMAKE_DL_LIBS} raycast_warnings raycast_isa)
+if(RAYCAST_HAVE_GPU)
+  target_sources(raycast_cli PRIVATE src/app/gpu_render.cpp)
+  target_link_libraries(raycast_cli PRIVATE raycast_gpu)
+else()
+  target_sources(raycast_cli PRIVATE src/app/gpu_render_none.cpp)
+endif()
 if(TARGET raycast_cluster)
   target_link_libraries(raycast_cli PRIVATE raycast_cluster)
 endif()

@@ -12,6 +12,10 @@ add_executable(raycast_tests
   cylinder_test.cpp
   triangle_test.cpp
   quadric_test.cpp
+  primitives_test.cpp
+  csg_test.cpp
+  object_transform_test.cpp
+  texture_test.cpp
   image_test.cpp
   exr_test.cpp
   bvh_test.cpp
@@ -21,6 +25,9 @@ add_executable(raycast_tests
   frustum_test.cpp
   camera_test.cpp
   shading_test.cpp
+  glass_test.cpp
+  area_light_test.cpp
+  depth_of_field_test.cpp
   render_test.cpp
   seams_test.cpp
   cli_test.cpp
@@ -46,11 +53,19 @@ if(TARGET raycast_cluster)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 target_link_libraries(raycast_tests PRIVATE raycast raycast_viewer GTest::gtest TBB::tbb OpenEXR::OpenEXR raycast_warnings raycast_isa)
+# The GPU renderer's tests (on Mesa's llvmpipe where there is no GPU), when it is built.
+if(RAYCAST_HAVE_GPU)
+  foreach(test IN LISTS RAYCAST_GPU_TESTS)
+    target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
+  endforeach()
+  target_link_libraries(raycast_tests PRIVATE raycast_gpu)
+endif()
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_CLI="$<TARGET_FILE:raycast_cli>")
 add_dependencies(raycast_tests raycast_cli)
-gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60)
+# RAYCAST_GL_DEBUG: the GPU renderer checks every GL call (src/gpu/gl_debug.h), in any build type.
+gtest_discover_tests(raycast_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT RAYCAST_GL_DEBUG=1)
 
 # The layers of src/ (docs/architecture.md): no folder includes one above it, and neither render
 # nor accel names a shape kind. The second test runs the checker on a tree that crosses them.
@@ -80,7 +95,7 @@ add_test(NAME InstallExample
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME ViewerUnderXvfb
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=ViewCli.*)
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:raycast_tests> --gtest_filter=*ViewCli*)
   set_tests_properties(ViewerUnderXvfb PROPERTIES TIMEOUT 300)
 else()
   message(WARNING "xvfb-run not found: the viewer's window tests will not run (scripts/install-deps.sh installs it)")

@@ -19,16 +19,16 @@ void append(std::vector<std::byte>& bytes, const T* data, std::size_t count) {
 
 }  // namespace
 
-FrameWork::FrameWork(const SceneAccel& accel, TileScheduler& tiles, const View& view, const RenderOptions& options,
+FrameWork::FrameWork(const SceneAccel& accel, const RenderBackend& backend, const View& view, const RenderOptions& options,
                      const Output& output, Progress& progress)
-    : accel_(accel), tiles_(tiles), view_(view), options_(options), output_(output), progress_(progress) {}
+    : accel_(accel), backend_(backend), view_(view), options_(options), output_(output), progress_(progress) {}
 
 // A frame travels as its RenderStats, then its codes or floats row by row (the layers one after
 // another).
 void FrameWork::produce(int frame, std::vector<std::byte>& result) const {
     View view = view_;
     view.camera = cameraAtFrame(accel_.scene(), frame);
-    const CpuRenderer backend(accel_, tiles_);
+    const RenderBackend& backend = backend_;
     RenderStats stats;
     const std::size_t at = result.size();
     append(result, &stats, 1);  // its figures once it is rendered

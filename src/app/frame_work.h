@@ -11,6 +11,7 @@
 #include "cluster/item_dealer.h"
 #include "image/write_image.h"
 #include "render/progress.h"
+#include "render/backend.h"
 #include "render/tile_scheduler.h"
 #include "render/view.h"
 
@@ -31,8 +32,9 @@ public:
         WriteOptions write;
         std::function<std::string(int)> path;       // of frame k
     };
-    // Keeps references to all but `view` (the camera of frame 0; each frame gets its own).
-    FrameWork(const SceneAccel& accel, TileScheduler& tiles, const View& view, const RenderOptions& options,
+    // Keeps references to all but `view` (the camera of frame 0; each frame gets its own); frames
+    // render through `backend` (the CPU on a tile scheduler, or the GPU: app/gpu_render.h).
+    FrameWork(const SceneAccel& accel, const RenderBackend& backend, const View& view, const RenderOptions& options,
               const Output& output, Progress& progress);
 
     void produce(int frame, std::vector<std::byte>& result) const override;
@@ -43,7 +45,7 @@ public:
 
 private:
     const SceneAccel& accel_;
-    TileScheduler& tiles_;
+    const RenderBackend& backend_;
     const View view_;
     const RenderOptions& options_;
     const Output& output_;

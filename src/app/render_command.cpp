@@ -5,6 +5,7 @@
 #include "app/threads_option.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "app/gpu_render.h"
 #include "raycast.h"
 #include "render/tbb_tile_scheduler.h"
 #include "scene/limits.h"
@@ -32,6 +34,13 @@ struct AovPixelBytes {
 
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// getrusage's ru_maxrss, which Linux gives in KiB.
+double peakResidentMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024;
+}
 
 Aov parseAov(const std::string& name) {
     if (name == "normal") return Aov::Normal;
@@ -111,6 +120,10 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
                     "Write a debugging channel instead of colour: normal, depth (use .pfm or .exr) or id; or "
                     "all: colour, Z, N and id layers in one OpenEXR file")
         ->check(CLI::IsMember({"colour", "normal", "depth", "id", "all"}));
+    cmd->add_option("--device", device,
+                    "Where to render: cpu (default, the bit-reproducible reference), gpu (OpenGL 4.5 compute "
+                    "shaders) or auto (a hardware GPU when there is one, else the CPU)")
+        ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
     cmd->add_option("--frames", frames, "Render frames A to B-1 of the animation only (A:B)")
         ->check(CLI::Validator(
             [](const std::string& value) {
@@ -124,7 +137,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
             },
             "A:B"));
     cmd->add_flag("--resume", resume, "Skip the frames whose pictures are on disk already (after an interrupted render)");
-    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s");
+    cmd->add_flag("--stats", stats, "Print load, build and render times, rays cast and Mrays/s (GPU: its renderer and GPU time)");
     cmd->add_flag("-q,--quiet", quiet, "No progress bar");
     cmd->footer(R"(Examples:
   raycast render scenes/notes-example.scene                     writes notes-example.png here
@@ -134,6 +147,7 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
   raycast render scene.scene -o hdr.pfm --stats                 float picture; timings and Mrays/s
   raycast render scene.scene -o share.jpg --quality 85          JPEG to share (default quality 92)
   raycast render scene.scene -o shot.exr --aov all              colour, depth Z, normals N, object id
+  raycast render scene.scene --device gpu --stats               on the GPU (docs/gpu.md); GPU time
   raycast render turntable.scene -o frames/shot-%04d.png        an animation: one picture per frame
   raycast render turntable.scene -o f/%04d.png --frames 0:10    its first ten frames; --resume skips done ones
   mpirun -np 4 raycast render scene.scene -o out.png            tiles (or frames) dealt over 4 processes
@@ -240,10 +254,10 @@ int RenderCommand::run(Job& job) const {
     // over the job's scheduler.
     const bool dealFrames = job.ranks() > 1 && plan.todo.size() >= static_cast<std::size_t>(job.ranks());
     TbbTileScheduler local;
+    const ChosenBackend chosen = chooseBackend(device, accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles());
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
-    FrameWork work(accel, dealFrames ? static_cast<TileScheduler&>(local) : job.tiles(), renderedView(s, options.aov),
-                   options, output, frameBar);
+    FrameWork work(accel, *chosen.backend, renderedView(s, options.aov), options, output, frameBar);
     try {
         if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
@@ -273,9 +287,17 @@ int RenderCommand::run(Job& job) const {
     const double renderMs = millisecondsSince(renderStart);
 
     if (stats) {
-        fmt::print("scene   {:9.2f} ms  {} ({} objects, {} lights)\n", loadMs, scene, s.objects.size(), s.lights.size());
-        fmt::print("build   {:9.2f} ms  BVHs: the scene's ({} nodes) and those of its meshes and blobs\n", buildMs,
+        // One line per phase before the first ray: reading the scene and the files it names, the
+        // meshes' triangle BVHs, then the scene's BVH (with the blobs' term BVHs).
+        const auto& meshes = accel.inner().meshes;
+        const double meshMs = meshes.buildSeconds() * 1e3;
+        fmt::print("parse   {:9.2f} ms  {} and the mesh and molecule files it names ({} objects, {} lights)\n", loadMs, scene,
+                   s.objects.size(), s.lights.size());
+        fmt::print("mesh    {:9.2f} ms  build of the triangle BVHs: {} triangles in {} files, {:.1f} MiB\n", meshMs,
+                   meshes.triangleCount(), s.meshData.size(), meshes.memoryBytes() / 1048576.0);
+        fmt::print("scene   {:9.2f} ms  build of the scene's BVH ({} nodes) and the blobs' term BVHs\n", buildMs - meshMs,
                    accel.wideBvh().nodeCount());
+        for (const std::string& line : chosen.report()) fmt::print("{}\n", line);
         if (job.ranks() > 1)
             fmt::print("ranks   {:12}  MPI processes, {} dealt\n", job.ranks(), dealFrames ? "frames" : "tiles");
         if (animated)
@@ -292,6 +314,7 @@ int RenderCommand::run(Job& job) const {
             fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
                        renderStats.background);
         fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
+        fmt::print("peak    {:9.1f} MiB memory: the largest resident set of the process so far\n", peakResidentMiB());
     }
     return 0;
 }

@@ -25,6 +25,7 @@ struct RenderCommand {
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id | all
     std::optional<std::uint64_t> maxMemory;  // bytes the scene and the picture may take; default: what is available
+    std::string device = "cpu";         // cpu | gpu | auto (app/gpu_render.h)
     std::string frames;                 // "A:B": frames A to B-1 of the animation; empty: all
     bool resume = false;                // skip frames whose pictures exist
     bool stats = false;

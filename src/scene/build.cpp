@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -11,6 +12,7 @@
 #include "scene/block_checks.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
+#include "scene/load_texture.h"
 #include "scene/parser.h"
 #include "scene/shape_block.h"
 #include "core/suggest.h"
@@ -20,9 +22,12 @@ namespace {
 
 // An object's `Material.Id`, kept until every Material block has been read.
 struct MaterialUse {
+    static constexpr std::uint32_t wholeObject = ~0u;
+
     std::size_t    object;  // index into Scene::objects
     int            id;
     SourceLocation where;   // of the id, for "unknown material id"
+    std::uint32_t  part = wholeObject;  // a part of the object's surface (ShapeBlock::PartMaterial)
 };
 
 class Builder {
@@ -48,18 +53,25 @@ private:
         Handler          handler;  // null: a type of the contract that is not supported yet
     };
 
-    void dispatch(const ast::Block& block) {
-        static constexpr BlockType types[] = {
+    static std::vector<BlockType> blockTypes() {
+        std::vector<BlockType> types = {
             {"Image", &Builder::image},
             {"Camera", &Builder::camera},
             {"Light", &Builder::light},
             {"Material", &Builder::material},
             {"Animation", &Builder::animation},
             {"Keyframe", &Builder::keyframe},
-#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) {#Kind, &Builder::object<Type, &read##Kind##Block>},
-            RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)  // the object blocks: one per kind (geometry/registry.h)
-#undef RAYCAST_OBJECT_BLOCK
         };
+        // The object blocks: each kind's (geometry/registry.h, blockNames).
+#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) \
+    for (std::string_view name : blockNames<Type>()) types.push_back({name, &Builder::object<Type, &read##Kind##Block>});
+        RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)
+#undef RAYCAST_OBJECT_BLOCK
+        return types;
+    }
+
+    void dispatch(const ast::Block& block) {
+        static const std::vector<BlockType> types = blockTypes();
         const auto where = [&] { return SourceLocation{file_, block.pos.line, block.pos.column}; };
         auto type = std::find_if(std::begin(types), std::end(types),
                                  [&](const BlockType& t) { return t.name == block.type; });
@@ -116,6 +128,8 @@ private:
         auto lookAt = r.vec3("LookAt");
         auto up = r.vec3("Up");
         auto fov = r.number("FieldOfView");
+        auto aperture = r.number("Aperture");
+        auto focalDistance = r.number("FocalDistance");
         r.finish();
         CameraSettings& camera = scene_.camera;
         camera.position = position.value_or(Vec3{0, 0, 0});
@@ -127,6 +141,12 @@ private:
             if (key == "Up" && !up && unitVector(camera.up))
                 r.failAtBlock("the default 'Up' (0, 1, 0) is parallel to the view direction; give an 'Up'");
             r.fail(key, problem);
+        }
+        camera.aperture = aperture.value_or(0);
+        checkNonNegative(r, "Aperture", camera.aperture);
+        if (focalDistance) {
+            camera.focalDistance = *focalDistance;
+            checkPositive(r, "FocalDistance", camera.focalDistance);
         }
     }
 
@@ -199,6 +219,8 @@ private:
         auto position = r.vec3("Position");
         auto direction = r.vec3("Direction");
         auto intensity = r.colour("Intensity");
+        auto radius = r.number("Radius");
+        auto samples = r.integer("Samples");
         r.finish();
         if (position && direction)
             r.fail("Direction", "a Light takes 'Position' (point light) or 'Direction' (directional light), not both");
@@ -213,9 +235,16 @@ private:
             if (!unit) r.fail("Direction", "'Direction' must not be zero-length");
             light.kind = Light::Kind::Directional;
             light.direction = unit->unit;
+            if (radius) r.fail("Radius", "'Radius' makes a point light a disc; a directional light has no size");
+            if (samples) r.fail("Samples", "'Samples' counts a disc light's shadow rays; a directional light has no size");
         }
         light.intensity = intensity.value_or(light.intensity);
+        light.radius = radius.value_or(light.radius);
+        light.samples = samples.value_or(light.samples);
         checkNonNegative(r, "Intensity", light.intensity);
+        checkNonNegative(r, "Radius", light.radius);
+        checkPositive(r, "Samples", light.samples);
+        checkAtMost(r, "Samples", light.samples, maxSamples, "the samples limit");
         if (scene_.lights.size() == maxLights)
             r.failAtBlock(fmt::format("too many lights: the limit is {} Light blocks", maxLights));
         scene_.lights.push_back(light);
@@ -228,6 +257,16 @@ private:
         auto specular = r.colour("Specular");
         auto shininess = r.number("Shininess");
         auto reflection = r.number("Reflection");
+        static constexpr std::string_view patterns[] = {"Checker"};
+        auto pattern = r.word("Pattern", patterns);
+        auto diffuse2 = r.colour("Diffuse2");
+        auto patternScale = r.number("PatternScale");
+        auto diffuseMap = r.string("DiffuseMap");
+        auto mapScale = r.number("MapScale");
+        auto transmission = r.colour("Transmission");
+        auto ior = r.number("IOR");
+        auto fresnel = r.boolean("Fresnel");
+        auto absorption = r.colour("Absorption");
         r.finish();
         Material m;
         m.id = r.require(id, "Id");
@@ -248,7 +287,49 @@ private:
         checkNonNegative(r, "Shininess", m.shininess);
         if (!(m.reflection >= 0 && m.reflection <= 1))
             r.fail("Reflection", fmt::format("'Reflection' must be between 0 and 1, found {}", m.reflection));
+        readTexture(r, m, pattern, diffuse2, patternScale, diffuseMap, mapScale);
+        m.transmission = transmission.value_or(m.transmission);
+        m.ior = ior.value_or(m.ior);
+        m.fresnel = fresnel.value_or(m.fresnel);
+        m.absorption = absorption.value_or(m.absorption);
+        checkNonNegative(r, "Transmission", m.transmission);
+        checkPositive(r, "IOR", m.ior);
+        checkNonNegative(r, "Absorption", m.absorption);
         scene_.materials.push_back(m);
+    }
+
+    // The Pattern and DiffuseMap keys of a Material block (scene/texture.h).
+    void readTexture(const BlockReader& r, Material& m, const std::optional<std::string>& pattern,
+                     const std::optional<Colour>& diffuse2, const std::optional<double>& patternScale,
+                     const std::optional<std::string>& diffuseMap, const std::optional<double>& mapScale) {
+        if (pattern) m.pattern = Material::Pattern::Checker;
+        if (!pattern && (diffuse2 || patternScale))
+            r.fail(diffuse2 ? "Diffuse2" : "PatternScale",
+                   fmt::format("'{}' needs 'Pattern = Checker'", diffuse2 ? "Diffuse2" : "PatternScale"));
+        m.diffuse2 = diffuse2.value_or(m.diffuse2);
+        m.patternScale = patternScale.value_or(m.patternScale);
+        checkNonNegative(r, "Diffuse2", m.diffuse2);
+        checkPositive(r, "PatternScale", m.patternScale);
+        if (!diffuseMap) {
+            if (mapScale) r.fail("MapScale", "'MapScale' needs a 'DiffuseMap'");
+            return;
+        }
+        m.mapScale = mapScale.value_or(m.mapScale);
+        checkPositive(r, "MapScale", m.mapScale);
+        std::filesystem::path path(*diffuseMap);
+        if (path.is_relative()) path = std::filesystem::path(baseDir_) / path;
+        const std::string name = path.lexically_normal().string();
+        auto [known, inserted] = textureFiles_.emplace(name, static_cast<std::uint32_t>(scene_.textures.size()));
+        if (inserted) {
+            if (!std::filesystem::is_regular_file(path)) r.fail("DiffuseMap", fmt::format("image file '{}' not found", name));
+            try {
+                scene_.textures.push_back(loadTexture(name));
+            } catch (const Error& e) {
+                r.fail("DiffuseMap", e.message());
+            }
+            scene_.inputs.push_back(name);
+        }
+        m.diffuseMap = known->second;
     }
 
     // An object block: its kind's reader (scene/shape_block.h) gives the shape, which becomes
@@ -266,6 +347,8 @@ private:
         makeRoom(shapes);
         makeRoom(scene_.objects);
         if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
+        for (const ShapeBlock::PartMaterial& part : block.partMaterials)
+            materialUses_.push_back({scene_.objects.size(), part.id, part.where, part.part});
         Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
         if (!isIdentity(block.worldFromObject)) {
             object.transform = static_cast<std::uint32_t>(scene_.transforms.size());
@@ -305,7 +388,17 @@ private:
             auto found = materialIds_.find(use.id);
             if (found == materialIds_.end())
                 throw Error(use.where, fmt::format("unknown material id {} ({})", use.id, knownIds(use.id)));
-            scene_.objects[use.object].material = static_cast<std::uint32_t>(found->second.index);
+            const auto material = static_cast<std::uint32_t>(found->second.index);
+            Object& object = scene_.objects[use.object];
+            if (use.part == MaterialUse::wholeObject) {
+                object.material = material;
+                continue;
+            }
+            forEachShapeType([&]<class Shape>(std::type_identity<Shape>) {
+                if constexpr (requires(Shape& shape) { setPartMaterial(shape, use.part, material); })
+                    if (ShapeTraits<Shape>::kind == object.shape.kind)
+                        setPartMaterial(scene_.of<Shape>()[object.shape.index], use.part, material);
+            });
         }
     }
 
@@ -324,6 +417,7 @@ private:
     std::optional<SourceLocation> firstImage_, firstCamera_, firstAnimation_;
     std::map<int, MaterialSlot> materialIds_;  // ordered, so messages list ids in order
     std::map<std::string, std::uint32_t> meshFiles_;  // mesh file -> index into Scene::meshData
+    std::map<std::string, std::uint32_t> textureFiles_;  // image file -> index into Scene::textures
     std::vector<MaterialUse>    materialUses_;
     struct KeyframeBlock {
         int                   frame;

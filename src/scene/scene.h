@@ -10,6 +10,7 @@
 #include "core/vec.h"
 #include "geometry/registry.h"
 #include "scene/animation.h"
+#include "scene/texture.h"
 
 namespace raycast {
 
@@ -26,6 +27,8 @@ struct CameraSettings {
     Vec3   lookAt   = {0, 0, -1};  // l = normalize(lookAt - position)
     Vec3   up       = {0, 1, 0};   // approximate up u
     double fovY     = 60;          // full vertical field of view in degrees (2 theta)
+    double aperture = 0;           // thin lens diameter (0: pinhole)
+    double focalDistance = 0;      // distance along l of the plane in focus (0: |lookAt - position|)
 };
 
 struct Light {
@@ -34,6 +37,8 @@ struct Light {
     Vec3   position  = {};         // point lights
     Vec3   direction = {0, -1, 0}; // directional lights: unit direction the light travels
     Colour intensity = {1, 1, 1};  // I, no falloff
+    double radius    = 0;          // point lights: > 0 makes a disc facing the shaded point
+    int    samples   = 16;         // shadow rays per shading point to a disc light
 };
 
 struct Material {
@@ -43,6 +48,18 @@ struct Material {
     Colour specular   = {0, 0, 0};
     double shininess  = 32;
     double reflection = 0;                // 0..1
+    // The diffuse colour's variation over a surface (scene/texture.h):
+    enum class Pattern : std::uint8_t { None, Checker };
+    static constexpr std::uint32_t noMap = ~0u;
+    Pattern       pattern      = Pattern::None;
+    Colour        diffuse2     = {0.2, 0.2, 0.2};  // the checker's odd cells
+    double        patternScale = 1;                // the checker's cell size
+    std::uint32_t diffuseMap   = noMap;            // index into Scene::textures
+    double        mapScale     = 1;                // the image's size in texture coordinates
+    Colour transmission = {0, 0, 0};      // weight of the refracted ray
+    double ior          = 1;              // index of refraction of the inside
+    bool   fresnel      = false;          // weights from the dielectric Fresnel equations
+    Colour absorption   = {0, 0, 0};      // Beer's law inside, per unit length
 };
 
 struct Object {
@@ -66,6 +83,7 @@ struct Scene : ShapeArrays {
     std::vector<Object>   objects;                    // object id = index here (--aov id)
     std::vector<Transform> transforms;   // of the objects not placed as their shapes are given
     std::vector<TriangleMesh> meshData;  // one per distinct mesh file, shared by its instances (`meshes`)
+    std::vector<Texture>  textures;   // the materials' DiffuseMap images, one per distinct file
 };
 
 }  // namespace raycast

@@ -1,7 +1,7 @@
 # The layers of src/ (docs/architecture.md): each folder may include only the folders below it in
 # the data flow, core <- geometry <- scene <- accel <- render <- app, with image beside geometry
 # (it knows nothing of rays) and the viewer, the GPU renderer and the cluster scheduler beside
-# render, above it. Render and accel name no particular shape kind: they reach the kinds through
+# render, above it (the viewer draws the GPU renderer's pictures, so it may include gpu). Render and accel name no particular shape kind: they reach the kinds through
 # the registry (geometry/registry.h), accel through its traits (InnerAccel).
 #
 # cmake -DSOURCE_DIR=<a tree with src/> -P check.cmake: prints each violation as
@@ -9,10 +9,10 @@
 set(allowed_core     core)
 set(allowed_geometry core geometry)
 set(allowed_image    core image)
-set(allowed_scene    core geometry scene)
+set(allowed_scene    core geometry scene image)
 set(allowed_accel    core geometry scene accel)
 set(allowed_render   core geometry scene accel image render)
-set(allowed_viewer   core geometry scene accel image render viewer)
+set(allowed_viewer   core geometry scene accel image render gpu viewer)
 set(allowed_gpu      core geometry scene accel image render gpu)
 set(allowed_cluster  core geometry scene accel image render cluster)
 set(no_kind_names    render accel)
