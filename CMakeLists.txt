@@ -179,6 +179,7 @@ add_executable(raycast_cli
   src/app/job.cpp
   src/app/frame_pattern.cpp
   src/app/frame_work.cpp
+  src/app/poster.cpp
   src/app/render_command.cpp
   src/app/threads_option.cpp
   src/app/view_command.cpp

@@ -117,7 +117,7 @@ TEST_F(Cli, HelpTeachesTheSubcommandsAndOptions) {
 TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     const std::string out = path("a.png");
     std::string spheres;
-    for (int i = 0; i < 2000; ++i) spheres += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
+    for (int i = 0; i < 1000; ++i) spheres += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
     write("spheres.scene", spheres);
     const Result tight = run("render " + path("spheres.scene") + " -o " + out + " --max-memory 64k -W 8 -H 8");
     EXPECT_EQ(tight.status, 1);
@@ -144,6 +144,25 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
         << floats.output;
     EXPECT_EQ(run("render " + example + " -o " + out + " --max-memory 16m -W 1000 -H 1000 -q").status, 0);
     EXPECT_TRUE(fs::exists(out));
+}
+
+// A PNG larger than a band of the memory left is a poster: rendered and written band by band,
+// with the bytes of the picture rendered in one piece. 2000 x 64 is 375 KiB of codes, one piece
+// unbounded; within 1700 KiB a band is one row of tiles (16 rows) besides the 1 MiB of a file band.
+TEST_F(Cli, APosterInBandsIsThePictureInOnePiece) {
+    const std::string size = " -W 2000 -H 64 --spp 2 -q --stats";
+    const Result whole = run("render " + example + " -o " + path("whole.png") + size);
+    ASSERT_EQ(whole.status, 0) << whole.output;
+    EXPECT_EQ(whole.output.find("bands "), std::string::npos) << whole.output;
+    const Result banded = run("render " + example + " -o " + path("banded.png") + size + " --max-memory 1700k");
+    ASSERT_EQ(banded.status, 0) << banded.output;
+    EXPECT_NE(banded.output.find("bands              4  of 16 rows"), std::string::npos) << banded.output;
+    const auto bytes = [&](const std::string& name) {
+        std::ifstream in(path(name), std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_GT(bytes("whole.png").size(), 1000u);
+    EXPECT_TRUE(bytes("whole.png") == bytes("banded.png"));
 }
 
 TEST_F(Cli, BadOptionValuesAreRejected) {

@@ -47,15 +47,16 @@ protected:
     fs::path dir_;
 };
 
-TEST_P(Interrupt, LeavesTheDestinationUntouched) {
-    const int signal = GetParam();
-    const fs::path out = dir_ / "out.png", log = dir_ / "log.txt";
+// Renders gallery.scene (with `extra` options) and sends the signal well into the render.
+void interruptRender(int signal, const fs::path& dir, const std::vector<std::string>& extra) {
+    const fs::path out = dir / "out.png", log = dir / "log.txt";
     { std::ofstream(out) << "previous picture"; }
     // Far more work than the test waits for: 1024 x 1024 pixels at 1024 samples each.
     const std::string scene = std::string(RAYCAST_SOURCE_DIR) + "/scenes/gallery.scene";
-    const pid_t pid = spawnLogged({RAYCAST_CLI, "render", scene, "-o", out.string(), "--width", "1024", "--height", "1024",
-                                   "--spp", "1024", "--quiet"},
-                                  log);
+    std::vector<std::string> args{RAYCAST_CLI, "render", scene, "-o", out.string(), "--width", "1024", "--height", "1024",
+                                  "--spp", "1024", "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const pid_t pid = spawnLogged(args, log);
     ASSERT_NE(pid, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!catchesSignals(pid) && std::chrono::steady_clock::now() < deadline)
@@ -71,10 +72,15 @@ TEST_P(Interrupt, LeavesTheDestinationUntouched) {
     EXPECT_NE(output.find("raycast: interrupted, '" + out.string() + "' left unchanged"), std::string::npos) << output;
     EXPECT_EQ(readAll(out), "previous picture");
     std::vector<std::string> left;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir_)) left.push_back(e.path().filename().string());
+    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
     std::sort(left.begin(), left.end());
     EXPECT_EQ(left, (std::vector<std::string>{"log.txt", "out.png"}));  // no temporary file
 }
+
+TEST_P(Interrupt, LeavesTheDestinationUntouched) { interruptRender(GetParam(), dir_, {}); }
+
+// A poster (rendered in bands of 128 rows within 2 MiB) has begun its temporary file: it is removed.
+TEST_P(Interrupt, LeavesTheDestinationUntouchedByAPoster) { interruptRender(GetParam(), dir_, {"--max-memory", "2m"}); }
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
                          [](const testing::TestParamInfo<int>& info) { return info.param == SIGINT ? "Sigint" : "Sigterm"; });

@@ -2,9 +2,13 @@
 // gets an error that names the limit (docs/limits.md), at the key or block that exceeds it.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <fmt/core.h>
 
@@ -117,6 +121,37 @@ TEST(Limits, SceneFileFromADevice) {
         EXPECT_STREQ(e.what(), "/dev/zero: error: the scene file needs more memory than the 1.0 MiB available "
                                "(--max-memory sets the bound)");
     }
+}
+
+// An editor saving a scene may truncate it and write it again while a load reads it (the
+// viewer reloads on every change). The load then gets the whole file, a part of it (a syntax
+// error or a smaller scene) or the error that it changed, but the process never dies: a mapped
+// file cut short under the parser raised SIGBUS.
+TEST(Limits, SceneFileRewrittenWhileLoadedIsNeverACrash) {
+    const std::filesystem::path file =
+        std::filesystem::path(testing::TempDir()) / ("raycast-rewritten-" + std::to_string(getpid()) + ".scene");
+    std::string text;
+    for (int i = 0; i < 20000; ++i) text += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
+    std::ofstream(file) << text;
+    std::atomic<bool> stop{false};
+    std::thread writer([&] {
+        while (!stop.load()) std::ofstream(file) << text;  // truncates, then writes
+    });
+    int loaded = 0, changed = 0, cut = 0;
+    for (int i = 0; i < 40; ++i) {
+        try {
+            loadSceneFile(file.string());
+            ++loaded;
+        } catch (const Error& e) {
+            const std::string message = e.what();
+            if (message.find("changed while it was being read") != std::string::npos) ++changed;
+            else if (message.starts_with(file.string() + ":")) ++cut;
+        }
+    }
+    stop.store(true);
+    writer.join();
+    std::filesystem::remove(file);
+    EXPECT_EQ(loaded + changed + cut, 40) << loaded << " loaded, " << changed << " changed, " << cut << " cut";
 }
 
 // Sparse files: the size is checked before anything is read.

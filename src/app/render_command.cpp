@@ -2,6 +2,7 @@
 #include "app/frame_pattern.h"
 #include "app/frame_work.h"
 #include "app/job.h"
+#include "app/poster.h"
 #include "app/threads_option.h"
 
 #include <signal.h>
@@ -19,7 +20,9 @@
 
 #include "app/gpu_render.h"
 #include "raycast.h"
+#include "image/write_image.h"
 #include "render/tbb_tile_scheduler.h"
+#include "scene/animation.h"
 #include "scene/limits.h"
 #include "scene/memory_budget.h"
 
@@ -226,9 +229,15 @@ int RenderCommand::run(Job& job) const {
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
-    // A frame is held whole: 8-bit codes, a float film (PFM, EXR) or all four AOV layers.
+    // A frame is held whole: 8-bit codes, a float film (PFM, EXR) or all four AOV layers; but a
+    // still PNG larger than a band, on the CPU and one process, is a poster (app/poster.h), of
+    // which memory holds a band.
     const ImageFormat pictureFormat = formatForPath(first);
-    reservePicture(memory, s.image, allLayers ? sizeof(AovPixelBytes) : storesFloats(pictureFormat) ? 3 * sizeof(float) : 3);
+    const bool posterKind = !allLayers && writesInBands(pictureFormat) && s.animation.frames == 1 && job.ranks() == 1 &&
+                            device == "cpu";
+    const int bandRows = posterKind ? posterBandRows(s.image, memory.bound() - memory.estimate()) : 0;
+    reservePicture(memory, s.image, allLayers ? sizeof(AovPixelBytes) : storesFloats(pictureFormat) ? 3 * sizeof(float) : 3,
+                   bandRows);
     const FramePlan plan = planFrames(*this, out, s, job);
     const double loadMs = millisecondsSince(start);
 
@@ -258,8 +267,16 @@ int RenderCommand::run(Job& job) const {
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
     FrameWork work(accel, *chosen.backend, renderedView(s, options.aov), options, output, frameBar);
+    const bool poster = bandRows > 0 && !plan.todo.empty();
+    RenderStats posterStats;
     try {
-        if (dealFrames) {
+        if (poster) {
+            View view = renderedView(s, options.aov);
+            view.camera = cameraAtFrame(s, plan.todo.front());
+            // --device cpu: the backend is the CPU renderer.
+            posterStats = renderPoster(static_cast<const CpuRenderer&>(*chosen.backend), view, output.encoding, options,
+                                       bandRows, plan.path(plan.todo.front()));
+        } else if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
         } else {
             std::vector<std::byte> picture;
@@ -274,8 +291,8 @@ int RenderCommand::run(Job& job) const {
         }
     } catch (const Interrupted&) {
     }
-    const int written = work.written();
-    const RenderStats renderStats = work.totals();
+    const int written = poster ? 1 : work.written();
+    const RenderStats renderStats = poster ? posterStats : work.totals();
     if (interrupted.load()) {
         if (!animated) return reportInterrupted(out, job);
         if (job.assembles())
@@ -307,6 +324,9 @@ int RenderCommand::run(Job& job) const {
                    s.image.width, s.image.height, options.aov == Aov::Colour ? s.image.samples : 1,
                    animated ? ", frames rendered and written" : "");
         if (!animated) fmt::print("write   {:9.2f} ms  {}\n", renderMs - renderStats.seconds * 1e3, out);
+        if (poster)
+            fmt::print("bands   {:12}  of {} rows: a poster, rendered and written band by band\n",
+                       (s.image.height + bandRows - 1) / bandRows, bandRows);
         const double raySeconds = animated ? renderMs * 1e-3 : renderStats.seconds;
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
                    raySeconds > 0 ? renderStats.rays / raySeconds * 1e-6 : 0.0);

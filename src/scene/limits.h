@@ -52,14 +52,20 @@ inline std::string imageSizeProblem(const ImageSettings& image) {
     return {};
 }
 
+// The memory of a PNG rendered in bands of `rows` rows of `rowBytes` bytes of codes (app/poster.h):
+// a band's codes, the deflated bytes of the file's bands in flight (at most as many) and one file
+// band waiting (64 rows or 1 MiB).
+constexpr std::uint64_t bandedPictureBytes(std::uint64_t rowBytes, std::uint64_t rows) {
+    return rowBytes * (2 * rows + 64) + (1u << 20);
+}
+
 // Adds the picture's memory to the scene's estimate, or throws Error naming both figures:
 // `pixelBytes` a pixel (12 for a float film, 3 for 8-bit codes, 32 for all AOV layers); for a PNG
-// rendered in bands of `bandRows` rows (0: in one piece) only a band's codes, the deflated bytes
-// of the file's bands in flight (at most as many) and one file band waiting (64 rows or 1 MiB).
+// rendered in bands of `bandRows` rows (0: in one piece) bandedPictureBytes.
 inline void reservePicture(MemoryBudget& memory, const ImageSettings& image, std::size_t pixelBytes, int bandRows = 0) {
     const std::uint64_t rowBytes = static_cast<std::uint64_t>(image.width) * pixelBytes;
     const std::uint64_t rows = static_cast<std::uint64_t>(bandRows > 0 ? std::min(bandRows, image.height) : image.height);
-    const std::uint64_t bytes = bandRows > 0 ? rowBytes * (2 * rows + 64) + (1u << 20) : rowBytes * rows;
+    const std::uint64_t bytes = bandRows > 0 ? bandedPictureBytes(rowBytes, rows) : rowBytes * rows;
     if (!memory.reserve(bytes))
         throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
                                                pixelBytes > 3 ? " as floats" : ""),

@@ -11,10 +11,10 @@
 
 namespace raycast {
 
-// The text is mapped, not copied (a pipe is read, within the memory bound), and parsed straight
-// into the scene.
+// The text is read whole (scene/read_file.h says why not mapped), charged to the memory bound
+// while the scene is built, and parsed straight into the scene.
 Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
-    const FileBytes file = mapFile(path, memory.bound() - memory.estimate());
+    const FileBytes file = readFile(path, memory.bound() - memory.estimate());
     const SourceLocation at{path, 0, 0};
     switch (file.problem) {
         case FileBytes::Problem::None: break;
@@ -23,11 +23,12 @@ Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
         case FileBytes::Problem::CannotOpen:
         case FileBytes::Problem::CannotRead:
             throw Error(at, fmt::format("cannot open scene file '{}': {}", path, std::generic_category().message(file.error)));
+        case FileBytes::Problem::Changed:
+            throw Error(at, "the scene file changed while it was being read (is it being written?); nothing was read");
     }
-    // What was read (not mapped) stays in memory while the scene is built.
     if (!memory.reserve(file.bytes.size())) throw Error(at, memory.refusal("the scene file", file.bytes.size()));
     std::string baseDir = std::filesystem::path(path).parent_path().string();
-    Scene scene = loadSceneText(file.text(), path, baseDir.empty() ? "." : baseDir, memory);
+    Scene scene = loadSceneText(file.bytes, path, baseDir.empty() ? "." : baseDir, memory);
     memory.release(file.bytes.size());
     return scene;
 }

@@ -54,7 +54,8 @@ MeshFileBytes::MeshFileBytes(const std::string& path) {
         case FileBytes::Problem::None: break;
         case FileBytes::Problem::TooLarge: failTooLarge(path);
         case FileBytes::Problem::CannotOpen: failToOpen(path, file.error);
-        case FileBytes::Problem::CannotRead: throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
+        case FileBytes::Problem::CannotRead:
+        case FileBytes::Problem::Changed: throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
     }
     read_ = std::move(file.bytes);
     text_ = read_;

@@ -1,9 +1,6 @@
 #include "scene/read_file.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -21,16 +18,20 @@ FileBytes failure(FileBytes::Problem problem, int error) {
 
 }  // namespace
 
-void FileBytes::Unmap::operator()(const char* address) const { munmap(const_cast<char*>(address), size); }
-
 FileBytes readFile(const std::string& path, std::uintmax_t maxBytes) {
     FileBytes out;
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) return failure(FileBytes::Problem::CannotOpen, errno);
     struct stat status {};
-    if (fstat(fileno(file.get()), &status) == 0 && S_ISREG(status.st_mode)) {
-        if (static_cast<std::uintmax_t>(status.st_size) > maxBytes) return failure(FileBytes::Problem::TooLarge, 0);
-        out.bytes.reserve(static_cast<std::size_t>(status.st_size));
+    if (fstat(fileno(file.get()), &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+        // A regular file in one read of its size, straight into place.
+        const auto size = static_cast<std::uintmax_t>(status.st_size);
+        if (size > maxBytes) return failure(FileBytes::Problem::TooLarge, 0);
+        out.bytes.resize(static_cast<std::size_t>(size));
+        const std::size_t got = std::fread(out.bytes.data(), 1, out.bytes.size(), file.get());
+        if (std::ferror(file.get())) return failure(FileBytes::Problem::CannotRead, errno);
+        if (got != out.bytes.size() || std::fgetc(file.get()) != EOF) return failure(FileBytes::Problem::Changed, 0);
+        return out;
     }
     char buffer[1 << 16];
     std::size_t count;
@@ -39,27 +40,6 @@ FileBytes readFile(const std::string& path, std::uintmax_t maxBytes) {
         out.bytes.append(buffer, count);
     }
     if (std::ferror(file.get())) return failure(FileBytes::Problem::CannotRead, errno);
-    return out;
-}
-
-FileBytes mapFile(const std::string& path, std::uintmax_t maxReadBytes) {
-    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return failure(FileBytes::Problem::CannotOpen, errno);
-    struct stat status {};
-    const bool regular = fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0;
-    if (!regular) {
-        close(fd);
-        return readFile(path, maxReadBytes);  // also an empty file: nothing to map
-    }
-    const auto size = static_cast<std::size_t>(status.st_size);
-    void* address = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-    const int error = errno;
-    close(fd);  // the mapping keeps the file
-    if (address == MAP_FAILED) return failure(FileBytes::Problem::CannotRead, error);
-    madvise(address, size, MADV_SEQUENTIAL);  // read once, front to back: read ahead, drop behind
-    FileBytes out;
-    out.mapping = std::unique_ptr<const char, FileBytes::Unmap>(static_cast<const char*>(address), FileBytes::Unmap{size});
-    out.mappedSize = size;
     return out;
 }
 
