@@ -66,6 +66,7 @@ add_library(raycast
   src/scene/load_texture.cpp
   src/scene/load_scene.cpp
   src/scene/read_file.cpp
+  src/scene/memory_budget.cpp
   src/geometry/plane.cpp
   src/geometry/sphere.cpp
   src/geometry/cylinder.cpp
@@ -91,6 +92,7 @@ add_library(raycast
   src/render/backend.cpp
   src/render/tbb_tile_scheduler.cpp
   src/render/cpu_renderer.cpp
+  src/render/bands.cpp
   src/render/renderer.cpp
   src/render/render_aov_layers.cpp
   src/render/progress.cpp
@@ -181,6 +183,7 @@ add_executable(raycast_cli
   src/app/frame_pattern.cpp
   src/app/frame_scene.cpp
   src/app/frame_work.cpp
+  src/app/poster.cpp
   src/app/render_command.cpp
   src/app/threads_option.cpp
   src/app/view_command.cpp

@@ -27,11 +27,18 @@ namespace {
 struct Overrides {
     std::optional<int> width, height, spp;
     int threads = 0;
+    std::optional<std::uint64_t> maxMemory;  // bytes, as --max-memory; default: what the machine has available
 };
 
+// The bound of --max-memory, or the machine's.
+MemoryBudget budgetOf(const Overrides& o) {
+    if (o.maxMemory && *o.maxMemory == 0) throw Error("max_memory must be positive, found 0");
+    return o.maxMemory ? MemoryBudget(*o.maxMemory, true) : MemoryBudget::ofMachine();
+}
+
 // The steps `raycast render` takes for a float output: the size and samples overridden, the
-// limits checked, the acceleration structure built, one render.
-Image renderScene(Scene scene, const Overrides& o, const std::atomic<bool>& cancel) {
+// limits and the film's memory checked, the acceleration structure built, one render.
+Image renderScene(Scene scene, MemoryBudget& memory, const Overrides& o, const std::atomic<bool>& cancel) {
     if (o.width) scene.image.width = *o.width;
     if (o.height) scene.image.height = *o.height;
     if (o.spp) scene.image.samples = *o.spp;
@@ -45,6 +52,7 @@ Image renderScene(Scene scene, const Overrides& o, const std::atomic<bool>& canc
         if (b.value && (*b.value < b.least || *b.value > b.most))
             throw Error(fmt::format("{} must be between {} and {}, found {}", b.name, b.least, b.most, *b.value));
     if (std::string problem = imageSizeProblem(scene.image); !problem.empty()) throw Error(problem);
+    reservePicture(memory, scene.image, 3 * sizeof(float));
     const SceneAccel accel(scene);
     TbbTileScheduler scheduler;
     const CpuRenderer backend(accel, scheduler);
@@ -108,16 +116,22 @@ py::array_t<float> toArray(Image&& image) {
 }
 
 py::array_t<float> renderFile(const std::string& path, std::optional<int> width, std::optional<int> height,
-                              std::optional<int> spp, int threads) {
-    const Overrides o{width, height, spp, threads};
-    return toArray(runWithoutGil([&](const std::atomic<bool>& cancel) { return renderScene(loadSceneFile(path), o, cancel); }));
+                              std::optional<int> spp, int threads, std::optional<std::uint64_t> maxMemory) {
+    const Overrides o{width, height, spp, threads, maxMemory};
+    return toArray(runWithoutGil([&](const std::atomic<bool>& cancel) {
+        MemoryBudget memory = budgetOf(o);
+        return renderScene(loadSceneFile(path, memory), memory, o, cancel);
+    }));
 }
 
 py::array_t<float> renderText(const std::string& text, std::optional<int> width, std::optional<int> height,
-                              std::optional<int> spp, int threads, const std::string& name, const std::string& baseDir) {
-    const Overrides o{width, height, spp, threads};
-    return toArray(runWithoutGil(
-        [&](const std::atomic<bool>& cancel) { return renderScene(loadSceneText(text, name, baseDir), o, cancel); }));
+                              std::optional<int> spp, int threads, std::optional<std::uint64_t> maxMemory,
+                              const std::string& name, const std::string& baseDir) {
+    const Overrides o{width, height, spp, threads, maxMemory};
+    return toArray(runWithoutGil([&](const std::atomic<bool>& cancel) {
+        MemoryBudget memory = budgetOf(o);
+        return renderScene(loadSceneText(text, name, baseDir, memory), memory, o, cancel);
+    }));
 }
 
 void writeArray(const py::array_t<float, py::array::c_style | py::array::forcecast>& pixels, const std::string& path,
@@ -142,12 +156,14 @@ PYBIND11_MODULE(raycast, m) {
     // Every failure of the library, its what() "file:line:column: error: ..." as the message.
     py::register_exception<raycast::Error>(m, "Error", PyExc_RuntimeError);
     m.def("render", &raycast::renderFile, "path"_a, py::kw_only(), "width"_a = py::none(), "height"_a = py::none(),
-          "spp"_a = py::none(), "threads"_a = 0,
+          "spp"_a = py::none(), "threads"_a = 0, "max_memory"_a = py::none(),
           "Renders the scene file at `path`; returns linear RGB floats, shape (height, width, 3). width, height and "
-          "spp override the scene's Image block; threads=0 uses every core. Raises raycast.Error (file:line:column) "
-          "for a bad scene; Ctrl-C stops the render and raises KeyboardInterrupt.");
+          "spp override the scene's Image block; threads=0 uses every core; max_memory (bytes) bounds what the scene "
+          "and the picture may take, by default the memory the machine has available. Raises raycast.Error "
+          "(file:line:column) for a bad scene or one that would not fit; Ctrl-C stops the render and raises "
+          "KeyboardInterrupt.");
     m.def("render_text", &raycast::renderText, "text"_a, py::kw_only(), "width"_a = py::none(), "height"_a = py::none(),
-          "spp"_a = py::none(), "threads"_a = 0, "name"_a = "<text>", "base_dir"_a = ".",
+          "spp"_a = py::none(), "threads"_a = 0, "max_memory"_a = py::none(), "name"_a = "<text>", "base_dir"_a = ".",
           "Renders scene text; `name` stands for the file in messages and `base_dir` resolves the File keys of "
           "Mesh and Blob blocks. Otherwise as render().");
     m.def("write_image", &raycast::writeArray, "pixels"_a, "path"_a, py::kw_only(), "encoding"_a = "srgb",

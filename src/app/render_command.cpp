@@ -3,6 +3,7 @@
 #include "app/frame_scene.h"
 #include "app/frame_work.h"
 #include "app/job.h"
+#include "app/poster.h"
 #include "app/threads_option.h"
 
 #include <signal.h>
@@ -20,11 +21,20 @@
 
 #include "app/gpu_render.h"
 #include "raycast.h"
+#include "image/write_image.h"
 #include "render/tbb_tile_scheduler.h"
+#include "scene/animation.h"
 #include "scene/limits.h"
+#include "scene/memory_budget.h"
 
 namespace raycast {
 namespace {
+
+// The memory of one pixel of every AOV layer: colour and normal in floats, depth, the object id.
+struct AovPixelBytes {
+    float colour[3], normal[3], depth;
+    std::uint32_t id;
+};
 
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
@@ -99,6 +109,11 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
         ->check(CLI::Range(1, maxImageSide));
     cmd->add_option("-H,--height", height, "Image height in pixels (overrides Image.Height)")
         ->check(CLI::Range(1, maxImageSide));
+    cmd->add_option("--max-memory", maxMemory,
+                    "Memory the scene and the picture may take, e.g. 2G or 512M (default: what the machine has "
+                    "available); larger scenes and pictures are refused before they are read or rendered")
+        ->transform(CLI::AsSizeValue(false))
+        ->check(CLI::PositiveNumber);
     cmd->add_option("-s,--spp", samples, "Samples per pixel for antialiasing (overrides Image.Samples)")
         ->check(CLI::Range(1, maxSamples));
     addThreadsOption(*cmd, threads);
@@ -208,15 +223,24 @@ int RenderCommand::run(Job& job) const {
     checkNotScene(out, scene);
     installInterruptHandlers();
 
-    Scene s = loadSceneFile(scene);
+    MemoryBudget memory = maxMemory ? MemoryBudget(*maxMemory, true) : MemoryBudget::ofMachine();
+    Scene s = loadSceneFile(scene, memory);
     checkNotInput(out, s);
     if (width) s.image.width = *width;
     if (height) s.image.height = *height;
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
+    // A frame is held whole: 8-bit codes, a float film (PFM, EXR) or all four AOV layers; but a
+    // still PNG larger than a band, on the CPU and one process, is a poster (app/poster.h), of
+    // which memory holds a band.
+    const ImageFormat pictureFormat = formatForPath(first);
+    const bool posterKind = !allLayers && writesInBands(pictureFormat) && s.animation.frames == 1 && job.ranks() == 1 &&
+                            device == "cpu";
+    const int bandRows = posterKind ? posterBandRows(s.image, memory.bound() - memory.estimate()) : 0;
+    reservePicture(memory, s.image, allLayers ? sizeof(AovPixelBytes) : storesFloats(pictureFormat) ? 3 * sizeof(float) : 3,
+                   bandRows);
     const FramePlan plan = planFrames(*this, out, s, job);
     const double loadMs = millisecondsSince(start);
-
 
     RenderOptions options;
     options.threads = threads;
@@ -245,8 +269,17 @@ int RenderCommand::run(Job& job) const {
     const auto renderStart = Clock::now();
     Progress frameBar(plan.todo.size(), progress && animated);
     FrameWork work(frameScene, renderedView(s, options.aov), options, output, frameBar);
+    const bool poster = bandRows > 0 && !plan.todo.empty();
+    RenderStats posterStats;
     try {
-        if (dealFrames) {
+        if (poster) {
+            View view = renderedView(s, options.aov);
+            view.camera = cameraAtFrame(s, plan.todo.front());
+            // --device cpu: the backend is the CPU renderer.
+            posterStats = renderPoster(static_cast<const CpuRenderer&>(frameScene.backendFor(plan.todo.front())), view,
+                                       output.encoding, options,
+                                       bandRows, plan.path(plan.todo.front()));
+        } else if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
         } else {
             std::vector<std::byte> picture;
@@ -261,8 +294,8 @@ int RenderCommand::run(Job& job) const {
         }
     } catch (const Interrupted&) {
     }
-    const int written = work.written();
-    const RenderStats renderStats = work.totals();
+    const int written = poster ? 1 : work.written();
+    const RenderStats renderStats = poster ? posterStats : work.totals();
     if (interrupted.load()) {
         if (!animated) return reportInterrupted(out, job);
         if (job.assembles())
@@ -299,6 +332,9 @@ int RenderCommand::run(Job& job) const {
                    s.image.width, s.image.height, options.aov == Aov::Colour ? s.image.samples : 1,
                    animated ? ", frames rendered and written" : "");
         if (!animated) fmt::print("write   {:9.2f} ms  {}\n", renderMs - renderStats.seconds * 1e3, out);
+        if (poster)
+            fmt::print("bands   {:12}  of {} rows: a poster, rendered and written band by band\n",
+                       (s.image.height + bandRows - 1) / bandRows, bandRows);
         const double raySeconds = animated ? renderMs * 1e-3 : renderStats.seconds;
         fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
                    raySeconds > 0 ? renderStats.rays / raySeconds * 1e-6 : 0.0);

@@ -1,6 +1,7 @@
 // `raycast render`: scene file in, picture out.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,7 @@ struct RenderCommand {
     std::string encoding = "srgb";      // srgb | linear
     int quality = WriteOptions{}.jpegQuality;  // JPEG quality, 1 to 100
     std::string aov = "colour";         // colour | normal | depth | id | all
+    std::optional<std::uint64_t> maxMemory;  // bytes the scene and the picture may take; default: what is available
     std::string device = "cpu";         // cpu | gpu | auto (app/gpu_render.h)
     std::string frames;                 // "A:B": frames A to B-1 of the animation; empty: all
     bool resume = false;                // skip frames whose pictures exist

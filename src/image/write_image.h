@@ -1,6 +1,7 @@
 // Writing images to files, the format chosen by the output's extension.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "image/aov_layers.h"
@@ -35,5 +36,27 @@ void writeImage(const Image& image, const std::string& path, Encoding encoding =
 void writeImage(const Image8& image, const std::string& path, const WriteOptions& options = {});
 // The layers of `--aov all` as one multi-layer OpenEXR file; any other extension is an Error.
 void writeImage(const AovLayers& layers, const std::string& path);
+
+// Whether `format` can be written band by band (ImageStream): PNG.
+bool writesInBands(ImageFormat format);
+
+// A picture written band by band as it is rendered (a poster larger than memory), rows top to
+// bottom: the same file as writeImage of the whole Image8. It goes to a temporary file beside
+// `path`, renamed into place by finish() after the last row; destroyed before that (an error, an
+// interrupted render), it removes what it wrote and the destination stays as it was.
+class ImageStream {
+public:
+    ImageStream(const std::string& path, int width, int height, Encoding encoding);  // PNG only; throws Error
+    ~ImageStream();
+    ImageStream(const ImageStream&) = delete;
+    ImageStream& operator=(const ImageStream&) = delete;
+
+    void write(const Image8& rows);  // the next rows.height() rows, as wide as the picture
+    void finish();                   // after every row has been written
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 }  // namespace raycast

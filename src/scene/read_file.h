@@ -1,14 +1,15 @@
-// Reading a whole input file (a scene, a mesh, a molecule) into memory: the one reader the
-// loaders share. Each loader words its own errors (they name the kind of file and its limit).
+// Reading a whole input file (a scene, a mesh, a molecule): the one reader the loaders share.
+// Each loader words its own errors (they name the kind of file and its limit).
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace raycast {
 
 struct FileBytes {
-    enum class Problem { None, CannotOpen, CannotRead, TooLarge };
+    enum class Problem { None, CannotOpen, CannotRead, TooLarge, Changed };
     std::string bytes;
     Problem     problem = Problem::None;
     int         error   = 0;  // errno of CannotOpen and CannotRead
@@ -17,7 +18,10 @@ struct FileBytes {
 // The bytes of the file at `path`, or why not. C stdio rather than iostreams: its errno says why
 // a read failed (a directory opens, then reads fail). A regular file's size is checked against
 // `maxBytes` before reading, and the bytes while reading, so a pipe or a device that never ends
-// is stopped too.
+// is stopped too. A regular file that is shorter or longer than its size when opened (written
+// or truncated meanwhile: an editor saving it) is Changed. The file is read, not mapped: a
+// mapping of a file truncated while it is parsed raises SIGBUS at the first page past the new
+// end, which no error message can follow.
 FileBytes readFile(const std::string& path, std::uintmax_t maxBytes);
 
 }  // namespace raycast

@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "scene/block_reader.h"
+#include "scene/memory_budget.h"
 #include "scene/scene.h"
 
 namespace raycast {
@@ -21,8 +22,8 @@ namespace raycast {
 class ShapeBlock {
 public:
     ShapeBlock(BlockReader& keys, Scene& scene, const std::string& baseDir, const std::string& sceneFile,
-               std::map<std::string, std::uint32_t>& loadedFiles)
-        : keys(keys), scene(scene), baseDir(baseDir), sceneFile(sceneFile), loadedFiles(loadedFiles) {}
+               std::map<std::string, std::uint32_t>& loadedFiles, MemoryBudget& memory)
+        : keys(keys), scene(scene), baseDir(baseDir), sceneFile(sceneFile), loadedFiles(loadedFiles), memory(memory) {}
 
     BlockReader&       keys;       // the block's typed getters
     Scene&             scene;      // the scene so far: where a kind keeps what its objects share
@@ -31,6 +32,7 @@ public:
     const std::string& sceneFile;  // the scene file's name, for readers of nested blocks
     std::map<std::string, std::uint32_t>& loadedFiles;  // files read by earlier blocks, to their
                                                         // index in Scene::meshData
+    MemoryBudget&      memory;     // the scene's memory estimate, which what a block reads adds to
 
     // Call once the kind's keys have been asked for: reads the keys every object block takes
     // (`Material.Id`; `Scale`, `Rotate`, `Translate` into worldFromObject) and throws for any

@@ -65,10 +65,22 @@ def test_errors_carry_file_line_and_column():
         raycast.render(str(SCENES / "no-such.scene"))
     with pytest.raises(raycast.Error, match=r"^/nonexistent/molecule.xyz: error: cannot open molecule file"):
         raycast.render_text('Blob { File = "molecule.xyz"; Threshold = 0.1; }', base_dir="/nonexistent")
-    with pytest.raises(raycast.Error, match="width must be between 1 and 16384, found 0"):
+    with pytest.raises(raycast.Error, match="width must be between 1 and 1000000, found 0"):
         raycast.render(str(SCENES / "notes-example.scene"), width=0)
     with pytest.raises(raycast.Error, match="threads must be between 0 and 1024, found -1"):
         raycast.render(str(SCENES / "notes-example.scene"), threads=-1)
+
+
+
+def test_max_memory_bounds_the_scene_and_the_picture():
+    spheres = "".join(f"Sphere {{ Center = {i}, 0, 0; Radius = 0.4; }}\n" for i in range(2000))
+    with pytest.raises(raycast.Error, match=r"^s.scene:\d+:1: error: the scene of \d+ objects needs about .* of memory, "
+                                            r"more than the 64.0 KiB that --max-memory allows$"):
+        raycast.render_text(spheres, name="s.scene", width=8, height=8, max_memory=64 << 10)
+    with pytest.raises(raycast.Error, match=r"^error: the scene with a 1000 x 1000 picture as floats needs about "
+                                            r"11.4 MiB of memory, more than the 8.0 MiB that --max-memory allows$"):
+        raycast.render(str(SCENES / "notes-example.scene"), width=1000, height=1000, max_memory=8 << 20)
+    assert raycast.render(str(SCENES / "notes-example.scene"), width=64, height=48, max_memory=8 << 20).shape == (48, 64, 3)
 
 
 SLOW = ('Image { Width = 1600; Height = 1200; Samples = 16; }\n'

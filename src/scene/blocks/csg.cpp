@@ -59,7 +59,7 @@ public:
             const std::uint32_t child = nodeCount + i;
             const bool childFlipped = flipped != (op == Op::Difference && i > 0);
             BlockReader keys(operand, top_.sceneFile);
-            ShapeBlock sub(keys, top_.scene, top_.baseDir, top_.sceneFile, top_.loadedFiles);
+            ShapeBlock sub(keys, top_.scene, top_.baseDir, top_.sceneFile, top_.loadedFiles, top_.memory);
             if (std::find(Csg::blockNames.begin(), Csg::blockNames.end(), operand.type) != Csg::blockNames.end())
                 operation(sub, operand.type, child, csgFromThis, inherited, childFlipped);
             else
