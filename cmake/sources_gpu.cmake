@@ -22,7 +22,7 @@ endif()
 # The GLSL files, in src/gpu/shaders/, embedded into the library by cmake/embed_shaders.cmake.
 set(RAYCAST_GPU_SHADERS
   common.glsl sampler.glsl shapes.glsl wide_bvh.glsl mesh.glsl interval.glsl blob_field.glsl
-  root_isolation.glsl blob.glsl implicit_field.glsl implicit.glsl objects.glsl scene_bvh.glsl
+  root_isolation.glsl blob.glsl implicit_field.glsl implicit.glsl torus_field.glsl torus.glsl csg.glsl objects.glsl scene_bvh.glsl
   shading.glsl trace.glsl resolve.glsl display_picture.glsl display_overlay.glsl
 )
 set(RAYCAST_GPU_TESTS tests/gpu_test.cpp tests/gpu_surface_test.cpp tests/gpu_layout_test.cpp tests/gpu_kernels_test.cpp)

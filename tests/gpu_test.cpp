@@ -4,6 +4,7 @@
 // thin-feature scenes lose no pixel the CPU hits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -157,6 +158,164 @@ TEST(GpuKind, Implicit) {
                         "implicits");
 }
 
+TEST(GpuKind, Box) {
+    // Axis-aligned and rotated boxes; a camera ray along a face plane meets the slab test's v = 0.
+    expectGpuMatchesCpu(sceneFrom(withCamera("Box { Min = -2.5, 0, -1; Max = -0.5, 1, 1; Material.Id = 1; }\n"
+                                             "Box { Min = -0.6, -0.6, -0.6; Max = 0.6, 0.6, 0.6; Rotate = 30, 40, 0; "
+                                             "Translate = 1.5, 1, 0; Material.Id = 2; }\n"
+                                             "Box { Min = -6, -1, -6; Max = 6, -0.5, 6; Material.Id = 1; }\n")),
+                        "boxes");
+}
+
+TEST(GpuKind, Torus) {
+    // A torus seen from above its plane, one seen edge-on (grazing rays along the whole rim, where
+    // the quartic's two close roots decide the silhouette), and a spindle torus (r > R).
+    expectGpuMatchesCpu(sceneFrom(withCamera("Torus { Center = -1.5, 0.5, 0; MajorRadius = 1; MinorRadius = 0.35; Material.Id = 1; }\n"
+                                             "Torus { Center = 1.6, 0.8, 0; Axis = 0, 0, 1; MajorRadius = 0.9; MinorRadius = 0.2; "
+                                             "Material.Id = 2; }\n"
+                                             "Torus { Center = 0, 2.2, 1.5; Axis = 1, 1, 0; MajorRadius = 0.4; MinorRadius = 0.6; "
+                                             "Material.Id = 1; }\n"
+                                             "Plane { Normal = 0, 1, 0; Distance = 0.5; Material.Id = 1; }\n")),
+                        "tori");
+    expectGpuMatchesCpu(sceneFrom(withCamera("Torus { Center = 0, 0, 0; MajorRadius = 1.5; MinorRadius = 0.3; Material.Id = 1; }\n",
+                                             "Position = 0, 0, -6; LookAt = 0, 0, 0;"),
+                                  96, 72),
+                        "torus edge-on");
+}
+
+TEST(GpuKind, Cone) {
+    // Pointed (apex up and down), truncated, uncapped (seen inside), and a ray along a generator.
+    expectGpuMatchesCpu(sceneFrom(withCamera("Cone { Start = -2, 0, 0; End = -2, 2, 0; StartRadius = 0.8; EndRadius = 0; Material.Id = 1; }\n"
+                                             "Cone { Start = 0, 2, 0; End = 0, 0, 0; StartRadius = 0.7; EndRadius = 0; Material.Id = 2; }\n"
+                                             "Cone { Start = 2, 0, -0.5; End = 1.5, 1.5, 0.5; StartRadius = 0.8; EndRadius = 0.3; "
+                                             "Material.Id = 1; }\n"
+                                             "Cone { Start = 0.5, 1.5, -3; End = 1, 2.5, -2; StartRadius = 0.2; EndRadius = 0.6; Capped = false; "
+                                             "Material.Id = 1; }\n"
+                                             "Plane { Normal = 0, 1, 0; Distance = 0; Material.Id = 2; }\n")),
+                        "cones");
+}
+
+TEST(GpuKind, Disc) {
+    expectGpuMatchesCpu(sceneFrom(withCamera("Disc { Center = -1.2, 0.8, 0; Normal = 0, 0.3, -1; Radius = 1; Material.Id = 1; }\n"
+                                             "Disc { Center = 1.3, 0.5, 0; Normal = 0.5, 1, -0.5; Radius = 1.2; InnerRadius = 0.7; "
+                                             "Material.Id = 2; }\n"
+                                             "Disc { Center = 0, 0, 0; Normal = 0, 1, 0; Radius = 5; InnerRadius = 4; Material.Id = 1; }\n")),
+                        "discs");
+}
+
+// Every kind placed by Scale, Rotate and Translate, non-uniform and mirrored (normals by the
+// inverse transpose, spawn offsets stretched), against the CPU: one scene per placement with every
+// kind on a grid over a floor (one kernel to compile per placement).
+TEST(GpuTransform, EveryKindPlacedAndMirrored) {
+    const std::string placements[] = {"Scale = 1.5, 0.6, 1; Rotate = 20, 35, -10;", "Scale = -0.8, 1.2, 0.9; Rotate = 0, -40, 15;"};
+    const std::string kinds[] = {
+        "Sphere { Center = 0.2, 0.5, 0; Radius = 0.8;",
+        "Cylinder { Start = 0, 0, 0; End = 0.5, 1.2, 0.3; Radius = 0.5;",
+        "Triangle { V0 = -1, 0, 0; V1 = 1, 0, 0.3; V2 = 0, 1.5, 0.5;",
+        "Quadric { Coefficients = 1, 0, 0, 0, 2, 0, -0.5, 1.5, 0, -0.5; BoundsMin = -1, -0.5, -1; BoundsMax = 1, 1.2, 1;",
+        "Blob { Threshold = 0.5; Atom { Center = -0.4, 0.4, 0; Sigma = 0.5; } Atom { Center = 0.5, 0.6, 0.2; Sigma = 0.4, 0.7, 0.5; }",
+        "Implicit { Function = \"x^2 + 2*y^2 + z^2 + 0.3*sin(3*x) - 0.8\"; BoundsMin = -1.2, -1, -1.2; BoundsMax = 1.2, 1, 1.2;",
+        "Box { Min = -0.6, 0, -0.4; Max = 0.7, 0.9, 0.5;",
+        "Torus { Center = 0, 0.5, 0; MajorRadius = 0.8; MinorRadius = 0.3;",
+        "Cone { Start = 0, 0, 0; End = 0, 1.4, 0.3; StartRadius = 0.7; EndRadius = 0;",
+        "Disc { Center = 0, 0.4, 0; Normal = 0.2, 1, -0.6; Radius = 1; InnerRadius = 0.3;",
+        "Mesh { File = \"gpu-placed.obj\";",
+    };
+    writeObj(test::icosphere(2, true), "gpu-placed.obj");
+    for (const std::string& placement : placements) {
+        std::string body = "Plane { Normal = 0, 1, 0; Distance = -0.8; Scale = 1, -1, 1; Rotate = 5, 0, 0; Material.Id = 2; }\n";
+        for (std::size_t i = 0; i < std::size(kinds); ++i)
+            body += fmt::format("{} {} Translate = {}, 0.3, {}; Material.Id = {}; }}\n", kinds[i], placement,
+                                double(i % 4) * 2.6 - 3.9, double(i / 4) * 2.6 - 1.5, i % 2 + 1);
+        expectGpuMatchesCpu(sceneFrom(withCamera(body, "Position = 0, 5, -9; LookAt = 0, 0, 0.5;"), 128, 96), placement);
+    }
+}
+
+// The shipped scenes of the second round; their checker floors wait for the GPU's patterns, so
+// here the floors are plain (the materials' Pattern reset), which the comparison says.
+TEST(GpuShippedScene, CsgAndPrimitivesWithPlainFloors) {
+    for (const char* name : {"csg.scene", "primitives.scene"}) {
+        Scene scene = shippedScene(name, 160, 90);
+        for (Material& m : scene.materials) m.pattern = Material::Pattern::None;
+        expectGpuMatchesCpu(scene, std::string(name) + " without its checker");
+    }
+}
+
+// CSG of every solid kind, nested, placed (the whole and each operand, mirrored too), with the
+// operands' own materials, against the CPU.
+TEST(GpuCsg, NestedPlacedOperandsOfEveryKind) {
+    expectGpuMatchesCpu(
+        sceneFrom(withCamera(
+                      "Difference { Material.Id = 1;\n"
+                      "  Box { Min = -1, 0, -1; Max = 1, 2, 1; }\n"
+                      "  Union { Material.Id = 2;\n"
+                      "    Cylinder { Start = -1.5, 1, 0; End = 1.5, 1, 0; Radius = 0.4; }\n"
+                      "    Cone { Start = 0, 1, -1.5; End = 0, 1, 0; StartRadius = 0.6; EndRadius = 0; }\n"
+                      "    Sphere { Center = 0, 2, 0; Radius = 0.6; Scale = 1.5, 1, 1; }\n  }\n"
+                      "  Rotate = 0, 30, 0; Translate = -2, 0, 0;\n}\n"
+                      "Intersection { Material.Id = 2;\n"
+                      "  Torus { Center = 0, 0, 0; MajorRadius = 0.9; MinorRadius = 0.45; Rotate = 70, 0, 0; }\n"
+                      "  Plane { Normal = 0, 1, 0.3; Distance = -0.2; }\n"
+                      "  Scale = -1.2, 1, 1; Translate = 1.2, 1, 0;\n}\n"
+                      "Union { Material.Id = 1;\n"
+                      "  Implicit { Function = \"x^2 + y^2 + z^2 - 0.5\"; BoundsMin = -1, -1, -1; BoundsMax = 1, 1, 1; }\n"
+                      "  Quadric { Coefficients = 1, 0, 0, 0, 4, 0, 0, 1, 0, -0.3; Material.Id = 2; }\n"
+                      "  Translate = 0, 0.7, -2.2;\n}\n"
+                      "Plane { Normal = 0, 1, 0; Distance = 0.01; Material.Id = 2; }\n"),
+                  128, 96),
+        "nested CSG");
+}
+
+// The identities of the sets: A with A is A, A minus what misses it is A, a union of disjoint
+// solids is the solids; and a camera inside a difference sees its inner walls.
+TEST(GpuCsg, IdentitiesOfTheSets) {
+    const std::string a = "Box { Min = -1, 0, -1; Max = 1, 1.6, 1; Rotate = 0, 25, 0; Material.Id = 1; }\n";
+    const std::string ball = "Sphere { Center = 0, 0.8, 0; Radius = 1.1; Material.Id = 1; }\n";
+    const std::string far = "Sphere { Center = 5, 5, 5; Radius = 0.5; Material.Id = 2; }\n";
+    const Scene plain = sceneFrom(withCamera(a), 64, 48);
+    const SceneAccel plainAccel(plain);
+    gpu::GpuRenderer plainGpu(plainAccel, testGpuContext());
+    const Image reference = gpu::renderOnGpu(plainGpu, plain, {});
+    for (const std::string& same : {"Intersection {\n" + a + a + "}\n", "Union {\n" + a + a + "}\n", "Difference {\n" + a + far + "}\n"}) {
+        const Scene scene = sceneFrom(withCamera(same), 64, 48);
+        expectGpuMatchesCpu(scene, same);
+        const SceneAccel accel(scene);
+        gpu::GpuRenderer onGpu(accel, testGpuContext());
+        EXPECT_GE(psnr(reference, gpu::renderOnGpu(onGpu, scene, {})), 60.0) << same;
+    }
+    // A minus A is empty: the picture is the background.
+    const Scene empty = sceneFrom(withCamera("Difference {\n" + ball + ball + "}\n"), 64, 48);
+    const SceneAccel emptyAccel(empty);
+    gpu::GpuRenderer emptyGpu(emptyAccel, testGpuContext());
+    RenderOptions depth;
+    depth.aov = Aov::Depth;
+    const Image d = gpu::renderOnGpu(emptyGpu, empty, depth);
+    EXPECT_EQ(std::count_if(d.rgb.begin(), d.rgb.end(), [](float v) { return v > 0; }), 0);
+    expectGpuMatchesCpu(sceneFrom(withCamera("Union {\n" + ball + "Sphere { Center = 2.5, 0.8, 0; Radius = 0.8; Material.Id = 2; }\n}\n"), 64, 48),
+                        "disjoint union");
+    expectGpuMatchesCpu(sceneFrom(withCamera("Difference {\nSphere { Center = 0, 0, 0; Radius = 3; Material.Id = 1; }\n"
+                                             "Sphere { Center = 0, 0, 0; Radius = 2.5; Material.Id = 2; }\n"
+                                             "Box { Min = -4, -4, 1; Max = 4, 4, 4; }\n}\n",
+                                             "Position = 0, 0.3, -2.7; LookAt = 0, 0, 1;"),
+                                  64, 48),
+                        "camera inside a difference");
+}
+
+TEST(GpuCsg, BeyondTheShadersListsIsAClearError) {
+    std::string spheres;
+    for (int i = 0; i < 40; ++i) spheres += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.2; }}\n", i * 0.1);
+    const Scene scene = sceneFrom(withCamera("Union {\n" + spheres + "}\n"), 32, 18);
+    const SceneAccel accel(scene);
+    try {
+        gpu::GpuRenderer gpu(accel, testGpuContext());
+        FAIL() << "no error";
+    } catch (const gpu::GpuError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("exceeds the GPU renderer's limits"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
 // Thin parts: a GPU ray must find every surface a CPU ray finds through the same pixel centre.
 void expectNoPixelLost(const Scene& scene, const std::string& what) {
     const CpuGpuComparison c = compareCpuGpu(scene);
@@ -233,7 +392,7 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (glass, disc lights, a lens, patterns, the new kinds and CSG)
+// What the shaders do not draw yet (glass, disc lights, a lens, patterns, blob operands of CSG)
 // is refused by name in one line, never drawn differently from the CPU.
 TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
     const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
@@ -243,8 +402,8 @@ TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
         {shippedScene("depth-of-field.scene", 32, 18), "depth of field"},
         {shippedScene("csg.scene", 32, 18), "patterns"},
         {shippedScene("primitives.scene", 32, 18), "patterns"},
-        {sceneFrom(withCamera(box), 32, 18), "Box surfaces"},
-        {sceneFrom(withCamera("Union {\n" + box + box + "}\n"), 32, 18), "Csg surfaces"},
+        {sceneFrom(withCamera("Union {\n" + box + "Blob { Threshold = 0.5; Atom { Center = 0, 2, 0; Sigma = 0.6; } }\n}\n"), 32, 18),
+         "Blob operands of CSG"},
     };
     for (const auto& [scene, what] : cases) {
         const SceneAccel accel(scene);

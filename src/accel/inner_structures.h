@@ -25,7 +25,7 @@ using InnerSlot = std::conditional_t<hasInnerStructure<Shape>, InnerAccel<Shape>
 struct InnerStructures : PerKind<InnerSlot> {
     explicit InnerStructures(const Scene& scene)
         : PerKind<InnerSlot>{
-#define RAYCAST_INNER_BUILD(Kind, Type, array) InnerSlot<Type>(scene),
+#define RAYCAST_INNER_BUILD(Kind, Type, array, gpu) InnerSlot<Type>(scene),
               RAYCAST_SHAPES(RAYCAST_INNER_BUILD)
 #undef RAYCAST_INNER_BUILD
           } {}

@@ -31,28 +31,30 @@
 #include "geometry/torus.h"
 #include "geometry/triangle.h"
 
-// X(Kind, Type, array): the kind, which names its ShapeKind value and its scene file block; the
-// geometry type of one such surface; the member of ShapeArrays that holds them. The order is
-// that of the object blocks in the scene builder's messages ("known types: ...").
-#define RAYCAST_SHAPES(X)                \
-    X(Plane,    Plane,        planes)    \
-    X(Sphere,   Sphere,       spheres)   \
-    X(Cylinder, Cylinder,     cylinders) \
-    X(Triangle, Triangle,     triangles) \
-    X(Quadric,  Quadric,      quadrics)  \
-    X(Mesh,     MeshInstance, meshes)    \
-    X(Blob,     Blob,         blobs)     \
-    X(Implicit, Implicit,     implicits) \
-    X(Box,      Box,          boxes)     \
-    X(Torus,    Torus,        tori)      \
-    X(Cone,     Cone,         cones)     \
-    X(Disc,     Disc,         discs)     \
-    X(Csg,      Csg,          csgs)
+// X(Kind, Type, array, gpu): the kind, which names its ShapeKind value and its scene file block;
+// the geometry type of one such surface; the member of ShapeArrays that holds them; whether the
+// GPU renderer's shaders draw it (src/gpu/shaders/: a kind without its shader is refused there by
+// name, so a new kind starts as `false`). The order is that of the object blocks in the scene
+// builder's messages ("known types: ...").
+#define RAYCAST_SHAPES(X)                       \
+    X(Plane,    Plane,        planes,    true)  \
+    X(Sphere,   Sphere,       spheres,   true)  \
+    X(Cylinder, Cylinder,     cylinders, true)  \
+    X(Triangle, Triangle,     triangles, true)  \
+    X(Quadric,  Quadric,      quadrics,  true)  \
+    X(Mesh,     MeshInstance, meshes,    true)  \
+    X(Blob,     Blob,         blobs,     true)  \
+    X(Implicit, Implicit,     implicits, true)  \
+    X(Box,      Box,          boxes,     true)  \
+    X(Torus,    Torus,        tori,      true)  \
+    X(Cone,     Cone,         cones,     true)  \
+    X(Disc,     Disc,         discs,     true)  \
+    X(Csg,      Csg,          csgs,      true)
 
 namespace raycast {
 
 enum class ShapeKind : std::uint8_t {
-#define RAYCAST_KIND_ENUM(Kind, Type, array) Kind,
+#define RAYCAST_KIND_ENUM(Kind, Type, array, gpu) Kind,
     RAYCAST_SHAPES(RAYCAST_KIND_ENUM)
 #undef RAYCAST_KIND_ENUM
 };
@@ -66,11 +68,12 @@ struct ShapeRef {
 // Facts about each kind's type: ShapeTraits<Sphere>::kind is ShapeKind::Sphere, ::name "Sphere".
 template <class Shape>
 struct ShapeTraits;
-#define RAYCAST_KIND_TRAITS(Kind, Type, array)                \
+#define RAYCAST_KIND_TRAITS(Kind, Type, array, gpu)  \
     template <>                                               \
     struct ShapeTraits<Type> {                                \
         static constexpr ShapeKind kind = ShapeKind::Kind;    \
         static constexpr std::string_view name = #Kind;       \
+        static constexpr bool drawnOnGpu = gpu;               \
     };
 RAYCAST_SHAPES(RAYCAST_KIND_TRAITS)
 #undef RAYCAST_KIND_TRAITS
@@ -89,7 +92,7 @@ constexpr auto blockNames() {
 // each kind; the acceleration layer's per-kind structures). of<Type>() is the member by type.
 template <template <class> class Slot>
 struct PerKind {
-#define RAYCAST_KIND_MEMBER(Kind, Type, array) Slot<Type> array;
+#define RAYCAST_KIND_MEMBER(Kind, Type, array, gpu) Slot<Type> array;
     RAYCAST_SHAPES(RAYCAST_KIND_MEMBER)
 #undef RAYCAST_KIND_MEMBER
 
@@ -101,7 +104,7 @@ struct PerKind {
 private:
     template <class Shape, class Self>
     static constexpr auto& member(Self& self) {
-#define RAYCAST_KIND_SELECT(Kind, Type, array) if constexpr (std::is_same_v<Shape, Type>) return self.array; else
+#define RAYCAST_KIND_SELECT(Kind, Type, array, gpu) if constexpr (std::is_same_v<Shape, Type>) return self.array; else
         RAYCAST_SHAPES(RAYCAST_KIND_SELECT)
 #undef RAYCAST_KIND_SELECT
         static_assert(std::is_same_v<Shape, void>, "not a kind of RAYCAST_SHAPES");
@@ -119,7 +122,7 @@ using ShapeArrays = PerKind<ShapeVector>;
 template <class F>
 [[gnu::always_inline]] inline decltype(auto) visitShape(const ShapeArrays& shapes, ShapeRef ref, F&& f) {
     switch (ref.kind) {
-#define RAYCAST_KIND_CASE(Kind, Type, array) \
+#define RAYCAST_KIND_CASE(Kind, Type, array, gpu) \
     case ShapeKind::Kind: return f(shapes.array[ref.index]);
         RAYCAST_SHAPES(RAYCAST_KIND_CASE)
 #undef RAYCAST_KIND_CASE
@@ -130,7 +133,7 @@ template <class F>
 // f(std::type_identity<Type>{}) for each kind's type, in the list's order.
 template <class F>
 void forEachShapeType(F&& f) {
-#define RAYCAST_KIND_CALL(Kind, Type, array) f(std::type_identity<Type>{});
+#define RAYCAST_KIND_CALL(Kind, Type, array, gpu) f(std::type_identity<Type>{});
     RAYCAST_SHAPES(RAYCAST_KIND_CALL)
 #undef RAYCAST_KIND_CALL
 }

@@ -126,20 +126,20 @@ std::string expressionGlsl(const Expression& f, int k) {
 }
 
 std::string implicitFunctionsGlsl(const Scene& scene, const SceneBuffers& buffers) {
-    if (buffers.implicitObjects.empty()) return {};
+    if (buffers.implicitShapes.empty()) return {};
     std::string out = "// Generated from the scene's Implicit expressions by src/gpu/glsl_expression.cpp.\n";
     std::string at, range, grad;
-    for (std::size_t k = 0; k < buffers.implicitObjects.size(); ++k) {
-        const ShapeRef shape = scene.objects[buffers.implicitObjects[k]].shape;
-        out += expressionGlsl(scene.implicits[shape.index].f, static_cast<int>(k));
+    for (std::size_t k = 0; k < buffers.implicitShapes.size(); ++k) {
+        out += expressionGlsl(scene.implicits[buffers.implicitShapes[k]].f, static_cast<int>(k));
         at += fmt::format("        case {0}u: return implicitAt_{0}(p, v);\n", k);
         range += fmt::format("        case {0}u: return implicitRange_{0}(lo, hi, v);\n", k);
-        grad += fmt::format("        case {0}u: return implicitGradient_{0}(p).yzw;\n", k);
+        grad += fmt::format("        case {0}u: return implicitGradient_{0}(p);\n", k);
     }
     out += fmt::format("vec2 implicitAt(uint which, vec3 p, vec3 v) {{\n    switch (which) {{\n{}    }}\n    return vec2(0.0);\n}}\n", at);
     out += fmt::format("vec4 implicitRange(uint which, vec3 lo, vec3 hi, vec3 v) {{\n    switch (which) {{\n{}    }}\n"
                        "    return vec4(0.0);\n}}\n", range);
-    out += fmt::format("vec3 implicitGradient(uint which, vec3 p) {{\n    switch (which) {{\n{}    }}\n    return vec3(0.0);\n}}\n", grad);
+    out += fmt::format("vec4 implicitValueGradient(uint which, vec3 p) {{\n    switch (which) {{\n{}    }}\n    return vec4(0.0);\n}}\n",
+                       grad);
     return out;
 }
 

@@ -19,9 +19,9 @@ namespace raycast::gpu {
 // The three functions for `f`, named with suffix `_K` for K = `index`.
 std::string expressionGlsl(const Expression& f, int index);
 
-// Every Implicit object's functions, in the order of buffers.implicitObjects, and the dispatchers
-// implicitAt, implicitRange and implicitGradient taking that order's index first; "" when the
-// scene has none.
+// Every drawn Implicit surface's functions (objects and CSG operands), in the order of
+// buffers.implicitShapes, and the dispatchers implicitAt, implicitRange and implicitValueGradient
+// (f and grad f) taking that order's index first; "" when the scene has none.
 std::string implicitFunctionsGlsl(const Scene& scene, const SceneBuffers& buffers);
 
 }  // namespace raycast::gpu

@@ -18,6 +18,9 @@ float f(double x) { return static_cast<float>(x); }
 float bits(std::uint32_t x) { return std::bit_cast<float>(x); }
 Vec4 vec4(const Vec3& v, float w) { return {f(v.x), f(v.y), f(v.z), w}; }
 
+// The placement of an object without a transform.
+const Transform untransformed{Affine{}};
+
 std::uint32_t checked32(std::size_t n, const char* what) {
     if (n > std::numeric_limits<std::uint32_t>::max())
         throw GpuError(fmt::format("the scene exceeds the GPU renderer's limits: {} {} do not fit 32-bit offsets", n, what));
@@ -101,9 +104,20 @@ public:
             out_.objects.push_back({static_cast<std::uint32_t>(o.shape.kind), checked32(out_.shapeData.size(), "shape records"),
                                     o.material});
             out_.kinds |= 1u << static_cast<int>(o.shape.kind);
-            if (o.transform != Object::untransformed && o.shape.kind != ShapeKind::Mesh)
-                throw GpuError("the GPU renderer places only meshes by a transform");
-            addRecord(i, o);
+            const Transform& placed = o.transform == Object::untransformed ? untransformed : scene_.transforms[o.transform];
+            if (o.shape.kind == ShapeKind::Csg)
+                addCsg(scene_.csgs[o.shape.index], placed);
+            else
+                addRecord(o.shape);
+            if (!placed.identity) out_.objects[i].transform = addTransform(placed);
+        }
+        // The CSGs' operands, objects of their own past the scene's (src/gpu/shaders/csg.glsl).
+        for (const Operand& operand : operands_) {
+            out_.objects.push_back({static_cast<std::uint32_t>(operand.shape.kind) | (operand.flipped ? kindFlipped : 0u),
+                                    checked32(out_.shapeData.size(), "shape records"), operand.material});
+            out_.kinds |= 1u << static_cast<int>(operand.shape.kind);
+            addRecord(operand.shape);
+            if (!operand.placed.identity) out_.objects.back().transform = addTransform(operand.placed);
         }
         const Bvh& bvh = accel_.bvh();
         out_.sceneNodes = bvh.nodes();
@@ -129,28 +143,25 @@ private:
         }
         for (const Light& l : scene_.lights)
             if (l.radius > 0) refuse("disc lights");
-        for (const Object& o : scene_.objects) {
-            switch (o.shape.kind) {
-                case ShapeKind::Plane:
-                case ShapeKind::Sphere:
-                case ShapeKind::Cylinder:
-                case ShapeKind::Triangle:
-                case ShapeKind::Quadric:
-                case ShapeKind::Mesh:
-                case ShapeKind::Blob:
-                case ShapeKind::Implicit: break;
-                default:
-                    visitShape(scene_, o.shape, [&]<class Shape>(const Shape&) {
-                        refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
-                    });
-            }
-        }
+        for (const Object& o : scene_.objects)
+            visitShape(scene_, o.shape, [&]<class Shape>(const Shape&) {
+                if (!ShapeTraits<Shape>::drawnOnGpu) refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
+            });
     }
 
     void push(const Vec4& v) { out_.shapeData.push_back(v); }
 
-    void addRecord(std::uint32_t object, const Object& o) {
-        const ShapeRef s = o.shape;
+    // objectFromWorld's rows [linear row, offset] x 3, then [the stretch bound of worldFromObject]
+    // (src/gpu/shaders/common.glsl, objectRay); returns where it starts.
+    std::uint32_t addTransform(const Transform& t) {
+        const std::uint32_t at = checked32(out_.shapeData.size(), "shape records");
+        const Affine& m = t.objectFromWorld;
+        for (int r = 0; r < 3; ++r) push({f(m.linear[r][0]), f(m.linear[r][1]), f(m.linear[r][2]), f(m.offset[r])});
+        push({f(t.scale), 0, 0, 0});
+        return at;
+    }
+
+    void addRecord(const ShapeRef s) {
         switch (s.kind) {
             case ShapeKind::Plane: {
                 const Plane& p = scene_.planes[s.index];
@@ -182,13 +193,41 @@ private:
                 push(vec4(q.clipped ? q.box.hi : Vec3{}, 0));
                 break;
             }
-            case ShapeKind::Mesh: addMesh(scene_.meshes[s.index], o); break;
+            case ShapeKind::Box: {
+                const Box& b = scene_.boxes[s.index];
+                push(vec4(b.lo, 0));
+                push(vec4(b.hi, 0));
+                break;
+            }
+            case ShapeKind::Torus: {
+                const Torus& t = scene_.tori[s.index];
+                push(vec4(t.centre, f(t.majorRadius)));
+                push(vec4(t.axis, f(t.minorRadius)));
+                break;
+            }
+            case ShapeKind::Cone: {  // the frame of src/geometry/cone.cpp, computed in double
+                const Cone& c = scene_.cones[s.index];
+                const Vec3 d = c.end - c.start;
+                const double height = length(d);
+                push(vec4(c.start, f(c.startRadius)));
+                push(vec4(d / height, f(height)));
+                push({f((c.endRadius - c.startRadius) / height), f(c.endRadius), c.capped ? 1.0f : 0.0f, 0});
+                break;
+            }
+            case ShapeKind::Disc: {
+                const Disc& d = scene_.discs[s.index];
+                push(vec4(d.centre, f(d.radius)));
+                push(vec4(d.normal, f(d.innerRadius)));
+                break;
+            }
+            case ShapeKind::Csg: break;  // addCsg
+            case ShapeKind::Mesh: addMesh(scene_.meshes[s.index]); break;
             case ShapeKind::Blob: addBlob(scene_.blobs[s.index], accel_.inner().blobs.structure(s.index)); break;
             case ShapeKind::Implicit: {
                 const Implicit& m = scene_.implicits[s.index];
-                push(vec4(m.box.lo, bits(checked32(out_.implicitObjects.size(), "implicit surfaces"))));
+                push(vec4(m.box.lo, bits(checked32(out_.implicitShapes.size(), "implicit surfaces"))));
                 push(vec4(m.box.hi, f(length(m.box.extent()))));
-                out_.implicitObjects.push_back(object);
+                out_.implicitShapes.push_back(s.index);
                 break;
             }
         }
@@ -220,7 +259,7 @@ private:
         return static_cast<std::uint32_t>(word);
     }
 
-    void addMesh(const MeshInstance& instance, const Object& object) {
+    void addMesh(const MeshInstance& instance) {
         const TriangleMesh& mesh = scene_.meshData[instance.mesh];
         MeshWords& w = meshWords_[instance.mesh];
         const TriangleBvh& bvh = accel_.inner().meshes.bvh(instance.mesh);
@@ -240,11 +279,6 @@ private:
                                           return bvh.node(n).child[slot];
                                       }));
         }
-        static const Transform untransformed;
-        const Transform& t = object.transform == Object::untransformed ? untransformed : scene_.transforms[object.transform];
-        const Affine& m = t.objectFromWorld;
-        for (int r = 0; r < 3; ++r) push({f(m.linear[r][0]), f(m.linear[r][1]), f(m.linear[r][2]), f(m.offset[r])});
-        push({f(t.scale), t.identity ? 1.0f : 0.0f, 0, 0});
         push({bits(w.nodes), bits(w.packs), bits(bvh.root()), bits(smooth ? 1u : 0u)});
         push({bits(w.indices), bits(w.normals), 0, 0});
     }
@@ -285,9 +319,61 @@ private:
         push({f(blob.kappa), 0, 0, 0});
     }
 
+    // A CSG's record, nodes and leaves (src/gpu/shaders/csg.glsl); its operands become objects
+    // after the scene's, each placed by the whole of its placement (the CSG object's after its own).
+    void addCsg(const Csg& csg, const Transform& placed) {
+        if (csg.nodes.size() > maxCsgNodes)
+            throw GpuError(fmt::format("the scene exceeds the GPU renderer's limits: a CSG of {} operations and operands "
+                                       "(it holds {})", csg.nodes.size(), maxCsgNodes));
+        const std::size_t record = out_.shapeData.size();
+        const auto nodeBase = checked32(record + 3, "shape records");
+        const auto leafBase = checked32(record + 3 + 2 * csg.nodes.size(), "shape records");
+        push({bits(nodeBase), bits(static_cast<std::uint32_t>(csg.nodes.size())), bits(leafBase),
+              bits(static_cast<std::uint32_t>(csg.leaves.size()))});
+        push(vec4(csg.nodes[0].box.lo, 0));
+        push(vec4(csg.nodes[0].box.hi, 0));
+        for (const CsgNode& n : csg.nodes) {
+            std::uint32_t first = n.count ? csg.operands[n.first] : 0;
+            if (n.op == CsgNode::Op::Operand) {
+                const ShapeRef shape = csg.shapes[n.shape];
+                visitShape(scene_, shape, [&]<class Shape>(const Shape&) {
+                    if (!drawnAsOperand(shape.kind))
+                        throw GpuError(fmt::format("the GPU renderer does not draw {} operands of CSG yet; --device cpu renders "
+                                                   "this scene", ShapeTraits<Shape>::name));
+                });
+                first = checked32(scene_.objects.size() + operands_.size(), "objects");
+                const Affine csgFromOperand = n.transform == CsgNode::none ? Affine{} : csg.transforms[n.transform].worldFromObject;
+                operands_.push_back({shape, n.material, n.flipped, Transform(compose(placed.worldFromObject, csgFromOperand))});
+            }
+            push({bits(static_cast<std::uint32_t>(n.op)), bits(n.parent), bits(first), bits(n.count)});
+            push({f(n.tolerance), 0, 0, 0});
+        }
+        for (std::size_t k = 0; k < csg.leaves.size(); k += 4) {
+            Vec4 four{};
+            for (std::size_t j = k; j < std::min(k + 4, csg.leaves.size()); ++j) four[j - k] = bits(csg.leaves[j]);
+            push(four);
+        }
+        out_.csgLeaves = std::max(out_.csgLeaves, static_cast<int>(csg.leaves.size()));
+    }
+
+    // The kinds whose signed distance src/gpu/shaders/csg.glsl has (solidDistance).
+    static bool drawnAsOperand(ShapeKind kind) { return kind != ShapeKind::Blob; }
+
+    // One bit per node in the shader's classification masks.
+    static constexpr std::size_t maxCsgNodes = 32;
+    static constexpr std::uint32_t kindFlipped = 0x80000000u;
+
+    struct Operand {
+        ShapeRef      shape;
+        std::uint32_t material;
+        bool          flipped;
+        Transform     placed;  // world from the operand's coordinates
+    };
+
     const SceneAccel& accel_;
     const Scene& scene_;
     SceneBuffers out_;
+    std::vector<Operand> operands_;
     std::vector<MeshWords> meshWords_;
 };
 

@@ -26,7 +26,8 @@ struct GpuObject {
     std::uint32_t kind;      // ShapeKind
     std::uint32_t record;    // first vec4 of the shape's record in shapeData
     std::uint32_t material;  // index into materials
-    std::uint32_t unused = 0;
+    std::uint32_t transform = noTransform;  // first vec4 of its objectFromWorld in shapeData
+    static constexpr std::uint32_t noTransform = ~0u;
 };
 
 struct GpuMaterial {
@@ -82,7 +83,8 @@ struct SceneBuffers {
     std::size_t meshHeapWords = 0;
     int meshDepth = 0;                  // the deepest mesh BVH's levels
 
-    std::vector<std::uint32_t> implicitObjects;  // objects of kind Implicit, in program order
+    std::vector<std::uint32_t> implicitShapes;  // the drawn Implicit surfaces (scene.implicits), in program order
+    int csgLeaves = 0;                          // the most operands of one CSG
 
     bool has(ShapeKind kind) const { return (kinds >> static_cast<int>(kind)) & 1u; }
     std::uint32_t kinds = 0;  // bit k: the scene holds an object of ShapeKind k

@@ -1,6 +1,7 @@
 #include "gpu/trace_program.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include <fmt/format.h>
 
@@ -16,14 +17,15 @@ ShaderPiece file(const char* name) { return {name, std::string(shaderSource(name
 // GL 4.5's GLSL; the kinds' numbers are the C++ enum's, so the two cannot drift apart.
 std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     std::string h = "#version 450 core\n";
-    const struct { const char* name; ShapeKind kind; } kinds[] = {
-        {"PLANE", ShapeKind::Plane},     {"SPHERE", ShapeKind::Sphere}, {"CYLINDER", ShapeKind::Cylinder},
-        {"TRIANGLE", ShapeKind::Triangle}, {"QUADRIC", ShapeKind::Quadric}, {"BLOB", ShapeKind::Blob},
-        {"IMPLICIT", ShapeKind::Implicit}, {"MESH", ShapeKind::Mesh}};
-    for (const auto& k : kinds) {
-        h += fmt::format("#define KIND_{} {}u\n", k.name, static_cast<int>(k.kind));
-        h += fmt::format("#define HAS_{} {}\n", k.name, b.has(k.kind) ? 1 : 0);
-    }
+    // KIND_SPHERE ... and HAS_SPHERE ... for every kind the shaders draw (geometry/registry.h).
+    forEachShapeType([&]<class Shape>(std::type_identity<Shape>) {
+        if constexpr (ShapeTraits<Shape>::drawnOnGpu) {
+            std::string name(ShapeTraits<Shape>::name);
+            for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            h += fmt::format("#define KIND_{} {}u\n", name, static_cast<int>(ShapeTraits<Shape>::kind));
+            h += fmt::format("#define HAS_{} {}\n", name, b.has(ShapeTraits<Shape>::kind) ? 1 : 0);
+        }
+    });
     // The traversals' stacks hold one entry per level (the mesh's and blob's: one per wide level,
     // src/gpu/shaders/wide_bvh.glsl), rounded up to a multiple of 8, so that scenes alike compile
     // to the same source and share the driver's shader cache.
@@ -37,6 +39,7 @@ std::string header(const SceneBuffers& b, const HeapPaging& paging) {
     h += fmt::format("#define BLOB_MIN_WIDTH {:e}\n#define BLOB_TOLERANCE {:e}\n", blobMinWidth, blobTolerance);
     h += fmt::format("#define IMPLICIT_MIN_WIDTH {:e}\n#define IMPLICIT_TOLERANCE {:e}\n", implicitMinWidth, implicitTolerance);
     h += fmt::format("#define BLOB_TERMS {}\n", blobTermsPerWindow(b.blobOverlap));
+    h += fmt::format("#define CSG_LEAVES {}\n", std::max(1, (b.csgLeaves + 7) / 8 * 8));
     return h;
 }
 
@@ -58,6 +61,9 @@ std::vector<ShaderPiece> traceProgramPieces(const SceneBuffers& b, const HeapPag
         pieces.push_back({"generated implicit functions", implicitGlsl});
         for (const char* name : {"implicit_field.glsl", "root_isolation.glsl", "implicit.glsl"}) pieces.push_back(file(name));
     }
+    if (b.has(ShapeKind::Torus))
+        for (const char* name : {"torus_field.glsl", "root_isolation.glsl", "torus.glsl"}) pieces.push_back(file(name));
+    if (b.has(ShapeKind::Csg)) pieces.push_back(file("csg.glsl"));
     for (const char* name : {"objects.glsl", "scene_bvh.glsl", "shading.glsl", "trace.glsl"}) pieces.push_back(file(name));
     return pieces;
 }

@@ -59,7 +59,7 @@ private:
             {"Keyframe", &Builder::keyframe},
         };
         // The object blocks: each kind's (geometry/registry.h, blockNames).
-#define RAYCAST_OBJECT_BLOCK(Kind, Type, array) \
+#define RAYCAST_OBJECT_BLOCK(Kind, Type, array, gpu) \
     for (std::string_view name : blockNames<Type>()) types.push_back({name, &Builder::object<Type, &read##Kind##Block>});
         RAYCAST_SHAPES(RAYCAST_OBJECT_BLOCK)
 #undef RAYCAST_OBJECT_BLOCK

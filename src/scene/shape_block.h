@@ -54,7 +54,7 @@ public:
 };
 
 // The readers, one per kind of the registry: `Plane readPlaneBlock(ShapeBlock&)`, ...
-#define RAYCAST_SHAPE_READER(Kind, Type, array) Type read##Kind##Block(ShapeBlock& block);
+#define RAYCAST_SHAPE_READER(Kind, Type, array, gpu) Type read##Kind##Block(ShapeBlock& block);
 RAYCAST_SHAPES(RAYCAST_SHAPE_READER)
 #undef RAYCAST_SHAPE_READER
 

@@ -4,14 +4,16 @@
 
 struct Ray {
     vec3 origin;
-    vec3 dir;  // unit for camera, shadow and reflection rays, so t is a distance
+    vec3 dir;  // unit for camera, shadow and reflection rays, so t is a distance; in an object's
+               // own coordinates as objectFromWorld takes it (the same t)
 };
 
 // The closest hit so far (two-phase hits: only what the normal needs later).
 struct Hit {
     float t;
     uint  object;  // index into objects[]
-    uint  part;    // cylinder piece; mesh: the triangle's index
+    uint  operand; // the object whose surface was hit: `object`, or a CSG's operand (csg.glsl)
+    uint  part;    // cylinder, cone piece; box face; mesh: the triangle's index
     float u, v;    // mesh: barycentric weights of vertices 1 and 2
     vec4  face;    // mesh: (v1 - v0) x (v2 - v0) in the mesh's space, and the largest |coordinate|
                    // of the three vertices (kept at the hit: reading the pack again cost more)
@@ -36,7 +38,8 @@ layout(std430, binding = 0) buffer Objects {
     uint  rayCountHigh;
     uint  status;
     uint  unused;
-    uvec4 objects[];  // kind, first vec4 of the shape's record in shapeData, material, unused
+    uvec4 objects[];  // kind, first vec4 of the shape's record in shapeData, material, first vec4
+                      // of its transform in shapeData (NO_TRANSFORM: placed as given)
 };
 layout(std430, binding = 1) readonly buffer ShapeData { vec4 shapeData[]; };
 layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
@@ -50,11 +53,41 @@ uniform vec3  background;
 uniform int   maxDepth;
 
 const float INF = uintBitsToFloat(0x7f800000u);
+const float ULP = 1.1920929e-7;  // 2^-23: a float's relative spacing, at most
+const uint NO_TRANSFORM = 0xffffffffu;
+
+// Spawned rays start off the surface by a distance proportional to the size of the numbers that
+// made the hit point (Wachter and Binder, Ray Tracing Gems ch. 6). In float, p = o + t v is off
+// by a few ulps (2^-24) of max(|o|, t), and the float root solvers add more near tangency:
+// 2^-16 is 256 ulps, still far below any visible feature.
+const float RELATIVE_OFFSET = 1.0 / 65536.0;
+
+// An object's kind; bit 31 of the word marks a CSG operand subtracted an odd number of times
+// (csg.glsl), whose normal turns inward.
+const uint KIND_FLIPPED = 0x80000000u;
+uint kindOf(uint object) { return objects[object].x & ~KIND_FLIPPED; }
 
 vec4 record(uint object, uint k) { return shapeData[objects[object].y + k]; }
 uvec4 recordBits(uint object, uint k) { return floatBitsToUint(shapeData[objects[object].y + k]); }
 
 float maxComponent(vec3 v) { return max(v.x, max(v.y, v.z)); }
+
+// Transforms (core/transform.h), from `at` in shapeData: objectFromWorld's rows [linear row,
+// offset] x 3, then [the stretch bound of worldFromObject]. A ray goes into the object's space
+// without renormalising its direction, so its t is the world's; normals come back by the inverse
+// transpose, objectFromWorld^T n.
+Ray transformRay(uint at, Ray ray) {
+    if (at == NO_TRANSFORM) return ray;
+    const vec4 r0 = shapeData[at], r1 = shapeData[at + 1u], r2 = shapeData[at + 2u];
+    return Ray(vec3(dot(r0.xyz, ray.origin) + r0.w, dot(r1.xyz, ray.origin) + r1.w, dot(r2.xyz, ray.origin) + r2.w),
+               vec3(dot(r0.xyz, ray.dir), dot(r1.xyz, ray.dir), dot(r2.xyz, ray.dir)));
+}
+vec3 transformPoint(uint at, vec3 p) { return transformRay(at, Ray(p, vec3(0.0))).origin; }
+vec3 transformNormal(uint at, vec3 n) {
+    if (at == NO_TRANSFORM) return n;
+    return shapeData[at].xyz * n.x + shapeData[at + 1u].xyz * n.y + shapeData[at + 2u].xyz * n.z;
+}
+float transformStretch(uint at) { return at == NO_TRANSFORM ? 1.0 : shapeData[at + 3u].x; }
 
 // The reciprocal of a direction, with components within 1e-30 of zero replaced by +-1e-30 (+ for
 // zero): GLSL leaves min and max of NaN undefined, and a finite reciprocal never forms 0 * inf. A

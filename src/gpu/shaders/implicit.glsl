@@ -23,7 +23,7 @@ bool intersectImplicit(uint object, Ray ray, float tMin, float tMax, inout Hit h
 
 // normalize(grad f); zero where the gradient vanishes or is undefined (unlit, as on the CPU).
 vec3 normalImplicit(uint object, vec3 p) {
-    const vec3 g = implicitGradient(floatBitsToUint(record(object, 0u).w), p);
+    const vec3 g = implicitValueGradient(floatBitsToUint(record(object, 0u).w), p).yzw;
     const float len = length(g);
     return len > 0.0 && !isinf(len) && !isnan(len) ? g / len : vec3(0.0);
 }

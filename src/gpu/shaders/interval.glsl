@@ -16,7 +16,6 @@
 // (v, d); an interval with an interval derivative a vec4 (v.lo, v.hi, d.lo, d.hi); a value
 // with the three partials of the gradient a vec4 (v, dx, dy, dz).
 
-const float ULP = 1.1920929e-7;            // 2^-23: a float's relative spacing, at most
 const float TINY = 1.17549435e-38;         // the smallest normal float: what a zero may be off by
 const vec2 ENTIRE = vec2(-INF, INF);
 const float TRIG_ERROR = 1.0 / 2048.0;     // 2^-11

@@ -1,7 +1,8 @@
 // Triangle meshes (src/geometry/mesh.cpp): the CPU's 8-wide BVH and its leaves of eight triangles
 // (TrianglePack, src/geometry/watertight_triangle.h) read from the mesh heap as they are, the
 // watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013) in float with its double
-// fallback, and the instance's transform.
+// fallback. The ray comes in the mesh's own coordinates (objects.glsl applies the instance's
+// transform, as for every kind).
 //
 // The heap is an array of 16-byte words split over MESH_PAGES buffers of MESH_PAGE_WORDS words
 // (src/gpu/gpu_scene.cpp), so that a mesh larger than one buffer's reach is split, not refused.
@@ -9,8 +10,8 @@
 // words) or pack (20 words) straddles two pages: a record's page is chosen once, by one switch
 // around all of its loads (MESH_READ_PAGES). A switch per load made llvmpipe's compile of the
 // kernel ten times longer.
-// Instance record in shapeData: objectFromWorld rows [linear row, offset] x 3; [world scale,
-// identity]; bits [node word, pack word, root, smooth]; bits [index scalar, normal scalar].
+// Instance record in shapeData: bits [node word, pack word, root, smooth]; bits [index scalar,
+// normal scalar].
 
 layout(std430, binding = 8) readonly buffer MeshPage0 { uvec4 meshPage0[]; };
 #if MESH_PAGES > 1
@@ -99,14 +100,6 @@ uvec3 meshTriple(uint s) {
     return x;
 }
 
-// The ray in the mesh's coordinates (direction not renormalised, so t is the world t).
-Ray meshRay(uint object, Ray ray) {
-    if (record(object, 3u).y != 0.0) return ray;  // placed without a transform
-    const vec4 r0 = record(object, 0u), r1 = record(object, 1u), r2 = record(object, 2u);
-    return Ray(vec3(dot(r0.xyz, ray.origin) + r0.w, dot(r1.xyz, ray.origin) + r1.w, dot(r2.xyz, ray.origin) + r2.w),
-               vec3(dot(r0.xyz, ray.dir), dot(r1.xyz, ray.dir), dot(r2.xyz, ray.dir)));
-}
-
 // The watertight test's per-ray part: the dominant axis kz, the two others (swapped when
 // dir[kz] < 0 to keep the winding) and the shear.
 struct TriangleRay {
@@ -184,7 +177,7 @@ bool watertight(TriangleRay r, vec3 a, vec3 b, vec3 c, float tMin, float tMax, o
 // The traversal for the nearest triangle (anyHit false) or any (shadow rays), in the mesh's
 // coordinates. On a hit, hit.t, part (the triangle), slot, u and v are set.
 bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, inout Hit hit) {
-    const uvec4 words = recordBits(object, 4u);
+    const uvec4 words = recordBits(object, 0u);
     const uint nodeWord = words.x, packWord = words.y;
     uint ref = words.z;
     if (ref == MESH_EMPTY) return false;
@@ -260,41 +253,32 @@ bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, i
 }
 
 bool intersectMesh(uint object, Ray ray, float tMin, float tMax, bool anyHit, inout Hit hit) {
-    return traverseMesh(object, meshRay(object, ray), tMin, tMax, anyHit, hit);
+    return traverseMesh(object, ray, tMin, tMax, anyHit, hit);
 }
 
-// objectFromWorld^T n: object-space normals to world space.
-vec3 meshWorldNormal(uint object, vec3 n) {
-    if (record(object, 3u).y != 0.0) return n;
-    return record(object, 0u).xyz * n.x + record(object, 1u).xyz * n.y + record(object, 2u).xyz * n.z;
-}
-
-// The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed, and the
-// spawn offset: how far a spawned ray must start off the triangle's plane so that the float test
-// cannot find the triangle again, 8 float ulps of the largest coordinate it rounds (the CPU's
-// spawnOffset), stretched by the transform.
+// The triangle's own normal (v1 - v0) x (v2 - v0) in the mesh's coordinates (transformed, then
+// normalised once, by objects.glsl), and the spawn offset there: how far a spawned ray must start
+// off the triangle's plane so that the float test cannot find the triangle again, 8 float ulps of
+// the largest coordinate it rounds (the CPU's spawnOffset). p is in the mesh's coordinates.
 vec3 normalMesh(Hit hit, vec3 p, out float offset) {
-    const float magnitude = max(maxComponent(abs(meshRay(hit.object, Ray(p, vec3(0.0))).origin)), hit.face.w);
-    offset = 9.5367432e-7 * magnitude * record(hit.object, 3u).x;  // 2^-20
-    return normalize(meshWorldNormal(hit.object, hit.face.xyz));
+    offset = 9.5367432e-7 * max(maxComponent(abs(p)), hit.face.w);  // 2^-20
+    return hit.face.xyz;
 }
 
 // The file's vertex normals interpolated with the barycentrics, when it has them; false (flat
-// shading) otherwise, or where opposite normals cancel.
-bool smoothNormalMesh(Hit hit, vec3 flatNormal, out vec3 n) {
-    n = flatNormal;
-    const uvec4 words = recordBits(hit.object, 4u);
+// shading) otherwise, or where opposite normals cancel (objects.glsl checks it after the
+// transform), in the mesh's coordinates.
+bool smoothNormalMesh(Hit hit, out vec3 n) {
+    n = vec3(0.0);
+    const uvec4 words = recordBits(hit.object, 0u);
     if (words.w == 0u) return false;
-    const uvec4 scalars = recordBits(hit.object, 5u);
+    const uvec4 scalars = recordBits(hit.object, 1u);
     const uvec3 vertices = meshTriple(scalars.x + 3u * hit.part);
     vec3 sum = vec3(0.0);
     for (uint k = 0u; k < 3u; ++k) {
         const float weight = k == 0u ? 1.0 - hit.u - hit.v : (k == 1u ? hit.u : hit.v);
         sum += weight * uintBitsToFloat(meshTriple(scalars.y + 3u * vertices[k]));
     }
-    const vec3 world = meshWorldNormal(hit.object, sum);
-    const float len = length(world);
-    if (!(len > 0.0) || isinf(len)) return false;
-    n = world / len;
+    n = sum;
     return true;
 }

@@ -2,8 +2,12 @@
 // subdivision with mean-value clipping, then safeguarded Newton / Illinois false position
 // (src/geometry/root_isolation.h, which cites the methods), in float. Included once per function
 // it serves, with RI_RANGE(a, b) (a RangeSample over [a, b]), RI_AT(t) (vec2 f, df/dt) and the
-// names RI_FIRST_ROOT and RI_REFINE defined before it.
+// names RI_FIRST_ROOT and RI_REFINE defined before it. A user that brackets its roots itself (the
+// torus's critical points) defines RI_AT and RI_REFINE only, and gets the refinement alone.
 
+// What every user shares, once per program.
+#ifndef RI_SHARED
+#define RI_SHARED
 // Pieces pending at once: each level halves a piece and keeps one half pending; floats halve a
 // piece of the ray at most about 40 times before its ends meet.
 const int RI_STACK = 48;
@@ -14,6 +18,7 @@ float riClearance(float f0, float slope) {
     const float c = abs(f0) / abs(slope);
     return c >= 0.0 ? c : 0.0;  // NaN (f or the slope undefined): no clipping
 }
+#endif
 
 float RI_REFINE(float a, float b, float fa, float fb, float tolerance) {
     const bool aInside = fa >= 0.0;
@@ -52,6 +57,7 @@ float RI_REFINE(float a, float b, float fa, float fb, float tolerance) {
     return x;
 }
 
+#ifdef RI_RANGE
 // The loop only finds the bracket of the first root; it is refined once, after the loop, so that
 // the refinement (and the function it evaluates) is compiled once.
 bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out float root) {
@@ -120,6 +126,7 @@ bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out floa
     if (found) root = RI_REFINE(ba, bb, fba, fbb, tolerance);
     return found;
 }
+#endif
 
 #undef RI_RANGE
 #undef RI_AT

@@ -30,7 +30,7 @@ bool hitsBox(vec3 lo, vec3 hi, vec3 origin, vec3 invDir, float tMin, float tMax,
 // The nearest hit with tMin < t < tMax, or with anyHit (shadow rays) whether there is any.
 bool traceScene(Ray ray, float tMin, float tMax, bool anyHit, out Hit hit) {
     hit.t = tMax;
-    hit.object = 0xffffffffu;
+    hit.object = hit.operand = 0xffffffffu;
     hit.part = 0u;
     hit.u = hit.v = 0.0;
     hit.face = vec4(0.0);

@@ -5,12 +5,6 @@
 // with N turned to face the ray, V = -v, R = 2 (N.L) N - L, hard shadows and Background for
 // misses. The reflection is a loop carrying the product of the reflections so far, not recursion.
 
-// Spawned rays start off the surface by a distance proportional to the size of the numbers that
-// made the hit point (Wachter and Binder, Ray Tracing Gems ch. 6). In float, p = o + t v is off
-// by a few ulps (2^-24) of max(|o|, t), and the float root solvers add more near tangency:
-// 2^-16 is 256 ulps, still far below any visible feature.
-const float RELATIVE_OFFSET = 1.0 / 65536.0;
-
 struct SurfacePoint {
     vec3  p;                // hit point
     vec3  normal;           // unit shading normal, turned to face the ray
@@ -18,55 +12,16 @@ struct SurfacePoint {
     vec3  spawnNormal;      // geometric normal turned to face the ray
     float offset;           // how far spawned rays start off the surface along spawnNormal
     vec3  diffuse;          // the material's diffuse colour, or the surface's own at p
+    uint  material;         // the object's material, or the part's (a CSG operand's)
 };
 
 SurfacePoint surfacePoint(Ray ray, Hit hit) {
     SurfacePoint sp;
-    const uint kind = objects[hit.object].x;
     sp.p = ray.origin + hit.t * ray.dir;
-    sp.diffuse = materials[objects[hit.object].z].diffuseShininess.rgb;
     sp.offset = RELATIVE_OFFSET * (maxComponent(abs(sp.p)) + abs(hit.t) * length(ray.dir));
-    vec3 shadingNormal = vec3(0.0);
-    bool smoothed = false;
-    switch (kind) {
-#if HAS_PLANE
-        case KIND_PLANE: sp.geometricNormal = normalPlane(hit.object); break;
-#endif
-#if HAS_SPHERE
-        case KIND_SPHERE: sp.geometricNormal = normalSphere(hit.object, sp.p); break;
-#endif
-#if HAS_CYLINDER
-        case KIND_CYLINDER: sp.geometricNormal = normalCylinder(hit.object, sp.p, hit.part); break;
-#endif
-#if HAS_TRIANGLE
-        case KIND_TRIANGLE: sp.geometricNormal = normalTriangle(hit.object); break;
-#endif
-#if HAS_QUADRIC
-        case KIND_QUADRIC: sp.geometricNormal = normalQuadric(hit.object, sp.p); break;
-#endif
-#if HAS_MESH
-        case KIND_MESH: {
-            float offset;
-            sp.geometricNormal = normalMesh(hit, sp.p, offset);
-            smoothed = smoothNormalMesh(hit, sp.geometricNormal, shadingNormal);
-            sp.offset = max(sp.offset, offset);
-            break;
-        }
-#endif
-#if HAS_BLOB
-        case KIND_BLOB:
-            shadeBlob(hit.object, sp.p, sp.geometricNormal, sp.diffuse);
-            sp.offset = max(sp.offset, spawnOffsetBlob(hit.object));
-            break;
-#endif
-#if HAS_IMPLICIT
-        case KIND_IMPLICIT:
-            sp.geometricNormal = normalImplicit(hit.object, sp.p);
-            sp.offset = max(sp.offset, spawnOffsetImplicit(hit.object));
-            break;
-#endif
-        default: sp.geometricNormal = vec3(0.0, 0.0, 1.0); break;
-    }
+    vec3 shadingNormal;
+    bool smoothed;
+    objectSurface(hit, sp.p, sp.geometricNormal, shadingNormal, smoothed, sp.offset, sp.diffuse, sp.material);
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0.0 ? -sp.geometricNormal : sp.geometricNormal;
     sp.normal = sp.spawnNormal;
     if (smoothed) sp.normal = dot(shadingNormal, sp.spawnNormal) < 0.0 ? -shadingNormal : shadingNormal;
@@ -135,7 +90,7 @@ vec3 radiance(Ray ray, inout uint rays) {
             if (aov == 2) return vec3(hit.t);
             if (aov == 3) return objectIdColour(hit.object);
             if (aov == 4) return vec3(float(hit.object + 1u));  // exact: fewer than 2^24 objects
-            m = materials[objects[hit.object].z];
+            m = materials[sp.material];
             origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
             V = -ray.dir;
             local = m.ambientReflection.rgb;

@@ -2,7 +2,10 @@
 // intersect sets hit.t and hit.part for the nearest root with tMin < t < tMax, its normal gives
 // the unit normal at a hit point (not yet turned to the ray). Records in shapeData
 // (src/gpu/scene_buffers.cpp): plane [n, d]; sphere [c, r]; cylinder [start, r] [end, capped];
-// triangle [v0] [v1] [v2]; quadric [A B C D] [E F G H] [I J clipped] [box lo] [box hi].
+// triangle [v0] [v1] [v2]; quadric [A B C D] [E F G H] [I J clipped] [box lo] [box hi]; box
+// [lo] [hi]; cone [start, start radius] [unit axis, height] [slope, end radius, capped]; disc
+// [centre, radius] [unit normal, inner radius]. A transformed object's ray is in its own
+// coordinates, its direction not unit length: no kind assumes one.
 
 // Roots of a t^2 + b t + c = 0 with the stable q = -(b + sign(b) sqrt(disc)) / 2 (Numerical
 // Recipes 5.6; Ray Tracing Gems ch. 7), t0 <= t1; the caller supplies the discriminant.
@@ -219,4 +222,133 @@ vec3 normalQuadric(uint object, vec3 p) {
     const float len = length(n);
     return len > 0.0 ? n / len : vec3(0.0);
 }
+#endif
+
+#if HAS_BOX
+// Slabs (src/geometry/box.cpp): inside between the largest entry and the smallest exit; the
+// face is the axis whose slab gave it, 2 axis + (0 for the lo face, 1 for the hi face).
+bool intersectBox(uint object, Ray ray, float tMin, float tMax, inout Hit hit) {
+    const vec3 lo = record(object, 0u).xyz, hi = record(object, 1u).xyz;
+    float tNear = -INF, tFar = INF;
+    uint nearFace = 0u, farFace = 0u;
+    for (int axis = 0; axis < 3; ++axis) {
+        const float o = ray.origin[axis], v = ray.dir[axis];
+        if (v == 0.0) {
+            if (o < lo[axis] || o > hi[axis]) return false;
+            continue;
+        }
+        const float tLo = (lo[axis] - o) / v, tHi = (hi[axis] - o) / v;
+        const bool entersLow = v > 0.0;
+        const float t0 = entersLow ? tLo : tHi, t1 = entersLow ? tHi : tLo;
+        if (t0 > tNear) {
+            tNear = t0;
+            nearFace = 2u * uint(axis) + (entersLow ? 0u : 1u);
+        }
+        if (t1 < tFar) {
+            tFar = t1;
+            farFace = 2u * uint(axis) + (entersLow ? 1u : 0u);
+        }
+    }
+    if (!(tNear <= tFar)) return false;
+    if (tNear > tMin && tNear < tMax) {
+        hit.t = tNear;
+        hit.part = nearFace;
+    } else if (tFar > tMin && tFar < tMax) {
+        hit.t = tFar;
+        hit.part = farFace;
+    } else {
+        return false;
+    }
+    return true;
+}
+vec3 normalBox(uint part) {
+    vec3 n = vec3(0.0);
+    n[part / 2u] = (part & 1u) != 0u ? 1.0 : -1.0;
+    return n;
+}
+#endif
+
+#if HAS_CONE
+const uint CONE_SIDE = 0u, CONE_START_CAP = 1u, CONE_END_CAP = 2u;
+
+// src/geometry/cone.cpp: with the ray split into axial (fa, va) and radial (fr, vr) parts, the
+// side is rho^2 = (r0 + k h)^2, a quadratic in t, kept for 0 <= h <= H; a ray along a generator
+// leaves its linear part. Caps of nonzero radius are discs; a radius of 0 is the apex, a point.
+bool intersectCone(uint object, Ray ray, float tMin, float tMax, inout Hit hit) {
+    const vec4 start = record(object, 0u), axisHeight = record(object, 1u), slopeEnd = record(object, 2u);
+    const vec3 a = axisHeight.xyz;
+    const float height = axisHeight.w, k = slopeEnd.x, r0 = start.w;
+    const vec3 f = ray.origin - start.xyz;
+    const float fa = dot(f, a), va = dot(ray.dir, a);
+    const vec3 fr = f - fa * a, vr = ray.dir - va * a;
+    const float rf = r0 + k * fa;
+    const float vr2 = dot(vr, vr), kva2 = k * k * va * va;
+    const float A = vr2 - kva2;
+    const float B = 2.0 * (dot(fr, vr) - k * va * rf);
+    const float C = dot(fr, fr) - rf * rf;
+    bool found = false;
+    float t0, t1;
+    bool roots;
+    if (abs(A) <= 16.0 * ULP * (vr2 + kva2)) {  // rounding: along a generator
+        roots = B != 0.0;
+        t0 = t1 = -C / B;
+    } else {
+        roots = solveQuadratic(A, B, C, discriminant(A, B, C), t0, t1);
+    }
+    for (int i = 0; i < 2 && roots; ++i) {
+        const float t = i == 0 ? t0 : t1;
+        const float h = fa + t * va;
+        if (t > tMin && t < tMax && h >= 0.0 && h <= height) {
+            hit.t = tMax = t;
+            hit.part = CONE_SIDE;
+            found = true;
+            break;
+        }
+    }
+    if (slopeEnd.z != 0.0 && va != 0.0) {
+        for (int i = 0; i < 2; ++i) {
+            const float radius = i == 0 ? r0 : slopeEnd.y;
+            if (radius == 0.0) continue;
+            const float tCap = ((i == 0 ? 0.0 : height) - fa) / va;
+            const vec3 q = fr + tCap * vr;
+            if (tCap > tMin && tCap < tMax && dot(q, q) <= radius * radius) {
+                hit.t = tMax = tCap;
+                hit.part = i == 0 ? CONE_START_CAP : CONE_END_CAP;
+                found = true;
+            }
+        }
+    }
+    return found;
+}
+// The side's outward normal, the unit radial direction minus k times the axis; at the apex the
+// axis's direction away from the cone.
+vec3 normalCone(uint object, vec3 p, uint part) {
+    const vec3 a = record(object, 1u).xyz;
+    const float k = record(object, 2u).x;
+    if (part == CONE_START_CAP) return -a;
+    if (part == CONE_END_CAP) return a;
+    const vec3 q = p - record(object, 0u).xyz;
+    const vec3 radial = q - dot(q, a) * a;
+    const float rho = length(radial);
+    if (rho == 0.0) return k > 0.0 ? -a : a;
+    return radial / rho - k * a;
+}
+#endif
+
+#if HAS_DISC
+// The crossing of the disc's plane, kept between the radii (src/geometry/disc.cpp).
+bool intersectDisc(uint object, Ray ray, float tMin, float tMax, inout Hit hit) {
+    const vec4 centre = record(object, 0u), normal = record(object, 1u);
+    const float along = dot(normal.xyz, ray.dir);
+    if (along == 0.0) return false;
+    const float t = dot(normal.xyz, centre.xyz - ray.origin) / along;
+    if (!(t > tMin && t < tMax)) return false;
+    const vec3 q = ray.origin + t * ray.dir - centre.xyz;
+    const float r2 = dot(q, q);
+    if (r2 > centre.w * centre.w || r2 < normal.w * normal.w) return false;
+    hit.t = t;
+    hit.part = 0u;
+    return true;
+}
+vec3 normalDisc(uint object) { return record(object, 1u).xyz; }
 #endif

@@ -85,7 +85,7 @@ private:
     void surface(ShapeBlock& block, const ast::Block& operand, std::uint32_t node, const Affine& csgFromBlock,
                  const std::optional<InheritedMaterial>& inherited, bool flipped) {
         bool read = false;
-#define RAYCAST_CSG_OPERAND(Kind, Type, array)                                   \
+#define RAYCAST_CSG_OPERAND(Kind, Type, array, gpu)                                   \
     if (!read && operand.type == #Kind) {                                        \
         add<Type>(read##Kind##Block(block), block, operand, node, csgFromBlock, inherited, flipped); \
         read = true;                                                             \
