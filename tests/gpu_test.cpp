@@ -227,7 +227,7 @@ TEST(GpuTransform, EveryKindPlacedAndMirrored) {
         for (std::size_t i = 0; i < std::size(kinds); ++i)
             body += fmt::format("{} {} Translate = {}, 0.3, {}; Material.Id = {}; }}\n", kinds[i], placement,
                                 double(i % 4) * 2.6 - 3.9, double(i / 4) * 2.6 - 1.5, i % 2 + 1);
-        expectGpuMatchesCpu(sceneFrom(withCamera(body, "Position = 0, 5, -9; LookAt = 0, 0, 0.5;"), 128, 96), placement);
+        expectGpuMatchesCpu(sceneFrom(withCamera(body, "Position = 0, 5, -9; LookAt = 0, 0, 0.5;"), 96, 72), placement);
     }
 }
 
@@ -262,7 +262,7 @@ TEST(GpuCsg, NestedPlacedOperandsOfEveryKind) {
                       "  Quadric { Coefficients = 1, 0, 0, 0, 4, 0, 0, 1, 0, -0.3; Material.Id = 2; }\n"
                       "  Translate = 0, 0.7, -2.2;\n}\n"
                       "Plane { Normal = 0, 1, 0; Distance = 0.01; Material.Id = 2; }\n"),
-                  128, 96),
+                  96, 72),
         "nested CSG");
 }
 

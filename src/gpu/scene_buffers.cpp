@@ -143,16 +143,21 @@ private:
         }
         for (const Light& l : scene_.lights)
             if (l.radius > 0) refuse("disc lights");
-        for (const Object& o : scene_.objects)
-            visitShape(scene_, o.shape, [&]<class Shape>(const Shape&) {
+        const auto kind = [&](ShapeRef shape, bool operand) {
+            visitShape(scene_, shape, [&]<class Shape>(const Shape&) {
                 if (!ShapeTraits<Shape>::drawnOnGpu) refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
+                if (operand && !drawnAsOperand(shape.kind)) refuse(fmt::format("{} operands of CSG", ShapeTraits<Shape>::name));
             });
+        };
+        for (const Object& o : scene_.objects) kind(o.shape, false);
+        for (const Csg& csg : scene_.csgs)
+            for (ShapeRef operand : csg.shapes) kind(operand, true);
     }
 
     void push(const Vec4& v) { out_.shapeData.push_back(v); }
 
     // objectFromWorld's rows [linear row, offset] x 3, then [the stretch bound of worldFromObject]
-    // (src/gpu/shaders/common.glsl, objectRay); returns where it starts.
+    // (src/gpu/shaders/common.glsl, transformRay); returns where it starts.
     std::uint32_t addTransform(const Transform& t) {
         const std::uint32_t at = checked32(out_.shapeData.size(), "shape records");
         const Affine& m = t.objectFromWorld;
@@ -336,11 +341,6 @@ private:
             std::uint32_t first = n.count ? csg.operands[n.first] : 0;
             if (n.op == CsgNode::Op::Operand) {
                 const ShapeRef shape = csg.shapes[n.shape];
-                visitShape(scene_, shape, [&]<class Shape>(const Shape&) {
-                    if (!drawnAsOperand(shape.kind))
-                        throw GpuError(fmt::format("the GPU renderer does not draw {} operands of CSG yet; --device cpu renders "
-                                                   "this scene", ShapeTraits<Shape>::name));
-                });
                 first = checked32(scene_.objects.size() + operands_.size(), "objects");
                 const Affine csgFromOperand = n.transform == CsgNode::none ? Affine{} : csg.transforms[n.transform].worldFromObject;
                 operands_.push_back({shape, n.material, n.flipped, Transform(compose(placed.worldFromObject, csgFromOperand))});
@@ -356,7 +356,8 @@ private:
         out_.csgLeaves = std::max(out_.csgLeaves, static_cast<int>(csg.leaves.size()));
     }
 
-    // The kinds whose signed distance src/gpu/shaders/csg.glsl has (solidDistance).
+    // The kinds whose signed distance src/gpu/shaders/csg.glsl has (solidDistance): a blob's needs
+    // its field at a point from the term BVH, not yet in the shaders.
     static bool drawnAsOperand(ShapeKind kind) { return kind != ShapeKind::Blob; }
 
     // One bit per node in the shader's classification masks.

@@ -146,9 +146,9 @@ bool csgOnBoundary(uint base, uint nodeCount, uint node, vec3 p, vec3 origin) {
     return true;
 }
 
-// The ray's state in the CSG being cast: each operand's next hit (in leaf order), the range its
-// query started from, and how many of its hits were taken.
-float csgT[CSG_LEAVES], csgFrom[CSG_LEAVES];
+// The ray's state in the CSG being cast: each operand's next hit (in leaf order), its face, and
+// how many of its hits were taken.
+float csgT[CSG_LEAVES];
 uint  csgPart[CSG_LEAVES];
 int   csgTaken[CSG_LEAVES];
 uint  csgLive;  // bit k: leaf k has a next hit
