@@ -59,7 +59,7 @@ TEST_P(GpuShippedScene, MatchesTheCpu) { expectGpuMatchesCpu(shippedScene(GetPar
 INSTANTIATE_TEST_SUITE_P(Scenes, GpuShippedScene,
                          testing::Values("notes-example.scene", "gallery.scene", "caffeine.scene", "blobs.scene",
                                          "torus.scene", "cluster-10000.scene", "enterotoxin.scene", "soft-shadows.scene",
-                                         "depth-of-field.scene"),
+                                         "depth-of-field.scene", "glass.scene"),
                          [](const testing::TestParamInfo<const char*>& info) {
                              std::string name = std::filesystem::path(info.param).stem().string();
                              std::erase(name, '-');
@@ -377,13 +377,14 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (Blob operands of CSG) is refused by name in one line, never
-// drawn differently from the CPU.
+// What the shaders do not draw yet (Blob operands of CSG, image maps at a mesh's own texture
+// coordinates) is refused by name in one line, never drawn differently from the CPU.
 TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
     const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
     const std::pair<Scene, std::string> cases[] = {
         {sceneFrom(withCamera("Union {\n" + box + "Blob { Threshold = 0.5; Atom { Center = 0, 2, 0; Sigma = 0.6; } }\n}\n"), 32, 18),
          "Blob operands of CSG"},
+        {shippedScene("textured-mesh.scene", 32, 18), "image maps at a mesh's own texture coordinates"},
     };
     for (const auto& [scene, what] : cases) {
         const SceneAccel accel(scene);

@@ -157,7 +157,13 @@ private:
                 if (operand && !drawnAsOperand(shape.kind)) refuse(fmt::format("{} operands of CSG", ShapeTraits<Shape>::name));
             });
         };
-        for (const Object& o : scene_.objects) kind(o.shape, false);
+        for (const Object& o : scene_.objects) {
+            kind(o.shape, false);
+            // The shaders map every mesh planar; the CPU uses the file's own coordinates.
+            if (o.shape.kind == ShapeKind::Mesh && scene_.materials[o.material].diffuseMap != Material::noMap &&
+                !scene_.meshData[scene_.meshes[o.shape.index].mesh].geometry.texcoords.empty())
+                refuse("image maps at a mesh's own texture coordinates (OBJ vt, PLY u v)");
+        }
         for (const Csg& csg : scene_.csgs)
             for (ShapeRef operand : csg.shapes) kind(operand, true);
     }
