@@ -26,7 +26,8 @@ struct GpuObject {
     std::uint32_t kind;      // ShapeKind
     std::uint32_t record;    // first vec4 of the shape's record in shapeData
     std::uint32_t material;  // index into materials
-    std::uint32_t unused = 0;
+    std::uint32_t transform = noTransform;  // first vec4 of its objectFromWorld in shapeData
+    static constexpr std::uint32_t noTransform = ~0u;
 };
 
 struct GpuMaterial {
@@ -88,7 +89,8 @@ struct SceneBuffers {
     std::size_t meshHeapWords = 0;
     int meshDepth = 0;                  // the deepest mesh BVH's levels
 
-    std::vector<std::uint32_t> implicitObjects;  // objects of kind Implicit, in program order
+    std::vector<std::uint32_t> implicitShapes;  // the drawn Implicit surfaces (scene.implicits), in program order
+    int csgLeaves = 0;                          // the most operands of one CSG
 
     std::vector<std::array<float, 4>> texels;  // the DiffuseMap images, linear rgb, rows from the top, one after another
 

@@ -8,12 +8,6 @@
 // disc light's terms averaged over stratified points of the disc. GLSL has no recursion: the ray
 // tree is walked depth first by one loop, with a stack of the refracted rays still to trace.
 
-// Spawned rays start off the surface by a distance proportional to the size of the numbers that
-// made the hit point (Wachter and Binder, Ray Tracing Gems ch. 6). In float, p = o + t v is off
-// by a few ulps (2^-24) of max(|o|, t), and the float root solvers add more near tangency:
-// 2^-16 is 256 ulps, still far below any visible feature.
-const float RELATIVE_OFFSET = 1.0 / 65536.0;
-
 struct SurfacePoint {
     vec3  p;                // hit point
     vec3  normal;           // unit shading normal, turned to face the ray
@@ -21,7 +15,7 @@ struct SurfacePoint {
     vec3  spawnNormal;      // geometric normal turned to face the ray
     float offset;           // how far spawned rays start off the surface along spawnNormal
     vec3  diffuse;          // the material's diffuse colour, or the surface's own at p
-    uint  material;         // index into materials[]
+    uint  material;         // index into materials[]: the object's, or the part's (a CSG operand's)
 };
 
 // The image maps' texels (SceneBuffers::texels), each image's rows from the top.
@@ -31,20 +25,11 @@ const uint NO_MAP = 0xffffffffu;
 
 bool hasTexture(Material m) { return m.absorptionPattern.w != 0.0 || floatBitsToUint(m.map.x) != NO_MAP; }
 
-// The point p in the object's own coordinates, where its texture is laid (only meshes are placed
-// by a transform on the GPU).
-vec3 objectPoint(uint object, vec3 p) {
-#if HAS_MESH
-    if (objects[object].x == KIND_MESH) return meshRay(object, Ray(p, vec3(0.0))).origin;
-#endif
-    return p;
-}
-
 // Texture coordinates at the local point p (src/geometry/shape.h): the sphere's spherical map
 // (geometry/sphere.cpp), the planar map (x, y) of the others.
 vec2 textureCoordinates(uint object, vec3 p) {
 #if HAS_SPHERE
-    if (objects[object].x == KIND_SPHERE) {
+    if (kindOf(object) == KIND_SPHERE) {
         const vec3 d = p - record(object, 0u).xyz;
         const float r = length(d);
         if (!(r > 0.0)) return vec2(0.0);
@@ -80,8 +65,9 @@ vec3 sampleBilinear(Material m, vec2 uv) {
 
 // The CPU's texturedDiffuse (src/scene/texture.cpp): Diffuse, or Diffuse2 on the checker's odd
 // cells (counted in the object's coordinates), times the DiffuseMap's colour at uv / MapScale.
+// `object` is the one whose surface was hit (a CSG's operand), p in world coordinates.
 vec3 texturedDiffuse(Material m, uint object, vec3 p) {
-    const vec3 local = objectPoint(object, p);
+    const vec3 local = transformPoint(objects[object].w, p);
     vec3 diffuse = m.diffuseShininess.rgb;
     if (m.absorptionPattern.w != 0.0) {
         const vec3 cell = floor(local / m.diffuse2Scale.w);
@@ -93,53 +79,12 @@ vec3 texturedDiffuse(Material m, uint object, vec3 p) {
 
 SurfacePoint surfacePoint(Ray ray, Hit hit) {
     SurfacePoint sp;
-    const uint kind = objects[hit.object].x;
     sp.p = ray.origin + hit.t * ray.dir;
-    sp.material = objects[hit.object].z;
-    sp.diffuse = materials[sp.material].diffuseShininess.rgb;
     sp.offset = RELATIVE_OFFSET * (maxComponent(abs(sp.p)) + abs(hit.t) * length(ray.dir));
-    vec3 shadingNormal = vec3(0.0);
-    bool smoothed = false;
-    switch (kind) {
-#if HAS_PLANE
-        case KIND_PLANE: sp.geometricNormal = normalPlane(hit.object); break;
-#endif
-#if HAS_SPHERE
-        case KIND_SPHERE: sp.geometricNormal = normalSphere(hit.object, sp.p); break;
-#endif
-#if HAS_CYLINDER
-        case KIND_CYLINDER: sp.geometricNormal = normalCylinder(hit.object, sp.p, hit.part); break;
-#endif
-#if HAS_TRIANGLE
-        case KIND_TRIANGLE: sp.geometricNormal = normalTriangle(hit.object); break;
-#endif
-#if HAS_QUADRIC
-        case KIND_QUADRIC: sp.geometricNormal = normalQuadric(hit.object, sp.p); break;
-#endif
-#if HAS_MESH
-        case KIND_MESH: {
-            float offset;
-            sp.geometricNormal = normalMesh(hit, sp.p, offset);
-            smoothed = smoothNormalMesh(hit, sp.geometricNormal, shadingNormal);
-            sp.offset = max(sp.offset, offset);
-            break;
-        }
-#endif
-#if HAS_BLOB
-        case KIND_BLOB:
-            shadeBlob(hit.object, sp.p, sp.geometricNormal, sp.diffuse);
-            sp.offset = max(sp.offset, spawnOffsetBlob(hit.object));
-            break;
-#endif
-#if HAS_IMPLICIT
-        case KIND_IMPLICIT:
-            sp.geometricNormal = normalImplicit(hit.object, sp.p);
-            sp.offset = max(sp.offset, spawnOffsetImplicit(hit.object));
-            break;
-#endif
-        default: sp.geometricNormal = vec3(0.0, 0.0, 1.0); break;
-    }
-    if (hasTexture(materials[sp.material])) sp.diffuse = texturedDiffuse(materials[sp.material], hit.object, sp.p);
+    vec3 shadingNormal;
+    bool smoothed;
+    objectSurface(hit, sp.p, sp.geometricNormal, shadingNormal, smoothed, sp.offset, sp.diffuse, sp.material);
+    if (hasTexture(materials[sp.material])) sp.diffuse = texturedDiffuse(materials[sp.material], hit.operand, sp.p);
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0.0 ? -sp.geometricNormal : sp.geometricNormal;
     sp.normal = sp.spawnNormal;
     if (smoothed) sp.normal = dot(shadingNormal, sp.spawnNormal) < 0.0 ? -shadingNormal : shadingNormal;
