@@ -161,7 +161,7 @@ TEST(Limits, MeshAndMoleculeFileSize) {
     std::ofstream(mesh).put('p');
     std::ofstream(molecule).put('1');
     std::filesystem::resize_file(mesh, maxMeshFileBytes + 1);
-    std::filesystem::resize_file(molecule, maxMoleculeFileBytes + 1);
+    std::filesystem::resize_file(molecule, 2 << 20);
     try {
         loadMeshFile(mesh.string());
         ADD_FAILURE() << "no error";
@@ -169,13 +169,40 @@ TEST(Limits, MeshAndMoleculeFileSize) {
         EXPECT_EQ(e.what(), mesh.string() + ": error: mesh file is larger than the limit of 1024 MiB");
     }
     try {
-        loadMolecule(molecule.string(), "big.xyz");
+        MemoryBudget memory(1 << 20);
+        loadMolecule(molecule.string(), "big.xyz", {}, memory);
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
-        EXPECT_STREQ(e.what(), "big.xyz: error: molecule file is larger than the limit of 256 MiB");
+        EXPECT_STREQ(e.what(), "big.xyz: error: the molecule file needs about 2.0 MiB of memory, more than the 1.0 MiB "
+                               "available (--max-memory sets the bound)");
     }
     std::filesystem::remove(mesh);
     std::filesystem::remove(molecule);
+}
+
+// A molecule's atoms are charged to the memory estimate once they are read: ten atoms of
+// estimatedAtomBytes each do not fit in 2 KiB, one does.
+TEST(Limits, MoleculeAtomsJoinTheMemoryEstimate) {
+    const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "raycast-limits-atoms.xyz";
+    const auto atoms = [&](int count) {
+        std::ofstream out(file);
+        out << count << "\ncomment\n";
+        for (int i = 0; i < count; ++i) out << "C " << i << " 0 0\n";
+    };
+    atoms(10);
+    try {
+        MemoryBudget memory(2 << 10);
+        loadMolecule(file.string(), "ten.xyz", {}, memory);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "ten.xyz: error: the molecule of 10 atoms needs about 3.9 KiB of memory, more than the "
+                               "2.0 KiB available (--max-memory sets the bound)");
+    }
+    atoms(1);
+    MemoryBudget memory(2 << 10);
+    EXPECT_EQ(loadMolecule(file.string(), "one.xyz", {}, memory).atoms.size(), 1u);
+    EXPECT_EQ(memory.estimate(), estimatedAtomBytes);
+    std::filesystem::remove(file);
 }
 
 std::string exprError(const std::string& text) {

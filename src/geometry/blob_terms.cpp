@@ -12,7 +12,10 @@ Blob makeBlob(std::span<const BlobTerm> terms, double threshold, bool byElement)
     Blob blob;
     blob.threshold = threshold;
     blob.byElement = byElement;
-    // The terms that count, with their supports' boxes.
+    // The terms that count, with their supports' boxes (room for all: a molecule has millions).
+    blob.terms.reserve(terms.size());
+    blob.cutoff.reserve(terms.size());
+    blob.support.reserve(terms.size());
     for (const BlobTerm& term : terms) {
         const double cutoff = std::log(std::fabs(term.strength) / (blobCutoff * threshold));
         if (!(cutoff > 0)) continue;  // below the cut-off everywhere

@@ -28,8 +28,6 @@ inline constexpr int           maxReflectionDepth = 64;            // Image.MaxD
 inline constexpr int           maxFrames         = 1'000'000;      // Animation.Frames
 inline constexpr std::uintmax_t maxMeshFileBytes  = 1ull << 30;     // a mesh file's size (1 GiB)
 inline constexpr std::size_t   maxMeshTriangles  = 50'000'000;     // triangles of one mesh file
-inline constexpr std::uintmax_t maxMoleculeFileBytes = 256ull << 20;  // a molecule file's size (256 MiB)
-inline constexpr std::size_t   maxAtoms          = 1'000'000;      // atoms of one molecule file
 
 // The memory estimate of one object whose shape takes `shapeBytes`: its Object and shape, the
 // spare capacity of the arrays they grow in (up to twice the size while one is reallocated),
@@ -39,6 +37,11 @@ inline constexpr std::uint64_t accelBytesPerObject = 96;
 constexpr std::uint64_t estimatedObjectBytes(std::size_t shapeBytes) {
     return 2 * (sizeof(Object) + shapeBytes) + accelBytesPerObject;
 }
+
+// The memory estimate of one atom of a molecule file: its Gaussian term in the Blob (the term,
+// its cutoff and support box), the term again in the blob's BVH leaf order with that BVH, and
+// the atom record while the terms are made. Measured figures are in docs/limits.md.
+inline constexpr std::uint64_t estimatedAtomBytes = 400;
 
 // "" when the image settings are within the limits, else what is wrong. The per-key limits
 // (side, samples, depth) are checked by the scene builder at the key; this checks the product,

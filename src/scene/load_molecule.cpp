@@ -5,6 +5,7 @@
 // Reading the file, gzip included, and the atom selection are here too.
 #include "scene/load_molecule.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -17,6 +18,7 @@
 
 #include "core/error.h"
 #include "scene/limits.h"
+#include "scene/memory_budget.h"
 
 namespace raycast {
 namespace {
@@ -26,43 +28,45 @@ struct Line {
     int              number;  // 1-based
 };
 
-std::vector<Line> splitLines(std::string_view text) {
-    std::vector<Line> lines;
-    int number = 1;
-    while (!text.empty()) {
-        std::size_t end = text.find('\n');
-        std::string_view line = text.substr(0, end);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        lines.push_back({line, number++});
-        if (end == std::string_view::npos) break;
-        text.remove_prefix(end + 1);
+// The lines of a text one at a time, without a table of them: an XYZ file of ten million atoms
+// has as many lines.
+class Lines {
+public:
+    explicit Lines(std::string_view text) : rest_(text) {}
+
+    // The next line, without its '\n' or "\r\n"; false after the last.
+    bool next(Line& line) {
+        if (rest_.empty()) return false;
+        const std::size_t end = rest_.find('\n');
+        line = {rest_.substr(0, end), ++number_};
+        if (!line.text.empty() && line.text.back() == '\r') line.text.remove_suffix(1);
+        rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+        return true;
     }
-    return lines;
-}
+    int    read() const { return number_; }  // lines given so far
+    std::size_t bytesLeft() const { return rest_.size(); }
+
+private:
+    std::string_view rest_;
+    int              number_ = 0;
+};
 
 struct Field {
     std::string_view text;
     int              column;  // 1-based
 };
 
-std::vector<Field> splitFields(std::string_view line) {
-    std::vector<Field> fields;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        std::size_t j = i;
-        while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
-        if (j > i) fields.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
-        i = j;
-    }
-    return fields;
+bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// The next whitespace-separated field of `line` from `at` on (empty text at the line's end).
+Field nextField(std::string_view line, std::size_t& at) {
+    while (at < line.size() && isSpace(line[at])) ++at;
+    const std::size_t begin = at;
+    while (at < line.size() && !isSpace(line[at])) ++at;
+    return {line.substr(begin, at - begin), static_cast<int>(begin) + 1};
 }
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-    return s;
-}
+bool blank(std::string_view s) { return std::all_of(s.begin(), s.end(), isSpace); }
 
 bool parseNumber(std::string_view s, double& value) {
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
@@ -84,37 +88,51 @@ const Element& element(std::string_view name, const std::string& file, int line,
 
 }  // namespace
 
+// The shortest line an atom can have: "H 0 0 0\n".
+constexpr std::size_t minAtomLineBytes = 8;
+
 std::vector<MoleculeAtom> parseXyz(std::string_view text, const std::string& file) {
-    const std::vector<Line> lines = splitLines(text);
-    if (lines.empty() || trim(lines[0].text).empty()) fail(file, 1, 1, "expected the number of atoms on the first line");
-    const std::vector<Field> head = splitFields(lines[0].text);
+    Lines lines(text);
+    Line header;
+    if (!lines.next(header) || blank(header.text)) fail(file, 1, 1, "expected the number of atoms on the first line");
+    std::size_t at = 0;
+    const Field head = nextField(header.text, at);
     long count = 0;
-    auto [end, ec] = std::from_chars(head[0].text.data(), head[0].text.data() + head[0].text.size(), count);
-    if (ec != std::errc{} || end != head[0].text.data() + head[0].text.size() || count < 0)
-        fail(file, 1, head[0].column, fmt::format("expected the number of atoms, found '{}'", head[0].text));
-    if (count == 0) fail(file, 1, head[0].column, "the file has no atoms");
+    auto [end, ec] = std::from_chars(head.text.data(), head.text.data() + head.text.size(), count);
+    if (ec != std::errc{} || end != head.text.data() + head.text.size() || count < 0)
+        fail(file, 1, head.column, fmt::format("expected the number of atoms, found '{}'", head.text));
+    if (count == 0) fail(file, 1, head.column, "the file has no atoms");
+    Line line;
+    const bool comment = lines.next(line);
     std::vector<MoleculeAtom> atoms;
+    // A count larger than the rest of the file can hold is an error at the file's end, not an allocation.
+    atoms.reserve(std::min<std::size_t>(static_cast<std::size_t>(count), lines.bytesLeft() / minAtomLineBytes + 1));
+    // Consecutive lines mostly name the same element: the last one found is tried first.
+    std::string_view lastName;
+    const Element* last = nullptr;
     for (long k = 0; k < count; ++k) {
-        const std::size_t index = 2 + static_cast<std::size_t>(k);
-        if (index >= lines.size() || trim(lines[index].text).empty()) {
-            const int at = index < lines.size() ? lines[index].number : static_cast<int>(lines.size()) + 1;
-            fail(file, at, 1, fmt::format("expected atom {} of {} ('Element x y z'), found {}", k + 1, count,
-                                          index < lines.size() ? "an empty line" : "the end of the file"));
+        const bool got = comment && lines.next(line);
+        if (!got || blank(line.text))
+            fail(file, got ? line.number : lines.read() + 1, 1,
+                 fmt::format("expected atom {} of {} ('Element x y z'), found {}", k + 1, count,
+                             got ? "an empty line" : "the end of the file"));
+        at = 0;
+        const Field name = nextField(line.text, at);
+        if (name.text != lastName) {
+            last = &element(name.text, file, line.number, name.column);
+            lastName = name.text;
         }
-        const Line& line = lines[index];
-        const std::vector<Field> f = splitFields(line.text);
-        const Element& e = element(f[0].text, file, line.number, f[0].column);
         Vec3 p;
         for (int axis = 0; axis < 3; ++axis) {
-            const std::size_t i = 1 + static_cast<std::size_t>(axis);
-            if (i >= f.size())
+            const Field f = nextField(line.text, at);
+            if (f.text.empty())
                 fail(file, line.number, static_cast<int>(line.text.size()) + 1,
-                     fmt::format("expected the {} coordinate after '{}'", "xyz"[axis], f[0].text));
-            if (!parseNumber(f[i].text, p[axis]))
-                fail(file, line.number, f[i].column,
-                     fmt::format("expected the {} coordinate (a number), found '{}'", "xyz"[axis], f[i].text));
+                     fmt::format("expected the {} coordinate after '{}'", "xyz"[axis], name.text));
+            if (!parseNumber(f.text, p[axis]))
+                fail(file, line.number, f.column,
+                     fmt::format("expected the {} coordinate (a number), found '{}'", "xyz"[axis], f.text));
         }
-        atoms.push_back({&e, p});
+        atoms.push_back({last, p});
     }
     return atoms;
 }
@@ -158,25 +176,30 @@ std::string gzipError(gzFile file, const std::string& path) {
 }
 
 // The file's bytes, gunzipped where it is gzip (zlib's gzread passes other files through as they
-// are), at most maxMoleculeFileBytes of them either way (docs/limits.md): a small .gz cannot
-// inflate past the limit.
-std::string readMoleculeFile(const std::string& path, const std::string& shownName) {
+// are), charged to `memory` as they are read: a plain file's size before reading, a gzipped
+// file's bytes as they inflate, so a small .gz cannot inflate past the bound.
+std::string readMoleculeFile(const std::string& path, const std::string& shownName, MemoryBudget& memory) {
     auto fail = [&](const std::string& message) { throw Error(SourceLocation{shownName, 0, 0}, message); };
+    const auto tooLarge = [&](std::uint64_t needed) {
+        fail(memory.refusal("the molecule file", memory.estimate() + needed));
+    };
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) fail(fmt::format("cannot open molecule file '{}': it is a folder", shownName));
-    if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > maxMoleculeFileBytes)
-        fail(fmt::format("molecule file is larger than the limit of {} MiB", maxMoleculeFileBytes >> 20));
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && !memory.fits(size)) tooLarge(size);
     const std::unique_ptr<gzFile_s, int (*)(gzFile)> file(gzopen(path.c_str(), "rb"), &gzclose);
     if (!file) fail(fmt::format("cannot open molecule file '{}'", shownName));
     std::string text;
-    char buffer[1 << 16];
+    if (!ec) text.reserve(static_cast<std::size_t>(size));  // a plain file's exact size: read without growing
+    constexpr std::size_t chunk = 1 << 20;
     for (;;) {
-        const int count = gzread(file.get(), buffer, sizeof buffer);
+        const std::size_t at = text.size();
+        text.resize(at + chunk);
+        const int count = gzread(file.get(), text.data() + at, static_cast<unsigned>(chunk));
         if (count < 0) fail(fmt::format("cannot read molecule file '{}': {}", shownName, gzipError(file.get(), path)));
+        text.resize(at + static_cast<std::size_t>(count));
         if (count == 0) break;
-        if (text.size() + static_cast<std::size_t>(count) > maxMoleculeFileBytes)
-            fail(fmt::format("molecule file is larger than the limit of {} MiB (uncompressed)", maxMoleculeFileBytes >> 20));
-        text.append(buffer, static_cast<std::size_t>(count));
+        if (!memory.fits(text.size())) tooLarge(text.size());
     }
     // A gzip stream cut short reads as far as it goes without an error from gzread.
     if (const std::string error = gzipError(file.get(), path); !error.empty())
@@ -186,18 +209,30 @@ std::string readMoleculeFile(const std::string& path, const std::string& shownNa
 
 }  // namespace
 
-Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection) {
+Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection,
+                      MemoryBudget& memory) {
     const MoleculeFormat format = moleculeFormat(path, shownName);
-    Molecule molecule = parseMolecule(readMoleculeFile(path, shownName), format, shownName);
+    Molecule molecule;
+    {
+        const std::string text = readMoleculeFile(path, shownName, memory);
+        molecule = parseMolecule(text, format, shownName);
+    }
     std::erase_if(molecule.atoms, [&](const MoleculeAtom& atom) {
         return (!selection.waters && atom.water) || (!selection.hydrogens && atom.element->number == 1);
     });
+    molecule.atoms.shrink_to_fit();
     if (molecule.atoms.empty())
         throw Error(SourceLocation{shownName, 0, 0}, "no atoms are left once waters and hydrogens are left out");
-    if (molecule.atoms.size() > maxAtoms)
+    const std::uint64_t bytes = molecule.atoms.size() * estimatedAtomBytes;
+    if (!memory.reserve(bytes))
         throw Error(SourceLocation{shownName, 0, 0},
-                    fmt::format("molecule file has {} atoms, more than the limit of {}", molecule.atoms.size(), maxAtoms));
+                    memory.refusal(fmt::format("the molecule of {} atoms", molecule.atoms.size()), memory.estimate() + bytes));
     return molecule;
+}
+
+Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection) {
+    MemoryBudget memory = MemoryBudget::ofMachine();
+    return loadMolecule(path, shownName, selection, memory);
 }
 
 BlobTerm atomTerm(const MoleculeAtom& atom, double threshold, AtomColouring colouring) {

@@ -13,6 +13,7 @@
 
 #include "core/vec.h"
 #include "geometry/blob.h"
+#include "scene/memory_budget.h"
 #include "scene/read_structure.h"
 
 namespace raycast {
@@ -53,7 +54,11 @@ struct MoleculeSelection {
 MoleculeFormat moleculeFormat(const std::string& path, const std::string& shownName);
 
 // Reads the file (gzipped when it starts with gzip's signature, whatever its name) and keeps the
-// atoms of the first model that `selection` keeps; `shownName` is the path for messages.
+// atoms of the first model that `selection` keeps; `shownName` is the path for messages. The
+// file's text must fit in what `memory` has left, and the atoms' estimate (estimatedAtomBytes
+// each, scene/limits.h) joins it; without it the bound is the memory the machine has available.
+Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection,
+                      MemoryBudget& memory);
 Molecule loadMolecule(const std::string& path, const std::string& shownName, const MoleculeSelection& selection = {});
 
 // Text already in memory (uncompressed), every atom of the first model.

@@ -53,7 +53,7 @@ Blob readBlobBlock(ShapeBlock& block) {
         std::filesystem::path path(*file);
         if (path.is_relative()) path = std::filesystem::path(block.baseDir) / path;
         const MoleculeSelection selection{waters.value_or(true), hydrogens.value_or(true)};
-        const Molecule molecule = loadMolecule(path.string(), path.lexically_normal().string(), selection);
+        const Molecule molecule = loadMolecule(path.string(), path.lexically_normal().string(), selection, block.memory);
         if (!molecule.hasResidues) {
             if (waters) r.fail("Waters", "'Waters' needs a file with residues (.pdb or .cif); an .xyz file has none");
             if (colouring == AtomColouring::ByChain || colouring == AtomColouring::ByResidue)
@@ -61,6 +61,7 @@ Blob readBlobBlock(ShapeBlock& block) {
                                              ".xyz file has none",
                                              *colour));
         }
+        terms.reserve(terms.size() + molecule.atoms.size());
         for (const MoleculeAtom& atom : molecule.atoms) terms.push_back(atomTerm(atom, T, colouring));
         block.scene.inputs.push_back(path.string());
     }
