@@ -4,8 +4,10 @@
 # cube seen face on, the radius 0.6 / sqrt(n), so that the spheres' projected area (and so the
 # share of rays that hit) stays the same at every n and the cost per ray shows the BVH's growth.
 # Each scene is rendered RUNS times by `raycast render --stats` (1920 x 1080, 1 spp, 2 threads),
-# and the medians are printed: parse MB/s, the scene BVH's build, Mrays/s, the process's CPU
-# time and peak memory.
+# and the medians are printed: parse MB/s and the scene BVH's build (wall), Mrays/s over the
+# render's wall time, the rays cast, the process's CPU time (user + sys), the render's CPU time
+# (the process's less that of the same scene at 16 x 16, which parses and builds the same) and
+# the rays per second of it (what a loaded machine's wall time does not blur), and the peak memory.
 #   bench/sphere_scaling.sh [BUILD_DIR] [RUNS] [N...]    (default N: 1000 10000 100000 1000000 10000000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,7 +21,7 @@ trap 'rm -rf "$out"' EXIT
 
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
-printf '%10s %9s %10s %10s %10s %10s %9s %9s\n' spheres MB parse_ms MB/s build_ms Mrays/s cpu_s peak_MB
+printf '%10s %9s %10s %8s %10s %9s %10s %8s %12s %14s %8s\n' spheres MB parse_ms MB/s build_ms Mrays/s rays cpu_s render_cpu_s Mrays/render_s peak_MB
 for n in "${counts[@]}"; do
   scene="$out/spheres-$n.scene"
   awk -v n="$n" 'BEGIN {
@@ -38,12 +40,16 @@ for n in "${counts[@]}"; do
     parse=$(awk '$1 == "parse" { print $2 }' "$out/stats")
     build_ms=$(awk '$1 == "scene" { print $2 }' "$out/stats")
     mrays=$(awk '$1 == "rays" { print $3 }' "$out/stats")
+    rays=$(awk '$1 == "rays" { print $2 }' "$out/stats")
     read -r user sys peak < "$out/time"
-    echo "$parse $build_ms $mrays $(echo "$user + $sys" | bc -l) $((peak / 1024))" >> "$out/figures"
+    /usr/bin/time -f '%U %S' -o "$out/time16" "$build/raycast" render "$scene" -o "$out/p16.png" --threads 2 -q -W 16 -H 16
+    read -r user16 sys16 < "$out/time16"
+    echo "$parse $build_ms $mrays $(echo "$user + $sys" | bc -l) $((peak / 1024)) $rays $(echo "$user + $sys - $user16 - $sys16" | bc -l)" >> "$out/figures"
   done
   col() { cut -d' ' -f"$1" "$out/figures" | median; }
   p=$(col 1)
-  printf '%10d %9.1f %10.1f %10.1f %10.1f %10.2f %9.2f %9d\n' "$n" "$mb" "$p" "$(echo "$mb * 1000 / $p" | bc -l)" \
-    "$(col 2)" "$(col 3)" "$(col 4)" "$(col 5)"
+  render=$(col 7)
+  printf '%10d %9.1f %10.1f %8.1f %10.1f %9.2f %10d %8.2f %12.2f %14.2f %8d\n' "$n" "$mb" "$p" "$(echo "$mb * 1000 / $p" | bc -l)" \
+    "$(col 2)" "$(col 3)" "$(col 6)" "$(col 4)" "$render" "$(echo "$(col 6) / $render / 1000000" | bc -l)" "$(col 5)"
   rm -f "$scene"
 done
