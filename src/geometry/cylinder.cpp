@@ -16,26 +16,11 @@
 
 namespace raycast {
 
-namespace {
-
-struct Axis {
-    Vec3 dir;       // unit vector from start to end
-    double height;  // |end - start|
-};
-
-Axis axisOf(const Cylinder& cylinder) {
-    Vec3 axis = cylinder.end - cylinder.start;
-    double height = length(axis);
-    return {axis / height, height};
-}
-
-}  // namespace
-
 // The rim of each cap is a circle of radius r in the plane perpendicular to the unit axis a; its
 // extent along world axis i is r sqrt(1 - a_i^2) (the bounds of a disc), and the solid lies
 // between the two rims.
 Aabb bounds(const Cylinder& cylinder) {
-    Vec3 a = axisOf(cylinder).dir;
+    Vec3 a = cylinder.axis;
     double r = cylinder.radius;
     Vec3 rim{r * std::sqrt(std::max(0.0, 1 - a.x * a.x)), r * std::sqrt(std::max(0.0, 1 - a.y * a.y)),
              r * std::sqrt(std::max(0.0, 1 - a.z * a.z))};
@@ -43,20 +28,21 @@ Aabb bounds(const Cylinder& cylinder) {
 }
 
 bool intersect(const Cylinder& cylinder, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
-    Axis axis = axisOf(cylinder);
+    const Vec3& axis = cylinder.axis;
+    const double height = cylinder.height;
     Vec3 f = ray.origin - cylinder.start;
-    double fAxial = dot(f, axis.dir);  // the origin's height above the start cap
-    double vAxial = dot(ray.dir, axis.dir);
-    Vec3 fRadial = f - fAxial * axis.dir;
-    Vec3 vRadial = ray.dir - vAxial * axis.dir;
+    double fAxial = dot(f, axis);  // the origin's height above the start cap
+    double vAxial = dot(ray.dir, axis);
+    Vec3 fRadial = f - fAxial * axis;
+    Vec3 vRadial = ray.dir - vAxial * axis;
     double r = cylinder.radius;
 
     bool found = false;
     double t0, t1, t;
-    if (solveSphereQuadratic(fRadial, vRadial, r, t0, t1)) {
+    if (solveSphereQuadratic(fRadial, vRadial, r, tMin, t0, t1)) {
         auto inSlab = [&](double root) {
-            double height = fAxial + root * vAxial;
-            return height >= 0 && height <= axis.height;
+            double h = fAxial + root * vAxial;
+            return h >= 0 && h <= height;
         };
         if (nearestRoot(t0, t1, tMin, tMax, inSlab, t)) {
             hit.t = tMax = t;
@@ -77,13 +63,13 @@ bool intersect(const Cylinder& cylinder, const Ray& ray, double tMin, double tMa
             }
         };
         tryCap(0, Cylinder::startCap);
-        tryCap(axis.height, Cylinder::endCap);
+        tryCap(height, Cylinder::endCap);
     }
     return found;
 }
 
 Vec3 normalAt(const Cylinder& cylinder, const Vec3& p, const SurfaceHit& hit) {
-    Vec3 a = axisOf(cylinder).dir;
+    const Vec3& a = cylinder.axis;
     if (hit.part == Cylinder::startCap) return -a;
     if (hit.part == Cylinder::endCap) return a;
     Vec3 q = p - cylinder.start;
@@ -91,10 +77,9 @@ Vec3 normalAt(const Cylinder& cylinder, const Vec3& p, const SurfaceHit& hit) {
 }
 
 double solidDistance(const Cylinder& cylinder, const Vec3& p) {
-    const Axis axis = axisOf(cylinder);
     const Vec3 q = p - cylinder.start;
-    const double h = dot(q, axis.dir);
-    return std::max({length(q - h * axis.dir) - cylinder.radius, -h, h - axis.height});
+    const double h = dot(q, cylinder.axis);
+    return std::max({length(q - h * cylinder.axis) - cylinder.radius, -h, h - cylinder.height});
 }
 
 }  // namespace raycast

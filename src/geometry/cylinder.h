@@ -12,6 +12,15 @@ struct Cylinder {
     Vec3 end;       // centre of the second cap
     double radius;  // r > 0
     bool capped;    // disc caps at start and end
+    // Derived from start and end once, not per ray: the unit vector from start to end and |end - start|.
+    Vec3 axis;
+    double height;
+
+    Cylinder() = default;
+    Cylinder(const Vec3& start, const Vec3& end, double radius, bool capped)
+        : start(start), end(end), radius(radius), capped(capped), height(length(end - start)) {
+        axis = (end - start) / height;
+    }
 
     // Which piece a SurfaceHit::part names.
     static constexpr std::uint32_t side = 0, startCap = 1, endCap = 2;

@@ -47,11 +47,15 @@ inline double discriminant(double a, double b, double c) {
 // eq. 7.5; pbrt-v4 Sphere::BasicIntersect), written 4a (r - l)(r + l) as pbrt does: the
 // perpendicular distance l of the centre from the line is computed directly instead of as the
 // small difference of two large squares, so far-away and tiny spheres keep their precision.
-inline bool solveSphereQuadratic(const Vec3& f, const Vec3& v, double r, double& t0, double& t1) {
+// Callers take only roots beyond tMin: when tMin >= 0, an origin outside (c > 0) with the ray
+// heading away (b > 0) has both roots <= 0 (q < 0, so c / q and q / a are), and that is known
+// before any division or sqrt: false then (the rays spawned outward from the surface itself).
+inline bool solveSphereQuadratic(const Vec3& f, const Vec3& v, double r, double tMin, double& t0, double& t1) {
     double a = lengthSquared(v);
     if (a == 0) return false;
     double b = 2 * dot(f, v);
     double c = lengthSquared(f) - r * r;
+    if (tMin >= 0 && b > 0 && c > 0) return false;
     // l is the distance from the centre to the ray's line; l > r is a miss, known before any sqrt.
     const double l2 = lengthSquared(f - (0.5 * b / a) * v);
     if (l2 > r * r) return false;

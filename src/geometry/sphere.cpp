@@ -18,7 +18,7 @@ Aabb bounds(const Sphere& sphere) {
 // From inside the sphere t0 < tMin < t1, so the far root (the inside of the far side) is seen.
 bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, SurfaceHit& hit) {
     double t0, t1, t;
-    if (!solveSphereQuadratic(ray.origin - sphere.centre, ray.dir, sphere.radius, t0, t1)) return false;
+    if (!solveSphereQuadratic(ray.origin - sphere.centre, ray.dir, sphere.radius, tMin, t0, t1)) return false;
     if (!nearestRoot(t0, t1, tMin, tMax, t)) return false;
     hit.t = t;
     hit.part = 0;
