@@ -22,16 +22,11 @@ set(RAYCAST_MESH_BENCH bench/mesh_bench.cpp)  # one executable per file (this on
 # see src/geometry/watertight_triangle.h. Only the traversal includes it.
 set_source_files_properties(src/accel/triangle_bvh_traverse.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
-# tinyobjloader is a single header; load_obj.cpp compiles its implementation, so only the include
-# directory is taken from the package (no link, no run-time dependency of the installed library).
-find_package(tinyobjloader REQUIRED)
 # Embree 3, optional: bench/mesh_bench.cpp prints its figures next to raycast's when found.
 find_package(embree 3 QUIET)
 
 # Runs at the end of the top-level CMakeLists.txt, once the targets below exist.
 function(raycast_mesh_link)
-  target_include_directories(raycast PRIVATE
-    $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
   if(TARGET raycast_mesh_bench AND embree_FOUND)
     target_link_libraries(raycast_mesh_bench PRIVATE embree)
     target_compile_definitions(raycast_mesh_bench PRIVATE RAYCAST_HAVE_EMBREE)

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libfmt-dev libtbb-dev libpng-dev libjpeg62-turbo-dev libcli11-dev
   libstb-dev                    # TGA and PPM image maps (stb_image, compiled into image/read_stb.cpp)
-  libgtest-dev libbenchmark-dev libtinyobjloader-dev libembree-dev
+  libgtest-dev libbenchmark-dev libembree-dev
   gemmi-dev tao-pegtl-dev zlib1g-dev  # PDB and mmCIF: gemmi is header-only and needs PEGTL and zlib, which it does not declare
   libopenexr-dev python3-imath        # EXR output and input; libimath-dev's CMake files name a library python3-imath ships
   python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
