@@ -15,6 +15,16 @@ using test::inf;
 const Cylinder capped{{0, 0, 0}, {0, 0, 2}, 1, true};  // along z from 0 to 2, radius 1
 const Cylinder open{{0, 0, 0}, {0, 0, 2}, 1, false};
 
+// Off the side and heading away from the axis: the side's roots lie behind, the caps are not met.
+TEST(CylinderIntersect, HeadingAwayFromTheSideSeesNothingAheadButTheSideBehind) {
+    SurfaceHit hit;
+    const Ray away{{2, 0, 1}, {1, 0, 0}};
+    EXPECT_FALSE(intersect(capped, away, 0, inf, hit));
+    ASSERT_TRUE(intersect(capped, away, -10, inf, hit));
+    EXPECT_DOUBLE_EQ(hit.t, -3);  // x = -1
+    EXPECT_EQ(hit.part, Cylinder::side);
+}
+
 TEST(CylinderIntersect, HitsTheSide) {
     SurfaceHit hit;
     Ray ray{{-5, 0, 1}, {1, 0, 0}};

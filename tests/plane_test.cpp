@@ -11,6 +11,16 @@ using test::inf;
 
 const Plane zEquals2{{0, 0, 1}, -2};  // z - 2 = 0
 
+// A ray heading away from the plane (rejected by the signs alone) crosses it only behind.
+TEST(PlaneIntersect, HeadingAwaySeesNothingAheadButTheCrossingBehind) {
+    SurfaceHit hit;
+    const Ray away{{1, 3, 3}, {0, 0, 1}};
+    EXPECT_FALSE(intersect(zEquals2, away, 0, inf, hit));
+    ASSERT_TRUE(intersect(zEquals2, away, -5, inf, hit));
+    EXPECT_DOUBLE_EQ(hit.t, -1);
+    EXPECT_FALSE(intersect(zEquals2, Ray{{1, 3, 2}, {0, 0, 1}}, 0, inf, hit));  // starting on it
+}
+
 TEST(PlaneIntersect, HitsInFront) {
     SurfaceHit hit;
     ASSERT_TRUE(intersect(zEquals2, Ray{{1, 3, 0}, {0, 0, 1}}, 0, inf, hit));

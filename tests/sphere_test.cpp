@@ -15,6 +15,16 @@ using test::inf;
 
 const Sphere unit{{0, 0, 0}, 1};
 
+// Both roots behind an outside origin heading away (the test's early rejection): nothing ahead,
+// but a range reaching back (tMin < 0) still finds them.
+TEST(SphereIntersect, HeadingAwayFromOutsideSeesNothingAheadButTheRootsBehind) {
+    SurfaceHit hit;
+    const Ray away{{0, 0, 1.5}, {0, 0, 1}};
+    EXPECT_FALSE(intersect(unit, away, 0, inf, hit));
+    ASSERT_TRUE(intersect(unit, away, -10, inf, hit));
+    EXPECT_DOUBLE_EQ(hit.t, -2.5);  // the near side, z = -1
+}
+
 TEST(SphereIntersect, HitsTheNearSide) {
     SurfaceHit hit;
     Ray ray{{0, 0, -5}, {0, 0, 1}};
