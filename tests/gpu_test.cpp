@@ -220,6 +220,25 @@ TEST(GpuTransform, EveryKindPlacedAndMirrored) {
     }
 }
 
+// The die's OBJ vt into its atlas and the globe's PLY u v (scenes/textured-mesh.scene) interpolated
+// from the hit triangle's corners as on the CPU. The same meshes without their coordinates (the
+// planar map, what a GPU ignoring them draws) are far from the CPU's picture, so the match is the
+// coordinates'.
+TEST(GpuShippedScene, TexturedMeshAtTheFilesOwnTextureCoordinates) {
+    const Scene scene = shippedScene("textured-mesh.scene", 96, 54);
+    const CpuGpuComparison c = compareCpuGpu(scene);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_EQ(c.onlyCpuHits + c.onlyGpuHits, 0);
+    fmt::print("textured meshes, 96 x 54: {:.1f} dB to the CPU, ", c.psnr);
+    Scene planar = scene;
+    for (TriangleMesh& mesh : planar.meshData) mesh.geometry.texcoords.clear();
+    const SceneAccel accel(scene), planarAccel(planar);
+    gpu::GpuRenderer gpu(planarAccel, testGpuContext());
+    const double ignored = psnr(render(accel), gpu::renderOnGpu(gpu, planar, {}));
+    fmt::print("{:.1f} dB with the planar map\n", ignored);
+    EXPECT_LT(ignored, 30.0) << "the GPU's picture with its planar map";
+}
+
 // The shipped scenes of the second round (CSG, the new primitives, placed, on checker floors) at
 // 160 x 90: small pips, rims and the torus's silhouette need more pixels than the list above's.
 TEST(GpuShippedScene, CsgAndPrimitives) {
@@ -377,14 +396,13 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (Blob operands of CSG, image maps at a mesh's own texture
-// coordinates) is refused by name in one line, never drawn differently from the CPU.
+// What the shaders do not draw yet (Blob operands of CSG) is refused by name in one line, never
+// drawn differently from the CPU.
 TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
     const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
     const std::pair<Scene, std::string> cases[] = {
         {sceneFrom(withCamera("Union {\n" + box + "Blob { Threshold = 0.5; Atom { Center = 0, 2, 0; Sigma = 0.6; } }\n}\n"), 32, 18),
          "Blob operands of CSG"},
-        {shippedScene("textured-mesh.scene", 32, 18), "image maps at a mesh's own texture coordinates"},
     };
     for (const auto& [scene, what] : cases) {
         const SceneAccel accel(scene);

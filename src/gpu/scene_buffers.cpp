@@ -157,13 +157,7 @@ private:
                 if (operand && !drawnAsOperand(shape.kind)) refuse(fmt::format("{} operands of CSG", ShapeTraits<Shape>::name));
             });
         };
-        for (const Object& o : scene_.objects) {
-            kind(o.shape, false);
-            // The shaders map every mesh planar; the CPU uses the file's own coordinates.
-            if (o.shape.kind == ShapeKind::Mesh && scene_.materials[o.material].diffuseMap != Material::noMap &&
-                !scene_.meshData[scene_.meshes[o.shape.index].mesh].geometry.texcoords.empty())
-                refuse("image maps at a mesh's own texture coordinates (OBJ vt, PLY u v)");
-        }
+        for (const Object& o : scene_.objects) kind(o.shape, false);
         for (const Csg& csg : scene_.csgs)
             for (ShapeRef operand : csg.shapes) kind(operand, true);
     }
@@ -276,11 +270,11 @@ private:
         }
     }
 
-    // Where a mesh's arrays start in the heap, in 16-byte words (indices and normals: in 4-byte
-    // scalars), laid out the first time an instance names the mesh.
+    // Where a mesh's arrays start in the heap, in 16-byte words (indices, normals and texture
+    // coordinates: in 4-byte scalars), laid out the first time an instance names the mesh.
     struct MeshWords {
         bool placed = false;
-        std::uint32_t nodes = 0, packs = 0, indices = 0, normals = 0;
+        std::uint32_t nodes = 0, packs = 0, indices = 0, normals = 0, texcoords = 0;
     };
 
     std::uint32_t appendHeap(const void* data, std::size_t bytes, const char* what) {
@@ -306,24 +300,27 @@ private:
         const TriangleMesh& mesh = scene_.meshData[instance.mesh];
         MeshWords& w = meshWords_[instance.mesh];
         const TriangleBvh& bvh = accel_.inner().meshes.bvh(instance.mesh);
-        const bool smooth = !mesh.geometry.normals.empty();
+        const bool smooth = !mesh.geometry.normals.empty(), textured = !mesh.geometry.texcoords.empty();
         if (!w.placed) {
             w.placed = true;
             static_assert(sizeof(WideNode) == 256 && sizeof(TrianglePack) == 320);
             w.nodes = bvh.nodeCount() ? appendHeap(&bvh.node(0), bvh.nodeCount() * sizeof(WideNode), "mesh words") : 0;
             w.packs = bvh.packCount() ? appendHeap(&bvh.pack(0), bvh.packCount() * sizeof(TrianglePack), "mesh words") : 0;
-            if (smooth) {
-                const auto& g = mesh.geometry;
-                w.indices = checked32(std::size_t{appendHeap(g.indices.data(), g.indices.size() * 4, "mesh words")} * 4, "mesh scalars");
-                w.normals = checked32(std::size_t{appendHeap(g.normals.data(), g.normals.size() * sizeof(Float3), "mesh words")} * 4,
-                                      "mesh scalars");
-            }
+            // The corners' indices, for the vertex normals and the texture coordinates they name.
+            const auto& g = mesh.geometry;
+            const auto scalars = [&](const auto& array) {
+                return checked32(std::size_t{appendHeap(array.data(), array.size() * sizeof(array[0]), "mesh words")} * 4,
+                                 "mesh scalars");
+            };
+            if (smooth || textured) w.indices = scalars(g.indices);
+            if (smooth) w.normals = scalars(g.normals);
+            if (textured) w.texcoords = scalars(g.texcoords);
             out_.meshDepth = std::max(out_.meshDepth, wideDepthOf(bvh.root(), TriangleBvh::leafBit, [&](std::uint32_t n, int slot) {
                                           return bvh.node(n).child[slot];
                                       }));
         }
         push({bits(w.nodes), bits(w.packs), bits(bvh.root()), bits(smooth ? 1u : 0u)});
-        push({bits(w.indices), bits(w.normals), 0, 0});
+        push({bits(w.indices), bits(w.normals), bits(w.texcoords), bits(textured ? 1u : 0u)});
     }
 
     void addBlob(const Blob& blob, const BlobBvh& structure) {

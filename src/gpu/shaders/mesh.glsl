@@ -11,7 +11,7 @@
 // around all of its loads (MESH_READ_PAGES). A switch per load made llvmpipe's compile of the
 // kernel ten times longer.
 // Instance record in shapeData: bits [node word, pack word, root, smooth]; bits [index scalar,
-// normal scalar].
+// normal scalar, texture coordinate scalar, textured].
 
 layout(std430, binding = 8) readonly buffer MeshPage0 { uvec4 meshPage0[]; };
 #if MESH_PAGES > 1
@@ -98,6 +98,16 @@ uvec3 meshTriple(uint s) {
     MESH_READ_PAGES(s >> 2)
 #undef MESH_READ
     return x;
+}
+
+// Scalars s and s + 1 of the heap: a vertex's texture coordinates. The array starts at a whole
+// word and each pair at an even scalar, so a pair lies in one word.
+vec2 meshPair(uint s) {
+    uvec2 x;
+#define MESH_READ(page, at) x = uvec2(page[at][s & 3u], page[at][(s & 3u) + 1u]);
+    MESH_READ_PAGES(s >> 2)
+#undef MESH_READ
+    return uintBitsToFloat(x);
 }
 
 // The watertight test's per-ray part: the dominant axis kz, the two others (swapped when
@@ -280,5 +290,20 @@ bool smoothNormalMesh(Hit hit, out vec3 n) {
         sum += weight * uintBitsToFloat(meshTriple(scalars.y + 3u * vertices[k]));
     }
     n = sum;
+    return true;
+}
+
+// The file's texture coordinates (OBJ vt, PLY u v) of the hit triangle's corners interpolated with
+// the barycentrics, as the CPU's interpolatedTexcoords (src/geometry/mesh.cpp); false when the file
+// has none (the planar map then).
+bool texcoordsMesh(uint object, Hit hit, out vec2 uv) {
+    uv = vec2(0.0);
+    const uvec4 scalars = recordBits(object, 1u);
+    if (scalars.w == 0u) return false;
+    const uvec3 vertices = meshTriple(scalars.x + 3u * hit.part);
+    const float w0 = 1.0 - hit.u - hit.v;
+    const vec2 t0 = meshPair(scalars.z + 2u * vertices.x), t1 = meshPair(scalars.z + 2u * vertices.y),
+               t2 = meshPair(scalars.z + 2u * vertices.z);
+    uv = w0 * t0 + hit.u * t1 + hit.v * t2;
     return true;
 }

@@ -25,9 +25,10 @@ const uint NO_MAP = 0xffffffffu;
 
 bool hasTexture(Material m) { return m.absorptionPattern.w != 0.0 || floatBitsToUint(m.map.x) != NO_MAP; }
 
-// Texture coordinates at the local point p (src/geometry/shape.h): the sphere's spherical map
-// (geometry/sphere.cpp), the planar map (x, y) of the others.
-vec2 textureCoordinates(uint object, vec3 p) {
+// Texture coordinates at the local point p of the hit (src/geometry/shape.h): the sphere's
+// spherical map (geometry/sphere.cpp), a mesh file's own coordinates where it has them, the planar
+// map (x, y) of the others.
+vec2 textureCoordinates(uint object, Hit hit, vec3 p) {
 #if HAS_SPHERE
     if (kindOf(object) == KIND_SPHERE) {
         const vec3 d = p - record(object, 0u).xyz;
@@ -36,6 +37,10 @@ vec2 textureCoordinates(uint object, vec3 p) {
         const float u = atan(d.x, -d.z) / 6.28318530717958648;  // 0 on the -z side, +1/4 towards +x
         return vec2(u < 0.0 ? u + 1.0 : u, 0.5 + asin(clamp(d.y / r, -1.0, 1.0)) / 3.14159265358979324);
     }
+#endif
+#if HAS_MESH
+    vec2 uv;
+    if (kindOf(object) == KIND_MESH && texcoordsMesh(object, hit, uv)) return uv;
 #endif
     return p.xy;
 }
@@ -65,15 +70,16 @@ vec3 sampleBilinear(Material m, vec2 uv) {
 
 // The CPU's texturedDiffuse (src/scene/texture.cpp): Diffuse, or Diffuse2 on the checker's odd
 // cells (counted in the object's coordinates), times the DiffuseMap's colour at uv / MapScale.
-// `object` is the one whose surface was hit (a CSG's operand), p in world coordinates.
-vec3 texturedDiffuse(Material m, uint object, vec3 p) {
+// The surface hit is hit.operand's (a CSG's operand, or the object), p in world coordinates.
+vec3 texturedDiffuse(Material m, Hit hit, vec3 p) {
+    const uint object = hit.operand;
     const vec3 local = transformPoint(objects[object].w, p);
     vec3 diffuse = m.diffuseShininess.rgb;
     if (m.absorptionPattern.w != 0.0) {
         const vec3 cell = floor(local / m.diffuse2Scale.w);
         if (mod(cell.x + cell.y + cell.z, 2.0) != 0.0) diffuse = m.diffuse2Scale.rgb;
     }
-    if (floatBitsToUint(m.map.x) != NO_MAP) diffuse *= sampleBilinear(m, textureCoordinates(object, local) / m.map.y);
+    if (floatBitsToUint(m.map.x) != NO_MAP) diffuse *= sampleBilinear(m, textureCoordinates(object, hit, local) / m.map.y);
     return diffuse;
 }
 
@@ -84,7 +90,7 @@ SurfacePoint surfacePoint(Ray ray, Hit hit) {
     vec3 shadingNormal;
     bool smoothed;
     objectSurface(hit, sp.p, sp.geometricNormal, shadingNormal, smoothed, sp.offset, sp.diffuse, sp.material);
-    if (hasTexture(materials[sp.material])) sp.diffuse = texturedDiffuse(materials[sp.material], hit.operand, sp.p);
+    if (hasTexture(materials[sp.material])) sp.diffuse = texturedDiffuse(materials[sp.material], hit, sp.p);
     sp.spawnNormal = dot(sp.geometricNormal, ray.dir) > 0.0 ? -sp.geometricNormal : sp.geometricNormal;
     sp.normal = sp.spawnNormal;
     if (smoothed) sp.normal = dot(shadingNormal, sp.spawnNormal) < 0.0 ? -shadingNormal : shadingNormal;
