@@ -396,27 +396,28 @@ TEST(GpuMesh, TooLargeForTheDeviceIsAClearError) {
     }
 }
 
-// What the shaders do not draw yet (Blob operands of CSG) is refused by name in one line, never
-// drawn differently from the CPU.
-TEST(GpuScene, WhatTheShadersDoNotDrawIsRefusedByName) {
-    const std::string box = "Box { Min = -1, 0, -1; Max = 1, 2, 1; Material.Id = 1; }\n";
-    const std::pair<Scene, std::string> cases[] = {
-        {sceneFrom(withCamera("Union {\n" + box + "Blob { Threshold = 0.5; Atom { Center = 0, 2, 0; Sigma = 0.6; } }\n}\n"), 32, 18),
-         "Blob operands of CSG"},
-    };
-    for (const auto& [scene, what] : cases) {
-        const SceneAccel accel(scene);
-        try {
-            gpu::GpuRenderer gpu(accel, testGpuContext());
-            gpu::renderOnGpu(gpu, scene, {});
-            ADD_FAILURE() << what << ": no error";
-        } catch (const gpu::GpuError& e) {
-            const std::string message = e.what();
-            EXPECT_NE(message.find("does not draw"), std::string::npos) << message;
-            EXPECT_NE(message.find(what), std::string::npos) << what << ": " << message;
-            EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-        }
-    }
+// Blobs as CSG operands (with a carving negative term): the union with a box, a box minus a
+// blob, a blob cut by a sphere, each placed as a whole, against the CPU. A blob operand's hits
+// are the root search's, classified by its signed distance -f / |grad f|.
+TEST(GpuCsg, BlobOperandsOfUnionDifferenceAndIntersection) {
+    const std::string blob = "  Blob { Threshold = 0.5;\n"
+                             "    Atom { Center = 0, 1, 0; Sigma = 0.6; }\n"
+                             "    Atom { Center = 0.6, 1.3, -0.2; Sigma = 0.5; Strength = 1.2; }\n"
+                             "    Atom { Center = -0.3, 1.4, -0.5; Sigma = 0.3; Strength = -1; }\n  }\n";
+    const Scene scene = sceneFrom(
+        withCamera("Union { Material.Id = 1;\n  Box { Min = -1.2, 0, -0.3; Max = -0.1, 0.9, 0.3; }\n" + blob +
+                   "  Translate = -2.3, 0, 0;\n}\n"
+                   "Difference { Material.Id = 2;\n  Box { Min = -0.8, 0.2, -0.3; Max = 0.8, 1.8, 0.8; Rotate = 0, 20, 0; }\n" +
+                   blob + "  Translate = 0, 0, 0.5;\n}\n"
+                   "Intersection { Material.Id = 1;\n" + blob + "  Sphere { Center = 0.2, 1.1, -0.6; Radius = 0.8; }\n"
+                   "  Translate = 2.3, 0, 0;\n}\n"
+                   "Plane { Normal = 0, 1, 0; Distance = 0; Material.Id = 2; }\n"),
+        96, 54);
+    const CpuGpuComparison c = compareCpuGpu(scene);
+    fmt::print("blob operands of CSG, 96 x 54: {:.1f} dB to the CPU\n", c.psnr);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_EQ(c.onlyCpuHits, 0);
+    EXPECT_EQ(c.onlyGpuHits, 0);
 }
 
 TEST(GpuPasses, TilesAndSampleChunksCoverThePictureOnce) {

@@ -144,22 +144,19 @@ public:
     }
 
 private:
-    // Surface kinds without their shader (the registry's drawnOnGpu) and CSG operands without a
-    // signed distance in the shaders are refused by name, so that --device gpu never shows a
-    // picture that differs from the CPU's.
+    // Surface kinds without their shader (the registry's drawnOnGpu) are refused by name, so that
+    // --device gpu never shows a picture that differs from the CPU's.
     void refuseWhatTheShadersDoNotDraw() const {
-        const auto refuse = [](std::string_view what) {
-            throw GpuError(fmt::format("the GPU renderer does not draw {} yet; --device cpu renders this scene", what));
-        };
-        const auto kind = [&](ShapeRef shape, bool operand) {
+        const auto kind = [&](ShapeRef shape) {
             visitShape(scene_, shape, [&]<class Shape>(const Shape&) {
-                if (!ShapeTraits<Shape>::drawnOnGpu) refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
-                if (operand && !drawnAsOperand(shape.kind)) refuse(fmt::format("{} operands of CSG", ShapeTraits<Shape>::name));
+                if (!ShapeTraits<Shape>::drawnOnGpu)
+                    throw GpuError(fmt::format("the GPU renderer does not draw {} surfaces yet; --device cpu renders this scene",
+                                               ShapeTraits<Shape>::name));
             });
         };
-        for (const Object& o : scene_.objects) kind(o.shape, false);
+        for (const Object& o : scene_.objects) kind(o.shape);
         for (const Csg& csg : scene_.csgs)
-            for (ShapeRef operand : csg.shapes) kind(operand, true);
+            for (ShapeRef operand : csg.shapes) kind(operand);
     }
 
     static GpuMaterial material(const Material& m) {
@@ -390,10 +387,6 @@ private:
         }
         out_.csgLeaves = std::max(out_.csgLeaves, static_cast<int>(csg.leaves.size()));
     }
-
-    // The kinds whose signed distance src/gpu/shaders/csg.glsl has (solidDistance): a blob's needs
-    // its field at a point from the term BVH, not yet in the shaders.
-    static bool drawnAsOperand(ShapeKind kind) { return kind != ShapeKind::Blob; }
 
     // One bit per node in the shader's classification masks.
     static constexpr std::size_t maxCsgNodes = 32;

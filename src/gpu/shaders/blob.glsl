@@ -1,6 +1,6 @@
 // Ray-blob intersection and shading (src/geometry/blob.cpp): windows of gathered terms
-// (src/gpu/shaders/blob_field.glsl) searched by the root isolation, and the normal -grad f and the
-// ByElement colour from the terms whose supports hold the hit point.
+// (src/gpu/shaders/blob_field.glsl) searched by the root isolation; the normal -grad f, the
+// ByElement colour and a CSG operand's signed distance from the terms whose supports hold the point.
 
 bool intersectBlob(uint object, Ray ray, float tMin, float tMax, inout Hit hit) {
     const vec4 head = record(object, 0u), sizes = record(object, 1u);
@@ -39,18 +39,24 @@ bool intersectBlob(uint object, Ray ray, float tMin, float tMax, inout Hit hit) 
     return false;
 }
 
-// The outward normal -grad f / |grad f| (f grows inwards) from the gradient of the cut terms,
-// sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) (e_i = a_i exp(-q_i), k_i the falloff per
-// axis), and with ByElement the terms' colours weighted by e_i over the positive terms (a term
-// without one gives the material's), from the BVH's leaves whose boxes hold p.
-void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
+// The cut terms at p, from the BVH's leaves whose boxes hold p: their sum sum_i cut(e_i), its
+// gradient sum_i (1 + kappa^2 / e_i^2) e_i (-2 k_i * (p - x_i)) (e_i = a_i exp(-q_i), k_i the
+// falloff per axis), and with ByElement the terms' colours weighted by e_i over the positive
+// terms (a term without one gives `diffuse`) with the sum of the weights.
+struct BlobPoint {
+    float sum;
+    vec3  gradient;
+    vec3  colour;
+    float weight;
+};
+
+BlobPoint blobAtPoint(uint object, vec3 p, vec3 diffuse) {
     const vec4 head = record(object, 0u);
     const bool colours = head.y != 0.0;
     const uvec4 bases = recordBits(object, 1u);
     const uint termBase = bases.y, nodeBase = bases.z;
     const float kappa = record(object, 2u).x;
-    float weight = 0.0;
-    vec3 colour = vec3(0.0), gradient = vec3(0.0);
+    BlobPoint b = BlobPoint(0.0, vec3(0.0), vec3(0.0), 0.0);
     // A point query: every child whose box holds p; one stack entry per level (the node and the
     // mask of its children still to visit).
     uvec2 stack[BLOB_STACK];
@@ -67,11 +73,12 @@ void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
                 const float q = dot(falloffCore.xyz * d, d);
                 if (!(q < centreCutoff.w)) continue;
                 const float w = blobTerms[s + 2u].x * exp(-q), r = kappa / w;
-                gradient -= (2.0 * w * (1.0 + r * r)) * (falloffCore.xyz * d);
+                b.sum += w - kappa * r;
+                b.gradient -= (2.0 * w * (1.0 + r * r)) * (falloffCore.xyz * d);
                 if (!colours || w <= 0.0) continue;
                 const vec3 c = blobTerms[s + 3u].xyz;
-                colour += w * (c.x < 0.0 ? diffuse : c);
-                weight += w;
+                b.colour += w * (c.x < 0.0 ? diffuse : c);
+                b.weight += w;
             }
         } else {
             const WideNode n = blobNode(nodeBase + ref);
@@ -97,9 +104,24 @@ void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
         else stack[top - 1].y = rest;
         ref = blobNodes[16u * (nodeBase + e.x) + 12u + uint(slot >> 2)][slot & 3];
     }
-    if (weight > 0.0) diffuse = colour / weight;
-    const float len = length(gradient);
-    normal = len > 0.0 ? -gradient / len : vec3(0.0);
+    return b;
+}
+
+// The outward normal -grad f / |grad f| (f grows inwards) and the ByElement colour at p.
+void shadeBlob(uint object, vec3 p, out vec3 normal, inout vec3 diffuse) {
+    const BlobPoint b = blobAtPoint(object, p, diffuse);
+    if (b.weight > 0.0) diffuse = b.colour / b.weight;
+    const float len = length(b.gradient);
+    normal = len > 0.0 ? -b.gradient / len : vec3(0.0);
+}
+
+// The signed distance of a CSG operand (csg.glsl): -f / |grad f| with f = the sum - T, negative
+// inside, as the CPU's solidDistanceOf (src/accel/shape_queries.h), with the gradient of the cut
+// terms where the CPU takes central differences (they differ by the square of its step).
+float solidDistanceBlob(uint object, vec3 q) {
+    const BlobPoint b = blobAtPoint(object, q, vec3(0.0));
+    const float f = b.sum - record(object, 0u).x, g = length(b.gradient);
+    return g > 0.0 ? -f / g : -f * INF;
 }
 
 float spawnOffsetBlob(uint object) { return 64.0 * BLOB_MIN_WIDTH * record(object, 1u).x; }

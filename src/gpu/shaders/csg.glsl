@@ -47,6 +47,9 @@ float solidDistance(uint object, vec3 q) {
             return g > 0.0 ? f / g : f * INF;
         }
 #endif
+#if HAS_BLOB
+        case KIND_BLOB: return solidDistanceBlob(object, q);
+#endif
 #if HAS_IMPLICIT
         case KIND_IMPLICIT: {
             const vec4 lo = record(object, 0u), hi = record(object, 1u);
@@ -156,9 +159,12 @@ uint  csgLive;  // bit k: leaf k has a next hit
 // How far past an operand's hit its next query starts: a root finder's root is known to its
 // resolution (a 64th of its spawn offset), an analytic kind's exactly.
 float csgNextFrom(uint object, Ray local, float t) {
-    float past = 0.0;
+    float offset = 0.0;
 #if HAS_IMPLICIT
-    if (kindOf(object) == KIND_IMPLICIT) past = max(spawnOffsetImplicit(object) / 64.0 / length(local.dir), 4.0 * ULP * abs(t));
+    if (kindOf(object) == KIND_IMPLICIT) offset = spawnOffsetImplicit(object);
 #endif
-    return t + past;
+#if HAS_BLOB
+    if (kindOf(object) == KIND_BLOB) offset = spawnOffsetBlob(object);
+#endif
+    return offset > 0.0 ? t + max(offset / 64.0 / length(local.dir), 4.0 * ULP * abs(t)) : t;
 }
