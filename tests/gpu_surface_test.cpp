@@ -17,6 +17,7 @@
 #include "atom_cluster.h"
 #include "gpu_compare.h"
 #include "render/camera.h"
+#include "scene/load_scene.h"
 #include "surface_defects.h"
 #include "uncut_sum.h"
 
@@ -76,6 +77,21 @@ void expectNoHole(const GpuAgainstCpu& r, long minimumHits) {
 
 TEST(GpuMoleculeSurface, ADenseClusterShowsNoHole) {
     expectNoHole(compareSurfaces(cluster::denseScene(1000, 1, 160, 120), 1e-4), 6000);
+}
+
+// PDB entry 1TII (scenes/molecules/1tii.pdb) lit as in the CPU's test, seen through a narrow
+// lens (3.4 degrees, 64 x 64 pixels) around where the GPU lost entries of the surface: its whole
+// view at 160 x 120 takes about a minute on llvmpipe, and here, before the root isolation's
+// clipping allowed for float rounding, 39 of the 4,096 first hits were the surface's exits.
+TEST(GpuMoleculeSurface, ARealProteinShowsNoHole) {
+    const Scene scene = loadSceneText(
+        "Image  { Width = 64; Height = 64; Background = 0.05, 0.07, 0.15; }\n"
+        "Camera { Position = 51.7, 11.5, -100; LookAt = 46.998, -20.131, 10; FieldOfView = 3.4; }\n"
+        "Light  { Direction = -1, -1, 1; Intensity = 0.8, 0.8, 0.8; }\n"
+        "Light  { Position = 200, 100, -100; Intensity = 0.6, 0.6, 0.6; }\n"
+        "Blob   { File = \"molecules/1tii.pdb\"; Threshold = 0.3; Colour = ByElement; }\n",
+        "protein.scene", std::string(RAYCAST_SOURCE_DIR) + "/scenes");
+    expectNoHole(compareSurfaces(scene, 1e-4), 1500);
 }
 
 class GpuMoleculeSurfaceScales : public testing::TestWithParam<double> {};

@@ -227,7 +227,7 @@ RangeSample blobRangeSample(float a, float b) {
     const float ya = fa - blobThreshold, yb = fb - blobThreshold;
     vec2 f = vec2(fLo - blobThreshold - errorF, fHi - blobThreshold + errorF);
     f = vec2(min(f.x, min(ya, yb)), max(f.y, max(ya, yb)));  // the range holds the ends as returned
-    return RangeSample(f, vec2(dLo - errorD, dHi + errorD), ya, yb);
+    return RangeSample(f, vec2(dLo - errorD, dHi + errorD), ya, yb, errorF);
 }
 
 #define RI_RANGE blobRangeSample

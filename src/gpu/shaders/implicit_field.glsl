@@ -23,7 +23,7 @@ RangeSample implicitRangeSample(float a, float b) {
     const vec2 y = implicitCoordinate(implicitRay.origin.y, implicitRay.dir.y, a, b);
     const vec2 z = implicitCoordinate(implicitRay.origin.z, implicitRay.dir.z, a, b);
     const vec4 r = implicitRange(implicitWhich, vec3(x.x, y.x, z.x), vec3(x.y, y.y, z.y), implicitRay.dir);
-    return RangeSample(r.xy, r.zw, implicitAtT(a).x, implicitAtT(b).x);
+    return RangeSample(r.xy, r.zw, implicitAtT(a).x, implicitAtT(b).x, 0.0);
 }
 
 #define RI_RANGE implicitRangeSample

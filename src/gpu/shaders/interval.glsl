@@ -232,4 +232,5 @@ struct RangeSample {
     vec2  df;  // bounds of df/dt over [a, b]
     float fa;  // f(a)
     float fb;  // f(b)
+    float error;  // how far fa and fb may lie from f(a) and f(b) by float rounding (0: not bounded)
 };

@@ -84,9 +84,12 @@ bool RI_FIRST_ROOT(float t0, float t1, float minWidth, float tolerance, out floa
             continue;
         }
         // Mean-value clipping: f cannot reach zero before a + |f(a)| / (the slope bound towards
-        // zero), nor after b less the same from b; 90% of that is clipped.
-        const float a = pa + clipShare * riClearance(r.fa, r.fa < 0.0 ? r.df.y : r.df.x);
-        const float b = pb - clipShare * riClearance(r.fb, r.fb < 0.0 ? r.df.x : r.df.y);
+        // zero), nor after b less the same from b; 90% of that is clipped. |f(a)| is the float
+        // value's less its error bound: near a root the rounding of a sum of many terms can
+        // exceed the tenth the CPU's double spares, and a clip by the rounded value then steps
+        // over the root (a protein's surface lost entries, its exits showing as first hits).
+        const float a = pa + clipShare * riClearance(max(abs(r.fa) - r.error, 0.0), r.fa < 0.0 ? r.df.y : r.df.x);
+        const float b = pb - clipShare * riClearance(max(abs(r.fb) - r.error, 0.0), r.fb < 0.0 ? r.df.x : r.df.y);
         if (!(a < b)) {
             found = change;  // a root within the clipping's rounding
             continue;
