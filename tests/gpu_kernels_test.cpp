@@ -24,32 +24,50 @@ std::string testKernel(const std::string& name) {
     return text.str();
 }
 
+// The sampler's cases of tests/gpu/sampler_cases.glsl (its sample positions when `positions`,
+// else its disc light and lens points), four floats per case.
+class SamplerCases {
+public:
+    explicit SamplerCases(bool positions) : program_((testGpuContext(), pieces(positions))) {}
+
+    std::vector<float> run(std::uint32_t firstPixel, int n, std::uint32_t count) const {
+        const gpu::Buffer out(count * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT, "sampler cases");
+        glProgramUniform1ui(program_.id(), program_.uniform("firstPixel"), firstPixel);
+        glProgramUniform1i(program_.id(), program_.uniform("n"), n);
+        glProgramUniform1ui(program_.id(), program_.uniform("count"), count);
+        glUseProgram(program_.id());
+        out.bindStorage(0);
+        glDispatchCompute((count + 63) / 64, 1, 1);
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        std::vector<float> values(4 * count);
+        glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(values.size() * sizeof(float)), values.data());
+        return values;
+    }
+
+private:
+    static std::vector<gpu::Program::Stage> pieces(bool positions) {
+        return {{GL_COMPUTE_SHADER,
+                 {{"defines", positions ? "#version 450 core\n#define SAMPLE_POSITIONS\n" : "#version 450 core\n"},
+                  {"sampler.glsl", std::string(gpu::shaderSource("sampler.glsl"))},
+                  {"sampler_cases.glsl", testKernel("sampler_cases.glsl")}}}};
+    }
+
+    gpu::Program program_;
+};
+
 // Every sample pattern the CPU uses (one sample, square counts, Latin hypercubes up to the
 // largest count), for pixels near 0 and near the largest image's last pixel.
 TEST(GpuKernels, SamplePositionsAreTheCpusToFloatPrecision) {
-    testGpuContext();
-    const gpu::Program program({{GL_COMPUTE_SHADER,
-                                 {{"defines", "#version 450 core\n"},
-                                  {"sampler.glsl", std::string(gpu::shaderSource("sampler.glsl"))},
-                                  {"sample_positions.glsl", testKernel("sample_positions.glsl")}}}});
+    const SamplerCases cases(true);
     for (const int spp : {1, 2, 3, 4, 5, 7, 9, 16, 60, 64, 100, 65536}) {
         for (const std::uint32_t firstPixel : {0u, 8192u * 8192u - 64u}) {
             const std::uint32_t count = spp == 65536 ? 65536 : 64 * static_cast<std::uint32_t>(spp);
-            const gpu::Buffer out(count * 2 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT, "positions");
-            glProgramUniform1ui(program.id(), program.uniform("firstPixel"), firstPixel);
-            glProgramUniform1i(program.id(), program.uniform("spp"), spp);
-            glProgramUniform1ui(program.id(), program.uniform("count"), count);
-            glUseProgram(program.id());
-            out.bindStorage(0);
-            glDispatchCompute((count + 63) / 64, 1, 1);
-            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-            std::vector<float> xy(2 * count);
-            glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(xy.size() * sizeof(float)), xy.data());
+            const std::vector<float> xy = cases.run(firstPixel, spp, count);
             for (std::uint32_t i = 0; i < count; ++i) {
                 const PixelOffset cpu = samplePosition(firstPixel + i / spp, static_cast<int>(i % spp), spp);
                 // The GPU keeps 24 bits of each hash and rounds (stratum + jitter) / n in float.
-                ASSERT_NEAR(xy[2 * i], cpu.x, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
-                ASSERT_NEAR(xy[2 * i + 1], cpu.y, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
+                ASSERT_NEAR(xy[4 * i], cpu.x, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
+                ASSERT_NEAR(xy[4 * i + 1], cpu.y, 2e-7) << "spp " << spp << " pixel " << firstPixel + i / spp << " sample " << i % spp;
             }
         }
     }
@@ -58,24 +76,11 @@ TEST(GpuKernels, SamplePositionsAreTheCpusToFloatPrecision) {
 // The disc lights' shadow points and the lens points: the CPU's patterns (Shader::discLight,
 // the CPU renderer's lens points), each derived key and the concentric map to float precision.
 TEST(GpuKernels, DiscLightAndLensPointsAreTheCpusToFloatPrecision) {
-    testGpuContext();
-    const gpu::Program program({{GL_COMPUTE_SHADER,
-                                 {{"defines", "#version 450 core\n"},
-                                  {"sampler.glsl", std::string(gpu::shaderSource("sampler.glsl"))},
-                                  {"pattern_points.glsl", testKernel("pattern_points.glsl")}}}});
+    const SamplerCases cases(false);
     for (const int n : {1, 2, 3, 16, 36, 50}) {
         for (const std::uint32_t firstPixel : {0u, 8192u * 8192u - 64u}) {
             const std::uint32_t count = 64 * static_cast<std::uint32_t>(n);
-            const gpu::Buffer out(count * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT, "points");
-            glProgramUniform1ui(program.id(), program.uniform("firstPixel"), firstPixel);
-            glProgramUniform1i(program.id(), program.uniform("n"), n);
-            glProgramUniform1ui(program.id(), program.uniform("count"), count);
-            glUseProgram(program.id());
-            out.bindStorage(0);
-            glDispatchCompute((count + 63) / 64, 1, 1);
-            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-            std::vector<float> points(4 * count);
-            glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(points.size() * sizeof(float)), points.data());
+            const std::vector<float> points = cases.run(firstPixel, n, count);
             for (std::uint32_t i = 0; i < count; ++i) {
                 const std::uint64_t pixel = firstPixel + i / n, s = pixel % 5, light = pixel % 3;
                 const int k = static_cast<int>(i % n);

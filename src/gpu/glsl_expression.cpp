@@ -32,7 +32,7 @@ float floatAbove(double c) {
 // One arithmetic: the prefix of its helper functions, its type, and how variables and constants
 // enter it.
 struct Arithmetic {
-    const char* prefix;  // d1, id, d3
+    const char* prefix;  // d (a value with derivatives: interval.glsl overloads it for vec2 and vec4), id
     const char* type;
     std::string (*constant)(double c);
     std::string (*variable)(int axis);  // 0, 1, 2 for x, y, z
@@ -40,7 +40,7 @@ struct Arithmetic {
 
 const char* const axes[] = {"x", "y", "z"};
 
-const Arithmetic pointAlongRay{"d1", "vec2", [](double c) { return fmt::format("vec2({}, 0.0)", glslFloat(static_cast<float>(c))); },
+const Arithmetic pointAlongRay{"d", "vec2", [](double c) { return fmt::format("vec2({}, 0.0)", glslFloat(static_cast<float>(c))); },
                                [](int a) { return fmt::format("vec2(p.{0}, v.{0})", axes[a]); }};
 const Arithmetic rangeAlongRay{"id", "vec4",
                                [](double c) {
@@ -48,7 +48,7 @@ const Arithmetic rangeAlongRay{"id", "vec4",
                                    return fmt::format("vec4({}, {}, 0.0, 0.0)", glslFloat(floatBelow(c)), glslFloat(floatAbove(c)));
                                },
                                [](int a) { return fmt::format("vec4(lo.{0}, hi.{0}, v.{0}, v.{0})", axes[a]); }};
-const Arithmetic gradient{"d3", "vec4",
+const Arithmetic gradient{"d", "vec4",
                           [](double c) { return fmt::format("vec4({}, 0.0, 0.0, 0.0)", glslFloat(static_cast<float>(c))); },
                           [](int a) {
                               return fmt::format("vec4(p.{}, {}, {}, {})", axes[a], a == 0 ? "1.0" : "0.0", a == 1 ? "1.0" : "0.0",

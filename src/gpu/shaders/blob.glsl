@@ -64,9 +64,8 @@ BlobPoint blobAtPoint(uint object, vec3 p, vec3 diffuse) {
     uint ref = 0u;
     while (true) {
         if ((ref & BLOB_LEAF_BIT) != 0u) {
-            const uint first = ref & BLOB_FIRST_MASK;
-            const uint groups = ((ref & ~BLOB_LEAF_BIT) >> BLOB_GROUP_SHIFT) + 1u;
-            for (uint slot = 4u * first; slot < 4u * (first + groups); ++slot) {
+            const uvec2 slots = leafSlots(ref);
+            for (uint slot = slots.x; slot < slots.y; ++slot) {
                 const uint s = 4u * (termBase + slot);
                 const vec4 centreCutoff = blobTerms[s], falloffCore = blobTerms[s + 1u];
                 const vec3 d = p - centreCutoff.xyz;
@@ -102,7 +101,7 @@ BlobPoint blobAtPoint(uint object, vec3 p, vec3 diffuse) {
         const uint rest = e.y & (e.y - 1u);
         if (rest == 0u) --top;
         else stack[top - 1].y = rest;
-        ref = blobNodes[16u * (nodeBase + e.x) + 12u + uint(slot >> 2)][slot & 3];
+        ref = blobChild(nodeBase + e.x, uint(slot));
     }
     return b;
 }

@@ -45,6 +45,17 @@ WideNode blobNode(uint node) {
     return n;
 }
 
+// Child `slot`'s reference in node `node` (the blob's first node included).
+uint blobChild(uint node, uint slot) { return blobNodes[16u * node + 12u + (slot >> 2)][slot & 3u]; }
+
+// The term slots [x, y) of a leaf reference: its first group and the count of its groups, four
+// slots each.
+uvec2 leafSlots(uint ref) {
+    const uint first = ref & BLOB_FIRST_MASK;
+    const uint groups = ((ref & ~BLOB_LEAF_BIT) >> BLOB_GROUP_SHIFT) + 1u;
+    return uvec2(4u * first, 4u * (first + groups));
+}
+
 // Adds a term to the sorted list, or shortens the window when the list is full: every term whose
 // support starts before windowEnd is in the list.
 void addTerm(float tIn, float tOut, float tv, float A, float coef, inout float windowEnd) {
@@ -88,9 +99,8 @@ void gatherTerms(uint object, Ray ray, float tStart, inout float windowEnd) {
     uint ref = 0u;
     while (true) {
         if ((ref & BLOB_LEAF_BIT) != 0u) {
-            const uint first = ref & BLOB_FIRST_MASK;
-            const uint groups = ((ref & ~BLOB_LEAF_BIT) >> BLOB_GROUP_SHIFT) + 1u;
-            for (uint slot = 4u * first; slot < 4u * (first + groups); ++slot) {
+            const uvec2 slots = leafSlots(ref);
+            for (uint slot = slots.x; slot < slots.y; ++slot) {
                 const uint s = 4u * (termBase + slot);
                 const vec4 centreCutoff = blobTerms[s], falloffCore = blobTerms[s + 1u];
                 if (!(centreCutoff.w > -INF)) continue;  // an unused lane
@@ -119,33 +129,20 @@ void gatherTerms(uint object, Ray ray, float tStart, inout float windowEnd) {
                 }
             }
         } else {
-            const WideNode n = blobNode(nodeBase + ref);
-            float tNear[8];
-            const uint mask = wideHits(n, wr, tStart, upperBound(windowEnd), tNear);
-            uint order;
-            const uint count = sortedSlots(mask, tNear, order);
-            if (count > 0u) {
-                if (count > 1u) stack[top++] = wideEntry(ref, order >> 3, count - 1u, tNear[(order >> 3) & 7u]);
-                ref = nodeChild(n, int(order & 7u));
+            uint child;
+            bool more;
+            uvec3 pending;
+            if (wideNearestChild(blobNode(nodeBase + ref), ref, wr, tStart, upperBound(windowEnd), child, more, pending)) {
+                if (more) stack[top++] = pending;
+                ref = child;
                 continue;
             }
         }
-        bool next = false;
-        while (top > 0) {
-            const uvec3 e = stack[top - 1];
-            if (uintBitsToFloat(e.z) > upperBound(windowEnd)) {
-                --top;
-                continue;
-            }
-            const uint count = e.y >> 24, order = e.y & 0xffffffu;
-            const uint slot = order & 7u;
-            ref = blobNodes[16u * (nodeBase + e.x) + 12u + (slot >> 2)][slot & 3u];
-            if (count == 1u) --top;
-            else stack[top - 1].y = ((count - 1u) << 24) | (order >> 3);
-            next = true;
-            break;
-        }
+        bool next;
+        uint node, slot;
+        WIDE_NEXT_PENDING(stack, top, upperBound(windowEnd), next, node, slot)
         if (!next) break;
+        ref = blobChild(nodeBase + node, slot);
     }
     // Terms that start at or beyond the window's final end do not count in it.
     while (termCount > 0 && termIn[termCount - 1] >= windowEnd) --termCount;

@@ -129,61 +129,43 @@ vec2 iTan(vec2 a) {
 }
 vec2 iPow(vec2 x, vec2 y) { return iExp(iMul(y, iLog(x))); }  // x^y = exp(y log x) on x > 0
 
-// ---- values with one derivative (Newton steps along the ray) --------------------------------
+// ---- values with derivatives: one along the ray (vec2, Newton steps), the gradient (vec4, normals)
 
-vec2 d1Add(vec2 a, vec2 b) { return a + b; }
-vec2 d1Sub(vec2 a, vec2 b) { return a - b; }
-vec2 d1Neg(vec2 a) { return -a; }
-vec2 d1Mul(vec2 a, vec2 b) { return vec2(a.x * b.x, a.y * b.x + a.x * b.y); }
-vec2 d1Div(vec2 a, vec2 b) {
-    const float r = a.x / b.x;
-    return vec2(r, (a.y - r * b.y) / b.x);
-}
-vec2 d1Chain(float value, float outer, vec2 u) { return vec2(value, outer * u.y); }
-vec2 d1Square(vec2 a) { return d1Chain(a.x * a.x, 2.0 * a.x, a); }
-vec2 d1PowNatural(vec2 a, int n) { return d1Chain(powIntPoint(a.x, n), float(n) * powIntPoint(a.x, n - 1), a); }
-vec2 d1PowInt(vec2 a, int n) {
-    if (n == 0) return vec2(1.0, 0.0);
-    return n > 0 ? d1PowNatural(a, n) : d1Div(vec2(1.0, 0.0), d1PowNatural(a, -n));
-}
-vec2 d1Exp(vec2 a) { const float e = exp(a.x); return d1Chain(e, e, a); }
-vec2 d1Log(vec2 a) { return d1Chain(log(a.x), 1.0 / a.x, a); }
-vec2 d1Sqrt(vec2 a) { const float s = sqrt(a.x); return d1Chain(s, 0.5 / s, a); }
-vec2 d1Sin(vec2 a) { return d1Chain(sin(a.x), cos(a.x), a); }
-vec2 d1Cos(vec2 a) { return d1Chain(cos(a.x), -sin(a.x), a); }
-vec2 d1Tan(vec2 a) { const float t = tan(a.x); return d1Chain(t, 1.0 + t * t, a); }
-vec2 d1Abs(vec2 a) { return a.x < 0.0 ? -a : a; }
-vec2 d1Min(vec2 a, vec2 b) { return b.x < a.x ? b : a; }
-vec2 d1Max(vec2 a, vec2 b) { return b.x > a.x ? b : a; }
-vec2 d1Pow(vec2 x, vec2 y) { return d1Exp(d1Mul(y, d1Log(x))); }
+// The value in x, its derivatives in the swizzle D (y; yzw); ONE is the constant 1 of type T. One
+// definition of the rules for both types, which GLSL tells apart by overloading.
+#define DUAL_ARITHMETIC(T, D, ONE) \
+T dAdd(T a, T b) { return a + b; } \
+T dSub(T a, T b) { return a - b; } \
+T dNeg(T a) { return -a; } \
+T dMul(T a, T b) { T m = a * b.x; m.D += a.x * b.D; return m; } \
+T dDiv(T a, T b) { \
+    const float r = a.x / b.x; \
+    T q = a; \
+    q.x = r; \
+    q.D = (a.D - r * b.D) / b.x; \
+    return q; \
+} \
+T dChain(float value, float outer, T u) { T c = outer * u; c.x = value; return c; } \
+T dSquare(T a) { return dChain(a.x * a.x, 2.0 * a.x, a); } \
+T dPowNatural(T a, int n) { return dChain(powIntPoint(a.x, n), float(n) * powIntPoint(a.x, n - 1), a); } \
+T dPowInt(T a, int n) { \
+    if (n == 0) return ONE; \
+    return n > 0 ? dPowNatural(a, n) : dDiv(ONE, dPowNatural(a, -n)); \
+} \
+T dExp(T a) { const float e = exp(a.x); return dChain(e, e, a); } \
+T dLog(T a) { return dChain(log(a.x), 1.0 / a.x, a); } \
+T dSqrt(T a) { const float s = sqrt(a.x); return dChain(s, 0.5 / s, a); } \
+T dSin(T a) { return dChain(sin(a.x), cos(a.x), a); } \
+T dCos(T a) { return dChain(cos(a.x), -sin(a.x), a); } \
+T dTan(T a) { const float t = tan(a.x); return dChain(t, 1.0 + t * t, a); } \
+T dAbs(T a) { return a.x < 0.0 ? -a : a; } \
+T dMin(T a, T b) { return b.x < a.x ? b : a; } \
+T dMax(T a, T b) { return b.x > a.x ? b : a; } \
+T dPow(T x, T y) { return dExp(dMul(y, dLog(x))); }
 
-// ---- values with the gradient (normals) -------------------------------------------------------
-
-vec4 d3Add(vec4 a, vec4 b) { return a + b; }
-vec4 d3Sub(vec4 a, vec4 b) { return a - b; }
-vec4 d3Neg(vec4 a) { return -a; }
-vec4 d3Mul(vec4 a, vec4 b) { return vec4(a.x * b.x, a.yzw * b.x + a.x * b.yzw); }
-vec4 d3Div(vec4 a, vec4 b) {
-    const float r = a.x / b.x;
-    return vec4(r, (a.yzw - r * b.yzw) / b.x);
-}
-vec4 d3Chain(float value, float outer, vec4 u) { return vec4(value, outer * u.yzw); }
-vec4 d3Square(vec4 a) { return d3Chain(a.x * a.x, 2.0 * a.x, a); }
-vec4 d3PowNatural(vec4 a, int n) { return d3Chain(powIntPoint(a.x, n), float(n) * powIntPoint(a.x, n - 1), a); }
-vec4 d3PowInt(vec4 a, int n) {
-    if (n == 0) return vec4(1.0, 0.0, 0.0, 0.0);
-    return n > 0 ? d3PowNatural(a, n) : d3Div(vec4(1.0, 0.0, 0.0, 0.0), d3PowNatural(a, -n));
-}
-vec4 d3Exp(vec4 a) { const float e = exp(a.x); return d3Chain(e, e, a); }
-vec4 d3Log(vec4 a) { return d3Chain(log(a.x), 1.0 / a.x, a); }
-vec4 d3Sqrt(vec4 a) { const float s = sqrt(a.x); return d3Chain(s, 0.5 / s, a); }
-vec4 d3Sin(vec4 a) { return d3Chain(sin(a.x), cos(a.x), a); }
-vec4 d3Cos(vec4 a) { return d3Chain(cos(a.x), -sin(a.x), a); }
-vec4 d3Tan(vec4 a) { const float t = tan(a.x); return d3Chain(t, 1.0 + t * t, a); }
-vec4 d3Abs(vec4 a) { return a.x < 0.0 ? -a : a; }
-vec4 d3Min(vec4 a, vec4 b) { return b.x < a.x ? b : a; }
-vec4 d3Max(vec4 a, vec4 b) { return b.x > a.x ? b : a; }
-vec4 d3Pow(vec4 x, vec4 y) { return d3Exp(d3Mul(y, d3Log(x))); }
+DUAL_ARITHMETIC(vec2, y, vec2(1.0, 0.0))
+DUAL_ARITHMETIC(vec4, yzw, vec4(1.0, 0.0, 0.0, 0.0))
+#undef DUAL_ARITHMETIC
 
 // ---- intervals with an interval derivative (the root isolation's bounds) -------------------
 

@@ -230,34 +230,21 @@ bool traverseMesh(uint object, Ray local, float tMin, float tMax, bool anyHit, i
                 }
             }
         } else {
-            const WideNode n = meshNode(nodeWord, ref);
-            float tNear[8];
-            const uint mask = wideHits(n, wr, tMin, upperBound(tFar), tNear);
-            uint order;
-            const uint count = sortedSlots(mask, tNear, order);
-            if (count > 0u) {
-                if (count > 1u) stack[top++] = wideEntry(ref, order >> 3, count - 1u, tNear[(order >> 3) & 7u]);
-                ref = nodeChild(n, int(order & 7u));
+            uint child;
+            bool more;
+            uvec3 pending;
+            if (wideNearestChild(meshNode(nodeWord, ref), ref, wr, tMin, upperBound(tFar), child, more, pending)) {
+                if (more) stack[top++] = pending;
+                ref = child;
                 continue;
             }
         }
         // The next pending child whose box starts before the (possibly lowered) end.
-        bool next = false;
-        while (top > 0) {
-            const uvec3 e = stack[top - 1];
-            if (uintBitsToFloat(e.z) > upperBound(tFar)) {
-                --top;
-                continue;
-            }
-            const uint count = e.y >> 24, order = e.y & 0xffffffu;
-            const uint slot = order & 7u;
-            ref = meshChild(nodeWord, e.x, slot);
-            if (count == 1u) --top;
-            else stack[top - 1].y = ((count - 1u) << 24) | (order >> 3);
-            next = true;
-            break;
-        }
+        bool next;
+        uint node, slot;
+        WIDE_NEXT_PENDING(stack, top, upperBound(tFar), next, node, slot)
         if (!next) break;
+        ref = meshChild(nodeWord, node, slot);
     }
     return found;
 }

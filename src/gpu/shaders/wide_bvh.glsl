@@ -77,3 +77,38 @@ uint sortedSlots(uint mask, float tNear[8], out uint order) {
 uvec3 wideEntry(uint node, uint order, uint count, float nearest) {
     return uvec3(node, (count << 24) | order, floatBitsToUint(nearest));
 }
+
+// One step down from inner node `node` (read as `n`): false when the ray meets none of its
+// children's boxes within [tMin, tMax]; otherwise `child` is the nearest one's reference and,
+// when `more`, `pending` the stack entry of the others.
+bool wideNearestChild(WideNode n, uint node, WideRay r, float tMin, float tMax, out uint child, out bool more,
+                      out uvec3 pending) {
+    float tNear[8];
+    uint order;
+    const uint count = sortedSlots(wideHits(n, r, tMin, tMax, tNear), tNear, order);
+    child = nodeChild(n, int(order & 7u));
+    more = count > 1u;
+    pending = wideEntry(node, order >> 3, count - 1u, tNear[(order >> 3) & 7u]);
+    return count > 0u;
+}
+
+// Pops the next pending child from the traversal's `stack` of `top` entries: entries whose nearest
+// child starts beyond `limit` are dropped whole; `found` says whether one is left, and `node`
+// and `slot` name it (the caller reads the child's reference from its own buffer). A macro, as
+// GLSL passes arrays to functions by copy.
+#define WIDE_NEXT_PENDING(stack, top, limit, found, node, slot) \
+    found = false; \
+    while (top > 0) { \
+        const uvec3 e_ = stack[top - 1]; \
+        if (uintBitsToFloat(e_.z) > (limit)) { \
+            --top; \
+            continue; \
+        } \
+        const uint count_ = e_.y >> 24, order_ = e_.y & 0xffffffu; \
+        node = e_.x; \
+        slot = order_ & 7u; \
+        if (count_ == 1u) --top; \
+        else stack[top - 1].y = ((count_ - 1u) << 24) | (order_ >> 3); \
+        found = true; \
+        break; \
+    }
