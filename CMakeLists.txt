@@ -96,6 +96,7 @@ add_library(raycast
   src/render/renderer.cpp
   src/render/render_aov_layers.cpp
   src/render/progress.cpp
+  src/render/frame_scene.cpp
   src/image/srgb.cpp
   src/image/rows8.cpp
   src/image/write_image.cpp
@@ -181,7 +182,6 @@ add_executable(raycast_cli
   src/app/main.cpp
   src/app/job.cpp
   src/app/frame_pattern.cpp
-  src/app/frame_scene.cpp
   src/app/frame_work.cpp
   src/app/poster.cpp
   src/app/render_command.cpp

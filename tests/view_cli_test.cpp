@@ -214,6 +214,38 @@ TEST_F(ViewCli, SpacePlaysTheAnimationAndPausesAtAFrame) {
     EXPECT_GE(psnrOf("view.png", fmt::format("frame{}.png", frame)), 40);
 }
 
+// A molecular trajectory plays model by model: paused at frame k, the viewer shows model k + 1,
+// as `raycast render --frames k:k+1` renders it, where it used to show the first model in every
+// frame. The camera stays (no orbit), so only the model tells the frames apart.
+TEST_P(ViewCliOn, ATrajectoryPlaysFrameByFrameEachFramesModel) {
+    REQUIRE_DISPLAY();
+    std::string xyz;  // 8 models: an oxygen passing in front of a carbon at rest, left to right
+    for (int k = 0; k < 8; ++k) xyz += fmt::format("2\nmodel {}\nC 0 0 0\nO {:.3f} 0 -1\n", k + 1, -3 + 6.0 * k / 7);
+    write("path.xyz", xyz);
+    write("scene.scene", "Image { Background = 0.1, 0.1, 0.2; }\n"
+                         "Camera { Position = 0, 0, -10; LookAt = 0, 0, 0; FieldOfView = 40; }\n"
+                         "Light { Position = 10, 20, -10; }\n"
+                         "Blob { File = \"path.xyz\"; Threshold = 0.2; Colour = ByElement; }\n");
+    // A few frames only: on the GPU each model is laid out, uploaded and compiled again.
+    write("play.replay", "key space\nframes 3\nkey space\nstill\nscreenshot " + path("view.png") + "\nquit\n");
+    std::string out;
+    ASSERT_EQ(run(view(path("scene.scene") + " --width 160 --height 90 --spp 4 --replay " + path("play.replay")), &out), 0)
+        << out;
+    std::smatch paused;
+    ASSERT_TRUE(std::regex_search(out, paused, std::regex("pause at frame ([0-9]+)"))) << out;
+    const int frame = std::stoi(paused[1]);
+    ASSERT_GT(frame, 1) << out;  // 4 frames at 30 a second are 3 frames of the animation at 24
+    ASSERT_LT(frame, 8) << out;
+    const std::string render = "render " + path("scene.scene") + " --width 160 --height 90 --spp 4 --quiet -o " +
+                               path("frame%d.png");
+    ASSERT_EQ(run(render + fmt::format(" --frames {}:{}", frame, frame + 1), &out), 0) << out;
+    ASSERT_EQ(run(render + " --frames 0:1", &out), 0) << out;
+    const std::string shown = fmt::format("frame{}.png", frame);
+    EXPECT_GE(psnrOf("view.png", shown), 40);
+    EXPECT_LT(psnrOf("frame0.png", shown), 25);  // the frames differ: the oxygen has moved
+    EXPECT_LT(psnrOf("view.png", "frame0.png"), 25);
+}
+
 std::string sphereScene(const char* diffuse) {
     return fmt::format(R"(Image {{ Background = 0.05, 0.07, 0.15; }}
 Camera {{ Position = 20, 20, -60; LookAt = 20, 20, 0; FieldOfView = 30; }}

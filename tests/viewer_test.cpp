@@ -10,10 +10,13 @@
 #include <fstream>
 #include <numbers>
 
+#include <fmt/core.h>
+
 #include "core/error.h"
 #include "image/srgb.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "scene/load_scene.h"
 #include "shipped_scene.h"
 #include "viewer/bitmap_font.h"
 #include "viewer/controls.h"
@@ -489,6 +492,53 @@ TEST_F(ViewerFiles, AnErrorKeepsTheLastGoodSceneAndSaysWhereItIs) {
     write("s.scene", sceneText("1, 0, 1"));
     EXPECT_EQ(live.reload(camera), LiveScene::Outcome::Loaded);
     EXPECT_TRUE(live.error().empty());
+}
+
+// A trajectory of three models: an oxygen passing a carbon at rest, from left to right.
+std::string passingOxygen(int model) { return fmt::format("2\nmodel {}\nC 0 0 0\nO {} 0 -1\n", model + 1, 2 * model - 2); }
+
+const char* blobScene(const char* file) {
+    static std::string text;
+    text = std::string("Image { Width = 48; Height = 32; Samples = 2; }\n"
+                       "Camera { Position = 0, 0, -10; LookAt = 0, 0, 0; FieldOfView = 40; }\n"
+                       "Light { Position = 10, 20, -10; }\n"
+                       "Blob { File = \"") + file + "\"; Threshold = 0.2; Colour = ByElement; }\n";
+    return text.c_str();
+}
+
+// Frame k shows model k through the render command's per-frame scene: the picture of frame 2 is
+// that of a scene of model 3 alone, its structures built once for the frame (and handed to the
+// GPU's callback) and not again while the frame stays.
+TEST_F(ViewerFiles, AFrameOfATrajectoryShowsThatFramesModel) {
+    write("path.xyz", passingOxygen(0) + passingOxygen(1) + passingOxygen(2));
+    write("model3.xyz", passingOxygen(2));
+    write("path.scene", blobScene("path.xyz"));
+    write("model3.scene", blobScene("model3.xyz"));
+    LiveScene live(path("path.scene"));
+    ASSERT_TRUE(live.valid()) << live.error();
+    EXPECT_EQ(live.scene().animation.frames, 3);
+    int builds = 0;
+    live.setOnBuild([&](const SceneAccel&) { ++builds; });
+    const View view = sceneView(live.scene());
+    const Image first = render(live.backendFor(0), view);
+    EXPECT_EQ(builds, 0);  // frame 0's model is the one loaded
+    const Image third = render(live.backendFor(2), view);
+    EXPECT_EQ(builds, 1);
+    EXPECT_EQ(render(live.backendFor(2), view).rgb, third.rgb);
+    EXPECT_EQ(builds, 1);
+    EXPECT_EQ(live.rebuilds(), 1);
+
+    Scene alone = loadSceneFile(path("model3.scene"));
+    const SceneAccel accel(alone);
+    EXPECT_EQ(render(accel).rgb, third.rgb);
+    EXPECT_NE(first.rgb, third.rgb);
+    // A reload at frame 2 builds frame 2's model at once.
+    CameraSettings camera = live.fileCamera();
+    write("path.scene", std::string(blobScene("path.xyz")) + "// edited\n");
+    EXPECT_EQ(live.reload(camera, 2), LiveScene::Outcome::Loaded);
+    EXPECT_EQ(builds, 2);
+    EXPECT_EQ(render(live.backendFor(2), view).rgb, third.rgb);
+    EXPECT_EQ(builds, 2);
 }
 
 TEST_F(ViewerFiles, ASceneBrokenFromTheStartHasNoSceneButAnError) {

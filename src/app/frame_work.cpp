@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "app/frame_scene.h"
 #include "render/cpu_renderer.h"
+#include "render/frame_scene.h"
 #include "render/render_aov_layers.h"
 #include "scene/animation.h"
 

@@ -25,10 +25,14 @@ std::vector<std::string> LiveScene::files() const {
     return files;
 }
 
-LiveScene::Outcome LiveScene::reload(CameraSettings& camera) {
+LiveScene::Outcome LiveScene::reload(CameraSettings& camera, int frame) {
     std::unique_ptr<Loaded> next;
+    const auto makeBackend = [this](const SceneAccel& accel) {
+        if (onBuild_) onBuild_(accel);
+        return cpuBackend(accel, scheduler_);
+    };
     try {
-        next = std::make_unique<Loaded>(loadSceneFile(path_), scheduler_);
+        next = std::make_unique<Loaded>(loadSceneFile(path_), makeBackend, frame);
     } catch (const Error& e) {
         error_ = e.what();
         return Outcome::Failed;

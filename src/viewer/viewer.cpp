@@ -68,7 +68,7 @@ private:
     void draw(double time, Image* capture = nullptr);
     void reportRefinement(double time);
     void openDevice();
-    void setGpuScene();
+    void setGpuScene(const SceneAccel& accel);
     void saveScreenshot(const std::string& path);
     std::string nextScreenshotPath();
     std::string statusLine() const;
@@ -101,7 +101,7 @@ private:
     bool showHelp_ = false, quit_ = false, dirty_ = true;
     bool playing_ = false;          // the animation plays: the camera follows its frames
     double playClock_ = 0;          // seconds of playback, which give the frame
-    int frame_ = 0;                 // the animation's frame the camera shows
+    int frame_ = 0;                 // the animation's frame shown: its camera, its trajectory model
 };
 
 Viewer::Viewer(const ViewerOptions& options)
@@ -135,12 +135,16 @@ void Viewer::openDevice() {
     if (!window_) window_ = std::make_unique<Window>(title, width, height);
     window_->setPresenter(gpu_.get());
     if (options_.stats) say(gpu_ ? "device GPU: " + gpu_->device() : std::string("device CPU"));
-    if (gpu_ && live_.valid()) setGpuScene();
+    if (!gpu_) return;
+    if (live_.valid()) setGpuScene(live_.accel());
+    // From now on the GPU takes the structures of each scene and of each frame of another model
+    // (a trajectory's) as they are built.
+    live_.setOnBuild([this](const SceneAccel& accel) { setGpuScene(accel); });
 }
 
-void Viewer::setGpuScene() {
+void Viewer::setGpuScene(const SceneAccel& accel) {
     try {
-        gpu_->setScene(live_.accel());
+        gpu_->setScene(accel);
         gpuError_.clear();
     } catch (const Error& e) {
         gpuError_ = e.what();
@@ -282,7 +286,7 @@ void Viewer::play(double seconds, bool& moved) {
 
 void Viewer::reloadIfChanged() {
     if (!watch_.changed()) return;
-    const LiveScene::Outcome outcome = live_.reload(camera_);
+    const LiveScene::Outcome outcome = live_.reload(camera_, frame_);
     ++reloads_;
     dirty_ = true;
     if (outcome == LiveScene::Outcome::Failed) {
@@ -297,7 +301,6 @@ void Viewer::reloadIfChanged() {
         playing_ = false;
     }
     if (watch_.paths() != live_.files()) watch_.watch(live_.files());
-    if (gpu_) setGpuScene();  // the new scene's buffers and kernels
     refinement_.setTarget(targetSamples());
     refinement_.restart(false);
     fullShown_ = stillShown_ = previewShown_ = false;
@@ -305,6 +308,8 @@ void Viewer::reloadIfChanged() {
 }
 
 void Viewer::renderStep() {
+    // The frame's model of a trajectory, built (for the GPU too) when it is another than the last.
+    const RenderBackend& backend = live_.backendFor(frame_);
     const Step step = refinement_.next();
     RenderOptions options;
     options.threads = options_.threads;
@@ -320,11 +325,11 @@ void Viewer::renderStep() {
         lastPass_ = gpu_->renderPass(view, first, end, options);
     } else if (step.scale == 1) {
         if (step.firstSample == 0) film_ = Film(renderWidth_, renderHeight_);
-        live_.backend().renderPass(view, first, end, film_, options, &lastPass_);
+        backend.renderPass(view, first, end, film_, options, &lastPass_);
         picture_ = film_.resolve();
     } else {
         Film preview(view.width, view.height);
-        live_.backend().renderPass(view, 0, 1, preview, options, &lastPass_);
+        backend.renderPass(view, 0, 1, preview, options, &lastPass_);
         picture_ = preview.resolve();
     }
     pictureWidth_ = view.width;

@@ -1,4 +1,4 @@
-#include "app/frame_scene.h"
+#include "render/frame_scene.h"
 
 #include <chrono>
 

@@ -2,14 +2,15 @@
 // them. A scene whose blobs follow molecular trajectories changes from frame to frame: the
 // frame's model is put into the scene (showFrame, scene/animation.h) and the structures (the
 // blobs' term BVHs, the scene's BVH) and the backend on them are built again; any other scene's
-// are built once, for every frame.
+// are built once, for every frame. The render command and the viewer both render a frame through
+// it, so that the viewer's frame k is the render command's.
 #pragma once
 
 #include <functional>
 #include <memory>
 
 #include "accel/scene_accel.h"
-#include "app/gpu_render.h"
+#include "render/chosen_backend.h"
 #include "scene/scene.h"
 
 namespace raycast {
