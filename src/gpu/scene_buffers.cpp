@@ -144,28 +144,19 @@ public:
     }
 
 private:
-    // Surface kinds without their shader (the registry's drawnOnGpu) and CSG operands without a
-    // signed distance in the shaders are refused by name, so that --device gpu never shows a
-    // picture that differs from the CPU's.
+    // Surface kinds without their shader (the registry's drawnOnGpu) are refused by name, so that
+    // --device gpu never shows a picture that differs from the CPU's.
     void refuseWhatTheShadersDoNotDraw() const {
-        const auto refuse = [](std::string_view what) {
-            throw GpuError(fmt::format("the GPU renderer does not draw {} yet; --device cpu renders this scene", what));
-        };
-        const auto kind = [&](ShapeRef shape, bool operand) {
+        const auto kind = [&](ShapeRef shape) {
             visitShape(scene_, shape, [&]<class Shape>(const Shape&) {
-                if (!ShapeTraits<Shape>::drawnOnGpu) refuse(fmt::format("{} surfaces", ShapeTraits<Shape>::name));
-                if (operand && !drawnAsOperand(shape.kind)) refuse(fmt::format("{} operands of CSG", ShapeTraits<Shape>::name));
+                if (!ShapeTraits<Shape>::drawnOnGpu)
+                    throw GpuError(fmt::format("the GPU renderer does not draw {} surfaces yet; --device cpu renders this scene",
+                                               ShapeTraits<Shape>::name));
             });
         };
-        for (const Object& o : scene_.objects) {
-            kind(o.shape, false);
-            // The shaders map every mesh planar; the CPU uses the file's own coordinates.
-            if (o.shape.kind == ShapeKind::Mesh && scene_.materials[o.material].diffuseMap != Material::noMap &&
-                !scene_.meshData[scene_.meshes[o.shape.index].mesh].geometry.texcoords.empty())
-                refuse("image maps at a mesh's own texture coordinates (OBJ vt, PLY u v)");
-        }
+        for (const Object& o : scene_.objects) kind(o.shape);
         for (const Csg& csg : scene_.csgs)
-            for (ShapeRef operand : csg.shapes) kind(operand, true);
+            for (ShapeRef operand : csg.shapes) kind(operand);
     }
 
     static GpuMaterial material(const Material& m) {
@@ -276,11 +267,11 @@ private:
         }
     }
 
-    // Where a mesh's arrays start in the heap, in 16-byte words (indices and normals: in 4-byte
-    // scalars), laid out the first time an instance names the mesh.
+    // Where a mesh's arrays start in the heap, in 16-byte words (indices, normals and texture
+    // coordinates: in 4-byte scalars), laid out the first time an instance names the mesh.
     struct MeshWords {
         bool placed = false;
-        std::uint32_t nodes = 0, packs = 0, indices = 0, normals = 0;
+        std::uint32_t nodes = 0, packs = 0, indices = 0, normals = 0, texcoords = 0;
     };
 
     std::uint32_t appendHeap(const void* data, std::size_t bytes, const char* what) {
@@ -306,24 +297,27 @@ private:
         const TriangleMesh& mesh = scene_.meshData[instance.mesh];
         MeshWords& w = meshWords_[instance.mesh];
         const TriangleBvh& bvh = accel_.inner().meshes.bvh(instance.mesh);
-        const bool smooth = !mesh.geometry.normals.empty();
+        const bool smooth = !mesh.geometry.normals.empty(), textured = !mesh.geometry.texcoords.empty();
         if (!w.placed) {
             w.placed = true;
             static_assert(sizeof(WideNode) == 256 && sizeof(TrianglePack) == 320);
             w.nodes = bvh.nodeCount() ? appendHeap(&bvh.node(0), bvh.nodeCount() * sizeof(WideNode), "mesh words") : 0;
             w.packs = bvh.packCount() ? appendHeap(&bvh.pack(0), bvh.packCount() * sizeof(TrianglePack), "mesh words") : 0;
-            if (smooth) {
-                const auto& g = mesh.geometry;
-                w.indices = checked32(std::size_t{appendHeap(g.indices.data(), g.indices.size() * 4, "mesh words")} * 4, "mesh scalars");
-                w.normals = checked32(std::size_t{appendHeap(g.normals.data(), g.normals.size() * sizeof(Float3), "mesh words")} * 4,
-                                      "mesh scalars");
-            }
+            // The corners' indices, for the vertex normals and the texture coordinates they name.
+            const auto& g = mesh.geometry;
+            const auto scalars = [&](const auto& array) {
+                return checked32(std::size_t{appendHeap(array.data(), array.size() * sizeof(array[0]), "mesh words")} * 4,
+                                 "mesh scalars");
+            };
+            if (smooth || textured) w.indices = scalars(g.indices);
+            if (smooth) w.normals = scalars(g.normals);
+            if (textured) w.texcoords = scalars(g.texcoords);
             out_.meshDepth = std::max(out_.meshDepth, wideDepthOf(bvh.root(), TriangleBvh::leafBit, [&](std::uint32_t n, int slot) {
                                           return bvh.node(n).child[slot];
                                       }));
         }
         push({bits(w.nodes), bits(w.packs), bits(bvh.root()), bits(smooth ? 1u : 0u)});
-        push({bits(w.indices), bits(w.normals), 0, 0});
+        push({bits(w.indices), bits(w.normals), bits(w.texcoords), bits(textured ? 1u : 0u)});
     }
 
     void addBlob(const Blob& blob, const BlobBvh& structure) {
@@ -393,10 +387,6 @@ private:
         }
         out_.csgLeaves = std::max(out_.csgLeaves, static_cast<int>(csg.leaves.size()));
     }
-
-    // The kinds whose signed distance src/gpu/shaders/csg.glsl has (solidDistance): a blob's needs
-    // its field at a point from the term BVH, not yet in the shaders.
-    static bool drawnAsOperand(ShapeKind kind) { return kind != ShapeKind::Blob; }
 
     // One bit per node in the shader's classification masks.
     static constexpr std::size_t maxCsgNodes = 32;
