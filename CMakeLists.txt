@@ -82,6 +82,7 @@ add_library(raycast
   src/accel/wide_entry.cpp
   src/accel/scene_bvh.cpp
   src/accel/scene_accel.cpp
+  src/accel/scene_accel_packet.cpp
   src/accel/csg_accel.cpp
   src/render/camera.cpp
   src/render/sampler.cpp

@@ -1,6 +1,9 @@
 // Meshes at scale, raycast against Embree 3 (when found) on the same mesh, camera and light:
 // a ~70k-triangle bumpy torus knot and 64 transformed copies of it written as one ~4.5M-triangle
-// file, 1920x1080, 2 threads, one primary ray per pixel and one shadow ray per primary hit.
+// file, 1920x1080, 2 threads, one primary ray per pixel and one shadow ray per primary hit, each
+// ray alone (raycast's SceneAccel::intersect, Embree's rtcIntersect1) and in packets of eight
+// neighbouring pixels of a row (SceneAccel::intersect8 and occluded8, Embree's rtcIntersect8 and
+// rtcOccluded8 with the coherent flag).
 // Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side, and the
 // speed and build-time ratios again from passes and builds alternating raycast and Embree in one
 // process (steadier under load).
@@ -57,13 +60,16 @@ struct Figures {
     double peakMiB = 0;
     double coverage = 0;     // fraction of primary rays that hit
     double everyRay = 0;     // interleaved speed ratio with every ray cast from the root
+    double packetMrays = 0;  // the same rays in packets of eight
+    double packetGain = 0;   // interleaved speed ratio of raycast's packets to its single rays
     std::size_t triangles = 0;
 };
 
 // Renders `passes` times in the renderer's tiles of 16 x 16 pixels (render/renderer.cpp):
 // `enter(frustum)` says where a tile's primary rays enter the acceleration structure, and a tile
 // that meets nothing (TileEntry::nothing) has its rays counted, not cast, as the renderer does;
-// `trace(ray, entry, rays, hits)` casts the primary and shadow rays of one pixel.
+// `trace(rays, n, entry, rayCount, hits)` casts the primary and shadow rays of n <= 8 pixels of
+// a row.
 template <class Enter, class Trace>
 double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Trace&& trace, double& coverage) {
     constexpr int tile = 16, tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
@@ -85,7 +91,12 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
                         continue;
                     }
                     for (int y = y0; y < y1; ++y)
-                        for (int x = x0; x < x1; ++x) trace(camera.pixelCentreRay(y, x), entry, rays, hits);
+                        for (int x = x0; x < x1; x += 8) {
+                            Ray row[8];
+                            const int n = std::min(8, x1 - x);
+                            for (int i = 0; i < n; ++i) row[i] = camera.pixelCentreRay(y, x + i);
+                            trace(row, n, entry, rays, hits);
+                        }
                 }
                 rayCount += rays;
                 hitCount += hits;
@@ -96,6 +107,14 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
     }
     std::sort(rates.begin(), rates.end());
     return rates[rates.size() / 2];
+}
+
+// A tracer of one pixel's rays made a tracer of n pixels' rays, one after the other.
+template <class One>
+auto oneByOne(One& one) {
+    return [&one](const Ray* row, int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+        for (int i = 0; i < n; ++i) one(row[i], entry, rays, hits);
+    };
 }
 
 // Every ray cast, from the root: no tile entry.
@@ -135,26 +154,50 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         if (accel.nothingAt(entry)) entry.ref = TileEntry::nothing;
         return entry;
     };
-    use(view, enter, [&](const Ray& ray, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+    // The shadow ray of a hit, towards the light.
+    const auto shadowRay = [&](const Ray& ray, const Hit& hit, TraversalScratch& scratch, double& distance) {
+        const SurfacePoint sp = surfacePoint(accel, ray, hit, scratch);
+        const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
+        const Vec3 toLight = view.light - origin;
+        distance = length(toLight);
+        return Ray{origin, toLight / distance};
+    };
+    const auto one = [&](const Ray& ray, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
         // Each thread's, as the renderer keeps one per thread (its queries' state: none for a mesh).
         thread_local TraversalScratch scratch;
         ++rays;
         Hit hit;
         if (!accel.intersect(ray, 0, INFINITY, hit, entry, scratch)) return;
         ++hits;
-        const SurfacePoint sp = surfacePoint(accel, ray, hit, scratch);
-        const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
-        const Vec3 toLight = view.light - origin;
-        const double distance = length(toLight);
+        double distance;
+        const Ray shadow = shadowRay(ray, hit, scratch, distance);
         ++rays;
-        accel.occluded({origin, toLight / distance}, 0, distance, scratch);
-    });
+        accel.occluded(shadow, 0, distance, scratch);
+    };
+    const auto packet = [&](const Ray* row, int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+        thread_local TraversalScratch scratch;
+        Ray primary[8], shadow[8];
+        std::copy_n(row, n, primary);
+        Hit hit[8];
+        double distance[8];
+        rays += static_cast<unsigned>(n);
+        const unsigned found = accel.intersect8(primary, (1u << n) - 1, 0, INFINITY, hit, entry, scratch);
+        for (unsigned a = found; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            shadow[i] = shadowRay(primary[i], hit[i], scratch, distance[i]);
+        }
+        hits += static_cast<unsigned>(__builtin_popcount(found));
+        rays += static_cast<unsigned>(__builtin_popcount(found));
+        accel.occluded8(shadow, found, 0, distance, scratch);
+    };
+    use(view, enter, oneByOne(one), packet);
 }
 
 Figures measureRaycast(const std::string& file, int passes) {
     Figures f;
-    withRaycast(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace) {
+    withRaycast(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace, auto&& packet) {
         f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
+        f.packetMrays = medianMrays(passes, view.camera, enter, packet, f.coverage);
     });
     f.peakMiB = peakMiB();
     return f;
@@ -191,7 +234,7 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
     Aabb b;
     for (const Float3& p : geometry.positions) b.grow(Vec3{p.x, p.y, p.z});
     const double offset = 1e-5 * length(b.extent());  // Embree's float hit points need a scene-sized epsilon
-    use(view, fromRoot, [&](const Ray& ray, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
+    const auto one = [&](const Ray& ray, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         RTCRayHit rh{};
@@ -227,15 +270,67 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
         shadow.mask = ~0u;
         ++rays;
         rtcOccluded1(rtcScene, &context, &shadow);
-    });
+    };
+    // The same rays through Embree's packet API, eight neighbouring pixels at once.
+    const auto packet = [&](const Ray* row, int n, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        alignas(32) int valid[8];
+        RTCRayHit8 rh{};
+        for (int i = 0; i < 8; ++i) {
+            valid[i] = i < n ? -1 : 0;
+            const Ray& ray = row[std::min(i, n - 1)];
+            rh.ray.org_x[i] = static_cast<float>(ray.origin.x);
+            rh.ray.org_y[i] = static_cast<float>(ray.origin.y);
+            rh.ray.org_z[i] = static_cast<float>(ray.origin.z);
+            rh.ray.dir_x[i] = static_cast<float>(ray.dir.x);
+            rh.ray.dir_y[i] = static_cast<float>(ray.dir.y);
+            rh.ray.dir_z[i] = static_cast<float>(ray.dir.z);
+            rh.ray.tnear[i] = 0;
+            rh.ray.tfar[i] = INFINITY;
+            rh.ray.mask[i] = ~0u;
+            rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rays += static_cast<unsigned>(n);
+        rtcIntersect8(valid, rtcScene, &context, &rh);
+        alignas(32) int shadowValid[8];
+        RTCRay8 shadow{};
+        for (int i = 0; i < 8; ++i) {
+            shadowValid[i] = 0;
+            if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+            shadowValid[i] = -1;
+            ++hits;
+            ++rays;
+            const Ray& ray = row[i];
+            Vec3 nrm = normalize(Vec3{rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
+            if (dot(nrm, ray.dir) > 0) nrm = -nrm;
+            const Vec3 origin = ray.at(rh.ray.tfar[i]) + offset * nrm;
+            const Vec3 toLight = view.light - origin;
+            const double distance = length(toLight);
+            const Vec3 l = toLight / distance;
+            shadow.org_x[i] = static_cast<float>(origin.x);
+            shadow.org_y[i] = static_cast<float>(origin.y);
+            shadow.org_z[i] = static_cast<float>(origin.z);
+            shadow.dir_x[i] = static_cast<float>(l.x);
+            shadow.dir_y[i] = static_cast<float>(l.y);
+            shadow.dir_z[i] = static_cast<float>(l.z);
+            shadow.tnear[i] = 0;
+            shadow.tfar[i] = static_cast<float>(distance);
+            shadow.mask[i] = ~0u;
+        }
+        rtcOccluded8(shadowValid, rtcScene, &context, &shadow);
+    };
+    use(view, fromRoot, oneByOne(one), packet);
     rtcReleaseScene(rtcScene);
     rtcReleaseDevice(device);
 }
 
 Figures measureEmbree(const std::string& file, int passes) {
     Figures f;
-    withEmbree(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace) {
+    withEmbree(file, f, [&](const MeshFraming& view, auto&& enter, auto&& trace, auto&& packet) {
         f.mraysPerSecond = medianMrays(passes, view.camera, enter, trace, f.coverage);
+        f.packetMrays = medianMrays(passes, view.camera, enter, packet, f.coverage);
     });
     f.peakMiB = peakMiB();
     return f;
@@ -245,24 +340,32 @@ Figures measureEmbree(const std::string& file, int passes) {
 // load changes from second to second, and the ratio of back-to-back passes is steadier than
 // that of two separate measurements. Raycast runs twice per round: in tiles as the renderer
 // does (the figure), and with every ray cast from the root, as Embree's are (for comparison).
-// Returns the medians over rounds of raycast / Embree, as {tiles, every ray}.
-std::pair<double, double> interleavedRatio(const std::string& file, int passes) {
+// Packets alternate too (raycast's against Embree's), and the ratio of raycast's packets to its
+// single rays is taken from the same rounds. Returns the medians over rounds of raycast / Embree
+// as {tiles, every ray, packets, raycast packets / raycast single rays}.
+std::tuple<double, double, double, double> interleavedRatio(const std::string& file, int passes) {
     Figures fr, fe;
-    std::vector<double> ratios, everyRay;
-    withRaycast(file, fr, [&](const MeshFraming& viewR, auto&& enterR, auto&& traceR) {
-        withEmbree(file, fe, [&](const MeshFraming& viewE, auto&& enterE, auto&& traceE) {
+    std::vector<double> ratios, everyRay, packets, packetGain;
+    const auto median = [](std::vector<double>& v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    withRaycast(file, fr, [&](const MeshFraming& viewR, auto&& enterR, auto&& traceR, auto&& packetR) {
+        withEmbree(file, fe, [&](const MeshFraming& viewE, auto&& enterE, auto&& traceE, auto&& packetE) {
             for (int pass = 0; pass < passes; ++pass) {
                 const double r = medianMrays(1, viewR.camera, enterR, traceR, fr.coverage);
                 const double e = medianMrays(1, viewE.camera, enterE, traceE, fe.coverage);
                 const double r1 = medianMrays(1, viewR.camera, fromRoot, traceR, fr.coverage);
+                const double rp = medianMrays(1, viewR.camera, enterR, packetR, fr.coverage);
+                const double ep = medianMrays(1, viewE.camera, enterE, packetE, fe.coverage);
                 ratios.push_back(r / e);
                 everyRay.push_back(r1 / e);
+                packets.push_back(rp / ep);
+                packetGain.push_back(rp / r);
             }
         });
     });
-    std::sort(ratios.begin(), ratios.end());
-    std::sort(everyRay.begin(), everyRay.end());
-    return {ratios[ratios.size() / 2], everyRay[everyRay.size() / 2]};
+    return {median(ratios), median(everyRay), median(packets), median(packetGain)};
 }
 
 // Builds alternating raycast, Embree, raycast, ... in one process, for the same reason;
@@ -322,8 +425,9 @@ Figures inChild(Measure&& measure) {
 }
 
 void print(const char* name, const Figures& f) {
-    fmt::print("  {:<8} build {:7.3f} s   {:7.2f} Mrays/s   peak {:7.1f} MiB   coverage {:4.1f}%   {:7.1f} ns/ray\n", name,
-               f.build, f.mraysPerSecond, f.peakMiB, 100 * f.coverage, threads * 1e3 / f.mraysPerSecond);
+    fmt::print("  {:<8} build {:7.3f} s   {:7.2f} Mrays/s ({:7.2f} in packets)   peak {:7.1f} MiB   coverage {:4.1f}%   "
+               "{:7.1f} ns/ray\n", name, f.build, f.mraysPerSecond, f.packetMrays, f.peakMiB, 100 * f.coverage,
+               threads * 1e3 / f.mraysPerSecond);
 }
 
 }  // namespace
@@ -355,11 +459,13 @@ int main(int argc, char** argv) {
                    ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
         const Figures ratio = inChild([&] {
             Figures r;
-            std::tie(r.mraysPerSecond, r.everyRay) = interleavedRatio(file, passes);
+            std::tie(r.mraysPerSecond, r.everyRay, r.packetMrays, r.packetGain) = interleavedRatio(file, passes);
             return r;
         });
         fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {}; every ray from the root: {:.2f}x)\n",
                    ratio.mraysPerSecond, passes, ratio.everyRay);
+        fmt::print("  packets, alternating in one process: raycast / embree (rtcIntersect8) {:.2f}x; raycast packets / "
+                   "single rays {:.2f}x\n", ratio.packetMrays, ratio.packetGain);
         const Figures build = inChild([&] {
             Figures r;
             r.build = interleavedBuildRatio(file, passes);

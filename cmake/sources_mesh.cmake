@@ -6,6 +6,7 @@ set(RAYCAST_MESH_SOURCES
   src/accel/mesh_accel.cpp
   src/accel/triangle_bvh_build.cpp
   src/accel/triangle_bvh_traverse.cpp
+  src/accel/triangle_bvh_packet.cpp
   src/scene/mesh_file.cpp
   src/scene/load_mesh.cpp
   src/scene/load_obj.cpp
@@ -19,8 +20,9 @@ set(RAYCAST_MESH_TESTS
 set(RAYCAST_MESH_BENCH bench/mesh_bench.cpp)  # one executable per file (this one has its own main)
 
 # The watertight triangle test needs every product rounded on its own (no fused multiply-add):
-# see src/geometry/watertight_triangle.h. Only the traversal includes it.
-set_source_files_properties(src/accel/triangle_bvh_traverse.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# see src/geometry/watertight_triangle.h. Only the traversals (single rays, packets) include it.
+set_source_files_properties(src/accel/triangle_bvh_traverse.cpp src/accel/triangle_bvh_packet.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # tinyobjloader is a single header; load_obj.cpp compiles its implementation, so only the include
 # directory is taken from the package (no link, no run-time dependency of the installed library).

@@ -30,6 +30,7 @@ add_executable(raycast_tests
   area_light_test.cpp
   depth_of_field_test.cpp
   render_test.cpp
+  packet_test.cpp
   seams_test.cpp
   cli_test.cpp
   viewer_test.cpp

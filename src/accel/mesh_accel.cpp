@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -122,6 +123,43 @@ bool InnerAccel<MeshInstance>::occluded(const MeshInstance& instance, std::uint3
     // Rounding tMax up may admit a hit just beyond the light: it lies on the light's own
     // position within float precision, and counting it as a shadow is harmless there.
     return bvhs_[instance.mesh].occluded(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax));
+}
+
+unsigned InnerAccel<MeshInstance>::intersect8(const MeshInstance& instance, std::uint32_t, const Ray* rays,
+                                             unsigned active, double tMin, const double (&tMax)[8],
+                                             SurfaceHit (&hits)[8], const TileEntry& entry) const {
+    const TriangleMesh& mesh = meshes_[instance.mesh];
+    const TriangleBvh& bvh = bvhs_[instance.mesh];
+    float org[8][3], dir[8][3], far[8] = {};
+    for (unsigned a = active; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        const FloatRay r(rays[i]);
+        std::copy_n(r.org, 3, org[i]);
+        std::copy_n(r.direction, 3, dir[i]);
+        far[i] = upperFloat(tMax[i]);
+    }
+    TriangleHit found[8];
+    const unsigned any = bvh.intersect8(org, dir, active, static_cast<float>(tMin), far, found,
+                                        entry.ref == 0 ? nullptr : &entry);
+    unsigned refined = 0;
+    for (unsigned a = any; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        if (refine(mesh, bvh, FloatRay(rays[i]), tMin, tMax[i], found[i], hits[i])) refined |= 1u << i;
+    }
+    return refined;
+}
+
+unsigned InnerAccel<MeshInstance>::occluded8(const MeshInstance& instance, std::uint32_t, const Ray* rays,
+                                            unsigned active, double tMin, const double (&tMax)[8]) const {
+    float org[8][3], dir[8][3], far[8] = {};
+    for (unsigned a = active; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        const FloatRay r(rays[i]);
+        std::copy_n(r.org, 3, org[i]);
+        std::copy_n(r.direction, 3, dir[i]);
+        far[i] = upperFloat(tMax[i]);  // as occluded() rounds it
+    }
+    return bvhs_[instance.mesh].occluded8(org, dir, active, static_cast<float>(tMin), far);
 }
 
 SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p,

@@ -41,6 +41,13 @@ public:
     TileEntry entryFor(const MeshInstance& instance, std::uint32_t, const Frustum& frustum) const;
     // Any triangle with tMin < t < tMax (shadow rays).
     bool occluded(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin, double tMax) const;
+    // Packets of up to eight rays (accel/packet_queries.h): the two queries above for the rays
+    // set in `active`, ray i within (tMin, tMax[i]), each ray's answer the single-ray query's.
+    // The rays that found a hit (hits[i] set), or that are blocked.
+    unsigned intersect8(const MeshInstance& instance, std::uint32_t, const Ray* rays, unsigned active, double tMin,
+                        const double (&tMax)[8], SurfaceHit (&hits)[8], const TileEntry& entry) const;
+    unsigned occluded8(const MeshInstance& instance, std::uint32_t, const Ray* rays, unsigned active, double tMin,
+                       const double (&tMax)[8]) const;
     // The triangle's own unit normal in world space, (v1 - v0) x (v2 - v0) transformed; the
     // file's vertex normals interpolated with the barycentrics to shade with (the flat normal
     // when the file has none, or where they cancel); the spawn offset of the float test.

@@ -1,6 +1,9 @@
 #include "accel/scene_accel.h"
 
+#include <algorithm>
 #include <type_traits>
+
+#include "accel/packet_queries.h"
 
 namespace raycast {
 
@@ -14,8 +17,10 @@ decltype(auto) SceneAccel::inObjectSpace(const Object& object, const Ray& ray, Q
     if (object.transform == Object::untransformed) return query(ray);
     const Transform& t = scene_.transforms[object.transform];
     if (t.identity) return query(ray);
-    return query(t.rayToObject(ray));
+    return query(objectRay(t, ray));
 }
+
+Ray SceneAccel::objectRay(const Transform& t, const Ray& ray) { return t.rayToObject(ray); }
 
 Aabb SceneAccel::worldBounds(std::uint32_t object) const {
     const Object& o = scene_.objects[object];
@@ -54,6 +59,11 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
         }
     }
     bvh_ = SceneBvh(boxes, bounded_);
+    packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
+        return visitShape(scene, o.shape, [](const auto& shape) {
+            return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
+        });
+    });
 }
 
 const Bvh& SceneAccel::bvh() const {

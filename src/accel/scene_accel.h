@@ -62,6 +62,17 @@ public:
         TraversalScratch scratch;
         return occluded(ray, tMin, tMax, scratch);
     }
+    // Packets of up to eight coherent rays (a tile's primary rays, shadow rays towards one
+    // light; accel/scene_accel_packet.cpp): the two queries above for the rays set in `active`
+    // at once, each ray's answer the single-ray query's (ties between two surfaces at exactly one
+    // distance aside: accel/wide_packet_traverse.h). Only where packetQueries() (no object of a
+    // kind packet_queries::packetExact excludes). The rays that found a hit (hits[i] set), or the
+    // rays blocked, ray i within (tMin, tMax[i]).
+    bool packetQueries() const { return packets_; }
+    unsigned intersect8(const Ray (&rays)[8], unsigned active, double tMin, double tMax, Hit (&hits)[8],
+                        const TileEntry& entry, TraversalScratch& scratch) const;
+    unsigned occluded8(const Ray (&rays)[8], unsigned active, double tMin, const double (&tMax)[8],
+                       TraversalScratch& scratch) const;
     // The surface of the object hit at p (the hit's point on its ray), in world space: normals,
     // the least spawn offset, the material (the object's, unless the part hit has its own) and
     // the diffuse colour (the material's, unless the surface has its own). With the scratch of the intersection that found the hit, a kind may reuse
@@ -97,6 +108,12 @@ public:
 private:
     template <class Query>
     decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
+    // A ray in the space of a transformed object. Out of line, so that the single-ray and the
+    // packet queries (two files) round it alike: inlined, the compiler may fuse its products
+    // into multiply-adds differently in each.
+    [[gnu::noinline]] static Ray objectRay(const Transform& t, const Ray& ray);
+    // The rays of `in` in the object's space: `rays` itself, or `local` filled for them.
+    const Ray* inObjectSpace(const Object& object, const Ray (&rays)[8], unsigned in, Ray (&local)[8]) const;
     const Transform& transformOf(const Object& object) const {
         return object.transform == Object::untransformed ? shape_queries::identityTransform
                                                          : scene_.transforms[object.transform];
@@ -107,6 +124,7 @@ private:
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;
     SceneBvh bvh_;                      // primitive i is object bounded_[i]
+    bool packets_ = false;              // packetQueries()
     mutable std::once_flag binaryOnce_;
     mutable std::unique_ptr<Bvh> binary_;
 };

@@ -68,7 +68,8 @@ public:
     template <class Test>
     bool occluded(const Ray& ray, double tMin, double tMax, Test&& test) const;
 
-private:
+    // The ray as the node test takes it, and fn(id) for each primitive of the leaf `ref`: the
+    // single-ray queries' steps, which the packet queries (accel/scene_bvh_packet.h) share.
     static WideRay wideRay(const Ray& ray) {
         float org[3], dir[3];
         for (int a = 0; a < 3; ++a) {
@@ -83,6 +84,9 @@ private:
         const std::uint32_t count = ((ref & ~wideLeafBit) >> countShift) + 1;
         for (std::uint32_t k = first; k < first + count; ++k) fn(primitives_[k]);
     }
+    const WideNode* nodes() const { return nodes_.data(); }
+
+private:
 
     PageArray<WideNode> nodes_;
     std::size_t nodeCount_ = 0;

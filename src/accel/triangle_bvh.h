@@ -56,6 +56,15 @@ public:
     // Whether any triangle lies on the ray with tMin < t < tMax; stops at the first found.
     bool occluded(const float origin[3], const float dir[3], float tMin, float tMax) const;
 
+    // Packets of up to eight rays (accel/wide_packet_traverse.h): the queries above for the rays
+    // set in `active` (ray i from origin[i] along dir[i], within (tMin, tMax[i])), each ray's
+    // answer the single-ray query's, from the root or from entryFor's answer `start` for a bundle
+    // holding the rays. The rays that found a hit (hits[i] set), or that are blocked.
+    unsigned intersect8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
+                        const float (&tMax)[8], TriangleHit (&hits)[8], const TileEntry* start = nullptr) const;
+    unsigned occluded8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
+                       const float (&tMax)[8]) const;
+
     std::size_t nodeCount() const { return nodes_.size(); }
     std::size_t packCount() const { return packs_.size(); }
     std::size_t memoryBytes() const { return nodes_.size() * sizeof(WideNode) + packs_.size() * sizeof(TrianglePack); }

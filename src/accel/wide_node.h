@@ -36,6 +36,7 @@ struct WideRay {
     __m256 origin[3], invDir[3], invDirFar[3];  // invDirFar: invDir widened by wideRobustScale
     int nearRow[3], farRow[3];
 
+    WideRay() = default;  // unset, for arrays of a packet's rays
     WideRay(const float org[3], const float dir[3]) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = _mm256_set1_ps(org[a]);

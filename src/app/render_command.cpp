@@ -117,6 +117,9 @@ CLI::App* RenderCommand::addTo(CLI::App& app) {
     cmd->add_option("-s,--spp", samples, "Samples per pixel for antialiasing (overrides Image.Samples)")
         ->check(CLI::Range(1, maxSamples));
     addThreadsOption(*cmd, threads);
+    cmd->add_flag("--no-packets", noPackets,
+                  "Trace every ray alone instead of a tile's primary and shadow rays 8 at a time (the same "
+                  "picture; to compare speeds)");
     cmd->add_option("--encoding", encoding, "How 8-bit outputs store colour: srgb (default) or linear")
         ->check(CLI::IsMember({"srgb", "linear"}));
     cmd->add_option("--quality", quality, "JPEG quality, 1 to 100 (default 92)")->check(CLI::Range(1, 100));
@@ -245,6 +248,7 @@ int RenderCommand::run(Job& job) const {
     RenderOptions options;
     options.threads = threads;
     options.aov = parseAov(aov);
+    options.packets = !noPackets;
     const bool progress = !quiet && job.assembles() && isatty(STDERR_FILENO);
     const bool animated = plan.range > 1;
     options.progress = progress && !animated;  // an animation's bar counts frames instead

@@ -30,6 +30,7 @@ struct RenderCommand {
     bool resume = false;                // skip frames whose pictures exist
     bool stats = false;
     bool quiet = false;
+    bool noPackets = false;
 
     CLI::App* addTo(CLI::App& app);  // registers the subcommand and its options
     int run(Job& job) const;  // every rank of the job runs it; throws Error

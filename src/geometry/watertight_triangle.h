@@ -39,6 +39,7 @@ struct WatertightRay {
     int kx, ky, kz;
     float sx, sy, sz;
 
+    WatertightRay() = default;  // unset, for arrays of a packet's rays
     WatertightRay(const float org[3], const float dir[3]) {
         kz = 0;
         if (std::fabs(dir[1]) > std::fabs(dir[kz])) kz = 1;

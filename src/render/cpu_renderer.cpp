@@ -50,6 +50,10 @@ public:
                                     : accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
         const bool empty = !camera_.hasLens() && accel_.nothingAt(entry);
         const Colour missed = options_.aov == Aov::Colour ? accel_.scene().image.background : Colour{};
+        if (!empty && packets_) {
+            renderPackets(tile, pixels, entry, scratch, counts);
+            return counts;
+        }
         Colour* sum = pixels.data();
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
@@ -70,6 +74,42 @@ public:
             }
         }
         return counts;
+    }
+
+    // The tile's primary rays 8 at a time, in the order of the loop above (each pixel's samples
+    // are summed in the same order), through SceneAccel's packet queries, and their shadow rays
+    // towards each light as packets (Shader::shadePacket); reflections and refractions go alone.
+    void renderPackets(const Tile& tile, std::span<Colour> pixels, const TileEntry& entry, TraversalScratch& scratch,
+                       TileCounts& counts) const {
+        constexpr int lanes = 8;
+        Ray rays[lanes];
+        Colour* into[lanes];
+        SampleId ids[lanes];
+        int n = 0;
+        const auto flush = [&] {
+            Hit hits[lanes];
+            const unsigned found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
+            Colour colours[lanes];
+            shader_.shadePacket(rays, hits, found, counts.rays, scratch, ids, colours);
+            counts.rays += static_cast<unsigned>(n);
+            for (int i = 0; i < n; ++i) *into[i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
+            n = 0;
+        };
+        Colour* sum = pixels.data();
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
+                const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
+                const std::uint64_t pixelKey = pixelPatternKey(pixel);
+                for (int s = firstSample_; s < endSample_; ++s) {
+                    const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
+                    rays[n] = camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s));
+                    into[n] = sum;
+                    ids[n] = {pixelKey, s};
+                    if (++n == lanes) flush();
+                }
+            }
+        }
+        if (n) flush();
     }
 
     void store(const Tile& tile, std::span<const Colour> pixels, const TileCounts& counts) override {
@@ -97,6 +137,10 @@ private:
     const Shader shader_;
     const int firstSample_, endSample_;
     const RenderOptions& options_;
+    // Whether the tile's primary rays go in packets: colour without a lens (whose rays leave from
+    // different points), and a scene whose kinds allow them (SceneAccel::packetQueries).
+    const bool packets_ = options_.packets && options_.aov == Aov::Colour && !camera_.hasLens() &&
+                          accel_.packetQueries();
     Progress& progress_;
     Store& store_;
     // Each thread's, kept from tile to tile: the scheduler may render tiles on any thread.

@@ -14,6 +14,8 @@ struct RenderOptions {
     int  threads  = 0;     // worker threads; 0 uses every core, more than availableThreads() are as many
     Aov  aov      = Aov::Colour;
     bool progress = false; // draw a progress bar on stderr for renders over a second
+    bool packets  = true;  // trace coherent rays 8 at a time where the scene allows (same pictures);
+                           // false: every ray alone, to compare
     const std::atomic<bool>* cancel = nullptr;  // when it turns true (e.g. from a signal handler),
                                                 // no further tile starts and the render throws Interrupted
 };

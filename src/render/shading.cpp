@@ -100,7 +100,11 @@ void Shader::addLight(Colour& colour, const Material& m, const SurfacePoint& sp,
     if (nDotL <= 0) return;  // the light is behind the surface: the surface itself shadows it
     const Colour through = visibility(origin, L, distance, rays, scratch);
     if (through == Colour{}) return;
-    const Colour I = intensity * through;  // exactly the intensity when nothing is in the way
+    addReaching(colour, m, sp, V, L, nDotL, intensity * through);  // exactly the intensity when nothing is in the way
+}
+
+void Shader::addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+                         double nDotL, const Colour& I) const {
     colour += sp.diffuse * I * nDotL;
     if (m.specular != Colour{}) {
         const Vec3 R = 2.0 * nDotL * sp.normal - L;
@@ -130,35 +134,97 @@ Colour Shader::discLight(const Light& light, std::size_t index, const Material& 
     return sum / light.samples;
 }
 
-Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch,
-                     SampleId sample) const {
-    const SurfacePoint sp = surfacePoint(accel_, ray, hit, scratch);
-    const Material& m = scene_.materials[sp.material];
-    const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;  // on the side the ray came from
-    const Vec3 V = -ray.dir;
+Shader::Way Shader::towards(const Light& light, const Vec3& p) {
+    if (light.kind != Light::Kind::Point) return {-light.direction, INFINITY};
+    const Vec3 L = light.position - p;
+    const double distance = length(L);
+    return {L / distance, distance};
+}
 
-    Colour colour = m.ambient;
+Shader::Lit Shader::litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const {
+    Lit at{surfacePoint(accel_, ray, hit, scratch), nullptr, {}, -ray.dir, {}, false};
+    at.m = &scene_.materials[at.sp.material];
+    at.origin = at.sp.p + at.sp.offset * at.sp.spawnNormal;  // on the side the ray came from
+    at.colour = at.m->ambient;
     // A surface with neither diffuse nor specular colour (clear glass) takes nothing from the
     // lights: its shadow rays are not cast.
-    const bool lit = sp.diffuse != Colour{} || m.specular != Colour{};
-    for (std::size_t i = 0; lit && i < scene_.lights.size(); ++i) {
+    at.lit = at.sp.diffuse != Colour{} || at.m->specular != Colour{};
+    return at;
+}
+
+Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch,
+                     SampleId sample) const {
+    Lit at = litAt(ray, hit, scratch);
+    for (std::size_t i = 0; at.lit && i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
         if (light.kind == Light::Kind::Point && light.radius > 0) {
-            colour += discLight(light, i, m, sp, origin, V, sample, rays, scratch);
+            at.colour += discLight(light, i, *at.m, at.sp, at.origin, at.V, sample, rays, scratch);
             continue;
         }
-        Vec3 L;
-        double distance;
-        if (light.kind == Light::Kind::Point) {
-            L = light.position - sp.p;
-            distance = length(L);
-            L = L / distance;
-        } else {
-            L = -light.direction;
-            distance = INFINITY;
-        }
-        addLight(colour, m, sp, origin, V, L, distance, light.intensity, rays, scratch);
+        const Way way = towards(light, at.sp.p);
+        addLight(at.colour, *at.m, at.sp, at.origin, at.V, way.L, way.distance, light.intensity, rays, scratch);
     }
+    return beyond(ray, hit, at, depth, rays, scratch, sample);
+}
+
+void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
+                         TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const {
+    if (transmissive_) {  // shadow rays go on through surfaces, each its own way
+        for (unsigned a = found; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            colours[i] = shade(primary[i], hits[i], 0, rays, scratch, samples[i]);
+        }
+        return;
+    }
+    std::optional<Lit> at[8];
+    unsigned lit = 0;
+    for (unsigned a = found; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        at[i] = litAt(primary[i], hits[i], scratch);
+        lit |= unsigned{at[i]->lit} << i;
+    }
+    // Light by light, as shade() adds them; a point or distant light's shadow rays as one packet.
+    for (std::size_t k = 0; lit && k < scene_.lights.size(); ++k) {
+        const Light& light = scene_.lights[k];
+        if (light.kind == Light::Kind::Point && light.radius > 0) {
+            for (unsigned a = lit; a; a &= a - 1) {
+                Lit& l = *at[__builtin_ctz(a)];
+                l.colour += discLight(light, k, *l.m, l.sp, l.origin, l.V, samples[__builtin_ctz(a)], rays, scratch);
+            }
+            continue;
+        }
+        Ray shadow[8];
+        double distance[8], nDotL[8];
+        unsigned cast = 0;
+        for (unsigned a = lit; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            const Way way = towards(light, at[i]->sp.p);
+            nDotL[i] = dot(at[i]->sp.normal, way.L);
+            if (nDotL[i] <= 0) continue;  // as addLight: the surface itself shadows it
+            shadow[i] = {at[i]->origin, way.L};
+            distance[i] = way.distance;
+            cast |= 1u << i;
+        }
+        rays += static_cast<unsigned>(__builtin_popcount(cast));
+        const unsigned reached = cast & ~accel_.occluded8(shadow, cast, 0.0, distance, scratch);
+        for (unsigned a = reached; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            addReaching(at[i]->colour, *at[i]->m, at[i]->sp, at[i]->V, shadow[i].dir, nDotL[i],
+                        light.intensity * Colour{1, 1, 1});
+        }
+    }
+    for (unsigned a = found; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        colours[i] = beyond(primary[i], hits[i], *at[i], 0, rays, scratch, samples[i]);
+    }
+}
+
+Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
+                      TraversalScratch& scratch, SampleId sample) const {
+    const SurfacePoint& sp = at.sp;
+    const Material& m = *at.m;
+    Colour colour = at.colour;
+    const Vec3& origin = at.origin;
     if (depth >= scene_.image.maxDepth) return absorbed(colour, m, ray, hit, sp);
 
     Colour kr{m.reflection, m.reflection, m.reflection};

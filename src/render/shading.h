@@ -72,7 +72,37 @@ public:
         return visibility(origin, L, distance, rays, scratch);
     }
 
+    // shade() at depth 0 of up to eight primary rays' hits (the lanes of `found`) into colours[i],
+    // with the shadow rays towards each point or distant light cast as one packet
+    // (SceneAccel::occluded8, which needs SceneAccel::packetQueries()): each colour, and the
+    // count of rays, what shade() gives.
+    void shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
+                     TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const;
+
 private:
+    // The way to a light that is not a disc from p: unit L, and the distance (infinite for a
+    // distant light).
+    struct Way {
+        Vec3 L;
+        double distance;
+    };
+    static Way towards(const Light& light, const Vec3& p);
+    // A hit's surface and what the light terms add to: shade()'s first step.
+    struct Lit {
+        SurfacePoint sp;
+        const Material* m;
+        Vec3 origin;  // where spawned rays leave, on the side the ray came from
+        Vec3 V;
+        Colour colour;  // the ambient term, then each light's as it is added
+        bool lit;       // whether the lights add anything (not for clear glass)
+    };
+    Lit litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const;
+    // shade()'s last step: the reflected and refracted terms and the absorption, after the lights.
+    Colour beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
+                  TraversalScratch& scratch, SampleId sample) const;
+    // Adds the diffuse and specular terms of the intensity I that reaches the point along L.
+    void addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+                     double nDotL, const Colour& I) const;
     // Adds to `colour` the diffuse and specular terms of light of intensity I arriving along L
     // from `distance` away, times what of it reaches the point.
     void addLight(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& origin, const Vec3& V,

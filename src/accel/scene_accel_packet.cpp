@@ -1,0 +1,77 @@
+// SceneAccel's queries for packets of up to eight rays: the single-ray queries' steps
+// (accel/scene_accel.cpp) in the same order for each ray (unbounded objects, then a lone
+// bounded object or the scene BVH), with the scene BVH traversed by the packet
+// (accel/scene_bvh_packet.h) and each object asked for the rays that reach it at once
+// (accel/packet_queries.h).
+#include "accel/packet_queries.h"
+#include "accel/scene_accel.h"
+#include "accel/scene_bvh_packet.h"
+
+namespace raycast {
+
+using wide_packet::lanes;
+
+const Ray* SceneAccel::inObjectSpace(const Object& object, const Ray (&rays)[8], unsigned in, Ray (&local)[8]) const {
+    if (object.transform == Object::untransformed) return rays;
+    const Transform& t = scene_.transforms[object.transform];
+    if (t.identity) return rays;
+    for (unsigned a = in; a; a &= a - 1) local[__builtin_ctz(a)] = objectRay(t, rays[__builtin_ctz(a)]);
+    return local;
+}
+
+unsigned SceneAccel::intersect8(const Ray (&rays)[8], unsigned active, double tMin, double tMax, Hit (&hits)[8],
+                                const TileEntry& entry, TraversalScratch& scratch) const {
+    double far[lanes];
+    std::fill_n(far, lanes, tMax);
+    unsigned found = 0;
+    // Object `object`'s nearest hits for the rays of `in`, each closer than its far: those rays
+    // take them as their hits.
+    const auto test = [&](std::uint32_t object, unsigned in, const TileEntry& start) {
+        const Object& o = scene_.objects[object];
+        Ray local[lanes];
+        const Ray* r = inObjectSpace(o, rays, in, local);
+        SurfaceHit candidate[lanes];
+        const unsigned hit = visitShape(scene_, o.shape, [&](const auto& shape) {
+            return packet_queries::intersectShape(inner_, shape, o.shape.index, r, in, tMin, far, candidate, start,
+                                                  scratch);
+        });
+        for (unsigned a = hit; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            far[i] = candidate[i].t;
+            hits[i].surface = candidate[i];
+            hits[i].object = object;
+        }
+        found |= hit;
+        return hit;
+    };
+    for (std::uint32_t object : unbounded_) test(object, active, rootEntry);
+    if (bounded_.size() == 1) {  // as intersect()
+        if (entry.ref != TileEntry::nothing) test(bounded_[0], active, entry);
+        return found;
+    }
+    scene_packet::intersect(bvh_, rays, active, tMin, far,
+                            [&](std::uint32_t object, unsigned in, double (&)[lanes]) { return test(object, in, rootEntry); },
+                            entry);
+    return found;
+}
+
+unsigned SceneAccel::occluded8(const Ray (&rays)[8], unsigned active, double tMin, const double (&tMax)[8],
+                               TraversalScratch& scratch) const {
+    const auto blocks = [&](std::uint32_t object, unsigned in) {
+        const Object& o = scene_.objects[object];
+        Ray local[lanes];
+        const Ray* r = inObjectSpace(o, rays, in, local);
+        return visitShape(scene_, o.shape, [&](const auto& shape) {
+            return packet_queries::occludedShape(inner_, shape, o.shape.index, r, in, tMin, tMax, scratch);
+        });
+    };
+    unsigned blocked = 0;
+    for (std::uint32_t object : unbounded_)
+        if (const unsigned open = active & ~blocked) blocked |= blocks(object, open);
+    const unsigned open = active & ~blocked;
+    if (!open) return blocked;
+    if (bounded_.size() == 1) return blocked | blocks(bounded_[0], open);  // as occluded()
+    return blocked | scene_packet::occluded(bvh_, rays, open, tMin, tMax, blocks);
+}
+
+}  // namespace raycast

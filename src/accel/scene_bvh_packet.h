@@ -1,0 +1,67 @@
+// The scene BVH's queries for packets of up to eight rays (accel/wide_packet_traverse.h): the
+// nodes fetched once per packet, each ray's slab test and each ray's object tests those of the
+// single-ray queries (SceneBvh::intersect, SceneBvh::occluded), so each ray's answer is theirs.
+#pragma once
+
+#include <cstdint>
+
+#include "accel/scene_bvh.h"
+#include "accel/wide_packet_traverse.h"
+
+namespace raycast::scene_packet {
+
+using wide_packet::lanes;
+
+// Nearest hits of the rays set in `active`: `test(id, lanes, tMax)` intersects the primitive of
+// that id with the rays set in `lanes` and, for each that it finds closer than its tMax, lowers
+// that tMax, returning those rays. The traversal begins at `entry` (SceneBvh::entryFor's for a
+// bundle holding the rays, or rootEntry). The rays that found a hit.
+template <class Test>
+unsigned intersect(const SceneBvh& bvh, const Ray* rays, unsigned active, double tMin, double (&tMax)[lanes],
+                   Test&& test, const TileEntry& entry = rootEntry) {
+    if (entry.ref == TileEntry::nothing || bvh.empty() || !active) return 0;
+    WideRay r[lanes];
+    float tFar[lanes] = {};
+    for (unsigned a = active; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        r[i] = SceneBvh::wideRay(rays[i]);
+        tFar[i] = cullDistance(tMax[i]);
+    }
+    unsigned found = 0;
+    const WideNode* entryNode = entry.ref == TileEntry::synthetic ? &entry.node : nullptr;
+    const std::uint32_t start = entry.ref == 0 ? bvh.root() : entry.ref;
+    wide_packet::closest(bvh.nodes(), r, active, static_cast<float>(tMin), tFar, entryNode, start,
+                         [&](std::uint32_t ref, unsigned in) {
+        bvh.forLeaf(ref, [&](std::uint32_t prim) {
+            const unsigned closer = test(prim, in, tMax);
+            found |= closer;
+            for (unsigned a = closer; a; a &= a - 1) tFar[__builtin_ctz(a)] = cullDistance(tMax[__builtin_ctz(a)]);
+        });
+    });
+    return found;
+}
+
+// Any hits (shadow rays) of the rays set in `active`, each within (tMin, its tMax): `test(id,
+// lanes)` returns the rays of `lanes` that the primitive of that id blocks. The rays blocked.
+template <class Test>
+unsigned occluded(const SceneBvh& bvh, const Ray* rays, unsigned active, double tMin, const double (&tMax)[lanes],
+                  Test&& test) {
+    if (bvh.empty() || !active) return 0;
+    WideRay r[lanes];
+    float tFar[lanes] = {};
+    for (unsigned a = active; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        r[i] = SceneBvh::wideRay(rays[i]);
+        tFar[i] = cullDistance(tMax[i]);
+    }
+    return wide_packet::any(bvh.nodes(), r, active, static_cast<float>(tMin), tFar, bvh.root(),
+                            [&](std::uint32_t ref, unsigned in) {
+        unsigned blocked = 0;
+        bvh.forLeaf(ref, [&](std::uint32_t prim) {
+            if (const unsigned open = in & ~blocked) blocked |= test(prim, open);
+        });
+        return blocked;
+    });
+}
+
+}  // namespace raycast::scene_packet

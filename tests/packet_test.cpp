@@ -1,0 +1,162 @@
+// Ray packets (accel/wide_packet_traverse.h and the queries built on it): each ray of a packet
+// must get exactly the single-ray query's answer, so that pictures do not change by a bit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "accel/scene_accel.h"
+#include "accel/wide_packet_traverse.h"
+#include "render/renderer.h"
+#include "scene/load_scene.h"
+#include "shipped_scene.h"
+
+namespace raycast {
+namespace {
+
+TEST(Packets, TransposesTheBitMatrix) {
+    std::mt19937_64 rng(3);
+    for (int k = 0; k < 1000; ++k) {
+        const std::uint64_t x = rng();
+        const std::uint64_t t = wide_packet::transpose8x8(x);
+        for (int i = 0; i < 8; ++i)
+            for (int j = 0; j < 8; ++j) ASSERT_EQ(x >> (8 * i + j) & 1, t >> (8 * j + i) & 1) << i << ' ' << j;
+    }
+}
+
+// Spheres (some transformed), a box, a torus, a plane and a mesh instance twice: analytic
+// leaves, transformed rays and a triangle BVH's packet queries met in one scene BVH.
+const char* mixedScene = R"(
+Camera { Position = 0, 3, -14; LookAt = 0, 1, 0; FieldOfView = 50; }
+Light { Position = 5, 20, -10; Intensity = 1, 1, 1; }
+Material { Id = 0; Diffuse = 0.8, 0.8, 0.8; }
+Plane { Normal = 0, 1, 0; Distance = 0; Material.Id = 0; }
+Sphere { Center = -3, 1, 0; Radius = 1; Material.Id = 0; }
+Sphere { Center = 0, 1, 0; Radius = 1; Scale = 1, 2, 1; Rotate = 0, 0, 30; Material.Id = 0; }
+Sphere { Center = 3, 1, 2; Radius = 1.3; Material.Id = 0; }
+Box { Min = -1, 0, -1; Max = 1, 1, 1; Rotate = 0, 40, 0; Translate = 1.5, 0, -3; Material.Id = 0; }
+Torus { Center = 0, 0, 0; MajorRadius = 1; MinorRadius = 0.3; Translate = -2, 0.3, -3; Material.Id = 0; }
+Mesh { File = "meshes/die.obj"; Translate = 4, 1, -2; Material.Id = 0; }
+Mesh { File = "meshes/die.obj"; Scale = 0.7; Rotate = 10, 20, 30; Translate = -4.5, 2.5, 1; Material.Id = 0; }
+)";
+
+// Bundles of eight rays from one eye through neighbouring points (coherent, as a tile's) and
+// from scattered points in scattered directions (incoherent): each ray's packet answers equal
+// its single-ray answers.
+TEST(Packets, SceneQueriesAnswerAsSingleRays) {
+    const Scene scene = loadSceneText(mixedScene, "mixed.scene", std::string(RAYCAST_SOURCE_DIR) + "/scenes");
+    const SceneAccel accel(scene);
+    ASSERT_TRUE(accel.packetQueries());
+    TraversalScratch scratch;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0, blocked = 0;
+    for (int bundle = 0; bundle < 3000; ++bundle) {
+        const bool coherent = bundle % 2 == 0;
+        Ray rays[8];
+        const Vec3 eye{u(rng) * 6, 3 + u(rng) * 2, -14};
+        const Vec3 aim{u(rng) * 6, 1 + u(rng), 0};
+        for (Ray& r : rays) {
+            if (coherent) {
+                r = {eye, normalize(aim + 0.05 * Vec3{u(rng), u(rng), u(rng)} - eye)};
+            } else {
+                r = {Vec3{u(rng), u(rng), u(rng)} * 6 + Vec3{0, 2, 0}, normalize(Vec3{u(rng), u(rng), u(rng)})};
+            }
+        }
+        const unsigned active = bundle % 7 == 0 ? 0x5a : 0xff;
+        Hit packet[8];
+        const unsigned found = accel.intersect8(rays, active, 0.0, INFINITY, packet, rootEntry, scratch);
+        double tMax[8];
+        for (int i = 0; i < 8; ++i) tMax[i] = 2 + 6 * (u(rng) + 1);
+        const unsigned shadowed = accel.occluded8(rays, active, 0.0, tMax, scratch);
+        for (int i = 0; i < 8; ++i) {
+            if (!(active >> i & 1)) {
+                ASSERT_FALSE(found >> i & 1);
+                continue;
+            }
+            Hit single;
+            const bool any = accel.intersect(rays[i], 0.0, INFINITY, single, rootEntry, scratch);
+            ASSERT_EQ(bool(found >> i & 1), any) << bundle << ' ' << i;
+            if (any) {
+                ++hits;
+                EXPECT_EQ(packet[i].object, single.object);
+                EXPECT_EQ(packet[i].surface.t, single.surface.t) << "object " << single.object;
+                EXPECT_EQ(packet[i].surface.part, single.surface.part);
+                EXPECT_EQ(packet[i].surface.u, single.surface.u);
+                EXPECT_EQ(packet[i].surface.v, single.surface.v);
+            }
+            const bool occluded = accel.occluded(rays[i], 0.0, tMax[i], scratch);
+            ASSERT_EQ(bool(shadowed >> i & 1), occluded) << bundle << ' ' << i;
+            blocked += occluded;
+        }
+    }
+    EXPECT_GT(hits, 10000);  // the test meets the objects, not only the background
+    EXPECT_GT(blocked, 3000);
+}
+
+// A lone mesh: the packet goes straight into the triangle BVH, from a tile's entry.
+TEST(Packets, LoneMeshAnswersAsSingleRays) {
+    const Scene scene = loadSceneText(R"(
+Camera { Position = 0, 0, -5; LookAt = 0, 0, 0; }
+Light { Position = 5, 20, -10; Intensity = 1, 1, 1; }
+Material { Id = 0; Diffuse = 0.8, 0.8, 0.8; }
+Mesh { File = "meshes/globe.ply"; Material.Id = 0; }
+)", "lone.scene", std::string(RAYCAST_SOURCE_DIR) + "/scenes");
+    const SceneAccel accel(scene);
+    ASSERT_TRUE(accel.packetQueries());
+    TraversalScratch scratch;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int bundle = 0; bundle < 2000; ++bundle) {
+        const Vec3 eye{u(rng), u(rng), -5};
+        const Vec3 aim{u(rng), u(rng), 0};
+        Ray rays[8];
+        for (Ray& r : rays) r = {eye, normalize(aim + 0.03 * Vec3{u(rng), u(rng), 0} - eye)};
+        Hit packet[8];
+        const unsigned found = accel.intersect8(rays, 0xff, 0.0, INFINITY, packet, rootEntry, scratch);
+        const double far[8] = {2, 3, 4, 5, 6, 7, 8, 9};
+        const unsigned shadowed = accel.occluded8(rays, 0xff, 0.0, far, scratch);
+        for (int i = 0; i < 8; ++i) {
+            Hit single;
+            const bool any = accel.intersect(rays[i], 0.0, INFINITY, single, rootEntry, scratch);
+            ASSERT_EQ(bool(found >> i & 1), any);
+            if (any) {
+                ++hits;
+                EXPECT_EQ(packet[i].surface.t, single.surface.t) << "object " << single.object;
+                EXPECT_EQ(packet[i].surface.part, single.surface.part);
+            }
+            ASSERT_EQ(bool(shadowed >> i & 1), accel.occluded(rays[i], 0.0, far[i], scratch));
+        }
+    }
+    EXPECT_GT(hits, 2000);
+}
+
+Image renderFilm(const Scene& scene, bool packets, int threads) {
+    const SceneAccel accel(scene);
+    RenderOptions options;
+    options.packets = packets;
+    options.threads = threads;
+    return render(accel, options);
+}
+
+// Every shipped scene: the same film, to the bit, with and without packets, and with packets on
+// one thread and two.
+TEST(Packets, ShippedScenesRenderTheSameFilm) {
+    int packetScenes = 0;
+    for (const auto& file : std::filesystem::directory_iterator(std::string(RAYCAST_SOURCE_DIR) + "/scenes")) {
+        if (file.path().extension() != ".scene") continue;
+        const std::string name = file.path().filename().string();
+        const bool big = name == "cluster-10000.scene";  // 10,000 atoms: single rays either way
+        const Scene scene = shippedScene(name, big ? 32 : 160, big ? 18 : 90);
+        packetScenes += SceneAccel(scene).packetQueries();
+        const Image packets = renderFilm(scene, true, 2), single = renderFilm(scene, false, 2);
+        ASSERT_EQ(packets.rgb.size(), single.rgb.size());
+        EXPECT_TRUE(packets.rgb == single.rgb) << name;
+        EXPECT_TRUE(renderFilm(scene, true, 1).rgb == packets.rgb) << name;
+    }
+    EXPECT_GE(packetScenes, 8);
+}
+
+}  // namespace
+}  // namespace raycast
