@@ -2,7 +2,8 @@
 # Ray packets against single rays on the same scenes, in one run: renders each scene with
 # raycast's packets (the default) and with --no-packets, RUNS times alternating, at 1920x1080 on
 # 2 threads, and prints the medians of the process's CPU seconds (user + system), of its wall
-# seconds and of the render's Mrays/s (--stats), with the CPU-time ratio single / packets.
+# seconds and of the render's Mrays/s (--stats: rays over the render's wall time, which a loaded
+# machine swamps), with the CPU-time ratio single / packets.
 # Also checks that the two pictures are the same bytes.
 #   bench/compare_packets.sh [BUILD_DIR] [RUNS] [SCENE...]   (default: scenes/notes-style.scene)
 set -euo pipefail
@@ -22,7 +23,7 @@ run() {
   /usr/bin/time -f '%U %S %e' -o "$out/time" "$build/raycast" render "$scene" -o "$out/$tag.png" --width 1920 \
     --height 1080 --threads 2 --stats $mode 2> "$out/stats" > /dev/null
   local mrays
-  mrays=$(sed -n 's/^rays .* \([0-9.]*\) Mrays\/s.*/\1/p' "$out/stats")
+  mrays=$(awk '$1 == "rays" { print $3 }' "$out/stats")
   awk -v m="$mrays" '{ print $1 + $2, $3, m }' "$out/time" >> "$out/$tag"
 }
 
