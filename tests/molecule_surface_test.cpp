@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -58,57 +57,6 @@ TEST(MoleculeSurface, ADenseClusterShowsNoHole) {
     EXPECT_EQ(d.backFacing, 0);
     EXPECT_EQ(d.isolatedDark, 0);
     EXPECT_EQ(d.unexplainedDark, 0);
-}
-
-// A tile's primary rays take their terms from the groups its frustum meets, gathered once
-// (InnerAccel<Blob>::entryFor through SceneAccel::entryFor, a scene of one blob): each ray of the
-// tile, its border included, must find a root exactly when it finds one from the root of the
-// term BVH, at the same t to within the root finder's tolerance (the terms are the same, summed
-// in another order). An entry older than the thread's latest tile falls back to the BVH.
-TEST(MoleculeSurface, ATilesRaysFindWhatTheyFindFromTheRoot) {
-    constexpr int width = 192, height = 108, tile = 16;
-    const Scene scene = cluster::denseScene(1000, 1, width, height);
-    const SceneAccel accel(scene);
-    const double tolerance = 2 * blobTolerance * scene.blobs[0].scale;
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> u(0, 1);
-    int listed = 0, empty = 0, hits = 0, misses = 0;
-    std::optional<TileEntry> previous;
-    CameraSettings far = scene.camera;  // the cluster in the middle of the picture: tiles that meet nothing
-    far.position = 3 * far.position;
-    for (const Camera camera : {Camera(scene.camera, width, height), Camera(far, width, height)}) {
-        for (int y0 = 0; y0 < height; y0 += tile) {
-            for (int x0 = 0; x0 < width; x0 += tile) {
-                const TileEntry entry = accel.entryFor(camera.frustumThrough(x0, y0, x0 + tile, y0 + tile));
-                listed += entry.ref == TileEntry::synthetic;
-                empty += entry.ref == TileEntry::nothing;
-                for (int k = 0; k < 24; ++k) {
-                    const double px = x0 + (k < 4 ? tile * (k & 1) : k < 8 ? tile * u(rng) : tile * u(rng));
-                    const double py = y0 + (k < 4 ? tile * (k >> 1) : k < 8 ? tile * (k & 1) : tile * u(rng));
-                    const Ray ray = camera.rayThrough(px, py);
-                    Hit fromRoot, fromEntry, fromStale;
-                    const bool found = accel.intersect(ray, 0, test::inf, fromRoot);
-                    ASSERT_EQ(entry.ref != TileEntry::nothing && accel.intersect(ray, 0, test::inf, fromEntry, entry), found);
-                    if (previous && previous->ref != TileEntry::nothing) {  // not this thread's latest list: the BVH
-                        ASSERT_EQ(accel.intersect(ray, 0, test::inf, fromStale, *previous), found);
-                        if (found) ASSERT_EQ(fromStale.surface.t, fromRoot.surface.t);
-                    }
-                    if (!found) {
-                        ++misses;
-                        continue;
-                    }
-                    ++hits;
-                    ASSERT_NEAR(fromEntry.surface.t, fromRoot.surface.t, tolerance);
-                }
-                previous = entry;
-            }
-        }
-    }
-    RecordProperty("counts", fmt::format("{} {} {} {}", listed, empty, hits, misses));
-    EXPECT_GT(listed, 80);
-    EXPECT_GT(empty, 20);
-    EXPECT_GT(hits, 500);
-    EXPECT_GT(misses, 1000);
 }
 
 class MoleculeSurfaceScales : public testing::TestWithParam<double> {};

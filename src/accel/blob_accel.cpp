@@ -353,77 +353,16 @@ InnerAccel<Blob>::InnerAccel(const Scene& scene) : build_(++builds) {
 
 bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
                                  SurfaceHit& hit, Scratch& scratch) const {
-    return firstHit(blob, index, ray, tMin, tMax, &hit, nullptr, scratch);
+    return firstHit(blob, index, ray, tMin, tMax, &hit, scratch);
 }
 
 bool InnerAccel<Blob>::occluded(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
                                 Scratch& scratch) const {
-    return firstHit(blob, index, ray, tMin, tMax, nullptr, nullptr, scratch);
-}
-
-// Why a thread's list rather than one in the entry: a TileEntry is a fixed node, and entryFor
-// has no scratch of the thread's. The tile's rays are traced on the thread that asked for its
-// entry, right after (render/cpu_renderer.cpp), and a serial number in the entry, new for every
-// list, tells them whether the list is still theirs.
-namespace {
-struct TileGroups {
-    std::uint64_t serial = 0;  // 0: none yet
-    std::uint64_t build = 0;   // InnerAccel<Blob>::build_
-    std::uint32_t blob = 0;
-    Vec3 eye;
-    std::vector<InnerAccel<Blob>::TileGroup> groups;  // nearest first
-};
-thread_local TileGroups tileGroups;
-std::atomic<std::uint64_t> tileSerials{0};
-
-std::uint64_t serialOf(const TileEntry& entry) {
-    return entry.node.child[0] | static_cast<std::uint64_t>(entry.node.child[1]) << 32;
-}
-}  // namespace
-
-TileEntry InnerAccel<Blob>::entryFor(const Blob&, std::uint32_t index, const Frustum& frustum) const {
-    TileGroups& tile = tileGroups;
-    tile.serial = ++tileSerials;
-    tile.build = build_;
-    tile.blob = index;
-    tile.eye = frustum.eye();
-    tile.groups.clear();
-    // Every support a ray of the frustum crosses lies in a leaf box the frustum meets (Frustum::mayOverlap),
-    // and the ray, starting at the eye, enters that box no nearer than the box's distance from the eye.
-    blobs_[index].bvh.forEachGroupWhere([&](const float lo[3], const float hi[3]) { return frustum.mayOverlap(lo, hi); },
-                                        [&](std::uint32_t group, const float lo[3], const float hi[3]) {
-                                            double d2 = 0;
-                                            for (int a = 0; a < 3; ++a) {
-                                                const double e = tile.eye[a];
-                                                const double gap = std::max({double(lo[a]) - e, e - double(hi[a]), 0.0});
-                                                d2 += gap * gap;
-                                            }
-                                            tile.groups.push_back({std::sqrt(d2) * (1 - 0x1p-40), group});
-                                        });
-    std::sort(tile.groups.begin(), tile.groups.end(), [](const TileGroup& a, const TileGroup& b) {
-        return a.distance < b.distance || (a.distance == b.distance && a.group < b.group);
-    });
-    TileEntry entry;
-    if (tile.groups.empty()) {  // no ray of the tile crosses a support: f = -T all along them
-        entry.ref = TileEntry::nothing;
-        return entry;
-    }
-    entry.ref = TileEntry::synthetic;  // for a blob: "this thread's list", identified by the serial
-    entry.node.child[0] = static_cast<std::uint32_t>(tile.serial);
-    entry.node.child[1] = static_cast<std::uint32_t>(tile.serial >> 32);
-    return entry;
-}
-
-bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
-                                 SurfaceHit& hit, const TileEntry& entry, Scratch& scratch) const {
-    const TileGroups& tile = tileGroups;
-    const bool fromTile = entry.ref == TileEntry::synthetic && serialOf(entry) == tile.serial && tile.build == build_ &&
-                          tile.blob == index && ray.origin == tile.eye;
-    return firstHit(blob, index, ray, tMin, tMax, &hit, fromTile ? &tile.groups : nullptr, scratch);
+    return firstHit(blob, index, ray, tMin, tMax, nullptr, scratch);
 }
 
 bool InnerAccel<Blob>::firstHit(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
-                                SurfaceHit* hit, const std::vector<TileGroup>* tile, Scratch& scratch) const {
+                                SurfaceHit* hit, Scratch& scratch) const {
     if (!scratch.buffers_) scratch.buffers_.reset(new Scratch::Buffers);
     Scratch::Buffers& buffers = *scratch.buffers_;
     std::vector<RayTerm>& terms = buffers.terms;
@@ -443,7 +382,7 @@ bool InnerAccel<Blob>::firstHit(const Blob& blob, std::uint32_t index, const Ray
         terms.clear();
         gathered.clear();
         double tEnd = tMax;
-        const auto test = [&](std::uint32_t group, double& tFar) {
+        structure.bvh.gather(ray, tStart, tEnd, [&](std::uint32_t group, double& tFar) {
             const BlobTermGroup& g = structure.groups[group];
             const Double4 dx = ox - g.cx, dy = oy - g.cy, dz = oz - g.cz;
             Double4 A, tv, inverseA;
@@ -482,16 +421,7 @@ bool InnerAccel<Blob>::firstHit(const Blob& blob, std::uint32_t index, const Ray
                 const int lane = __builtin_ctz(k);
                 if (entry[lane] > tStart && entry[lane] < tFar) tFar = entry[lane];
             }
-        };
-        if (tile) {  // nearest box first, up to the first box beyond the (lowered) end
-            const double length = raycast::length(ray.dir);
-            for (const TileGroup& g : *tile) {
-                if (g.distance > tEnd * length) break;
-                test(g.group, tEnd);
-            }
-        } else {
-            structure.bvh.gather(ray, tStart, tEnd, test);
-        }
+        });
         std::erase_if(terms, [&](const RayTerm& c) { return c.tIn >= tEnd; });
         if (terms.empty()) return false;
         double tFirst = HUGE_VAL, tLast = -HUGE_VAL;

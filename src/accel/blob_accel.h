@@ -8,9 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "accel/frustum.h"
 #include "accel/inner_accel.h"
-#include "accel/tile_entry.h"
 #include "accel/wide_bvh.h"
 #include "geometry/fast_exp.h"
 #include "scene/scene.h"
@@ -67,14 +65,6 @@ public:
 
     bool intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
                    Scratch& scratch) const;
-    // A tile's primary rays (accel/tile_entry.h): entryFor finds, once per tile, the term groups
-    // whose boxes the tile's frustum meets, nearest first, and keeps them for the calling thread;
-    // the tile's rays then take their terms from that list instead of the BVH (the list holds
-    // every group the BVH would give them). A ray whose entry is not this thread's latest tile
-    // of this blob, or that does not start at the frustum's eye, uses the BVH.
-    TileEntry entryFor(const Blob& blob, std::uint32_t index, const Frustum& frustum) const;
-    bool intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
-                   const TileEntry& entry, Scratch& scratch) const;
     bool occluded(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
                   Scratch& scratch) const;
     SurfaceDetail surfaceAt(const Blob& blob, std::uint32_t index, const Vec3& p, const SurfaceHit& hit,
@@ -87,16 +77,10 @@ public:
     // f(p), cut-off terms included as the intersection sees them.
     double field(const Blob& blob, std::uint32_t index, const Vec3& p) const;
 
-    struct TileGroup {
-        double distance;      // from the frustum's eye to the group's leaf box, rounded down
-        std::uint32_t group;  // of BlobBvh::groups
-    };
-
 private:
     // intersect and occluded: the first root, into *hit; with hit null, only whether there is one.
-    // With `tile`, the term groups come from that list (entryFor), else from the BVH.
     bool firstHit(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit* hit,
-                  const std::vector<TileGroup>* tile, Scratch& scratch) const;
+                  Scratch& scratch) const;
 
     std::vector<BlobBvh> blobs_;  // blobs_[b] is Scene::blobs[b]'s
     std::uint64_t build_;         // this structure's serial number (see HitTerms)

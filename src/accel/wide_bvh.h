@@ -54,12 +54,6 @@ public:
     template <class Fn>
     void forEachAt(const Vec3& p, Fn&& fn) const;
 
-    // Calls fn(group, lo, hi) for every group in a leaf whose box [lo, hi] passes mayMeet(lo, hi),
-    // as do the boxes of all the nodes above it (mayMeet must hold for a box wherever it holds
-    // for a box inside it: a bundle of rays tested against a frustum).
-    template <class BoxTest, class Fn>
-    void forEachGroupWhere(BoxTest&& mayMeet, Fn&& fn) const;
-
     static constexpr std::uint32_t leafBit = 0x80000000u;
     static constexpr int groupShift = 28;  // a leaf of Bvh::maxLeafSize items spans two groups
     static constexpr std::uint32_t firstMask = (1u << groupShift) - 1;
@@ -168,26 +162,6 @@ void WideBvh::forEachAt(const Vec3& p, Fn&& fn) const {
         const __m256 inside = _mm256_and_ps(_mm256_and_ps(within(0, px), within(2, py)), within(4, pz));
         for (unsigned mask = static_cast<unsigned>(_mm256_movemask_ps(inside)); mask; mask &= mask - 1)
             stack[top++] = node.child[__builtin_ctz(mask)];
-    }
-}
-
-template <class BoxTest, class Fn>
-void WideBvh::forEachGroupWhere(BoxTest&& mayMeet, Fn&& fn) const {
-    if (nodes_.empty()) return;
-    std::vector<std::uint32_t> stack{0};
-    while (!stack.empty()) {
-        const WideNode& node = nodes_[stack.back()];
-        stack.pop_back();
-        for (int slot = 0; slot < 8; ++slot) {
-            const float lo[3] = {node.bounds[0][slot], node.bounds[2][slot], node.bounds[4][slot]};
-            const float hi[3] = {node.bounds[1][slot], node.bounds[3][slot], node.bounds[5][slot]};
-            if (!(lo[0] <= hi[0]) || !mayMeet(lo, hi)) continue;  // an unused slot's box is empty
-            const std::uint32_t ref = node.child[slot];
-            if (ref & leafBit)
-                forGroups(ref, [&](std::uint32_t g) { fn(g, lo, hi); });
-            else
-                stack.push_back(ref);
-        }
     }
 }
 
