@@ -276,6 +276,22 @@ void forEachGroupAt(const BlobBvh& blob, const Vec3& p, Fn&& fn) {
     });
 }
 
+// Whether f(t) < 0 beyond any rounding, from the gathered terms whose support holds t: the sum
+// as computed here is within (Blob::roundoff + n u) (sum |e| + T) of exact, and the root
+// search's own value there (RayFunction::endValue) within its bound of the same size, so
+// with twice that margin both see f(t) < 0.
+bool surelyOutside(std::span<const RayTerm> terms, const Blob& blob, double t) {
+    double f = -blob.threshold, size = blob.threshold;
+    for (const RayTerm& c : terms) {
+        if (!(c.tIn <= t && t <= c.tOut)) continue;
+        const double d = t - c.tv, e = c.coef * expNonPositive(-c.A * d * d);
+        f += cut(e, blob.kappa);
+        size += std::fabs(e);
+    }
+    const double error = blob.roundoff + static_cast<double>(terms.size() + 8) * 0x1p-53;
+    return f + 2 * error * size < 0;
+}
+
 // The terms of `source` in the BVH's leaf order, four to a group, and the BVH.
 BlobBvh buildBlobBvh(const Blob& source) {
     const double threshold = source.threshold;
@@ -337,6 +353,16 @@ InnerAccel<Blob>::InnerAccel(const Scene& scene) : build_(++builds) {
 
 bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
                                  SurfaceHit& hit, Scratch& scratch) const {
+    return firstHit(blob, index, ray, tMin, tMax, &hit, scratch);
+}
+
+bool InnerAccel<Blob>::occluded(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
+                                Scratch& scratch) const {
+    return firstHit(blob, index, ray, tMin, tMax, nullptr, scratch);
+}
+
+bool InnerAccel<Blob>::firstHit(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
+                                SurfaceHit* hit, Scratch& scratch) const {
     if (!scratch.buffers_) scratch.buffers_.reset(new Scratch::Buffers);
     Scratch::Buffers& buffers = *scratch.buffers_;
     std::vector<RayTerm>& terms = buffers.terms;
@@ -404,12 +430,17 @@ bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ra
             tLast = std::max(tLast, c.tOut);
         }
         const double t0 = std::max(tStart, tFirst), t1 = std::min(tEnd, tLast);
+        // A shadow ray whose window ends inside a core (f > 0 there, step 2) and begins outside
+        // (f < 0 beyond rounding) has a root in between, which the root search would find: no
+        // need to look for it.
+        if (!hit && tEnd < tMax && t1 == tEnd && t0 < t1 && surelyOutside(terms, blob, t0)) return true;
         soa.assign(terms, blob.kappa, t0, t1);
         double t;
         if (t0 < t1 && firstRoot(RayFunction(soa, blob), t0, t1, blobMinWidth * scale,
                                  blobTolerance * scale, t) && t > tMin && t < tMax) {
-            hit.t = t;
-            hit.part = 0;
+            if (!hit) return true;
+            hit->t = t;
+            hit->part = 0;
             HitTerms& lastHit = buffers.lastHit;
             lastHit.build = build_;
             lastHit.blob = index;
@@ -425,12 +456,6 @@ bool InnerAccel<Blob>::intersect(const Blob& blob, std::uint32_t index, const Ra
         tStart = tEnd;
     }
     return false;
-}
-
-bool InnerAccel<Blob>::occluded(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax,
-                                Scratch& scratch) const {
-    SurfaceHit ignored;
-    return intersect(blob, index, ray, tMin, tMax, ignored, scratch);
 }
 
 double InnerAccel<Blob>::field(const Blob& blob, std::uint32_t index, const Vec3& p) const {

@@ -78,6 +78,10 @@ public:
     double field(const Blob& blob, std::uint32_t index, const Vec3& p) const;
 
 private:
+    // intersect and occluded: the first root, into *hit; with hit null, only whether there is one.
+    bool firstHit(const Blob& blob, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit* hit,
+                  Scratch& scratch) const;
+
     std::vector<BlobBvh> blobs_;  // blobs_[b] is Scene::blobs[b]'s
     std::uint64_t build_;         // this structure's serial number (see HitTerms)
 };
