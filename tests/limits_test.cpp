@@ -123,15 +123,15 @@ TEST(Limits, SceneFileFromADevice) {
     }
 }
 
-// An editor saving a scene may truncate it and write it again while a load reads it (the
-// viewer reloads on every change). The load then gets the whole file, a part of it (a syntax
-// error or a smaller scene) or the error that it changed, but the process never dies: a mapped
-// file cut short under the parser raised SIGBUS.
-TEST(Limits, SceneFileRewrittenWhileLoadedIsNeverACrash) {
+// An editor or exporter saving a file may truncate it and write it again while a load reads it
+// (the viewer reloads on every change). The load then gets the whole file, a part of it (a
+// syntax error or a smaller scene) or the error that it changed, but the process never dies: a
+// mapped file cut short under the parser raised SIGBUS. `load(path)` loads the file; `name`
+// ends in the file's extension.
+template <class Load>
+void expectRewrittenFileIsNeverACrash(const std::string& name, const std::string& text, Load&& load) {
     const std::filesystem::path file =
-        std::filesystem::path(testing::TempDir()) / ("raycast-rewritten-" + std::to_string(getpid()) + ".scene");
-    std::string text;
-    for (int i = 0; i < 20000; ++i) text += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
+        std::filesystem::path(testing::TempDir()) / ("raycast-rewritten-" + std::to_string(getpid()) + name);
     std::ofstream(file) << text;
     std::atomic<bool> stop{false};
     std::thread writer([&] {
@@ -140,7 +140,7 @@ TEST(Limits, SceneFileRewrittenWhileLoadedIsNeverACrash) {
     int loaded = 0, changed = 0, cut = 0;
     for (int i = 0; i < 40; ++i) {
         try {
-            loadSceneFile(file.string());
+            load(file.string());
             ++loaded;
         } catch (const Error& e) {
             const std::string message = e.what();
@@ -152,6 +152,18 @@ TEST(Limits, SceneFileRewrittenWhileLoadedIsNeverACrash) {
     writer.join();
     std::filesystem::remove(file);
     EXPECT_EQ(loaded + changed + cut, 40) << loaded << " loaded, " << changed << " changed, " << cut << " cut";
+}
+
+TEST(Limits, SceneFileRewrittenWhileLoadedIsNeverACrash) {
+    std::string text;
+    for (int i = 0; i < 20000; ++i) text += fmt::format("Sphere {{ Center = {}, 0, 0; Radius = 0.4; }}\n", i);
+    expectRewrittenFileIsNeverACrash(".scene", text, [](const std::string& path) { loadSceneFile(path); });
+}
+
+TEST(Limits, MeshFileRewrittenWhileLoadedIsNeverACrash) {
+    std::string text;
+    for (int i = 0; i < 20000; ++i) text += fmt::format("v {} 0 0\nv {} 1 0\nv {} 0 1\nf -3 -2 -1\n", i, i, i);
+    expectRewrittenFileIsNeverACrash(".obj", text, [](const std::string& path) { loadMeshFile(path); });
 }
 
 // Sparse files: the size is checked before anything is read.

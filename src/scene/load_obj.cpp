@@ -3,7 +3,7 @@
 // beside the text until the caller copies them out, and reads indices with atoi and numbers by
 // an approximate conversion that turns malformed text into 0, so the loader had to check every
 // statement in a pass of its own. On a 4.8M-triangle file that was most of the load time and
-// twice the final mesh in memory (docs/meshes.md, "Loading"). This one reads the mapped file in
+// twice the final mesh in memory (docs/meshes.md, "Loading"). This one reads the file's bytes in
 // chunks of whole lines on oneTBB's threads, twice: the first pass counts each chunk's vertices,
 // normals, texture coordinates, triangles and lines, so that the second parses every chunk straight into its place in
 // the final arrays, with relative indices and line numbers known from the counts before it.

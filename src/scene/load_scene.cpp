@@ -28,7 +28,7 @@ Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
     }
     if (!memory.reserve(file.bytes.size())) throw Error(at, memory.refusal("the scene file", file.bytes.size()));
     std::string baseDir = std::filesystem::path(path).parent_path().string();
-    Scene scene = loadSceneText(file.bytes, path, baseDir.empty() ? "." : baseDir, memory);
+    Scene scene = loadSceneText(file.text(), path, baseDir.empty() ? "." : baseDir, memory);
     memory.release(file.bytes.size());
     return scene;
 }

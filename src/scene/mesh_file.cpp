@@ -1,10 +1,5 @@
 #include "scene/mesh_file.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -29,40 +24,15 @@ namespace {
 }  // namespace
 
 MeshFileBytes::MeshFileBytes(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) failToOpen(path, errno);
-    struct stat status {};
-    const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
-    if (regular && static_cast<std::uintmax_t>(status.st_size) > maxMeshFileBytes) {
-        ::close(fd);
-        failTooLarge(path);
-    }
-    if (regular && status.st_size > 0) {
-        mapped_ = static_cast<std::size_t>(status.st_size);
-        void* map = ::mmap(nullptr, mapped_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-        ::close(fd);
-        if (map == MAP_FAILED) failToOpen(path, errno);
-        map_ = map;
-        ::madvise(map_, mapped_, MADV_SEQUENTIAL);
-        text_ = std::string_view(static_cast<const char*>(map_), mapped_);
-        return;
-    }
-    ::close(fd);
-    if (regular) return;  // empty
-    FileBytes file = readFile(path, maxMeshFileBytes);
-    switch (file.problem) {
+    file_ = readFile(path, maxMeshFileBytes);
+    switch (file_.problem) {
         case FileBytes::Problem::None: break;
         case FileBytes::Problem::TooLarge: failTooLarge(path);
-        case FileBytes::Problem::CannotOpen: failToOpen(path, file.error);
-        case FileBytes::Problem::CannotRead:
-        case FileBytes::Problem::Changed: throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
+        case FileBytes::Problem::CannotOpen: failToOpen(path, file_.error);
+        case FileBytes::Problem::CannotRead: throw Error(SourceLocation{path, 0, 0}, "cannot read mesh file");
+        case FileBytes::Problem::Changed:
+            throw Error(SourceLocation{path, 0, 0}, "the mesh file changed while it was being read (is it being written?); nothing was read");
     }
-    read_ = std::move(file.bytes);
-    text_ = read_;
-}
-
-MeshFileBytes::~MeshFileBytes() {
-    if (map_) ::munmap(map_, mapped_);
 }
 
 void failAtLine(const std::string& path, int line, const std::string& message) {

@@ -10,28 +10,25 @@
 
 #include "core/error.h"
 #include "geometry/mesh_geometry.h"
+#include "scene/read_file.h"
 
 namespace raycast {
 
 // The bytes of a mesh file, for as long as this object lives; an Error naming the file when it
-// cannot be read or is larger than the limit (scene/limits.h). A regular file is mapped read-only:
-// its pages are the kernel's page cache, so a loader reads them with no copy and no fresh memory
-// to fault in, and they are let go as soon as the loader is done (docs/meshes.md, "Loading").
-// Anything else (a pipe, a device) is read into memory.
+// cannot be read, is larger than the limit (scene/limits.h) or changes while it is read. The file
+// is read into memory (scene/read_file.h), not mapped: a mapped file truncated while a loader
+// reads it (an exporter rewriting it) raises SIGBUS, which no error message can follow. The
+// loaders parse these bytes straight into the mesh's arrays, and the bytes go when the loader
+// is done with them, so the text is held once and only while the mesh is built
+// (docs/meshes.md, "Loading").
 class MeshFileBytes {
 public:
     explicit MeshFileBytes(const std::string& path);
-    ~MeshFileBytes();
-    MeshFileBytes(const MeshFileBytes&) = delete;
-    MeshFileBytes& operator=(const MeshFileBytes&) = delete;
 
-    std::string_view text() const { return text_; }
+    std::string_view text() const { return file_.text(); }
 
 private:
-    void*            map_ = nullptr;  // the mapping, when the file is mapped
-    std::size_t      mapped_ = 0;
-    std::string      read_;           // the bytes, when it is not
-    std::string_view text_;
+    FileBytes file_;
 };
 
 [[noreturn]] void failAtLine(const std::string& path, int line, const std::string& message);

@@ -37,7 +37,7 @@ FileBytes readFile(const std::string& path, std::uintmax_t maxBytes) {
     std::size_t count;
     while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
         if (out.bytes.size() + count > maxBytes) return failure(FileBytes::Problem::TooLarge, 0);
-        out.bytes.append(buffer, count);
+        out.bytes.insert(out.bytes.end(), buffer, buffer + count);
     }
     if (std::ferror(file.get())) return failure(FileBytes::Problem::CannotRead, errno);
     return out;

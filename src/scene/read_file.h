@@ -5,14 +5,21 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/large_buffer_allocator.h"
 
 namespace raycast {
 
 struct FileBytes {
     enum class Problem { None, CannotOpen, CannotRead, TooLarge, Changed };
-    std::string bytes;
+    // In huge pages and not zeroed before the read fills it (core/large_buffer_allocator.h): a
+    // file of hundreds of MB is first touches of fresh memory, which a zeroing pass would double.
+    std::vector<char, LargeBufferAllocator<char>> bytes;
     Problem     problem = Problem::None;
     int         error   = 0;  // errno of CannotOpen and CannotRead
+
+    std::string_view text() const { return {bytes.data(), bytes.size()}; }
 };
 
 // The bytes of the file at `path`, or why not. C stdio rather than iostreams: its errno says why
