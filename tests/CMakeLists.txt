@@ -20,6 +20,7 @@ add_executable(raycast_tests
   image_test.cpp
   exr_test.cpp
   bvh_test.cpp
+  leaf_pack_test.cpp
   scene_bvh_test.cpp
   transform_test.cpp
   wide_bvh_test.cpp

@@ -363,7 +363,7 @@ TEST(MeshInstance, LoneObjectSceneMatchesSceneWithBvh) {
     two.spheres.push_back({{100, 0, 0}, 1});
     two.objects.push_back({{ShapeKind::Sphere, 0}, 0});
     const SceneAccel a(lone), b(two);
-    ASSERT_EQ(b.wideBvh().primitives().size(), 2u);
+    ASSERT_EQ(b.boundedObjects().size(), 2u);  // both in the BVH
     std::mt19937 rng(6);
     std::uniform_real_distribution<double> u(-1, 1);
     int hits = 0;

@@ -37,9 +37,8 @@ void forEachLeaf(const SceneBvh& bvh, std::uint32_t ref, Fn&& fn) {
 }
 
 std::vector<std::uint32_t> leafPrimitives(const SceneBvh& bvh, std::uint32_t leaf) {
-    const std::uint32_t first = leaf & ((1u << SceneBvh::countShift) - 1);
-    const std::uint32_t count = ((leaf & ~wideLeafBit) >> SceneBvh::countShift) + 1;
-    return {bvh.primitives().begin() + first, bvh.primitives().begin() + first + count};
+    const std::span<const std::uint32_t> ids = bvh.leafIds(leaf);
+    return {ids.begin(), ids.end()};
 }
 
 TEST(SceneBvh, NearestHitMatchesBruteForce) {

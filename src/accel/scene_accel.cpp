@@ -44,16 +44,19 @@ std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
+    std::vector<Ball> balls;
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Aabb b = worldBounds(i);
         if (b.finite()) {
+            const Object& o = scene.objects[i];
             bounded_.push_back(i);
             boxes.push_back(b);
+            balls.push_back(visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), b); }));
         } else {
             unbounded_.push_back(i);
         }
     }
-    bvh_ = SceneBvh(boxes, bounded_);
+    bvh_ = SceneBvh(boxes, bounded_, balls);
 }
 
 const Bvh& SceneAccel::bvh() const {

@@ -9,10 +9,13 @@
 
 namespace raycast {
 
-SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> ids) {
+SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> ids, std::span<const Ball> balls) {
     if (boxes.size() > maxPrimitives) throw std::length_error("too many objects for the scene BVH");
-    primitives_.resize(boxes.size());
-    std::atomic<std::uint32_t> nextPrimitive{0};
+    // Every leaf holds at least one primitive, so there are at most as many packs; the pages of
+    // those never written are never touched, and trimmed after the build.
+    packs_ = PageArray<LeafPack>(boxes.size());
+    ids_ = PageArray<Ids>(boxes.size());
+    std::atomic<std::uint32_t> nextPack{0};
     const auto refs = [&](std::size_t begin, std::size_t end, WidePrimRef* out) {
         for (std::size_t i = begin; i < end; ++i) {
             const Aabb& b = boxes[i];
@@ -22,9 +25,20 @@ SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> i
         }
     };
     const WideLeafMaker leaves{leafSize, [&](const WidePrimRef* refs, std::size_t count) {
-        const std::uint32_t first = nextPrimitive.fetch_add(static_cast<std::uint32_t>(count));
-        for (std::size_t k = 0; k < count; ++k) primitives_[first + k] = ids.empty() ? refs[k].id() : ids[refs[k].id()];
-        return wideLeafBit | static_cast<std::uint32_t>(count - 1) << countShift | first;
+        const std::uint32_t pack = nextPack.fetch_add(1);
+        LeafPack& p = packs_[pack];
+        Ids& leafIds = ids_[pack];
+        for (std::size_t k = 0; k < leafPackWidth; ++k) {
+            if (k >= count) {
+                p.set(static_cast<int>(k), Ball{{}, INFINITY});
+                leafIds[k] = 0;
+                continue;
+            }
+            const std::uint32_t i = refs[k].id();
+            p.set(static_cast<int>(k), balls.empty() ? ballAround(boxes[i]) : balls[i]);
+            leafIds[k] = ids.empty() ? i : ids[i];
+        }
+        return wideLeafBit | static_cast<std::uint32_t>(count - 1) << countShift | pack;
     }};
     root_ = buildWideBvh(boxes.size(), refs, leaves, nodes_);
     if (root_ & wideLeafBit && root_ != wideEmptyChild) {
@@ -43,6 +57,9 @@ SceneBvh::SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> i
         root_ = 0;
     }
     nodeCount_ = nodes_.size();
+    packCount_ = nextPack.load();
+    packs_.trim(packCount_);
+    ids_.trim(packCount_);
 }
 
 TileEntry SceneBvh::entryFor(const Frustum& frustum) const {

@@ -1,49 +1,52 @@
 // The scene's BVH over its bounded objects: the 8-wide tree of the mesh's triangle BVH (the same
 // builder, accel/wide_build.h, and the same node test and traversal, accel/wide_traverse.h). A
 // tile's rays enter it where its frustum does (wide_traverse::entryFor), through a synthetic
-// node of up to eight subtrees. Leaves hold the objects' ids themselves (SceneAccel's object
-// indices), so that a leaf test reaches the object without going through another array.
+// node of up to eight subtrees.
 //
 // Why not the binary Bvh it replaces: per ray, one AVX2 slab test covers eight children, where
 // the binary tree tested two boxes per node in 32-byte nodes (figures in docs/speed.md, "Many
-// objects"). Why leaves of one object: the objects are tested one by one in double precision,
-// and leaves of two or four made a ray test more objects than the node tests they spared (2.4x
-// slower at 1,000,000 spheres with four). Leaves of several objects of a kind pay once their
-// test is one SIMD test of several, which must round as the one-by-one test does for the
-// pictures to stay the same (not done: GCC contracts products and sums into FMAs in C++, so a
-// vector copy of the sphere test is not guaranteed to round alike).
+// objects"). Leaves are packs of up to four objects (accel/leaf_pack.h): one SSE test of the
+// ray against the four objects' bounding balls, in one cache line, and the objects' own
+// double-precision tests only for the candidates it leaves, which are tested in the leaf's order.
+// With leaves of one object, a tree of 1,000,000 small spheres had 300,000 nodes (76 MB) and
+// every leaf reached its object through two arrays.
 //
 // The objects' boxes are in double; their float copies are rounded outwards with a margin
 // (core/float_round.h's outwardLower and outwardUpper), and the traversal culls by the float
 // cullDistance of the double hit distance, so a box is never culled while the double-precision
-// object test would still find a hit in it.
+// object test would still find a hit in it; the pre-test is as conservative (accel/leaf_pack.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "accel/bvh.h"
 #include "accel/frustum.h"
+#include "accel/leaf_pack.h"
 #include "accel/page_array.h"
 #include "accel/tile_entry.h"
 #include "accel/wide_traverse.h"
 #include "core/aabb.h"
+#include "core/ball.h"
 #include "core/ray.h"
 
 namespace raycast {
 
 class SceneBvh {
 public:
-    static constexpr std::size_t leafSize = 1;
-    // A leaf child is wideLeafBit | (count - 1) << countShift | first: primitives()[first, first + count).
+    static constexpr std::size_t leafSize = leafPackWidth;
+    // A leaf child is wideLeafBit | (count - 1) << countShift | pack: the pack's first `count`
+    // lanes, the objects leafIds(ref).
     static constexpr int countShift = 28;
     static constexpr std::size_t maxPrimitives = (std::size_t{1} << countShift) - 8;
 
     SceneBvh() = default;
     // Builds over `boxes` (finite, not empty); the leaves name the primitive with boxes[i] by
-    // ids[i], or by i when `ids` is empty. Throws std::length_error beyond maxPrimitives.
-    SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> ids);
+    // ids[i], or by i when `ids` is empty. balls[i] holds primitive i for the leaves' pre-test
+    // (when `balls` is empty, the ball around its box). Throws std::length_error beyond
+    // maxPrimitives.
+    SceneBvh(std::span<const Aabb> boxes, std::span<const std::uint32_t> ids, std::span<const Ball> balls = {});
 
     bool empty() const { return root_ == wideEmptyChild; }
     // The root's reference: node 0 (a tree of one leaf has a node of one slot above it), or
@@ -51,9 +54,11 @@ public:
     std::uint32_t root() const { return root_; }
     std::size_t nodeCount() const { return nodeCount_; }
     const WideNode& node(std::size_t i) const { return nodes_[i]; }
-    // The primitives' ids in leaf order: each leaf's are consecutive.
-    const std::vector<std::uint32_t>& primitives() const { return primitives_; }
-    std::size_t memoryBytes() const { return nodeCount_ * sizeof(WideNode) + primitives_.size() * sizeof(std::uint32_t); }
+    // The ids of the primitives of leaf `ref` (a leaf child of a node), in the order they are tested.
+    std::span<const std::uint32_t> leafIds(std::uint32_t ref) const {
+        return {ids_[packOf(ref)].data(), countOf(ref)};
+    }
+    std::size_t memoryBytes() const { return nodeCount_ * sizeof(WideNode) + packCount_ * (sizeof(LeafPack) + sizeof(Ids)); }
 
     // Where the rays inside `frustum` begin: wide_traverse::entryFor's answer, with the root as 0.
     TileEntry entryFor(const Frustum& frustum) const;
@@ -77,16 +82,24 @@ private:
         }
         return WideRay(org, dir);
     }
+    static std::uint32_t packOf(std::uint32_t ref) { return ref & ((1u << countShift) - 1); }
+    static std::uint32_t countOf(std::uint32_t ref) { return ((ref & ~wideLeafBit) >> countShift) + 1; }
+    // fn(id) for each primitive of leaf `ref` that the pre-test leaves, in lane order, until fn
+    // returns true; true when one did.
     template <class Fn>
-    void forLeaf(std::uint32_t ref, Fn&& fn) const {
-        const std::uint32_t first = ref & ((1u << countShift) - 1);
-        const std::uint32_t count = ((ref & ~wideLeafBit) >> countShift) + 1;
-        for (std::uint32_t k = first; k < first + count; ++k) fn(primitives_[k]);
+    bool forCandidates(std::uint32_t ref, const PackRay& ray, Fn&& fn) const {
+        const std::uint32_t pack = packOf(ref);
+        for (unsigned lanes = ray.candidates(packs_[pack], countOf(ref)); lanes; lanes &= lanes - 1)
+            if (fn(ids_[pack][__builtin_ctz(lanes)])) return true;
+        return false;
     }
 
+    using Ids = std::array<std::uint32_t, leafPackWidth>;
     PageArray<WideNode> nodes_;
     std::size_t nodeCount_ = 0;
-    std::vector<std::uint32_t> primitives_;
+    PageArray<LeafPack> packs_;
+    PageArray<Ids> ids_;
+    std::size_t packCount_ = 0;
     std::uint32_t root_ = wideEmptyChild;
 };
 
@@ -98,25 +111,35 @@ bool SceneBvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test,
     bool found = false;
     const WideNode* entryNode = entry.ref == TileEntry::synthetic ? &entry.node : nullptr;
     const std::uint32_t start = entry.ref == 0 ? root_ : entry.ref;
+    const PackRay packRay(ray);
     wide_traverse::closest(nodes_.data(), r, static_cast<float>(tMin), tFar, entryNode, start, [&](std::uint32_t ref) {
-        forLeaf(ref, [&](std::uint32_t prim) {
+        forCandidates(ref, packRay, [&](std::uint32_t prim) {
             if (test(prim, tMax)) {
                 found = true;
                 tFar = cullDistance(tMax);
             }
+            return false;
         });
     });
     return found;
 }
 
+// Nearest boxes first, as for closest hits, though any hit will do: among many small objects
+// the ray passes the blocker most likely to be found soonest is the nearest, where an unordered
+// walk meets the subtrees along the ray in the order of their slots. A hit culls all that is left.
 template <class Test>
 bool SceneBvh::occluded(const Ray& ray, double tMin, double tMax, Test&& test) const {
+    if (root_ == wideEmptyChild) return false;
     const WideRay r = wideRay(ray);
-    return wide_traverse::any(nodes_.data(), r, static_cast<float>(tMin), cullDistance(tMax), root_, [&](std::uint32_t ref) {
-        bool hit = false;
-        forLeaf(ref, [&](std::uint32_t prim) { hit = hit || test(prim); });
-        return hit;
+    const PackRay packRay(ray);
+    float tFar = cullDistance(tMax);
+    bool blocked = false;
+    wide_traverse::closest(nodes_.data(), r, static_cast<float>(tMin), tFar, nullptr, root_, [&](std::uint32_t ref) {
+        if (!forCandidates(ref, packRay, test)) return;
+        blocked = true;
+        tFar = -INFINITY;
     });
+    return blocked;
 }
 
 }  // namespace raycast

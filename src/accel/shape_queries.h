@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "accel/inner_structures.h"
+#include "accel/leaf_pack.h"
 #include "accel/tile_entry.h"
 
 namespace raycast::shape_queries {
@@ -137,6 +138,16 @@ double solidDistanceOf(const InnerStructures& inner, const Shape& shape, std::ui
     } else {
         return std::numeric_limits<double>::infinity();
     }
+}
+
+// The ball that holds the object for the scene BVH's leaf pre-test (accel/leaf_pack.h): its
+// kind's boundingBall when it has one and the object is not moved, else the ball around its
+// world box.
+template <class Shape>
+Ball worldBallOf(const Shape& shape, const Transform& worldFromObject, const Aabb& worldBox) {
+    if constexpr (requires { boundingBall(shape); })
+        if (worldFromObject.identity) return boundingBall(shape);
+    return ballAround(worldBox);
 }
 
 // The transform of an untransformed object (Object::untransformed).

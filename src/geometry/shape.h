@@ -16,6 +16,8 @@
 //   SurfaceDetail surfaceAt(const Kind&, const Vec3& p, const SurfaceHit&, const Colour& material);
 //                                                   // when the kind knows more than a normal
 //                                                   // (its own colour): replaces normalAt
+//   Ball boundingBall(const Kind&);                 // a ball holding the surface, tighter than
+//                                                   // its box's (the scene BVH's leaf pre-test)
 //
 // A kind with an inner structure of its own (a mesh's triangles, a blob's terms) declares
 // hasInnerStructure; the acceleration layer builds that structure from the scene and answers

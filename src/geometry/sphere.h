@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/aabb.h"
+#include "core/ball.h"
 #include "core/ray.h"
 #include "geometry/shape.h"
 
@@ -13,6 +14,8 @@ struct Sphere {
 };
 
 Aabb bounds(const Sphere& sphere);
+// The sphere itself: the scene BVH's leaf pre-test is then as tight as the sphere's own test.
+inline Ball boundingBall(const Sphere& sphere) { return {sphere.centre, sphere.radius}; }
 bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
 Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit& hit);
 // The signed distance from the surface, negative inside (a CSG operand: geometry/csg.h).
