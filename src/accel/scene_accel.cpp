@@ -49,16 +49,19 @@ std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     std::vector<Aabb> boxes;
+    std::vector<Ball> balls;
     for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Aabb b = worldBounds(i);
         if (b.finite()) {
+            const Object& o = scene.objects[i];
             bounded_.push_back(i);
             boxes.push_back(b);
+            balls.push_back(visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), b); }));
         } else {
             unbounded_.push_back(i);
         }
     }
-    bvh_ = SceneBvh(boxes, bounded_);
+    bvh_ = SceneBvh(boxes, bounded_, balls);
     packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
         return visitShape(scene, o.shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;

@@ -1,6 +1,7 @@
 // The scene BVH's queries for packets of up to eight rays (accel/wide_packet_traverse.h): the
-// nodes fetched once per packet, each ray's slab test and each ray's object tests those of the
-// single-ray queries (SceneBvh::intersect, SceneBvh::occluded), so each ray's answer is theirs.
+// nodes fetched once per packet; each ray's slab test, its leaves' pre-test and its object tests
+// those of the single-ray queries (SceneBvh::intersect, SceneBvh::occluded), so each ray's
+// answer is theirs.
 #pragma once
 
 #include <cstdint>
@@ -21,10 +22,12 @@ unsigned intersect(const SceneBvh& bvh, const Ray* rays, unsigned active, double
                    Test&& test, const TileEntry& entry = rootEntry) {
     if (entry.ref == TileEntry::nothing || bvh.empty() || !active) return 0;
     WideRay r[lanes];
+    PackRay packRays[lanes];
     float tFar[lanes] = {};
     for (unsigned a = active; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
         r[i] = SceneBvh::wideRay(rays[i]);
+        packRays[i] = PackRay(rays[i]);
         tFar[i] = cullDistance(tMax[i]);
     }
     unsigned found = 0;
@@ -32,8 +35,8 @@ unsigned intersect(const SceneBvh& bvh, const Ray* rays, unsigned active, double
     const std::uint32_t start = entry.ref == 0 ? bvh.root() : entry.ref;
     wide_packet::closest(bvh.nodes(), r, active, static_cast<float>(tMin), tFar, entryNode, start,
                          [&](std::uint32_t ref, unsigned in) {
-        bvh.forLeaf(ref, [&](std::uint32_t prim) {
-            const unsigned closer = test(prim, in, tMax);
+        bvh.forPacketCandidates(ref, packRays, in, [&](std::uint32_t prim, unsigned candidates) {
+            const unsigned closer = test(prim, candidates, tMax);
             found |= closer;
             for (unsigned a = closer; a; a &= a - 1) tFar[__builtin_ctz(a)] = cullDistance(tMax[__builtin_ctz(a)]);
         });
@@ -48,17 +51,19 @@ unsigned occluded(const SceneBvh& bvh, const Ray* rays, unsigned active, double 
                   Test&& test) {
     if (bvh.empty() || !active) return 0;
     WideRay r[lanes];
+    PackRay packRays[lanes];
     float tFar[lanes] = {};
     for (unsigned a = active; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
         r[i] = SceneBvh::wideRay(rays[i]);
+        packRays[i] = PackRay(rays[i]);
         tFar[i] = cullDistance(tMax[i]);
     }
     return wide_packet::any(bvh.nodes(), r, active, static_cast<float>(tMin), tFar, bvh.root(),
                             [&](std::uint32_t ref, unsigned in) {
         unsigned blocked = 0;
-        bvh.forLeaf(ref, [&](std::uint32_t prim) {
-            if (const unsigned open = in & ~blocked) blocked |= test(prim, open);
+        bvh.forPacketCandidates(ref, packRays, in, [&](std::uint32_t prim, unsigned candidates) {
+            if (const unsigned open = candidates & ~blocked) blocked |= test(prim, open);
         });
         return blocked;
     });
