@@ -73,23 +73,23 @@ template <class Leaf>
     const __m256 tMin8 = _mm256_set1_ps(tMin);
     struct Pending {
         std::uint32_t ref;
-        unsigned lanes;
+        unsigned live;
         float entry;  // the least entry distance of those rays into the child's box
     };
     Pending stack[wide_traverse::stackSize];
     int top = 0;
     std::uint32_t ref = start;
-    unsigned lanes = active;
+    unsigned live = active;  // the rays that go on into `ref`
     // Goes on to the nearest child met, pushing the others; false when the rays meet none.
     const auto open = [&](const WideNode& node) {
         std::uint8_t raysOf[8];
         __m256 tNear, hit;
-        const unsigned mask = meet(node, rays, lanes, tMin8, tFar, raysOf, tNear, hit);
+        const unsigned mask = meet(node, rays, live, tMin8, tFar, raysOf, tNear, hit);
         if (!mask) return false;
         if (!(mask & (mask - 1))) {
             const int only = __builtin_ctz(mask);
             ref = node.child[only];
-            lanes = raysOf[only];
+            live = raysOf[only];
             return true;
         }
         alignas(32) float entry[8];
@@ -102,7 +102,7 @@ template <class Leaf>
         }
         const int nearest = sorted[0] & 7;
         ref = node.child[nearest];
-        lanes = raysOf[nearest];
+        live = raysOf[nearest];
         return true;
     };
     if (entryNode && !open(*entryNode)) return;
@@ -110,20 +110,20 @@ template <class Leaf>
         if (!(ref & wideLeafBit)) {
             if (open(nodes[ref])) continue;
         } else {
-            leaf(ref, lanes);
+            leaf(ref, live);
         }
         // Pop the nearest pending child that may still hold a closer hit for one of its rays,
         // with those rays only.
         alignas(32) float cull[lanes];
         _mm256_store_ps(cull, _mm256_mul_ps(_mm256_loadu_ps(tFar), _mm256_set1_ps(wideRobustScale)));
-        lanes = 0;
-        while (top > 0 && !lanes) {
+        live = 0;
+        while (top > 0 && !live) {
             const Pending& p = stack[--top];
-            for (unsigned a = p.lanes; a; a &= a - 1)
-                if (!(p.entry > cull[__builtin_ctz(a)])) lanes |= a & -a;
+            for (unsigned a = p.live; a; a &= a - 1)
+                if (!(p.entry > cull[__builtin_ctz(a)])) live |= a & -a;
             ref = p.ref;
         }
-        if (!lanes) return;
+        if (!live) return;
     }
 }
 
