@@ -46,6 +46,21 @@ struct FloatRay {
     float org[3], direction[3];
 };
 
+// The rays of `active` in float for the triangle BVH's packet queries, each as FloatRay rounds
+// it, with its tMax rounded up as the single-ray queries round it.
+struct FloatPacket {
+    FloatPacket(const Ray* rays, unsigned active, const double (&tMax)[8]) {
+        for (unsigned a = active; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            const FloatRay r(rays[i]);
+            std::copy_n(r.org, 3, org[i]);
+            std::copy_n(r.direction, 3, dir[i]);
+            far[i] = upperFloat(tMax[i]);
+        }
+    }
+    float org[8][3], dir[8][3], far[8] = {};
+};
+
 // The hit the float traversal found, with t refined on the plane of the float triangle, in
 // double: t = ((v0 - o) . n) / (d . n).
 bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const FloatRay& r, double tMin, double tMax,
@@ -130,16 +145,9 @@ unsigned InnerAccel<MeshInstance>::intersect8(const MeshInstance& instance, std:
                                              SurfaceHit (&hits)[8], const TileEntry& entry) const {
     const TriangleMesh& mesh = meshes_[instance.mesh];
     const TriangleBvh& bvh = bvhs_[instance.mesh];
-    float org[8][3], dir[8][3], far[8] = {};
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        const FloatRay r(rays[i]);
-        std::copy_n(r.org, 3, org[i]);
-        std::copy_n(r.direction, 3, dir[i]);
-        far[i] = upperFloat(tMax[i]);
-    }
+    const FloatPacket f(rays, active, tMax);
     TriangleHit found[8];
-    const unsigned any = bvh.intersect8(org, dir, active, static_cast<float>(tMin), far, found,
+    const unsigned any = bvh.intersect8(f.org, f.dir, active, static_cast<float>(tMin), f.far, found,
                                         entry.ref == 0 ? nullptr : &entry);
     unsigned refined = 0;
     for (unsigned a = any; a; a &= a - 1) {
@@ -151,15 +159,8 @@ unsigned InnerAccel<MeshInstance>::intersect8(const MeshInstance& instance, std:
 
 unsigned InnerAccel<MeshInstance>::occluded8(const MeshInstance& instance, std::uint32_t, const Ray* rays,
                                             unsigned active, double tMin, const double (&tMax)[8]) const {
-    float org[8][3], dir[8][3], far[8] = {};
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        const FloatRay r(rays[i]);
-        std::copy_n(r.org, 3, org[i]);
-        std::copy_n(r.direction, 3, dir[i]);
-        far[i] = upperFloat(tMax[i]);  // as occluded() rounds it
-    }
-    return bvhs_[instance.mesh].occluded8(org, dir, active, static_cast<float>(tMin), far);
+    const FloatPacket f(rays, active, tMax);
+    return bvhs_[instance.mesh].occluded8(f.org, f.dir, active, static_cast<float>(tMin), f.far);
 }
 
 SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p,

@@ -11,28 +11,43 @@ namespace raycast {
 
 using wide_packet::lanes;
 
+namespace {
+
+// The rays of `active` as the traversal meets them: each ray's slab test and watertight
+// triangle test, as the single-ray queries set them up.
+struct Lanes {
+    Lanes(const float (*origin)[3], const float (*dir)[3], unsigned active) {
+        for (unsigned a = active; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            node[i] = WideRay(origin[i], dir[i]);
+            triangle[i] = WatertightRay(origin[i], dir[i]);
+        }
+    }
+    WideRay node[lanes];
+    WatertightRay triangle[lanes];
+};
+
+}  // namespace
+
 unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
                                  const float (&tMax)[8], TriangleHit (&hits)[8], const TileEntry* start) const {
-    WideRay nodeRay[lanes];
-    WatertightRay triRay[lanes];
+    const Lanes r(origin, dir, active);
     PackHit best[lanes];
     std::uint32_t bestPack[lanes] = {};
     float tFar[lanes] = {};
     for (unsigned a = active; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        nodeRay[i] = WideRay(origin[i], dir[i]);
-        triRay[i] = WatertightRay(origin[i], dir[i]);
         best[i] = {-1, tMax[i], 0, 0};
         tFar[i] = tMax[i];
     }
     const bool synthetic = start && start->ref == TileEntry::synthetic;
-    wide_packet::closest(nodes_.data(), nodeRay, active, tMin, tFar, synthetic ? &start->node : nullptr,
+    wide_packet::closest(nodes_.data(), r.node, active, tMin, tFar, synthetic ? &start->node : nullptr,
                          synthetic ? emptyChild : start ? start->ref : root_, [&](std::uint32_t ref, unsigned in) {
         const std::uint32_t p = ref & ~leafBit;
         for (unsigned a = in; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
             PackHit candidate{-1, 0, 0, 0};
-            if (intersectPack(packs_[p], triRay[i], tMin, best[i].t, candidate) && candidate.t < best[i].t) {
+            if (intersectPack(packs_[p], r.triangle[i], tMin, best[i].t, candidate) && candidate.t < best[i].t) {
                 best[i] = candidate;
                 bestPack[i] = p;
                 tFar[i] = candidate.t;
@@ -52,18 +67,12 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
 
 unsigned TriangleBvh::occluded8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
                                 const float (&tMax)[8]) const {
-    WideRay nodeRay[lanes];
-    WatertightRay triRay[lanes];
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        nodeRay[i] = WideRay(origin[i], dir[i]);
-        triRay[i] = WatertightRay(origin[i], dir[i]);
-    }
-    return wide_packet::any(nodes_.data(), nodeRay, active, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
+    const Lanes r(origin, dir, active);
+    return wide_packet::any(nodes_.data(), r.node, active, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
         unsigned blocked = 0;
         for (unsigned a = in; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            if (occludesPack(packs_[ref & ~leafBit], triRay[i], tMin, tMax[i])) blocked |= 1u << i;
+            if (occludesPack(packs_[ref & ~leafBit], r.triangle[i], tMin, tMax[i])) blocked |= 1u << i;
         }
         return blocked;
     });

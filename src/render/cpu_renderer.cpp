@@ -49,35 +49,41 @@ public:
                                     ? rootEntry
                                     : accel_.entryFor(camera_.frustumThrough(tile.x0, tile.y0, tile.x1, tile.y1));
         const bool empty = !camera_.hasLens() && accel_.nothingAt(entry);
-        const Colour missed = options_.aov == Aov::Colour ? accel_.scene().image.background : Colour{};
-        if (!empty && packets_) {
+        if (empty) {  // the same sums the rays would give, without casting them
+            const Colour missed = options_.aov == Aov::Colour ? accel_.scene().image.background : Colour{};
+            for (int p = 0; p < tile.pixels(); ++p)
+                for (int s = firstSample_; s < endSample_; ++s) pixels[p] += missed;
+            counts.background = static_cast<std::uint64_t>(tile.pixels()) * (endSample_ - firstSample_);
+        } else if (packets_) {
             renderPackets(tile, pixels, entry, scratch, counts);
-            return counts;
+        } else {
+            forEachSample(tile, pixels, [&](const Ray& ray, Colour& sum, SampleId id) {
+                sum += options_.aov == Aov::Colour ? shader_.trace(ray, 0, counts.rays, entry, scratch, id)
+                                                   : aovValue(accel_, ray, options_.aov, counts.rays, entry, scratch);
+            });
         }
+        return counts;
+    }
+
+    // Calls sample(ray, sum, id) for each primary ray of the tile: row by row, pixel by pixel,
+    // each pixel's samples in order, `sum` the pixel's in `pixels`.
+    template <class Sample>
+    void forEachSample(const Tile& tile, std::span<Colour> pixels, Sample&& sample) const {
         Colour* sum = pixels.data();
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
                 const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
                 const std::uint64_t pixelKey = pixelPatternKey(pixel);
                 for (int s = firstSample_; s < endSample_; ++s) {
-                    if (empty) {  // the same sum the rays would give, without casting them
-                        *sum += missed;
-                        ++counts.background;
-                        continue;
-                    }
                     const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
-                    const Ray ray = camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s));
-                    *sum += options_.aov == Aov::Colour
-                                ? shader_.trace(ray, 0, counts.rays, entry, scratch, {pixelKey, s})
-                                : aovValue(accel_, ray, options_.aov, counts.rays, entry, scratch);
+                    sample(camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s)), *sum, SampleId{pixelKey, s});
                 }
             }
         }
-        return counts;
     }
 
-    // The tile's primary rays 8 at a time, in the order of the loop above (each pixel's samples
-    // are summed in the same order), through SceneAccel's packet queries, and their shadow rays
+    // The tile's primary rays 8 at a time, in forEachSample's order (each pixel's samples are
+    // summed in the same order), through SceneAccel's packet queries, and their shadow rays
     // towards each light as packets (Shader::shadePacket); reflections and refractions go alone.
     void renderPackets(const Tile& tile, std::span<Colour> pixels, const TileEntry& entry, TraversalScratch& scratch,
                        TileCounts& counts) const {
@@ -95,20 +101,12 @@ public:
             for (int i = 0; i < n; ++i) *into[i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
             n = 0;
         };
-        Colour* sum = pixels.data();
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
-                const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
-                const std::uint64_t pixelKey = pixelPatternKey(pixel);
-                for (int s = firstSample_; s < endSample_; ++s) {
-                    const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
-                    rays[n] = camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s));
-                    into[n] = sum;
-                    ids[n] = {pixelKey, s};
-                    if (++n == lanes) flush();
-                }
-            }
-        }
+        forEachSample(tile, pixels, [&](const Ray& ray, Colour& sum, SampleId id) {
+            rays[n] = ray;
+            into[n] = &sum;
+            ids[n] = id;
+            if (++n == lanes) flush();
+        });
         if (n) flush();
     }
 
