@@ -28,6 +28,7 @@ add_executable(raycast_tests
   camera_test.cpp
   shading_test.cpp
   glass_test.cpp
+  inside_shortcut_test.cpp
   area_light_test.cpp
   depth_of_field_test.cpp
   render_test.cpp

@@ -62,11 +62,45 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
         }
     }
     bvh_ = SceneBvh(boxes, bounded_, balls);
+    findInsides();
     packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
         return visitShape(scene, o.shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
         });
     });
+}
+
+void SceneAccel::findInsides() {
+    const auto exact = [&](std::uint32_t object) {
+        return visitShape(scene_, scene_.objects[object].shape, [](const auto& shape) {
+            return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
+        });
+    };
+    // Only transmissive objects: rays start inside an object by passing through its surface.
+    std::vector<std::uint32_t> queried;  // indices into bounded_
+    for (std::uint32_t i = 0; i < bounded_.size(); ++i) {
+        const Object& o = scene_.objects[bounded_[i]];
+        if (scene_.materials[o.material].transmission != Colour{} && exact(bounded_[i])) queried.push_back(i);
+    }
+    if (queried.empty() || bounded_.size() == 1) return;
+    std::vector<Aabb> boxes;
+    boxes.reserve(bounded_.size());
+    for (std::uint32_t object : bounded_) boxes.push_back(widenedBox(worldBounds(object)));
+    const std::vector<BoxNeighbours> near = boxNeighbours(boxes, queried);
+    insideOf_.assign(scene_.objects.size(), noInside);
+    for (std::size_t q = 0; q < queried.size(); ++q) {
+        const BoxNeighbours& n = near[q];
+        if (n.count == BoxNeighbours::unknown) continue;
+        Inside in{boxes[queried[q]], bounded_[queried[q]], n.count, {}};
+        bool allExact = true;
+        for (std::uint32_t k = 0; k < n.count; ++k) {
+            in.objects[k] = bounded_[n.index[k]];
+            allExact = allExact && exact(in.objects[k]);
+        }
+        if (!allExact) continue;
+        insideOf_[in.object] = static_cast<std::uint32_t>(inside_.size());
+        inside_.push_back(in);
+    }
 }
 
 const Bvh& SceneAccel::bvh() const {
@@ -97,6 +131,18 @@ TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
 
 bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
                            TraversalScratch& scratch) const {
+    return nearest(ray, tMin, tMax, hit, entry, noInside, scratch);
+}
+
+bool SceneAccel::intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
+                                 TraversalScratch& scratch) const {
+    const std::uint32_t slot = inside < insideOf_.size() ? insideOf_[inside] : noInside;
+    return nearest(ray, tMin, tMax, hit, rootEntry, slot != noInside && contains(inside_[slot].box, ray.origin) ? slot : noInside,
+                   scratch);
+}
+
+bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                         std::uint32_t inside, TraversalScratch& scratch) const {
     // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
     // tile's rays, from `start`.
     const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
@@ -123,14 +169,25 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
         hit.object = bounded_[0];
         return true;
     }
-    found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t object, double& tFar) {
+    const auto take = [&](std::uint32_t object, double& tFar) {
         SurfaceHit candidate;
         if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
         hit.surface = candidate;
         hit.object = object;
         return true;
-    }, entry);
+    };
+    if (inside != noInside) {
+        // The ray starts in the object's widened box. When the object has a hit, the way to it
+        // lies in that box, so only objects whose boxes overlap it can be hit sooner (findInsides):
+        // every other object's hit lies in its own box, which the way never enters.
+        const Inside& in = inside_[inside];
+        if (take(in.object, tMax)) {
+            for (std::uint32_t k = 0; k < in.count; ++k) take(in.objects[k], tMax);
+            return true;
+        }
+    }
+    found |= bvh_.intersect(ray, tMin, tMax, take, entry);
     return found;
 }
 

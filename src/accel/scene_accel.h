@@ -4,11 +4,13 @@
 // with an inner structure of its own, the structure built here for it (accel/inner_structures.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <vector>
 
+#include "accel/box_neighbours.h"
 #include "accel/bvh.h"
 #include "accel/inner_structures.h"
 #include "accel/scene_bvh.h"
@@ -56,6 +58,13 @@ public:
         TraversalScratch scratch;
         return intersect(ray, tMin, tMax, hit, entry, scratch);
     }
+    // intersect() from the root for a ray that leaves from inside object `inside` (a ray refracted
+    // into a glass object, reflected within it, or a shadow ray going on through it): the same
+    // hit, found without the BVH when the object's box overlaps few others (accel/box_neighbours.h)
+    // and the object's own test finds a hit, else by intersect(). Any object index will do:
+    // the shortcut applies where it can.
+    bool intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
+                         TraversalScratch& scratch) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const;
     bool occluded(const Ray& ray, double tMin, double tMax) const {
@@ -119,8 +128,25 @@ private:
                                                          : scene_.transforms[object.transform];
     }
 
+    // intersect() and intersectInside(): `inside` is an index into inside_, or noInside.
+    static constexpr std::uint32_t noInside = ~0u;
+    bool nearest(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry, std::uint32_t inside,
+                 TraversalScratch& scratch) const;
+    // The objects whose boxes overlap a transmissive object's widened box (for intersectInside),
+    // where they are few and every one of them is of a kind whose hit does not depend on the
+    // bound it is searched within (packet_queries::packetExact).
+    struct Inside {
+        Aabb box;  // the object's box, widened (widenedBox)
+        std::uint32_t object;
+        std::uint32_t count;
+        std::array<std::uint32_t, BoxNeighbours::most> objects;
+    };
+    void findInsides();
+
     const Scene& scene_;
     InnerStructures inner_;
+    std::vector<std::uint32_t> insideOf_;  // per object: its index into inside_, or noInside (empty: none)
+    std::vector<Inside> inside_;
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;
     SceneBvh bvh_;                      // primitive i is object bounded_[i]

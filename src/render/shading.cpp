@@ -68,6 +68,14 @@ Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileE
     return shade(ray, hit, depth, rays, scratch, sample);
 }
 
+Colour Shader::traceInside(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t inside,
+                           TraversalScratch& scratch, SampleId sample) const {
+    ++rays;
+    Hit hit;
+    if (!accel_.intersectInside(ray, 0.0, INFINITY, hit, inside, scratch)) return scene_.image.background;
+    return shade(ray, hit, depth, rays, scratch, sample);
+}
+
 Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, std::uint64_t& rays,
                           TraversalScratch& scratch) const {
     ++rays;
@@ -76,10 +84,11 @@ Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, st
     // through each transmissive one, each spawned beyond the surface by its own offset.
     Colour through{1, 1, 1};
     Ray shadow{origin, L};
+    std::uint32_t inside = ~0u;  // the object the shadow ray has entered, if it has
     for (;;) {
         const double left = distance - dot(shadow.origin - origin, L);
         Hit hit;
-        if (!(left > 0) || !accel_.intersect(shadow, 0.0, left, hit, rootEntry, scratch)) return through;
+        if (!(left > 0) || !accel_.intersectInside(shadow, 0.0, left, hit, inside, scratch)) return through;
         const SurfacePoint sp = surfacePoint(accel_, shadow, hit, scratch);
         const Material& m = scene_.materials[sp.material];  // the part's own, for a CSG
         if (m.transmission == Colour{}) return {};
@@ -89,6 +98,7 @@ Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, st
             through = through * beerTransmittance(m.absorption, hit.surface.t);
         if (maxComponent(through) <= 0) return {};
         shadow.origin = sp.p - sp.offset * sp.spawnNormal;
+        inside = dot(sp.geometricNormal, L) < 0 ? hit.object : ~0u;
         ++rays;
     }
 }
@@ -229,9 +239,12 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
 
     Colour kr{m.reflection, m.reflection, m.reflection};
     Colour refracted;
+    // Rays that go on inside the object hit (refracted into it, reflected within it) ask the
+    // scene from there (SceneAccel::intersectInside); the others from the root.
+    const bool entering = dot(sp.geometricNormal, ray.dir) < 0;
     if (m.transmission != Colour{}) {
         // Entering when the ray meets the side the geometric normal points to.
-        const double eta = dot(sp.geometricNormal, ray.dir) < 0 ? 1 / m.ior : m.ior;
+        const double eta = entering ? 1 / m.ior : m.ior;
         if (const std::optional<Refraction> t = refract(ray.dir, sp.normal, eta)) {
             Colour kt = m.transmission;
             if (m.fresnel) {
@@ -242,14 +255,17 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
             const Vec3 dir = normalize(t->direction);
             // Beyond the surface (the shading normal may tilt a direction back over it: then not).
             const Vec3 side = dot(dir, sp.spawnNormal) < 0 ? -sp.spawnNormal : sp.spawnNormal;
-            refracted = kt * trace({sp.p + sp.offset * side, dir}, depth + 1, rays, rootEntry, scratch, sample);
+            const Ray through{sp.p + sp.offset * side, dir};
+            refracted = kt * (entering ? traceInside(through, depth + 1, rays, hit.object, scratch, sample)
+                                       : trace(through, depth + 1, rays, rootEntry, scratch, sample));
         } else {
             kr += m.transmission;  // total internal reflection
         }
     }
     if (maxComponent(kr) > 0) {
         const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
-        colour += kr * trace(reflected, depth + 1, rays, rootEntry, scratch, sample);
+        colour += kr * (entering ? trace(reflected, depth + 1, rays, rootEntry, scratch, sample)
+                                 : traceInside(reflected, depth + 1, rays, hit.object, scratch, sample));
     }
     colour += refracted;
     return absorbed(colour, m, ray, hit, sp);

@@ -87,6 +87,9 @@ private:
         double distance;
     };
     static Way towards(const Light& light, const Vec3& p);
+    // trace() of a ray spawned from within object `inside` (SceneAccel::intersectInside).
+    Colour traceInside(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t inside, TraversalScratch& scratch,
+                       SampleId sample) const;
     // A hit's surface and what the light terms add to: shade()'s first step.
     struct Lit {
         SurfacePoint sp;
