@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <type_traits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "accel/packet_queries.h"
+#include "accel/page_array.h"
 
 namespace raycast {
 
@@ -48,20 +52,35 @@ std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
 }  // namespace
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
-    std::vector<Aabb> boxes;
-    std::vector<Ball> balls;
-    for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
-        const Aabb b = worldBounds(i);
-        if (b.finite()) {
+    // Every object's box and ball, computed in parallel into arrays of one slot an object whose
+    // pages are first touched by the threads that fill them (a million objects' 80 MB of boxes
+    // and balls, grown one push at a time on one thread, cost as much as the BVH's build); the
+    // unbounded objects are then squeezed out, keeping the bounded ones in order.
+    const std::size_t n = scene.objects.size();
+    PageArray<Aabb> boxes(n);
+    PageArray<Ball> balls(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            const auto id = static_cast<std::uint32_t>(i);
+            boxes[i] = worldBounds(id);
+            if (!boxes[i].finite()) continue;
             const Object& o = scene.objects[i];
-            bounded_.push_back(i);
-            boxes.push_back(b);
-            balls.push_back(visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), b); }));
-        } else {
-            unbounded_.push_back(i);
+            balls[i] = visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), boxes[i]); });
         }
+    });
+    bounded_.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (!boxes[i].finite()) {
+            unbounded_.push_back(i);
+            continue;
+        }
+        const std::size_t k = bounded_.size();
+        boxes[k] = boxes[i];
+        balls[k] = balls[i];
+        bounded_.push_back(i);
     }
-    bvh_ = SceneBvh(boxes, bounded_, balls);
+    const std::size_t count = bounded_.size();
+    bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
     packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
         return visitShape(scene, o.shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;

@@ -211,9 +211,11 @@ void BlockReader::fail(std::string_view key, const std::string& message) const {
 
 void BlockReader::failAtBlock(const std::string& message) const { throw Error(location(), message); }
 
-SourceLocation BlockReader::locationOf(std::string_view key) const {
+SourceLocation BlockReader::locationOf(std::string_view key) const { return at(positionOf(key)); }
+
+TextPos BlockReader::positionOf(std::string_view key) const {
     const ast::Entry* e = entry(key);
-    return e ? at(e->value.pos) : location();
+    return e ? e->value.pos : block_.pos;
 }
 
 SourceLocation BlockReader::location() const { return at(block_.pos); }

@@ -62,6 +62,7 @@ public:
     [[noreturn]] void failAtBlock(const std::string& message) const;
 
     SourceLocation locationOf(std::string_view key) const;  // of the value; the block's when absent
+    TextPos        positionOf(std::string_view key) const;  // locationOf's line and column (no copy of the file name)
     SourceLocation location() const;                        // of the block type
     std::string_view type() const { return block_.type; }   // the block type as written
 

@@ -26,7 +26,7 @@ struct MaterialUse {
 
     std::size_t    object;  // index into Scene::objects
     int            id;
-    SourceLocation where;   // of the id, for "unknown material id"
+    TextPos        where;   // of the id in the scene file, for "unknown material id"
     std::uint32_t  part = wholeObject;  // a part of the object's surface (ShapeBlock::PartMaterial)
 };
 
@@ -368,6 +368,7 @@ private:
         std::vector<Shape>& shapes = scene_.of<Shape>();
         makeRoom(shapes);
         makeRoom(scene_.objects);
+        makeRoom(materialUses_);
         if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
         for (const ShapeBlock::PartMaterial& part : block.partMaterials)
             materialUses_.push_back({scene_.objects.size(), part.id, part.where, part.part});
@@ -409,7 +410,8 @@ private:
         for (const MaterialUse& use : materialUses_) {
             auto found = materialIds_.find(use.id);
             if (found == materialIds_.end())
-                throw Error(use.where, fmt::format("unknown material id {} ({})", use.id, knownIds(use.id)));
+                throw Error(SourceLocation{file_, use.where.line, use.where.column},
+                            fmt::format("unknown material id {} ({})", use.id, knownIds(use.id)));
             const auto material = static_cast<std::uint32_t>(found->second.index);
             Object& object = scene_.objects[use.object];
             if (use.part == MaterialUse::wholeObject) {

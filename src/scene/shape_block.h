@@ -45,12 +45,13 @@ public:
     struct PartMaterial {
         std::uint32_t  part;
         int            id;
-        SourceLocation where;
+        TextPos        where;  // in the scene file
     };
     std::vector<PartMaterial> partMaterials;
 
     std::optional<int> materialId;  // the object's Material.Id, once finish() has read it
-    SourceLocation     materialAt;  // where its value stands
+    TextPos            materialAt;  // where its value stands in the scene file (a position rather than a
+                                    // SourceLocation: no copy of the file name for every object)
     Affine             worldFromObject;  // where the object stands (its shape is in its own coordinates):
                                          // Scale, then Rotate (degrees about x, y, z), then Translate
 };

@@ -17,8 +17,8 @@ namespace {
 using Op = CsgNode::Op;
 
 struct InheritedMaterial {
-    int            id;
-    SourceLocation where;
+    int     id;
+    TextPos where;  // in the scene file
 };
 
 class CsgReader {
