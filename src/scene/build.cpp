@@ -368,11 +368,17 @@ private:
         std::vector<Shape>& shapes = scene_.of<Shape>();
         makeRoom(shapes);
         makeRoom(scene_.objects);
-        makeRoom(materialUses_);
-        if (block.materialId) materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
+        Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
+        // A material already read is the object's now (an id, once known, stays so); one that may
+        // come later waits for resolveMaterials, which reports it if it never does.
+        if (block.materialId) {
+            if (auto known = materialIds_.find(*block.materialId); known != materialIds_.end())
+                object.material = static_cast<std::uint32_t>(known->second.index);
+            else
+                materialUses_.push_back({scene_.objects.size(), *block.materialId, block.materialAt});
+        }
         for (const ShapeBlock::PartMaterial& part : block.partMaterials)
             materialUses_.push_back({scene_.objects.size(), part.id, part.where, part.part});
-        Object object{ShapeRef{ShapeTraits<Shape>::kind, static_cast<std::uint32_t>(shapes.size())}, 0};
         if (!isIdentity(block.worldFromObject)) {
             object.transform = static_cast<std::uint32_t>(scene_.transforms.size());
             scene_.transforms.emplace_back(block.worldFromObject);
