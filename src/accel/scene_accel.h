@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "accel/box_neighbours.h"
@@ -141,7 +142,8 @@ private:
         std::uint32_t count;
         std::array<std::uint32_t, BoxNeighbours::most> objects;
     };
-    void findInsides();
+    // From the bounded objects' world boxes (boundedBoxes[i] is object bounded_[i]'s).
+    void findInsides(std::span<const Aabb> boundedBoxes);
 
     const Scene& scene_;
     InnerStructures inner_;
