@@ -25,7 +25,10 @@ TEST(BoxNeighbours, FindsWhatAnAllPairsCheckFinds) {
         boxes.push_back({lo, lo + Vec3{wide, size(rng), size(rng)}});
     }
     std::vector<std::uint32_t> queried;
-    for (std::uint32_t i = 0; i < boxes.size(); i += 3) queried.push_back(i);
+    // Not the long boxes themselves: their window spans most of the boxes, beyond the scan's
+    // limit, and their answer is `unknown`.
+    for (std::uint32_t i = 1; i < boxes.size(); i += 3)
+        if (i % 50 != 0) queried.push_back(i);
     const std::vector<BoxNeighbours> found = boxNeighbours(boxes, queried);
     int known = 0;
     for (std::size_t q = 0; q < queried.size(); ++q) {

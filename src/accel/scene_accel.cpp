@@ -81,7 +81,7 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     }
     const std::size_t count = bounded_.size();
     bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
-    findInsides(std::span<const Aabb>(boxes.data(), count));
+    findInsides();
     packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
         return visitShape(scene, o.shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
@@ -89,7 +89,7 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     });
 }
 
-void SceneAccel::findInsides(std::span<const Aabb> boundedBoxes) {
+void SceneAccel::findInsides() {
     const auto exact = [&](std::uint32_t object) {
         return visitShape(scene_, scene_.objects[object].shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
@@ -104,7 +104,7 @@ void SceneAccel::findInsides(std::span<const Aabb> boundedBoxes) {
     if (queried.empty() || bounded_.size() == 1) return;
     std::vector<Aabb> boxes;
     boxes.reserve(bounded_.size());
-    for (const Aabb& box : boundedBoxes) boxes.push_back(widenedBox(box));
+    for (std::uint32_t object : bounded_) boxes.push_back(widenedBox(worldBounds(object)));
     const std::vector<BoxNeighbours> near = boxNeighbours(boxes, queried);
     insideOf_.assign(scene_.objects.size(), noInside);
     for (std::size_t q = 0; q < queried.size(); ++q) {

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <span>
 #include <vector>
 
 #include "accel/box_neighbours.h"
@@ -142,8 +141,7 @@ private:
         std::uint32_t count;
         std::array<std::uint32_t, BoxNeighbours::most> objects;
     };
-    // From the bounded objects' world boxes (boundedBoxes[i] is object bounded_[i]'s).
-    void findInsides(std::span<const Aabb> boundedBoxes);
+    void findInsides();
 
     const Scene& scene_;
     InnerStructures inner_;
