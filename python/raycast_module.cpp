@@ -52,7 +52,7 @@ Image renderScene(Scene scene, MemoryBudget& memory, const Overrides& o, const s
         if (b.value && (*b.value < b.least || *b.value > b.most))
             throw Error(fmt::format("{} must be between {} and {}, found {}", b.name, b.least, b.most, *b.value));
     if (std::string problem = imageSizeProblem(scene.image); !problem.empty()) throw Error(problem);
-    reservePicture(memory, scene.image, 3 * sizeof(float));
+    reservePicture(memory, scene.image, floatsPixelCost);
     const SceneAccel accel(scene);
     TbbTileScheduler scheduler;
     const CpuRenderer backend(accel, scheduler);

@@ -163,6 +163,20 @@ TEST_F(Cli, APosterInBandsIsThePictureInOnePiece) {
     };
     EXPECT_GT(bytes("whole.png").size(), 1000u);
     EXPECT_TRUE(bytes("whole.png") == bytes("banded.png"));
+    // An EXR poster, of the colour and of every AOV layer: within 3300 KiB (12 bytes a pixel as
+    // rendered, 6 on the way, OpenEXR's 128 rows and 1 MiB) and 9 MiB (56, 20) bands of 16 rows.
+    for (const auto& [name, extra] : {std::pair<std::string, std::string>{"c", " --max-memory 3300k"},
+                                      std::pair<std::string, std::string>{"all", " --aov all --max-memory 9m"}}) {
+        const std::string aov = name == "all" ? " --aov all" : "";
+        const Result one = run("render " + example + " -o " + path(name + "-whole.exr") + size + aov);
+        ASSERT_EQ(one.status, 0) << one.output;
+        EXPECT_EQ(one.output.find("bands "), std::string::npos) << one.output;
+        const Result bands = run("render " + example + " -o " + path(name + "-banded.exr") + size + extra);
+        ASSERT_EQ(bands.status, 0) << bands.output;
+        EXPECT_NE(bands.output.find("bands              4  of 16 rows"), std::string::npos) << name << bands.output;
+        EXPECT_GT(bytes(name + "-whole.exr").size(), 1000u);
+        EXPECT_TRUE(bytes(name + "-whole.exr") == bytes(name + "-banded.exr")) << name;
+    }
 }
 
 TEST_F(Cli, BadOptionValuesAreRejected) {

@@ -47,9 +47,10 @@ protected:
     fs::path dir_;
 };
 
-// Renders gallery.scene (with `extra` options) and sends the signal well into the render.
-void interruptRender(int signal, const fs::path& dir, const std::vector<std::string>& extra) {
-    const fs::path out = dir / "out.png", log = dir / "log.txt";
+// Renders gallery.scene to `name` (with `extra` options) and sends the signal well into the render.
+void interruptRender(int signal, const fs::path& dir, const std::vector<std::string>& extra,
+                     const std::string& name = "out.png") {
+    const fs::path out = dir / name, log = dir / "log.txt";
     { std::ofstream(out) << "previous picture"; }
     // Far more work than the test waits for: 1024 x 1024 pixels at 1024 samples each.
     const std::string scene = std::string(RAYCAST_SOURCE_DIR) + "/scenes/gallery.scene";
@@ -74,13 +75,19 @@ void interruptRender(int signal, const fs::path& dir, const std::vector<std::str
     std::vector<std::string> left;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
     std::sort(left.begin(), left.end());
-    EXPECT_EQ(left, (std::vector<std::string>{"log.txt", "out.png"}));  // no temporary file
+    EXPECT_EQ(left, (std::vector<std::string>{"log.txt", name}));  // no temporary file
 }
 
 TEST_P(Interrupt, LeavesTheDestinationUntouched) { interruptRender(GetParam(), dir_, {}); }
 
 // A poster (rendered in bands of 128 rows within 2 MiB) has begun its temporary file: it is removed.
 TEST_P(Interrupt, LeavesTheDestinationUntouchedByAPoster) { interruptRender(GetParam(), dir_, {"--max-memory", "2m"}); }
+
+// An EXR poster (bands of 64 rows within 3 MiB) and one of every AOV layer (80 rows within 10 MiB).
+TEST_P(Interrupt, LeavesTheDestinationUntouchedByAnExrPoster) {
+    interruptRender(GetParam(), dir_, {"--max-memory", "3m"}, "out.exr");
+    interruptRender(GetParam(), dir_, {"--max-memory", "10m", "--aov", "all"}, "out.exr");
+}
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, testing::Values(SIGINT, SIGTERM),
                          [](const testing::TestParamInfo<int>& info) { return info.param == SIGINT ? "Sigint" : "Sigterm"; });

@@ -21,11 +21,7 @@ class FrameScene;
 
 class FrameWork : public DealtWork {
 public:
-    enum class Kind {
-        Codes,   // 8-bit codes (PNG, JPEG, TGA, PPM)
-        Floats,  // a float picture (PFM, EXR)
-        Layers,  // colour, normal, depth and id (--aov all, one multi-layer EXR)
-    };
+    using Kind = PictureKind;  // what a frame travels and is written as
     struct Output {
         Kind kind;
         Encoding encoding;                          // of the 8-bit codes

@@ -30,12 +30,6 @@
 namespace raycast {
 namespace {
 
-// The memory of one pixel of every AOV layer: colour and normal in floats, depth, the object id.
-struct AovPixelBytes {
-    float colour[3], normal[3], depth;
-    std::uint32_t id;
-};
-
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -234,14 +228,16 @@ int RenderCommand::run(Job& job) const {
     if (samples) s.image.samples = *samples;
     if (std::string problem = imageSizeProblem(s.image); !problem.empty()) throw Error(problem);
     // A frame is held whole: 8-bit codes, a float film (PFM, EXR) or all four AOV layers; but a
-    // still PNG larger than a band, on the CPU and one process, is a poster (app/poster.h), of
-    // which memory holds a band.
+    // still PNG or EXR larger than a band, on the CPU and one process, is a poster (app/poster.h),
+    // of which memory holds a band.
     const ImageFormat pictureFormat = formatForPath(first);
-    const bool posterKind = !allLayers && writesInBands(pictureFormat) && s.animation.frames == 1 && job.ranks() == 1 &&
-                            device == "cpu";
-    const int bandRows = posterKind ? posterBandRows(s.image, memory.bound() - memory.estimate()) : 0;
-    reservePicture(memory, s.image, allLayers ? sizeof(AovPixelBytes) : storesFloats(pictureFormat) ? 3 * sizeof(float) : 3,
-                   bandRows);
+    const PictureKind kind = allLayers                     ? PictureKind::Layers
+                             : storesFloats(pictureFormat) ? PictureKind::Floats  // PFM and EXR need the floats
+                                                           : PictureKind::Codes;
+    const bool posterKind = writesInBands(pictureFormat) && s.animation.frames == 1 && job.ranks() == 1 && device == "cpu";
+    const PixelCost& cost = pixelCostOf(kind);
+    const int bandRows = posterKind ? posterBandRows(s.image, cost, memory.bound() - memory.estimate()) : 0;
+    reservePicture(memory, s.image, cost, bandRows);
     const FramePlan plan = planFrames(*this, out, s, job);
     const double loadMs = millisecondsSince(start);
 
@@ -254,11 +250,7 @@ int RenderCommand::run(Job& job) const {
     options.progress = progress && !animated;  // an animation's bar counts frames instead
     options.cancel = &interrupted;
     const bool linear = encoding == "linear" || options.aov != Aov::Colour;
-    const ImageFormat format = formatForPath(plan.path(0));
-    const FrameWork::Output output{allLayers ? FrameWork::Kind::Layers
-                                   : storesFloats(format) ? FrameWork::Kind::Floats  // PFM and EXR need the floats
-                                                          : FrameWork::Kind::Codes,
-                                   linear ? Encoding::Linear : Encoding::Srgb, WriteOptions{quality},
+    const FrameWork::Output output{kind, linear ? Encoding::Linear : Encoding::Srgb, WriteOptions{quality},
                                    [&](int frame) { return plan.path(frame); }};
     // Frames dealt to the ranks when each gets one; else the frames in turn, each frame's tiles
     // over the job's scheduler.
@@ -281,8 +273,7 @@ int RenderCommand::run(Job& job) const {
             view.camera = cameraAtFrame(s, plan.todo.front());
             // --device cpu: the backend is the CPU renderer.
             posterStats = renderPoster(static_cast<const CpuRenderer&>(frameScene.backendFor(plan.todo.front())), view,
-                                       output.encoding, options,
-                                       bandRows, plan.path(plan.todo.front()));
+                                       kind, output.encoding, options, bandRows, plan.path(plan.todo.front()));
         } else if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
         } else {

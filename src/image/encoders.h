@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "image/aov_layers.h"
@@ -45,6 +46,30 @@ void writeJpeg(std::FILE* out, const Rows8& rows, int quality);  // quality 1 to
 void writePfm(std::FILE* out, const Image& image);  // always linear floats
 void writeExr(std::FILE* out, const Image& image);   // half-float R, G, B, linear
 void writeExr(std::FILE* out, const AovLayers& layers);  // R G B, N.X N.Y N.Z, Z, id (write_exr.cpp)
+
+// An OpenEXR file written as its rows come, top to bottom, in bands of any height: the same bytes
+// as writeExr of the whole picture (OpenEXR compresses each 16-line chunk once all its lines have
+// come). `layers`: the channels of writeExr(AovLayers), given by write(const AovLayers&); else
+// R, G, B, given by write(const Image&). Throws Error on failure.
+class ExrStream {
+public:
+    ExrStream(std::FILE* out, int width, int height, bool layers);  // writes the header
+    ~ExrStream();
+    ExrStream(const ExrStream&) = delete;
+    ExrStream& operator=(const ExrStream&) = delete;
+
+    void write(const Image& band);      // the next band.height rows
+    void write(const AovLayers& band);  // the same, every layer band.colour.height rows
+    void finish();                      // after the last row: writes the line offset table
+
+private:
+    void write(const Image& colour, const Image* normal, const float* depth, const std::uint32_t* id);
+
+    struct State;
+    std::unique_ptr<State> state_;
+    int width_, height_, rowsDone_ = 0;
+    bool layers_;
+};
 
 // fwrite that throws Error carrying strerror(errno) on a short write.
 void writeBytes(std::FILE* out, const void* data, std::size_t size);

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <optional>
 #include <system_error>
+#include <type_traits>
 
 #include "core/error.h"
 #include "image/encoders.h"
@@ -204,47 +206,69 @@ void writeImage(const AovLayers& layers, const std::string& path) {
     if (formatForPath(path) != ImageFormat::Exr)
         throw Error(fmt::format("cannot write '{}': all the AOV layers go into one OpenEXR file (.exr)", path));
     const Image& c = layers.colour;
-    const std::size_t pixels = static_cast<std::size_t>(c.width) * c.height;
-    if (layers.normal.width != c.width || layers.normal.height != c.height || layers.depth.size() != pixels ||
-        layers.id.size() != pixels)
-        throw Error(fmt::format("cannot write '{}': the AOV layers differ in size", path));
+    // Layers of other sizes than the colour's are ExrStream's Error, and the temporary file goes.
     writeThroughTemp(path, c.width, c.height, c.rgb.size(), [&](std::FILE* out) { writeExr(out, layers); });
 }
 
-bool writesInBands(ImageFormat format) { return format == ImageFormat::Png; }
+bool writesInBands(ImageFormat format) { return format == ImageFormat::Png || format == ImageFormat::Exr; }
 
 struct ImageStream::State {
-    State(const std::string& path, int width, int height, Encoding encoding)
-        : path(path), temp(path), png(temp.stream(), width, height, encoding), width(width), height(height) {}
+    State(const std::string& path, int width, int height, PictureKind kind, Encoding encoding)
+        : path(path), kind(kind), temp(path), width(width), height(height) {
+        if (kind == PictureKind::Codes)
+            png.emplace(temp.stream(), width, height, encoding);
+        else
+            exr.emplace(temp.stream(), width, height, kind == PictureKind::Layers);
+    }
     std::string path;
-    TempFile    temp;
-    PngStream   png;
+    PictureKind kind;
+    TempFile    temp;  // declared before the encoders, so destroyed after them
+    std::optional<PngStream> png;
+    std::optional<ExrStream> exr;
     int         width, height, rows = 0;
 };
 
-ImageStream::ImageStream(const std::string& path, int width, int height, Encoding encoding) {
-    if (!writesInBands(formatForPath(path)))
-        throw Error(fmt::format("cannot write '{}' band by band: only PNG can be", path));
+ImageStream::ImageStream(const std::string& path, int width, int height, PictureKind kind, Encoding encoding) {
+    const ImageFormat format = formatForPath(path);
+    if (!writesInBands(format) || (format == ImageFormat::Png) != (kind == PictureKind::Codes))
+        throw Error(fmt::format("cannot write '{}' band by band: only PNG (of 8-bit codes) and EXR (of floats) can be",
+                                path));
     if (width <= 0 || height <= 0)
         throw Error(fmt::format("cannot write '{}': the image is empty or malformed ({}x{})", path, width, height));
-    orCannotWrite(path, [&] { state_ = std::make_unique<State>(path, width, height, encoding); });
+    orCannotWrite(path, [&] { state_ = std::make_unique<State>(path, width, height, kind, encoding); });
 }
 
 ImageStream::~ImageStream() = default;
 
-void ImageStream::write(const Image8& rows) {
-    if (rows.width != state_->width || state_->rows + rows.height > state_->height)
-        throw Error(fmt::format("cannot write '{}': a band of {}x{} rows does not fit the {}x{} picture at row {}",
-                                state_->path, rows.width, rows.height, state_->width, state_->height, state_->rows));
-    orCannotWrite(state_->path, [&] { state_->png.write(Rows8(rows)); });
-    state_->rows += rows.height;
+template <class Band>
+void ImageStream::writeBand(const Band& band, int width, int height, PictureKind kind) {
+    State& s = *state_;
+    if (kind != s.kind || width != s.width || height <= 0 || s.rows + height > s.height)
+        throw Error(fmt::format("cannot write '{}': a band of {}x{} rows does not fit the {}x{} picture at row {}", s.path,
+                                width, height, s.width, s.height, s.rows));
+    orCannotWrite(s.path, [&] {
+        if constexpr (std::is_same_v<Band, Image8>)
+            s.png->write(Rows8(band));
+        else
+            s.exr->write(band);
+    });
+    s.rows += height;
+}
+
+void ImageStream::write(const Image8& rows) { writeBand(rows, rows.width, rows.height, PictureKind::Codes); }
+void ImageStream::write(const Image& rows) { writeBand(rows, rows.width, rows.height, PictureKind::Floats); }
+void ImageStream::write(const AovLayers& rows) {
+    writeBand(rows, rows.colour.width, rows.colour.height, PictureKind::Layers);
 }
 
 void ImageStream::finish() {
-    if (state_->rows != state_->height)
-        throw Error(fmt::format("cannot write '{}': {} of its {} rows were given", state_->path, state_->rows,
-                                state_->height));
-    orCannotWrite(state_->path, [&] { state_->temp.commit(state_->path); });
+    State& s = *state_;
+    if (s.rows != s.height)
+        throw Error(fmt::format("cannot write '{}': {} of its {} rows were given", s.path, s.rows, s.height));
+    orCannotWrite(s.path, [&] {
+        if (s.exr) s.exr->finish();
+        s.temp.commit(s.path);
+    });
 }
 
 }  // namespace raycast

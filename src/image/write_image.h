@@ -37,24 +37,36 @@ void writeImage(const Image8& image, const std::string& path, const WriteOptions
 // The layers of `--aov all` as one multi-layer OpenEXR file; any other extension is an Error.
 void writeImage(const AovLayers& layers, const std::string& path);
 
-// Whether `format` can be written band by band (ImageStream): PNG.
+// What a picture holds on its way to a file: 8-bit codes (PNG, JPEG, TGA, PPM), linear floats
+// (PFM, EXR) or the layers of `--aov all` (one multi-layer EXR).
+enum class PictureKind { Codes, Floats, Layers };
+
+// Whether `format` can be written band by band (ImageStream): PNG (from codes) and EXR (from
+// floats or layers).
 bool writesInBands(ImageFormat format);
 
 // A picture written band by band as it is rendered (a poster larger than memory), rows top to
-// bottom: the same file as writeImage of the whole Image8. It goes to a temporary file beside
+// bottom: the same file as writeImage of the whole picture. It goes to a temporary file beside
 // `path`, renamed into place by finish() after the last row; destroyed before that (an error, an
 // interrupted render), it removes what it wrote and the destination stays as it was.
 class ImageStream {
 public:
-    ImageStream(const std::string& path, int width, int height, Encoding encoding);  // PNG only; throws Error
+    // A PNG of Codes in `encoding`, or an EXR of Floats or Layers; throws Error otherwise.
+    ImageStream(const std::string& path, int width, int height, PictureKind kind, Encoding encoding = Encoding::Srgb);
     ~ImageStream();
     ImageStream(const ImageStream&) = delete;
     ImageStream& operator=(const ImageStream&) = delete;
 
-    void write(const Image8& rows);  // the next rows.height() rows, as wide as the picture
-    void finish();                   // after every row has been written
+    // The next rows of the picture, as wide as it, in the stream's kind.
+    void write(const Image8& rows);
+    void write(const Image& rows);
+    void write(const AovLayers& rows);
+    void finish();  // after every row has been written
 
 private:
+    template <class Band>
+    void writeBand(const Band& band, int width, int height, PictureKind kind);
+
     struct State;
     std::unique_ptr<State> state_;
 };

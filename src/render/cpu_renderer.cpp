@@ -1,5 +1,6 @@
 #include "render/cpu_renderer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -190,10 +191,13 @@ Image8 CpuRenderer::renderEncoded(const View& view, Encoding encoding, const Ren
     return renderEncodedRows(view, 0, view.height, encoding, options, stats);
 }
 
-Image8 CpuRenderer::renderEncodedRows(const View& view, int rowBegin, int rowEnd, Encoding encoding,
-                                      const RenderOptions& options, RenderStats* stats) const {
+// Rows [rowBegin, rowEnd) of the view at all its samples: each tile row's means in floats, with
+// the float operations of Film::release() (a float sum times 1 / samples), handed to
+// `store(offset, means, n)`, offset the first pixel's index within the rows.
+template <class Store>
+void CpuRenderer::renderMeans(const View& view, int rowBegin, int rowEnd, const RenderOptions& options,
+                              RenderStats* stats, Store&& store) const {
     const int spp = view.samplesPerPixel;
-    Image8 image(view.width, rowEnd - rowBegin, encoding);
     const std::uint64_t first = static_cast<std::uint64_t>(rowBegin) * view.width;  // the band's first pixel
     const float scale = 1.0f / static_cast<float>(spp);
     renderTiles(view, TileGrid(view.width, view.height, rowBegin, rowEnd), 0, spp, options, stats,
@@ -206,7 +210,27 @@ Image8 CpuRenderer::renderEncodedRows(const View& view, int rowBegin, int rowEnd
         }
         if (spp > 1)
             for (int i = 0; i < 3 * n; ++i) mean[i] *= scale;
-        encode8Bit(mean, &image.rgb[3 * (pixel - first)], 3 * static_cast<std::size_t>(n), encoding);
+        store(pixel - first, mean, n);
+    });
+}
+
+Image8 CpuRenderer::renderEncodedRows(const View& view, int rowBegin, int rowEnd, Encoding encoding,
+                                      const RenderOptions& options, RenderStats* stats) const {
+    Image8 image(view.width, rowEnd - rowBegin, encoding);
+    renderMeans(view, rowBegin, rowEnd, options, stats, [&](std::uint64_t offset, const float* mean, int n) {
+        encode8Bit(mean, &image.rgb[3 * offset], 3 * static_cast<std::size_t>(n), encoding);
+    });
+    return image;
+}
+
+Image CpuRenderer::renderRows(const View& view, int rowBegin, int rowEnd, const RenderOptions& options,
+                              RenderStats* stats) const {
+    Image image;  // every pixel is stored once: no zeroing first
+    image.width = view.width;
+    image.height = rowEnd - rowBegin;
+    image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+    renderMeans(view, rowBegin, rowEnd, options, stats, [&](std::uint64_t offset, const float* mean, int n) {
+        std::copy(mean, mean + 3 * n, &image.rgb[3 * offset]);
     });
     return image;
 }

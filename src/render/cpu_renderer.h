@@ -27,8 +27,14 @@ public:
     // size): one band of a poster, whose bytes are those rows of renderEncoded's.
     Image8 renderEncodedRows(const View& view, int rowBegin, int rowEnd, Encoding encoding, const RenderOptions& options,
                              RenderStats* stats) const;
+    // Rows [rowBegin, rowEnd) as floats (rowBegin a multiple of the tile size): one band of a
+    // float poster, whose floats are those rows of render()'s.
+    Image renderRows(const View& view, int rowBegin, int rowEnd, const RenderOptions& options, RenderStats* stats) const;
 
 private:
+    template <class Store>
+    void renderMeans(const View& view, int rowBegin, int rowEnd, const RenderOptions& options, RenderStats* stats,
+                     Store&& store) const;
     template <class Store>
     void renderTiles(const View& view, const TileGrid& grid, int firstSample, int endSample, const RenderOptions& options,
                      RenderStats* stats, Store&& store) const;

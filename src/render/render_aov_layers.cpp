@@ -6,8 +6,12 @@
 
 namespace raycast {
 
-AovLayers renderAovLayers(const RenderBackend& backend, const View& view, const RenderOptions& options,
-                          RenderStats* stats) {
+namespace {
+
+// The four passes through `render(view, options, stats)`, each a float picture (of the whole view,
+// or of a band of its rows), turned into the layers' units.
+template <class Render>
+AovLayers layersOf(const Render& render, const View& view, const RenderOptions& options, RenderStats* stats) {
     RenderStats total;
     auto pass = [&](Aov aov) {
         RenderOptions o = options;
@@ -16,7 +20,7 @@ AovLayers renderAovLayers(const RenderBackend& backend, const View& view, const 
         View v = view;
         if (aov != Aov::Colour) v.samplesPerPixel = 1;
         RenderStats s;
-        Image image = render(backend, v, o, &s);
+        Image image = render(v, o, &s);
         total.seconds += s.seconds;
         total.rays += s.rays;
         total.background += s.background;
@@ -40,6 +44,21 @@ AovLayers renderAovLayers(const RenderBackend& backend, const View& view, const 
     }
     if (stats) *stats = total;
     return layers;
+}
+
+}  // namespace
+
+AovLayers renderAovLayers(const RenderBackend& backend, const View& view, const RenderOptions& options,
+                          RenderStats* stats) {
+    return layersOf([&](const View& v, const RenderOptions& o, RenderStats* s) { return render(backend, v, o, s); },
+                    view, options, stats);
+}
+
+AovLayers renderAovLayerRows(const CpuRenderer& renderer, const View& view, int rowBegin, int rowEnd,
+                             const RenderOptions& options, RenderStats* stats) {
+    return layersOf([&](const View& v, const RenderOptions& o,
+                        RenderStats* s) { return renderer.renderRows(v, rowBegin, rowEnd, o, s); },
+                    view, options, stats);
 }
 
 AovLayers renderAovLayers(const SceneAccel& accel, const RenderOptions& options, RenderStats* stats) {

@@ -55,23 +55,42 @@ inline std::string imageSizeProblem(const ImageSettings& image) {
     return {};
 }
 
-// The memory of a PNG rendered in bands of `rows` rows of `rowBytes` bytes of codes (app/poster.h):
-// a band's codes, the deflated bytes of the file's bands in flight (at most as many) and one file
-// band waiting (64 rows or 1 MiB).
-constexpr std::uint64_t bandedPictureBytes(std::uint64_t rowBytes, std::uint64_t rows) {
-    return rowBytes * (2 * rows + 64) + (1u << 20);
+// The memory one pixel of a picture takes: held whole, or in a band of a poster rendered in bands
+// (app/poster.h), as rendered and on its way to the file, where the writer also keeps some rows
+// of its own.
+struct PixelCost {
+    std::size_t whole;     // held whole: 3 codes, 12 a float film, 32 all AOV layers
+    std::size_t band;      // of a band as rendered
+    std::size_t file;      // of a band, and of the writer's rows, on the way to the file
+    std::size_t fileRows;  // rows the writer keeps besides the band
+};
+
+// 8-bit codes (PNG, JPEG, TGA, PPM): the band's codes, its deflated bytes in flight (at most as
+// many) and a PNG deflate band of 64 rows (or 1 MiB) waiting for its rows.
+inline constexpr PixelCost codesPixelCost{3, 3, 3, 64};
+// A float film (PFM, EXR): a band's floats and their half copies for the file; OpenEXR's two line
+// buffers of 16 rows, each with its compressor's input and output, are within 128 rows of halves.
+inline constexpr PixelCost floatsPixelCost{12, 12, 6, 128};
+// The layers of `--aov all`: held whole, the colour and normal floats, depth and id (32 bytes); a
+// band holds the four passes' float pictures and the depth and id layers made from them (56), and
+// the file's channels (half colour and normal, float depth, uint id: 20) in its line buffers.
+inline constexpr PixelCost layersPixelCost{32, 56, 20, 128};
+
+// The memory of a picture `width` pixels wide rendered in bands of `rows` rows: the band as
+// rendered and on its way to the file, the writer's own rows, and 1 MiB for the rest of the writer.
+constexpr std::uint64_t bandedPictureBytes(std::uint64_t width, std::uint64_t rows, const PixelCost& cost) {
+    return width * (rows * cost.band + (rows + cost.fileRows) * cost.file) + (1u << 20);
 }
 
-// Adds the picture's memory to the scene's estimate, or throws Error naming both figures:
-// `pixelBytes` a pixel (12 for a float film, 3 for 8-bit codes, 32 for all AOV layers); for a PNG
-// rendered in bands of `bandRows` rows (0: in one piece) bandedPictureBytes.
-inline void reservePicture(MemoryBudget& memory, const ImageSettings& image, std::size_t pixelBytes, int bandRows = 0) {
-    const std::uint64_t rowBytes = static_cast<std::uint64_t>(image.width) * pixelBytes;
-    const std::uint64_t rows = static_cast<std::uint64_t>(bandRows > 0 ? std::min(bandRows, image.height) : image.height);
-    const std::uint64_t bytes = bandRows > 0 ? bandedPictureBytes(rowBytes, rows) : rowBytes * rows;
+// Adds the picture's memory to the scene's estimate, or throws Error naming both figures: the
+// picture held whole, or rendered in bands of `bandRows` rows (0: in one piece).
+inline void reservePicture(MemoryBudget& memory, const ImageSettings& image, const PixelCost& cost, int bandRows = 0) {
+    const std::uint64_t width = static_cast<std::uint64_t>(image.width);
+    const std::uint64_t bytes = bandRows > 0 ? bandedPictureBytes(width, std::min(bandRows, image.height), cost)
+                                             : width * static_cast<std::uint64_t>(image.height) * cost.whole;
     if (!memory.reserve(bytes))
         throw Error(memory.refusal(fmt::format("the scene with a {} x {} picture{}", image.width, image.height,
-                                               pixelBytes > 3 ? " as floats" : ""),
+                                               cost.whole > 3 ? " as floats" : ""),
                                    memory.estimate() + bytes));
 }
 
