@@ -28,8 +28,8 @@ std::string bytesOf(const fs::path& path) {
 }
 
 // A shipped scene at width x height and 2 samples a pixel, on the CPU.
-struct Setup {
-    Setup(const std::string& name, int width, int height)
+struct OnCpu {
+    OnCpu(const std::string& name, int width, int height)
         : scene(twoSamples(shippedScene(name, width, height))), accel(scene), renderer(accel, scheduler),
           view(sceneView(scene)) {}
     static Scene twoSamples(Scene scene) {
@@ -53,7 +53,7 @@ protected:
 
     // The scene at width x height as one PNG and as PNGs of bands of each height in `bandRows`.
     void expectBandsMatchOnePiece(const std::string& sceneName, int width, int height, std::initializer_list<int> bandRows) {
-        const Setup setup(sceneName, width, height);
+        const OnCpu setup(sceneName, width, height);
         const CpuRenderer& renderer = setup.renderer;
         const View& view = setup.view;
         const fs::path whole = dir_ / "whole.png";
@@ -78,7 +78,7 @@ protected:
     // of bands of each height in `bandRows`; each band's floats and layers are exactly those rows
     // of the one-piece render's.
     void expectExrBandsMatchOnePiece(const std::string& sceneName, int width, int height, std::initializer_list<int> bandRows) {
-        const Setup setup(sceneName, width, height);
+        const OnCpu setup(sceneName, width, height);
         const CpuRenderer& renderer = setup.renderer;
         const View& view = setup.view;
         const Image colour = render(renderer, view);
