@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <type_traits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "accel/packet_queries.h"
+#include "accel/page_array.h"
 
 namespace raycast {
 
@@ -48,25 +52,74 @@ std::vector<Aabb> boundedBoxes(const SceneAccel& accel) {
 }  // namespace
 
 SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
-    std::vector<Aabb> boxes;
-    std::vector<Ball> balls;
-    for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
-        const Aabb b = worldBounds(i);
-        if (b.finite()) {
+    // Every object's box and ball, computed in parallel into arrays of one slot an object whose
+    // pages are first touched by the threads that fill them (a million objects' 80 MB of boxes
+    // and balls, grown one push at a time on one thread, cost as much as the BVH's build); the
+    // unbounded objects are then squeezed out, keeping the bounded ones in order.
+    const std::size_t n = scene.objects.size();
+    PageArray<Aabb> boxes(n);
+    PageArray<Ball> balls(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            const auto id = static_cast<std::uint32_t>(i);
+            boxes[i] = worldBounds(id);
+            if (!boxes[i].finite()) continue;
             const Object& o = scene.objects[i];
-            bounded_.push_back(i);
-            boxes.push_back(b);
-            balls.push_back(visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), b); }));
-        } else {
-            unbounded_.push_back(i);
+            balls[i] = visitShape(scene, o.shape, [&](const auto& shape) { return worldBallOf(shape, transformOf(o), boxes[i]); });
         }
+    });
+    bounded_.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (!boxes[i].finite()) {
+            unbounded_.push_back(i);
+            continue;
+        }
+        const std::size_t k = bounded_.size();
+        boxes[k] = boxes[i];
+        balls[k] = balls[i];
+        bounded_.push_back(i);
     }
-    bvh_ = SceneBvh(boxes, bounded_, balls);
+    const std::size_t count = bounded_.size();
+    bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
+    findInsides();
     packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
         return visitShape(scene, o.shape, [](const auto& shape) {
             return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
         });
     });
+}
+
+void SceneAccel::findInsides() {
+    const auto exact = [&](std::uint32_t object) {
+        return visitShape(scene_, scene_.objects[object].shape, [](const auto& shape) {
+            return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
+        });
+    };
+    // Only transmissive objects: rays start inside an object by passing through its surface.
+    std::vector<std::uint32_t> queried;  // indices into bounded_
+    for (std::uint32_t i = 0; i < bounded_.size(); ++i) {
+        const Object& o = scene_.objects[bounded_[i]];
+        if (scene_.materials[o.material].transmission != Colour{} && exact(bounded_[i])) queried.push_back(i);
+    }
+    if (queried.empty() || bounded_.size() == 1) return;
+    std::vector<Aabb> boxes;
+    boxes.reserve(bounded_.size());
+    for (std::uint32_t object : bounded_) boxes.push_back(widenedBox(worldBounds(object)));
+    const std::vector<BoxNeighbours> near = boxNeighbours(boxes, queried);
+    insideOf_.assign(scene_.objects.size(), noInside);
+    for (std::size_t q = 0; q < queried.size(); ++q) {
+        const BoxNeighbours& n = near[q];
+        if (n.count == BoxNeighbours::unknown) continue;
+        Inside in{boxes[queried[q]], bounded_[queried[q]], n.count, {}};
+        bool allExact = true;
+        for (std::uint32_t k = 0; k < n.count; ++k) {
+            in.objects[k] = bounded_[n.index[k]];
+            allExact = allExact && exact(in.objects[k]);
+        }
+        if (!allExact) continue;
+        insideOf_[in.object] = static_cast<std::uint32_t>(inside_.size());
+        inside_.push_back(in);
+    }
 }
 
 const Bvh& SceneAccel::bvh() const {
@@ -97,6 +150,18 @@ TileEntry SceneAccel::entryFor(const Frustum& frustum) const {
 
 bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
                            TraversalScratch& scratch) const {
+    return nearest(ray, tMin, tMax, hit, entry, noInside, scratch);
+}
+
+bool SceneAccel::intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
+                                 TraversalScratch& scratch) const {
+    const std::uint32_t slot = inside < insideOf_.size() ? insideOf_[inside] : noInside;
+    return nearest(ray, tMin, tMax, hit, rootEntry, slot != noInside && contains(inside_[slot].box, ray.origin) ? slot : noInside,
+                   scratch);
+}
+
+bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
+                         std::uint32_t inside, TraversalScratch& scratch) const {
     // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
     // tile's rays, from `start`.
     const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
@@ -123,14 +188,25 @@ bool SceneAccel::intersect(const Ray& ray, double tMin, double tMax, Hit& hit, c
         hit.object = bounded_[0];
         return true;
     }
-    found |= bvh_.intersect(ray, tMin, tMax, [&](std::uint32_t object, double& tFar) {
+    const auto take = [&](std::uint32_t object, double& tFar) {
         SurfaceHit candidate;
         if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
         hit.surface = candidate;
         hit.object = object;
         return true;
-    }, entry);
+    };
+    if (inside != noInside) {
+        // The ray starts in the object's widened box. When the object has a hit, the way to it
+        // lies in that box, so only objects whose boxes overlap it can be hit sooner (findInsides):
+        // every other object's hit lies in its own box, which the way never enters.
+        const Inside& in = inside_[inside];
+        if (take(in.object, tMax)) {
+            for (std::uint32_t k = 0; k < in.count; ++k) take(in.objects[k], tMax);
+            return true;
+        }
+    }
+    found |= bvh_.intersect(ray, tMin, tMax, take, entry);
     return found;
 }
 
