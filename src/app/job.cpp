@@ -41,7 +41,7 @@ void Job::agree(std::vector<int>& values) const {
     if (session_) session_->broadcast(values);
 }
 void Job::deal(std::span<const int> items, DealtWork& work, const std::atomic<bool>* cancel) const {
-    if (session_) return dealItems(*session_, items, 1, work, cancel);
+    if (session_) return dealItems(*session_, items, 1, ItemGrain::Coarse, work, cancel);
     dealHere(items, work, cancel);
 }
 #else

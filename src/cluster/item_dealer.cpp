@@ -1,5 +1,6 @@
 #include "cluster/item_dealer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include "cluster/idle_pause.h"
 #include "cluster/mpi_session.h"
 #include "core/error.h"
 
@@ -28,17 +30,22 @@ enum Tag : int {
     Bye,          // rank -> 0: empty; the rank sends nothing more in this deal
 };
 
-// Between polls that found nothing to do. Blocking MPI calls would spin a core (Open MPI polls
-// its shared-memory queues), which the render threads need; a sleep gives it back. Rank 0's
-// sleeps double while nothing comes, from 50 us to 2 ms (each wake-up costs CPU time the render
-// threads lose; the items each rank holds in advance cover the delay). Another rank waits on its
-// threads' results instead, and polls only for an answer or a send under way.
-constexpr std::chrono::microseconds shortestPause{50}, longestPause{2000};
+// How many items a request brings: guided self-scheduling (Polychronopoulos and Kuck, "Guided
+// Self-Scheduling: A Practical Scheduling Scheme for Parallel Supercomputers", IEEE Trans.
+// Computers 1987): a share of what is left, 1 / (2 N) of it for N ranks, and at least what the
+// rank asked for. The first grants are large (a rank renders for a long while before it asks
+// again, so the few requests cost nothing, even when rank 0 answers late: it answers between two
+// of its own tiles, and on a loaded machine between two of its time slices); the last are small,
+// so that the ranks finish together.
+int grantSize(std::size_t left, int ranks, int wanted) {
+    const std::size_t share = (left + 2 * static_cast<std::size_t>(ranks) - 1) / (2 * static_cast<std::size_t>(ranks));
+    return static_cast<int>(std::min(left, std::max(share, static_cast<std::size_t>(wanted))));
+}
+// Another rank asks again once it holds (being rendered or waiting) no more than half its last
+// grant, or than `lowWater` items a thread, and asks for at least as many again: the answer has
+// that many items' time to come while its threads work on.
+int lowWater(ItemGrain grain) { return grain == ItemGrain::Fine ? 4 : 1; }
 constexpr auto resultWait = std::chrono::milliseconds(10);  // then a look at the cancel flag
-// Items another rank holds per thread (being rendered or waiting): it asks for more once it
-// holds half of them or fewer, so that a request brings several and the rank never runs dry
-// while rank 0 sleeps.
-constexpr int itemsPerThread = 6;
 
 void check(int code, const char* call) {
     if (code == MPI_SUCCESS) return;
@@ -50,18 +57,41 @@ void check(int code, const char* call) {
 
 bool isSet(const std::atomic<bool>* flag) { return flag && flag->load(std::memory_order_relaxed); }
 
-// `count` threads running `body`; the first exception is kept for rethrow() and raises `failed`.
+// The first exception of any thread, for rethrow() once every thread has stopped.
+class FirstError {
+public:
+    void keep(std::exception_ptr error) {
+        std::lock_guard lock(mutex_);
+        if (!error_) error_ = error;
+        failed_.store(true);
+    }
+    template <class Body>
+    void guard(const Body& body) {
+        try {
+            body();
+        } catch (...) {
+            keep(std::current_exception());
+        }
+    }
+    bool failed() const { return failed_.load(); }
+    void rethrow() {
+        std::lock_guard lock(mutex_);
+        if (error_) std::rethrow_exception(error_);
+    }
+
+private:
+    std::mutex mutex_;
+    std::exception_ptr error_;
+    std::atomic<bool> failed_{false};
+};
+
+// `count` threads running `body`; an exception ends its thread and is kept in `errors`.
 class Producers {
 public:
-    Producers(int count, const std::function<void()>& body, std::atomic<bool>& failed) : alive_(count) {
+    Producers(int count, const std::function<void()>& body, FirstError& errors) : alive_(count) {
         for (int i = 0; i < count; ++i)
-            threads_.emplace_back([this, body, &failed] {
-                try {
-                    body();
-                } catch (...) {
-                    keep(std::current_exception());
-                    failed.store(true);
-                }
+            threads_.emplace_back([this, body, &errors] {
+                errors.guard(body);
                 alive_.fetch_sub(1, std::memory_order_release);
             });
     }
@@ -72,42 +102,34 @@ public:
         for (std::thread& t : threads_)
             if (t.joinable()) t.join();
     }
-    void keep(std::exception_ptr error) {
-        std::lock_guard lock(mutex_);
-        if (!error_) error_ = error;
-    }
-    void rethrow() {
-        join();
-        if (error_) std::rethrow_exception(error_);
-    }
 
 private:
     std::atomic<int> alive_;
     std::vector<std::thread> threads_;
-    std::mutex mutex_;
-    std::exception_ptr error_;
 };
 
 // Rank 0: deals the items, renders some itself, consumes all, until every other rank said bye.
-void assemble(const MpiSession& session, std::span<const int> items, int slots, DealtWork& work,
+void assemble(const MpiSession& session, std::span<const int> items, int slots, ItemGrain grain, DealtWork& work,
               const std::atomic<bool>* cancel) {
     std::atomic<std::size_t> next{0}, consumed{0};
-    std::atomic<bool> failed{false};
+    FirstError errors;
     const auto take = [&]() -> std::optional<int> {
-        if (isSet(cancel) || failed.load()) return std::nullopt;
+        if (isSet(cancel) || errors.failed()) return std::nullopt;
         const std::size_t i = next.fetch_add(1);
         if (i >= items.size()) return std::nullopt;
         return items[i];
     };
-    Producers local(slots, [&] {
+    const auto render = [&](int item, std::vector<std::byte>& result) {
+        result.clear();
+        work.produce(item, result);
+        work.consume(item, result);
+        consumed.fetch_add(1);
+    };
+    const bool renders = grain == ItemGrain::Fine;  // this thread renders items too
+    Producers local(renders ? slots - 1 : slots, [&] {
         std::vector<std::byte> result;
-        while (const std::optional<int> item = take()) {
-            result.clear();
-            work.produce(*item, result);
-            work.consume(*item, result);
-            consumed.fetch_add(1);
-        }
-    }, failed);
+        while (const std::optional<int> item = take()) render(*item, result);
+    }, errors);
 
     struct Incoming {
         MPI_Request request;
@@ -115,21 +137,22 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
     };
     std::list<Incoming> incoming;
     int byes = 0;
-    auto pause = shortestPause;
-    try {
-    while (byes < session.size() - 1 || !incoming.empty()) {
+    // Every message waiting: requests answered, results received and consumed. True if any was.
+    const auto lookAtMessages = [&] {
         bool busy = false;
-        int found = 0;
-        MPI_Message message;
-        MPI_Status status;
-        check(MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &found, &message, &status), "MPI_Improbe");
-        if (found) {
+        for (;;) {
+            int found = 0;
+            MPI_Message message;
+            MPI_Status status;
+            check(MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &found, &message, &status), "MPI_Improbe");
+            if (!found) break;
             busy = true;
             if (status.MPI_TAG == Request) {
                 int wanted = 0;
                 check(MPI_Mrecv(&wanted, 1, MPI_INT, &message, MPI_STATUS_IGNORE), "MPI_Mrecv");
                 std::vector<int> granted;
-                while (static_cast<int>(granted.size()) < wanted)
+                const int grant = grantSize(items.size() - std::min(next.load(), items.size()), session.size(), wanted);
+                while (static_cast<int>(granted.size()) < grant)
                     if (const std::optional<int> item = take()) granted.push_back(*item);
                     else break;
                 check(MPI_Send(granted.data(), static_cast<int>(granted.size()), MPI_INT, status.MPI_SOURCE, Assign,
@@ -156,32 +179,45 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
             busy = true;
             int item = 0;
             std::memcpy(&item, in->bytes.data(), sizeof item);
-            try {
-                if (!failed.load()) {
-                    work.consume(item, std::span(in->bytes).subspan(sizeof item));
-                    consumed.fetch_add(1);
-                }
-            } catch (...) {
-                local.keep(std::current_exception());
-                failed.store(true);
-            }
+            if (!errors.failed()) errors.guard([&] {
+                work.consume(item, std::span(in->bytes).subspan(sizeof item));
+                consumed.fetch_add(1);
+            });
             in = incoming.erase(in);
         }
-        pause = busy ? shortestPause : std::min(2 * pause, longestPause);
-        if (!busy) std::this_thread::sleep_for(pause);
-    }
+        return busy;
+    };
+
+    std::vector<std::byte> result;
+    bool rendering = renders;  // this thread still finds items to render
+    IdlePause pause;
+    try {
+        for (;;) {
+            const bool busy = lookAtMessages();
+            if (rendering) {
+                if (const std::optional<int> item = take()) {
+                    errors.guard([&] { render(*item, result); });
+                    continue;
+                }
+                rendering = false;
+            }
+            if (byes == session.size() - 1 && incoming.empty()) break;
+            if (busy) pause.reset();
+            else pause.sleep();
+        }
     } catch (...) {
-        failed.store(true);  // the local threads stop at their next item
+        errors.keep(std::current_exception());  // the local threads stop at their next item
         throw;
     }
-    local.rethrow();
+    local.join();
+    errors.rethrow();
     if (!isSet(cancel) && consumed.load() != items.size())
         throw Error(fmt::format("{} of {} parts of the render are missing: a rank stopped before rendering its share",
                                 items.size() - consumed.load(), items.size()));
 }
 
 // Any other rank: asks rank 0 for items, renders them on its threads, sends the results back.
-void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
+void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<bool>* cancel) {
     std::mutex mutex;
     std::condition_variable wake;  // a render thread: items came, or there are no more
     std::condition_variable resulted;  // the MPI thread: a result is in the outbox
@@ -189,8 +225,20 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
     int rendering = 0;             // started, result not yet in the outbox
     bool noMore = false;           // rank 0 has no more items for this rank (or it stops)
     std::deque<std::vector<std::byte>> outbox;
-    std::atomic<bool> failed{false};
-    Producers local(slots, [&] {
+    FirstError errors;
+    const auto render = [&](int item) {
+        std::vector<std::byte> result(sizeof item);
+        std::memcpy(result.data(), &item, sizeof item);
+        work.produce(item, result);
+        {
+            std::lock_guard lock(mutex);
+            outbox.push_back(std::move(result));
+            --rendering;
+        }
+        resulted.notify_one();
+    };
+    const bool renders = grain == ItemGrain::Fine;  // this thread renders items too
+    Producers local(renders ? slots - 1 : slots, [&] {
         for (;;) {
             int item = 0;
             {
@@ -201,17 +249,9 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
                 queue.pop_front();
                 ++rendering;
             }
-            std::vector<std::byte> result(sizeof item);
-            std::memcpy(result.data(), &item, sizeof item);
-            work.produce(item, result);
-            {
-                std::lock_guard lock(mutex);
-                outbox.push_back(std::move(result));
-                --rendering;
-            }
-            resulted.notify_one();
+            render(item);
         }
-    }, failed);
+    }, errors);
 
     struct Outgoing {
         MPI_Request request;
@@ -219,76 +259,93 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
     };
     std::list<Outgoing> outgoing;
     bool asking = false;  // a request is on its way, its answer not yet read
-    int asked = 0;
+    int asked = 0, lastGrant = 0;
+    const int low = lowWater(grain) * slots;
+    IdlePause pause;
     try {
-    for (;;) {
-        bool busy = false;
-        const bool stop = isSet(cancel) || failed.load();
-        std::deque<std::vector<std::byte>> ready;
-        {
-            std::lock_guard lock(mutex);
-            ready.swap(outbox);
-        }
-        for (std::vector<std::byte>& bytes : ready) {
-            Outgoing& out = outgoing.emplace_back();
-            out.bytes = std::move(bytes);
-            check(MPI_Isend(out.bytes.data(), static_cast<int>(out.bytes.size()), MPI_BYTE, 0, Result, MPI_COMM_WORLD,
-                            &out.request),
-                  "MPI_Isend");
-            busy = true;
-        }
-        for (auto out = outgoing.begin(); out != outgoing.end();) {
-            int done = 0;
-            check(MPI_Test(&out->request, &done, MPI_STATUS_IGNORE), "MPI_Test");
-            out = done ? outgoing.erase(out) : std::next(out);
-        }
-        if (!asking && !noMore) {
-            std::unique_lock lock(mutex);
-            if (stop) {
-                noMore = true;
-                queue.clear();
-                wake.notify_all();
-            } else if (const int wanted = itemsPerThread * slots - static_cast<int>(queue.size()) - rendering;
-                       2 * wanted >= itemsPerThread * slots) {
-                lock.unlock();
-                check(MPI_Send(&wanted, 1, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
-                asking = true;
-                asked = wanted;
+        for (;;) {
+            bool busy = false;
+            const bool stop = isSet(cancel) || errors.failed();
+            std::deque<std::vector<std::byte>> ready;
+            {
+                std::lock_guard lock(mutex);
+                ready.swap(outbox);
+            }
+            for (std::vector<std::byte>& bytes : ready) {
+                Outgoing& out = outgoing.emplace_back();
+                out.bytes = std::move(bytes);
+                check(MPI_Isend(out.bytes.data(), static_cast<int>(out.bytes.size()), MPI_BYTE, 0, Result,
+                                MPI_COMM_WORLD, &out.request),
+                      "MPI_Isend");
                 busy = true;
             }
-        }
-        if (asking) {
-            int found = 0;
-            MPI_Message message;
-            MPI_Status status;
-            check(MPI_Improbe(0, Assign, MPI_COMM_WORLD, &found, &message, &status), "MPI_Improbe");
-            if (found) {
-                int count = 0;
-                check(MPI_Get_count(&status, MPI_INT, &count), "MPI_Get_count");
-                std::vector<int> granted(static_cast<std::size_t>(count));
-                check(MPI_Mrecv(granted.data(), count, MPI_INT, &message, MPI_STATUS_IGNORE), "MPI_Mrecv");
-                {
-                    std::lock_guard lock(mutex);
-                    if (!stop) queue.insert(queue.end(), granted.begin(), granted.end());
-                    if (count < asked || stop) noMore = true;
+            for (auto out = outgoing.begin(); out != outgoing.end();) {
+                int done = 0;
+                check(MPI_Test(&out->request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+                out = done ? outgoing.erase(out) : std::next(out);
+            }
+            if (!asking && !noMore) {
+                std::unique_lock lock(mutex);
+                if (stop) {
+                    noMore = true;
+                    queue.clear();
+                    wake.notify_all();
+                } else if (const int held = static_cast<int>(queue.size()) + rendering;
+                           held <= std::max(low, lastGrant / 2)) {
+                    const int wanted = 2 * low - std::min(held, low);
+                    lock.unlock();
+                    check(MPI_Send(&wanted, 1, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
+                    asking = true;
+                    asked = wanted;
+                    busy = true;
                 }
-                wake.notify_all();
-                asking = false;
-                busy = true;
+            }
+            if (asking) {
+                int found = 0;
+                MPI_Message message;
+                MPI_Status status;
+                check(MPI_Improbe(0, Assign, MPI_COMM_WORLD, &found, &message, &status), "MPI_Improbe");
+                if (found) {
+                    int count = 0;
+                    check(MPI_Get_count(&status, MPI_INT, &count), "MPI_Get_count");
+                    std::vector<int> granted(static_cast<std::size_t>(count));
+                    check(MPI_Mrecv(granted.data(), count, MPI_INT, &message, MPI_STATUS_IGNORE), "MPI_Mrecv");
+                    {
+                        std::lock_guard lock(mutex);
+                        if (!stop) queue.insert(queue.end(), granted.begin(), granted.end());
+                        if (count < asked || stop) noMore = true;
+                        lastGrant = count;
+                    }
+                    wake.notify_all();
+                    asking = false;
+                    busy = true;
+                }
+            }
+            std::optional<int> item;  // for this thread to render
+            {
+                std::lock_guard lock(mutex);
+                if (renders && !queue.empty()) {
+                    item = queue.front();
+                    queue.pop_front();
+                    ++rendering;
+                } else if (noMore && !asking && queue.empty() && outbox.empty() && outgoing.empty() &&
+                           local.finished()) {
+                    break;
+                }
+            }
+            if (item) {
+                errors.guard([&] { render(*item); });
+                continue;
+            }
+            if (busy) {
+                pause.reset();
+            } else if (renders || asking || !outgoing.empty()) {
+                pause.sleep();
+            } else {
+                std::unique_lock lock(mutex);
+                resulted.wait_for(lock, resultWait, [&] { return !outbox.empty(); });
             }
         }
-        if (noMore && !asking && local.finished() && outgoing.empty()) {
-            std::lock_guard lock(mutex);
-            if (outbox.empty()) break;
-        }
-        if (busy) continue;
-        if (asking || !outgoing.empty()) {
-            std::this_thread::sleep_for(shortestPause);
-        } else {
-            std::unique_lock lock(mutex);
-            resulted.wait_for(lock, resultWait, [&] { return !outbox.empty(); });
-        }
-    }
     } catch (...) {
         {
             std::lock_guard lock(mutex);  // the local threads finish their item and end
@@ -299,17 +356,18 @@ void serve(int slots, const DealtWork& work, const std::atomic<bool>* cancel) {
         throw;
     }
     check(MPI_Send(nullptr, 0, MPI_BYTE, 0, Bye, MPI_COMM_WORLD), "MPI_Send");
-    local.rethrow();
+    local.join();
+    errors.rethrow();
 }
 
 }  // namespace
 
-void dealItems(const MpiSession& session, std::span<const int> items, int slots, DealtWork& work,
+void dealItems(const MpiSession& session, std::span<const int> items, int slots, ItemGrain grain, DealtWork& work,
                const std::atomic<bool>* cancel) {
     if (session.assembles())
-        assemble(session, items, slots, work, cancel);
+        assemble(session, items, slots, grain, work, cancel);
     else
-        serve(slots, work, cancel);
+        serve(slots, grain, work, cancel);
 }
 
 }  // namespace raycast

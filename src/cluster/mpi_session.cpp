@@ -4,9 +4,31 @@
 
 #include <mpi.h>
 
+#include "cluster/idle_pause.h"
 #include "core/error.h"
 
 namespace raycast {
+namespace {
+
+// MPI_Wait, but asleep between tests (cluster/idle_pause.h): a rank that waits for a collective
+// (rank 0's list of frames, the others' end) leaves its core to the ranks still working.
+int waitAsleep(MPI_Request& request) {
+    IdlePause pause;
+    for (;;) {
+        int done = 0;
+        if (const int code = MPI_Test(&request, &done, MPI_STATUS_IGNORE); code != MPI_SUCCESS) return code;
+        if (done) return MPI_SUCCESS;
+        pause.sleep();
+    }
+}
+
+void broadcastAsleep(void* data, int count, MPI_Datatype type) {
+    MPI_Request request;
+    if (MPI_Ibcast(data, count, type, 0, MPI_COMM_WORLD, &request) != MPI_SUCCESS || waitAsleep(request) != MPI_SUCCESS)
+        throw Error("MPI: MPI_Ibcast failed");
+}
+
+}  // namespace
 
 bool MpiSession::launched() {
     // Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE; PMIx and PMI launchers (srun, hydra) set these.
@@ -30,15 +52,19 @@ MpiSession::MpiSession() {
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+    // MPI_Finalize waits for every rank, spinning: the ranks done first (the others, while rank 0
+    // writes the picture) wait here asleep instead.
+    MPI_Request request;
+    if (MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) waitAsleep(request);
+    MPI_Finalize();
+}
 
 void MpiSession::broadcast(std::vector<int>& values) const {
     unsigned long long count = values.size();
-    if (MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD) != MPI_SUCCESS)
-        throw Error("MPI: MPI_Bcast failed");
+    broadcastAsleep(&count, 1, MPI_UNSIGNED_LONG_LONG);
     values.resize(count);
-    if (MPI_Bcast(values.data(), static_cast<int>(count), MPI_INT, 0, MPI_COMM_WORLD) != MPI_SUCCESS)
-        throw Error("MPI: MPI_Bcast failed");
+    broadcastAsleep(values.data(), static_cast<int>(count), MPI_INT);
 }
 
 void MpiSession::abort(int status) const {

@@ -14,7 +14,7 @@ public:
     static bool launched();
 
     MpiSession();   // MPI_Init_thread; throws Error when MPI cannot start
-    ~MpiSession();  // MPI_Finalize
+    ~MpiSession();  // waits, asleep, for every rank to get here, then MPI_Finalize
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;
 
@@ -22,7 +22,7 @@ public:
     int size() const { return size_; }
     bool assembles() const { return rank_ == 0; }  // rank 0 assembles and writes the outputs
 
-    // Rank 0's `values`, on every rank (MPI_Bcast).
+    // Rank 0's `values`, on every rank (a broadcast, waited for asleep).
     void broadcast(std::vector<int>& values) const;
 
     // Ends every rank of the job with `status` (MPI_Abort): for an error on one rank, which the

@@ -53,7 +53,7 @@ void MpiTileScheduler::run(const TileGrid& grid, TileWork& work, const RenderOpt
     std::vector<int> tiles(static_cast<std::size_t>(grid.count()));
     std::iota(tiles.begin(), tiles.end(), 0);
     DealtTiles dealt(grid, work);
-    dealItems(session_, tiles, slots, dealt, options.cancel);
+    dealItems(session_, tiles, slots, ItemGrain::Fine, dealt, options.cancel);
 }
 
 }  // namespace raycast
