@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -26,7 +27,7 @@ namespace {
 enum Tag : int {
     Request = 1,  // rank -> 0: one int, how many items it wants
     Assign,       // 0 -> rank: the items granted; fewer than asked means there are no more
-    Result,       // rank -> 0: the item (an int), then its result's bytes
+    Result,       // rank -> 0: one or more results, each a Record and its bytes
     Bye,          // rank -> 0: empty; the rank sends nothing more in this deal
 };
 
@@ -45,6 +46,24 @@ int grantSize(std::size_t left, int ranks, int wanted) {
 // grant, or than `lowWater` items a thread, and asks for at least as many again: the answer has
 // that many items' time to come while its threads work on.
 int lowWater(ItemGrain grain) { return grain == ItemGrain::Fine ? 4 : 1; }
+// Results travel together up to this many bytes (ten tiles' sums) or until the rank has nothing
+// else to do: a message costs about as much as copying 64 KiB, and rank 0 needs the results
+// only at the end.
+constexpr std::size_t batchBytes = 64 * 1024;
+
+struct Record {  // before each result in a Result message
+    std::int32_t item;
+    std::uint32_t unused = 0;
+    std::uint64_t bytes;  // of the result that follows
+};
+
+void appendRecord(std::vector<std::byte>& batch, int item, std::span<const std::byte> result) {
+    const Record record{item, 0, result.size()};
+    const std::size_t at = batch.size();
+    batch.resize(at + sizeof record + result.size());
+    std::memcpy(batch.data() + at, &record, sizeof record);
+    std::memcpy(batch.data() + at + sizeof record, result.data(), result.size());
+}
 constexpr auto resultWait = std::chrono::milliseconds(10);  // then a look at the cancel flag
 
 void check(int code, const char* call) {
@@ -177,12 +196,17 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
                 continue;
             }
             busy = true;
-            int item = 0;
-            std::memcpy(&item, in->bytes.data(), sizeof item);
-            if (!errors.failed()) errors.guard([&] {
-                work.consume(item, std::span(in->bytes).subspan(sizeof item));
-                consumed.fetch_add(1);
-            });
+            const std::span<const std::byte> batch(in->bytes);
+            for (std::size_t at = 0; at < batch.size() && !errors.failed();) {
+                Record record;
+                std::memcpy(&record, batch.data() + at, sizeof record);
+                at += sizeof record;
+                errors.guard([&] {
+                    work.consume(record.item, batch.subspan(at, record.bytes));
+                    consumed.fetch_add(1);
+                });
+                at += record.bytes;
+            }
             in = incoming.erase(in);
         }
         return busy;
@@ -224,15 +248,14 @@ void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<
     std::deque<int> queue;         // granted, not yet started
     int rendering = 0;             // started, result not yet in the outbox
     bool noMore = false;           // rank 0 has no more items for this rank (or it stops)
-    std::deque<std::vector<std::byte>> outbox;
+    std::vector<std::byte> outbox;  // results not yet sent, each after its Record
     FirstError errors;
     const auto render = [&](int item) {
-        std::vector<std::byte> result(sizeof item);
-        std::memcpy(result.data(), &item, sizeof item);
+        std::vector<std::byte> result;
         work.produce(item, result);
         {
             std::lock_guard lock(mutex);
-            outbox.push_back(std::move(result));
+            appendRecord(outbox, item, result);
             --rendering;
         }
         resulted.notify_one();
@@ -257,7 +280,7 @@ void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<
         MPI_Request request;
         std::vector<std::byte> bytes;
     };
-    std::list<Outgoing> outgoing;
+    std::deque<Outgoing> outgoing;
     bool asking = false;  // a request is on its way, its answer not yet read
     int asked = 0, lastGrant = 0;
     const int low = lowWater(grain) * slots;
@@ -266,23 +289,27 @@ void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<
         for (;;) {
             bool busy = false;
             const bool stop = isSet(cancel) || errors.failed();
-            std::deque<std::vector<std::byte>> ready;
+            std::vector<std::byte> ready;
             {
                 std::lock_guard lock(mutex);
-                ready.swap(outbox);
+                // Held back only while this thread has items to render next.
+                if (outbox.size() >= batchBytes || !renders || queue.empty()) ready.swap(outbox);
             }
-            for (std::vector<std::byte>& bytes : ready) {
+            if (!ready.empty()) {
                 Outgoing& out = outgoing.emplace_back();
-                out.bytes = std::move(bytes);
+                out.bytes = std::move(ready);
                 check(MPI_Isend(out.bytes.data(), static_cast<int>(out.bytes.size()), MPI_BYTE, 0, Result,
                                 MPI_COMM_WORLD, &out.request),
                       "MPI_Isend");
                 busy = true;
             }
-            for (auto out = outgoing.begin(); out != outgoing.end();) {
-                int done = 0;
-                check(MPI_Test(&out->request, &done, MPI_STATUS_IGNORE), "MPI_Test");
-                out = done ? outgoing.erase(out) : std::next(out);
+            // Rank 0 takes the messages in the order they were sent (MPI's messages between two
+            // ranks do not overtake), so the sends finish in about that order: the first one not
+            // done ends the look (testing every send each round would cost the square of their
+            // number when rank 0 falls behind).
+            for (int done = 1; done && !outgoing.empty();) {
+                check(MPI_Test(&outgoing.front().request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+                if (done) outgoing.pop_front();
             }
             if (!asking && !noMore) {
                 std::unique_lock lock(mutex);

@@ -38,6 +38,11 @@ bool MpiSession::launched() {
 }
 
 MpiSession::MpiSession() {
+    // Open MPI yields the core (sched_yield) whenever a look at its queues finds nothing, when it
+    // runs more ranks than cores; raycast's waits sleep on their own, and its ranks look at their
+    // messages between two tiles, where yielding would hand the rest of the time slice to anything
+    // else runnable. Unless the user chose otherwise, it does not yield.
+    setenv("OMPI_MCA_mpi_yield_when_idle", "0", 0);
     int provided = MPI_THREAD_SINGLE;
     if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
         throw Error("MPI could not start");
