@@ -169,12 +169,25 @@ if(RAYCAST_WITH_MPI)
 endif()
 if(RAYCAST_WITH_MPI AND MPI_CXX_FOUND)
   add_library(raycast_cluster STATIC
+    src/cluster/mca_defaults.cpp
     src/cluster/mpi_session.cpp
     src/cluster/item_dealer.cpp
     src/cluster/mpi_tile_scheduler.cpp
   )
   target_link_libraries(raycast_cluster PUBLIC raycast MPI::MPI_CXX PRIVATE raycast_warnings raycast_isa)
   target_compile_definitions(raycast_cluster PUBLIC RAYCAST_WITH_MPI)
+  # Where Open MPI reads its system parameter file (cluster/mca_defaults.cpp looks at it too).
+  set(RAYCAST_MPI_SYSCONFDIR /etc/openmpi)
+  find_program(RAYCAST_OMPI_INFO ompi_info)
+  if(RAYCAST_OMPI_INFO)
+    execute_process(COMMAND ${RAYCAST_OMPI_INFO} --path sysconfdir OUTPUT_VARIABLE sysconf OUTPUT_STRIP_TRAILING_WHITESPACE
+                    ERROR_QUIET)
+    if(sysconf MATCHES "Sysconfdir: *(.+)$")
+      set(RAYCAST_MPI_SYSCONFDIR ${CMAKE_MATCH_1})
+    endif()
+  endif()
+  set_source_files_properties(src/cluster/mca_defaults.cpp PROPERTIES
+    COMPILE_DEFINITIONS "RAYCAST_MPI_SYSCONFDIR=\"${RAYCAST_MPI_SYSCONFDIR}\"")
   message(STATUS "MPI found: mpirun -np N raycast render ... deals tiles and frames over the ranks")
 else()
   message(STATUS "MPI not found (or RAYCAST_WITH_MPI=OFF): raycast renders in one process")

@@ -1,10 +1,12 @@
 #include "cluster/mpi_session.h"
 
 #include <cstdlib>
+#include <string_view>
 
 #include <mpi.h>
 
 #include "cluster/idle_pause.h"
+#include "cluster/mca_defaults.h"
 #include "core/error.h"
 
 namespace raycast {
@@ -31,18 +33,17 @@ void broadcastAsleep(void* data, int count, MPI_Datatype type) {
 }  // namespace
 
 bool MpiSession::launched() {
-    // Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE; PMIx and PMI launchers (srun, hydra) set these.
-    for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
-        if (std::getenv(variable)) return true;
-    return false;
+    // A job of one rank has nothing to deal or to send: it renders as a process on its own and
+    // leaves MPI alone, which spares it MPI_Init and MPI_Finalize (docs/cluster.md). Open MPI's
+    // mpirun says the job's size (OMPI_COMM_WORLD_SIZE), PMI launchers too (PMI_SIZE, hydra);
+    // PMIx ones (srun) give only the rank, and MPI_Init learns the size.
+    for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+        if (const char* value = std::getenv(size)) return std::string_view(value) != "1";
+    return std::getenv("PMIX_RANK") != nullptr;
 }
 
 MpiSession::MpiSession() {
-    // Open MPI yields the core (sched_yield) whenever a look at its queues finds nothing, when it
-    // runs more ranks than cores; raycast's waits sleep on their own, and its ranks look at their
-    // messages between two tiles, where yielding would hand the rest of the time slice to anything
-    // else runnable. Unless the user chose otherwise, it does not yield.
-    setenv("OMPI_MCA_mpi_yield_when_idle", "0", 0);
+    chooseMcaDefaults();
     int provided = MPI_THREAD_SINGLE;
     if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
         throw Error("MPI could not start");

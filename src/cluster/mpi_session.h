@@ -10,7 +10,8 @@ namespace raycast {
 
 class MpiSession {
 public:
-    // True when a launcher started this process as a rank of a job (its environment says so).
+    // True when a launcher started this process as a rank of a job of more than one rank (its
+    // environment says so); a job of one rank runs as a process on its own.
     static bool launched();
 
     MpiSession();   // MPI_Init_thread; throws Error when MPI cannot start
