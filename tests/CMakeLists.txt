@@ -54,7 +54,7 @@ target_sources(raycast_tests PRIVATE
 )
 # mpirun -np 1..4 on one machine (docs/cluster.md), where raycast is built with MPI.
 if(TARGET raycast_cluster)
-  target_sources(raycast_tests PRIVATE cluster_test.cpp mca_defaults_test.cpp)
+  target_sources(raycast_tests PRIVATE cluster_test.cpp guided_grants_test.cpp mca_defaults_test.cpp)
   target_link_libraries(raycast_tests PRIVATE raycast_cluster)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

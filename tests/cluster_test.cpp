@@ -204,8 +204,13 @@ pid_t rankProcess(pid_t mpirunPid, int rank) {
     return 0;
 }
 
-TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-kill-" + std::to_string(getpid()));
+// Rank 1 killed while MPI still starts (150 ms after its start: MPI_Init, on a thread of its own
+// beside the scene's load and the first tiles, takes a third of a second) or well into the render: either way the job ends, non-zero, naming
+// the rank, without output.
+class ClusterKill : public testing::TestWithParam<int> {};
+
+TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-kill-" + std::to_string(getpid()) + "-" + std::to_string(GetParam()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path out = dir / "out.png", log = dir / "log.txt";
@@ -220,7 +225,13 @@ TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
     while (!(victim = rankProcess(pid, 1)) && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     ASSERT_NE(victim, 0) << readAll(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the render
+    // Until the rank runs raycast (mpirun's child before its exec is not yet the rank).
+    const fs::path exe = fs::path("/proc") / std::to_string(victim) / "exe";
+    std::error_code error;
+    while (fs::read_symlink(exe, error).filename() != fs::path(RAYCAST_CLI).filename() &&
+           std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(GetParam()));
     ASSERT_EQ(kill(victim, SIGKILL), 0);
 
     int status = 0;
@@ -238,6 +249,29 @@ TEST(ClusterFailure, KilledRankEndsTheJobWithoutOutput) {
     std::vector<std::string> left;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
     EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
+    fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(ClusterFailure, ClusterKill, testing::Values(150, 1500),
+                         [](const testing::TestParamInfo<int>& info) {
+                             return info.param < 1000 ? std::string("WhileMpiStarts") : std::string("IntoTheRender");
+                         });
+
+// Every rank fails to read the scene before MPI has started: each says why and the job ends,
+// non-zero, with nothing written.
+TEST(ClusterFailure, AnErrorBeforeMpiHasStartedEndsTheJob) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-error-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    {
+        std::ofstream bad(dir / "bad.scene");
+        bad << "Camera {\n  Position 0 0 oops;\n}\n";
+    }
+    const CommandResult r = run(mpirun(2) + RAYCAST_CLI + " render " + (dir / "bad.scene").string() + " -o " +
+                                (dir / "out.png").string());
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("bad.scene:2:"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
     fs::remove_all(dir);
 }
 

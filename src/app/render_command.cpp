@@ -190,8 +190,8 @@ FramePlan planFrames(const RenderCommand& command, const std::string& out, const
                                     command.frames, frames - 1, frames));
     }
     plan.range = end - first;
-    if (job.assembles()) {
-        for (int frame = first; frame < end; ++frame) {
+    for (int frame = first; frame < end; ++frame) {
+        if (job.assembles()) {
             const std::string path = plan.path(frame);
             checkNotScene(path, command.scene);
             checkNotInput(path, scene);
@@ -199,10 +199,13 @@ FramePlan planFrames(const RenderCommand& command, const std::string& out, const
             std::error_code ec;
             if (command.resume && std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0)
                 continue;
-            plan.todo.push_back(frame);
         }
+        plan.todo.push_back(frame);
     }
-    job.agree(plan.todo);  // the other ranks follow rank 0's view of the disk
+    // Only --resume looks at the disk, and only rank 0 does: the other ranks follow its view.
+    // Without it every rank has the same list already, and needs no message (so no wait for MPI
+    // to start: the render begins while it still does).
+    if (command.resume) job.agree(plan.todo);
     return plan;
 }
 

@@ -17,6 +17,7 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include "cluster/guided_grants.h"
 #include "cluster/idle_pause.h"
 #include "cluster/mpi_session.h"
 #include "core/error.h"
@@ -25,23 +26,12 @@ namespace raycast {
 namespace {
 
 enum Tag : int {
-    Request = 1,  // rank -> 0: one int, how many items it wants
+    Request = 1,  // rank -> 0: two ints, how many items it wants and how many it holds
     Assign,       // 0 -> rank: the items granted; fewer than asked means there are no more
     Result,       // rank -> 0: one or more results, each a Record and its bytes
     Bye,          // rank -> 0: empty; the rank sends nothing more in this deal
 };
 
-// How many items a request brings: guided self-scheduling (Polychronopoulos and Kuck, "Guided
-// Self-Scheduling: A Practical Scheduling Scheme for Parallel Supercomputers", IEEE Trans.
-// Computers 1987): a share of what is left, 1 / (2 N) of it for N ranks, and at least what the
-// rank asked for. The first grants are large (a rank renders for a long while before it asks
-// again, so the few requests cost nothing, even when rank 0 answers late: it answers between two
-// of its own tiles, and on a loaded machine between two of its time slices); the last are small,
-// so that the ranks finish together.
-int grantSize(std::size_t left, int ranks, int wanted) {
-    const std::size_t share = (left + 2 * static_cast<std::size_t>(ranks) - 1) / (2 * static_cast<std::size_t>(ranks));
-    return static_cast<int>(std::min(left, std::max(share, static_cast<std::size_t>(wanted))));
-}
 // Another rank asks again once it holds (being rendered or waiting) no more than half its last
 // grant, or than `lowWater` items a thread, and asks for at least as many again: the answer has
 // that many items' time to come while its threads work on.
@@ -131,11 +121,13 @@ private:
 void assemble(const MpiSession& session, std::span<const int> items, int slots, ItemGrain grain, DealtWork& work,
               const std::atomic<bool>* cancel) {
     std::atomic<std::size_t> next{0}, consumed{0};
+    // Rank 0 deals items up to here; the other ranks' first shares follow.
+    const std::size_t dealt = items.size() - (session.size() - 1) * firstShare(items.size(), session.size());
     FirstError errors;
     const auto take = [&]() -> std::optional<int> {
         if (isSet(cancel) || errors.failed()) return std::nullopt;
         const std::size_t i = next.fetch_add(1);
-        if (i >= items.size()) return std::nullopt;
+        if (i >= dealt) return std::nullopt;
         return items[i];
     };
     const auto render = [&](int item, std::vector<std::byte>& result) {
@@ -167,11 +159,13 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
             if (!found) break;
             busy = true;
             if (status.MPI_TAG == Request) {
-                int wanted = 0;
-                check(MPI_Mrecv(&wanted, 1, MPI_INT, &message, MPI_STATUS_IGNORE), "MPI_Mrecv");
+                int asked[2] = {0, 0};  // wanted, held
+                check(MPI_Mrecv(asked, 2, MPI_INT, &message, MPI_STATUS_IGNORE), "MPI_Mrecv");
                 std::vector<int> granted;
-                const int grant = grantSize(items.size() - std::min(next.load(), items.size()), session.size(), wanted);
-                while (static_cast<int>(granted.size()) < grant)
+                const std::size_t grant = grantSize(dealt - std::min(next.load(), dealt),
+                                                    static_cast<std::size_t>(std::max(asked[1], 0)), session.size(),
+                                                    static_cast<std::size_t>(std::max(asked[0], 0)));
+                while (granted.size() < grant)
                     if (const std::optional<int> item = take()) granted.push_back(*item);
                     else break;
                 check(MPI_Send(granted.data(), static_cast<int>(granted.size()), MPI_INT, status.MPI_SOURCE, Assign,
@@ -217,7 +211,9 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
     IdlePause pause;
     try {
         for (;;) {
-            const bool busy = lookAtMessages();
+            // Until MPI has started, this thread only renders; then it waits for MPI.
+            if (!rendering) session.start();
+            const bool busy = session.started() && lookAtMessages();
             if (rendering) {
                 if (const std::optional<int> item = take()) {
                     errors.guard([&] { render(*item, result); });
@@ -240,12 +236,16 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
                                 items.size() - consumed.load(), items.size()));
 }
 
-// Any other rank: asks rank 0 for items, renders them on its threads, sends the results back.
-void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<bool>* cancel) {
+// Any other rank: renders its first share, asks rank 0 for more items, renders them on its
+// threads, sends the results back.
+void serve(const MpiSession& session, std::span<const int> items, int slots, ItemGrain grain, const DealtWork& work,
+           const std::atomic<bool>* cancel) {
     std::mutex mutex;
     std::condition_variable wake;  // a render thread: items came, or there are no more
     std::condition_variable resulted;  // the MPI thread: a result is in the outbox
-    std::deque<int> queue;         // granted, not yet started
+    const std::size_t share = firstShare(items.size(), session.size());
+    const auto first = items.end() - static_cast<std::ptrdiff_t>((session.size() - session.rank()) * share);
+    std::deque<int> queue(first, first + static_cast<std::ptrdiff_t>(share));  // granted, not yet started
     int rendering = 0;             // started, result not yet in the outbox
     bool noMore = false;           // rank 0 has no more items for this rank (or it stops)
     std::vector<std::byte> outbox;  // results not yet sent, each after its Record
@@ -282,10 +282,23 @@ void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<
     };
     std::deque<Outgoing> outgoing;
     bool asking = false;  // a request is on its way, its answer not yet read
-    int asked = 0, lastGrant = 0;
+    int asked = 0, lastGrant = static_cast<int>(share);
     const int low = lowWater(grain) * slots;
     IdlePause pause;
     try {
+        // Until MPI has started, this thread renders the first share too, holding its results.
+        while (renders && !session.started() && !isSet(cancel) && !errors.failed()) {
+            int item = 0;
+            {
+                std::lock_guard lock(mutex);
+                if (queue.empty()) break;
+                item = queue.front();
+                queue.pop_front();
+                ++rendering;
+            }
+            errors.guard([&] { render(item); });
+        }
+        session.start();
         for (;;) {
             bool busy = false;
             const bool stop = isSet(cancel) || errors.failed();
@@ -321,7 +334,8 @@ void serve(int slots, ItemGrain grain, const DealtWork& work, const std::atomic<
                            held <= std::max(low, lastGrant / 2)) {
                     const int wanted = 2 * low - std::min(held, low);
                     lock.unlock();
-                    check(MPI_Send(&wanted, 1, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
+                    const int request[2] = {wanted, held};
+                    check(MPI_Send(request, 2, MPI_INT, 0, Request, MPI_COMM_WORLD), "MPI_Send");
                     asking = true;
                     asked = wanted;
                     busy = true;
@@ -394,7 +408,7 @@ void dealItems(const MpiSession& session, std::span<const int> items, int slots,
     if (session.assembles())
         assemble(session, items, slots, grain, work, cancel);
     else
-        serve(slots, grain, work, cancel);
+        serve(session, items, slots, grain, work, cancel);
 }
 
 }  // namespace raycast

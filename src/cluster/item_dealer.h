@@ -32,7 +32,7 @@ enum class ItemGrain {
     Coarse,
 };
 
-// Every rank of the session calls it; `items` is read on rank 0 only. `slots` threads of this
+// Every rank of the session calls it, with the same `items`. `slots` threads of this
 // rank produce items at once. Returns once every item is consumed, or, when `cancel` turned
 // true, once every rank has stopped (the items then missing are the caller's to report).
 // Throws the first error of produce or consume, after every rank has stopped, and Error when

@@ -1,8 +1,10 @@
 #include "cluster/mpi_session.h"
 
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 
+#include <fmt/core.h>
 #include <mpi.h>
 
 #include "cluster/idle_pause.h"
@@ -30,6 +32,16 @@ void broadcastAsleep(void* data, int count, MPI_Datatype type) {
         throw Error("MPI: MPI_Ibcast failed");
 }
 
+std::optional<int> environmentNumber(std::initializer_list<const char*> names) {
+    for (const char* name : names)
+        if (const char* value = std::getenv(name)) {
+            char* end = nullptr;
+            const long number = std::strtol(value, &end, 10);
+            if (end != value && *end == '\0' && number >= 0 && number < (1L << 30)) return static_cast<int>(number);
+        }
+    return std::nullopt;
+}
+
 }  // namespace
 
 bool MpiSession::launched() {
@@ -44,29 +56,80 @@ bool MpiSession::launched() {
 
 MpiSession::MpiSession() {
     chooseMcaDefaults();
-    int provided = MPI_THREAD_SINGLE;
-    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
-        throw Error("MPI could not start");
-    // Errors of MPI calls come back as codes (checked where made) instead of ending the job
-    // silently, so that a rank can say what failed before it ends the job.
-    MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
-    if (provided < MPI_THREAD_FUNNELED) {
-        MPI_Finalize();
-        throw Error("this MPI library cannot run threads beside the one that calls it (MPI_THREAD_FUNNELED)");
+    const std::optional<int> rank = environmentNumber({"OMPI_COMM_WORLD_RANK", "PMI_RANK"});
+    const std::optional<int> size = environmentNumber({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"});
+    known_ = rank && size && *rank < *size;
+    if (known_) {
+        rank_ = *rank;
+        size_ = *size;
     }
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    mpi_ = std::thread([this] { runMpi(); });
+    if (!known_) start();  // the rank and size only MPI knows
+}
+
+void MpiSession::runMpi() {
+    int provided = MPI_THREAD_SINGLE;
+    const bool initialised = MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) == MPI_SUCCESS;
+    std::string failure = initialised ? "" : "MPI could not start";
+    int rank = 0, size = 1;
+    if (initialised) {
+        // Errors of MPI calls come back as codes (checked where made) instead of ending the job
+        // silently, so that a rank can say what failed before it ends the job.
+        MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &size);
+        if (provided < MPI_THREAD_SERIALIZED)
+            failure = "this MPI library cannot be called from a thread other than the one that started it "
+                      "(MPI_THREAD_SERIALIZED)";
+        else if (known_ && (rank != rank_ || size != size_))
+            failure = fmt::format("MPI says this is rank {} of {}, the launcher's environment rank {} of {}", rank,
+                                  size, rank_, size_);
+    }
+    std::unique_lock lock(mutex_);
+    if (!known_) {  // the constructor waits for these
+        rank_ = rank;
+        size_ = size;
+    }
+    failure_ = failure;
+    state_ = failure.empty() ? State::Started : State::Failed;
+    changed_.notify_all();
+    if (failure.empty()) changed_.wait(lock, [&] { return state_ == State::Finishing; });
+    lock.unlock();
+    if (initialised) MPI_Finalize();
+}
+
+bool MpiSession::started() const {
+    std::lock_guard lock(mutex_);
+    return state_ != State::Starting;
+}
+
+void MpiSession::start() const {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return state_ != State::Starting; });
+    if (state_ == State::Failed) throw Error(failure_);
 }
 
 MpiSession::~MpiSession() {
     // MPI_Finalize waits for every rank, spinning: the ranks done first (the others, while rank 0
     // writes the picture) wait here asleep instead.
-    MPI_Request request;
-    if (MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) waitAsleep(request);
-    MPI_Finalize();
+    bool ready = true;
+    try {
+        start();
+    } catch (const Error&) {
+        ready = false;
+    }
+    if (ready) {
+        MPI_Request request;
+        if (MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) waitAsleep(request);
+        std::lock_guard lock(mutex_);
+        state_ = State::Finishing;
+        changed_.notify_all();
+    }
+    mpi_.join();
 }
 
 void MpiSession::broadcast(std::vector<int>& values) const {
+    start();
     unsigned long long count = values.size();
     broadcastAsleep(&count, 1, MPI_UNSIGNED_LONG_LONG);
     values.resize(count);
@@ -74,7 +137,11 @@ void MpiSession::broadcast(std::vector<int>& values) const {
 }
 
 void MpiSession::abort(int status) const {
-    MPI_Abort(MPI_COMM_WORLD, status);
+    try {
+        start();
+        MPI_Abort(MPI_COMM_WORLD, status);
+    } catch (const Error&) {  // MPI never started: nothing to end but this rank
+    }
     std::_Exit(status);  // MPI_Abort does not return; should it, this rank still ends
 }
 
