@@ -81,30 +81,28 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     }
     const std::size_t count = bounded_.size();
     bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
-    findInsides();
-    packets_ = std::all_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
-        return visitShape(scene, o.shape, [](const auto& shape) {
-            return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
-        });
+    findInsides(std::span<const Aabb>(boxes.data(), count));
+    packets_ = true;
+    for (std::uint32_t i = 0; i < n && packets_; ++i) packets_ = packetExact(i);
+}
+
+bool SceneAccel::packetExact(std::uint32_t object) const {
+    return visitShape(scene_, scene_.objects[object].shape, [](const auto& shape) {
+        return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
     });
 }
 
-void SceneAccel::findInsides() {
-    const auto exact = [&](std::uint32_t object) {
-        return visitShape(scene_, scene_.objects[object].shape, [](const auto& shape) {
-            return packet_queries::packetExact<std::remove_cvref_t<decltype(shape)>>;
-        });
-    };
+void SceneAccel::findInsides(std::span<const Aabb> worldBoxes) {
     // Only transmissive objects: rays start inside an object by passing through its surface.
     std::vector<std::uint32_t> queried;  // indices into bounded_
     for (std::uint32_t i = 0; i < bounded_.size(); ++i) {
         const Object& o = scene_.objects[bounded_[i]];
-        if (scene_.materials[o.material].transmission != Colour{} && exact(bounded_[i])) queried.push_back(i);
+        if (scene_.materials[o.material].transmission != Colour{} && packetExact(bounded_[i])) queried.push_back(i);
     }
     if (queried.empty() || bounded_.size() == 1) return;
     std::vector<Aabb> boxes;
-    boxes.reserve(bounded_.size());
-    for (std::uint32_t object : bounded_) boxes.push_back(widenedBox(worldBounds(object)));
+    boxes.reserve(worldBoxes.size());
+    for (const Aabb& box : worldBoxes) boxes.push_back(widenedBox(box));
     const std::vector<BoxNeighbours> near = boxNeighbours(boxes, queried);
     insideOf_.assign(scene_.objects.size(), noInside);
     for (std::size_t q = 0; q < queried.size(); ++q) {
@@ -114,7 +112,7 @@ void SceneAccel::findInsides() {
         bool allExact = true;
         for (std::uint32_t k = 0; k < n.count; ++k) {
             in.objects[k] = bounded_[n.index[k]];
-            allExact = allExact && exact(in.objects[k]);
+            allExact = allExact && packetExact(in.objects[k]);
         }
         if (!allExact) continue;
         insideOf_[in.object] = static_cast<std::uint32_t>(inside_.size());

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "accel/box_neighbours.h"
@@ -62,7 +63,8 @@ public:
     // into a glass object, reflected within it, or a shadow ray going on through it): the same
     // hit, found without the BVH when the object's box overlaps few others (accel/box_neighbours.h)
     // and the object's own test finds a hit, else by intersect(). Any object index will do:
-    // the shortcut applies where it can.
+    // the shortcut applies where it can; noObject says the ray is inside none.
+    static constexpr std::uint32_t noObject = ~0u;
     bool intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
                          TraversalScratch& scratch) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
@@ -141,7 +143,10 @@ private:
         std::uint32_t count;
         std::array<std::uint32_t, BoxNeighbours::most> objects;
     };
-    void findInsides();
+    // `boxes[i]` is the world box of bounded_[i], as the constructor computed it.
+    void findInsides(std::span<const Aabb> boxes);
+    // Whether the object's kind is one packet_queries::packetExact admits.
+    bool packetExact(std::uint32_t object) const;
 
     const Scene& scene_;
     InnerStructures inner_;

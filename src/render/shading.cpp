@@ -84,7 +84,7 @@ Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, st
     // through each transmissive one, each spawned beyond the surface by its own offset.
     Colour through{1, 1, 1};
     Ray shadow{origin, L};
-    std::uint32_t inside = ~0u;  // the object the shadow ray has entered, if it has
+    std::uint32_t inside = SceneAccel::noObject;  // the object the shadow ray has entered, if it has
     for (;;) {
         const double left = distance - dot(shadow.origin - origin, L);
         Hit hit;
@@ -98,7 +98,7 @@ Colour Shader::visibility(const Vec3& origin, const Vec3& L, double distance, st
             through = through * beerTransmittance(m.absorption, hit.surface.t);
         if (maxComponent(through) <= 0) return {};
         shadow.origin = sp.p - sp.offset * sp.spawnNormal;
-        inside = dot(sp.geometricNormal, L) < 0 ? hit.object : ~0u;
+        inside = dot(sp.geometricNormal, L) < 0 ? hit.object : SceneAccel::noObject;
         ++rays;
     }
 }
