@@ -204,8 +204,9 @@ pid_t rankProcess(pid_t mpirunPid, int rank) {
     return 0;
 }
 
-// Rank 1 killed while MPI still starts (150 ms after its start: MPI_Init, on a thread of its own
-// beside the scene's load and the first tiles, takes a third of a second) or well into the render: either way the job ends, non-zero, naming
+// Rank 1 killed while MPI still starts (soon after the rank's start: MPI_Init runs on a thread of
+// its own beside the scene's load and the first tiles, and takes longer than these) or well into
+// the render: either way the job ends, non-zero, naming
 // the rank, without output.
 class ClusterKill : public testing::TestWithParam<int> {};
 

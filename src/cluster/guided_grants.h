@@ -17,8 +17,8 @@ namespace raycast {
 // and on a loaded machine between two of its time slices); the last are small, so that the
 // ranks finish together. A rank asks before it runs dry (so that the answer never keeps it
 // waiting); counting what it holds keeps it from piling up items that another rank, done
-// earlier, then waits for: when they are dearer than the rest (tiles differ by 10x in cost),
-// such a pile was a tenth of a second of the other rank's time at the end of a render.
+// earlier, then waits for at the end of a render, when they are dearer than the rest (a
+// picture's tiles differ tenfold in cost).
 inline std::size_t grantSize(std::size_t left, std::size_t held, int ranks, std::size_t wanted) {
     const std::size_t parts = 2 * static_cast<std::size_t>(ranks);
     const std::size_t share = (left + held + parts - 1) / parts;

@@ -13,8 +13,8 @@ namespace raycast {
 //    every look between two tiles; raycast's waits sleep on their own.
 //  - pml = ob1, when every rank of the job runs on this machine: the messages then all go through
 //    shared memory (ob1's vader transport), and MPI_Init does not open and probe the
-//    transports for networks (the cm PML's libraries for Omni-Path and libfabric), which costs a
-//    quarter of a second of every rank's start on a machine that has none.
+//    transports for networks (the cm PML's libraries for Omni-Path and libfabric), a large part of
+//    every rank's start on a machine that has none (docs/cluster.md).
 void chooseMcaDefaults();
 
 // Whether the text of an Open MPI parameter file ("name = value" lines, # comments) chooses a PML

@@ -64,7 +64,13 @@ MpiSession::MpiSession() {
         size_ = *size;
     }
     mpi_ = std::thread([this] { runMpi(); });
-    if (!known_) start();  // the rank and size only MPI knows
+    if (known_) return;
+    try {
+        start();  // the rank and size only MPI knows
+    } catch (...) {
+        mpi_.join();  // the thread ended when MPI failed to start
+        throw;
+    }
 }
 
 void MpiSession::runMpi() {

@@ -2,8 +2,8 @@
 // variables): MPI is initialised only when the process was started by such a launcher, so a
 // plain `raycast render` neither needs nor touches MPI.
 //
-// MPI_Init takes a third of a second (most of it waiting for the launcher and the other ranks,
-// docs/cluster.md), so it runs on a thread of its own while this one loads the scene and
+// MPI_Init takes long, most of it waiting for the launcher and the other ranks (docs/cluster.md),
+// so it runs on a thread of its own while this one loads the scene and
 // renders its first tiles: where the launcher's environment says this process's rank and the
 // job's size, nothing before the first message needs MPI. That thread initialises MPI and, at
 // the end, finalises it (the standard asks both of one thread, the "main thread"); in between,
