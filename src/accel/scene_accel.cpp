@@ -1,7 +1,10 @@
 #include "accel/scene_accel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
+
+#include <immintrin.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -12,6 +15,39 @@
 namespace raycast {
 
 using namespace shape_queries;
+
+namespace {
+
+// The slab test of the few objects a scene asks without its BVH (SceneAccel::listFewObjects):
+// the ray within [tMin, tMax] against all their boxes at once, four lanes of double in AVX2.
+// Conservative, so that the hits are those of asking every object in the leaf's order, as the
+// BVH does (its leaf pre-test is as conservative): the boxes are widened by 2^-16 of their
+// coordinates, far more than an object's hit point is off its exact surface, and the distances,
+// products with the reciprocal direction, are each off their exact value by a few 2^-53 of it,
+// so the exit distance is widened by 2^-48 of itself (Ize, "Robust BVH Ray Traversal", JCGT
+// 2013). A zero direction component becomes a tiny one, whose huge finite reciprocal keeps
+// (bound - origin) * reciprocal from being 0 * infinity; a ray with a coordinate that is not
+// finite meets every box (the objects' own tests decide).
+static_assert(SceneBvh::leafSize == 4, "one AVX2 register of double per axis");
+unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax) {
+    const unsigned all = (1u << boxes.count) - 1;
+    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) return all;
+    __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
+    for (int a = 0; a < 3; ++a) {
+        const double d = ray.dir[a];
+        const __m256d o = _mm256_set1_pd(ray.origin[a]);
+        const __m256d r = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
+        const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a]), o), r);
+        const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a]), o), r);
+        t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
+        t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
+    }
+    const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
+    const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(0x1p-48)));
+    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) & all;
+}
+
+}  // namespace
 
 // The one place where an object's transform is applied to a ray: into the shape's own space by
 // objectFromWorld (the direction is not renormalised, so t is the world's t); an untransformed
@@ -82,8 +118,22 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     const std::size_t count = bounded_.size();
     bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
     findInsides(std::span<const Aabb>(boxes.data(), count));
+    listFewObjects();
     packets_ = true;
     for (std::uint32_t i = 0; i < n && packets_; ++i) packets_ = packetExact(i);
+}
+
+void SceneAccel::listFewObjects() {
+    if (bounded_.size() < 2 || bounded_.size() > SceneBvh::leafSize) return;
+    // The tree is one leaf under a node of one slot (SceneBvh): its objects in the order it tests them.
+    for (std::uint32_t object : bvh_.leafIds(bvh_.node(0).child[0])) {
+        const Aabb box = widenedBox(worldBounds(object));
+        for (int a = 0; a < 3; ++a) {
+            listed_.lo[a][listed_.count] = box.lo[a];
+            listed_.hi[a][listed_.count] = box.hi[a];
+        }
+        listed_.object[listed_.count++] = object;
+    }
 }
 
 bool SceneAccel::packetExact(std::uint32_t object) const {
@@ -204,6 +254,13 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
             return true;
         }
     }
+    if (listed_.count > 0) {
+        if (entry.ref == TileEntry::nothing) return found;
+        // In the leaf's order, each object with the distance left when its turn comes.
+        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax); lanes; lanes &= lanes - 1)
+            found |= take(listed_.object[__builtin_ctz(lanes)], tMax);
+        return found;
+    }
     found |= bvh_.intersect(ray, tMin, tMax, take, entry);
     return found;
 }
@@ -222,6 +279,11 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScr
     // A lone object (a scene of one mesh) goes straight to its own test: the BVH's box test
     // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return blocks(bounded_[0]);
+    if (listed_.count > 0) {
+        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax); lanes; lanes &= lanes - 1)
+            if (blocks(listed_.object[__builtin_ctz(lanes)])) return true;
+        return false;
+    }
     return bvh_.occluded(ray, tMin, tMax, blocks);
 }
 

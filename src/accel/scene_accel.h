@@ -65,6 +65,16 @@ public:
     // and the object's own test finds a hit, else by intersect(). Any object index will do:
     // the shortcut applies where it can; noObject says the ray is inside none.
     static constexpr std::uint32_t noObject = ~0u;
+
+    // A scene whose bounded objects fit in one leaf of its BVH (two to SceneBvh::leafSize of
+    // them) asks them without the BVH, each behind a slab test of its widened box (widenedBox),
+    // in the order the leaf tests them: lane i holds object[i]'s box, for i < count.
+    struct ListedBoxes {
+        alignas(32) double lo[3][SceneBvh::leafSize] = {};
+        alignas(32) double hi[3][SceneBvh::leafSize] = {};
+        std::uint32_t object[SceneBvh::leafSize] = {};
+        unsigned count = 0;
+    };
     bool intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
                          TraversalScratch& scratch) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
@@ -148,6 +158,8 @@ private:
     // Whether the object's kind is one packet_queries::packetExact admits.
     bool packetExact(std::uint32_t object) const;
 
+    void listFewObjects();
+
     const Scene& scene_;
     InnerStructures inner_;
     std::vector<std::uint32_t> insideOf_;  // per object: its index into inside_, or noInside (empty: none)
@@ -155,6 +167,7 @@ private:
     std::vector<std::uint32_t> bounded_;
     std::vector<std::uint32_t> unbounded_;
     SceneBvh bvh_;                      // primitive i is object bounded_[i]
+    ListedBoxes listed_;                // count 0: the BVH is asked
     bool packets_ = false;              // packetQueries()
     mutable std::once_flag binaryOnce_;
     mutable std::unique_ptr<Bvh> binary_;
