@@ -66,15 +66,6 @@ public:
     // the shortcut applies where it can; noObject says the ray is inside none.
     static constexpr std::uint32_t noObject = ~0u;
 
-    // A scene whose bounded objects fit in one leaf of its BVH (two to SceneBvh::leafSize of
-    // them) asks them without the BVH, each behind a slab test of its widened box (widenedBox),
-    // in the order the leaf tests them: lane i holds object[i]'s box, for i < count.
-    struct ListedBoxes {
-        alignas(32) double lo[3][SceneBvh::leafSize] = {};
-        alignas(32) double hi[3][SceneBvh::leafSize] = {};
-        std::uint32_t object[SceneBvh::leafSize] = {};
-        unsigned count = 0;
-    };
     bool intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
                          TraversalScratch& scratch) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
@@ -125,6 +116,16 @@ public:
     const std::vector<std::uint32_t>& unboundedObjects() const { return unbounded_; }
     // The structures of the kinds with an inner structure (a mesh file's BVH: inner().meshes.bvh(m)).
     const InnerStructures& inner() const { return inner_; }
+
+    // A scene whose bounded objects fit in one leaf of its BVH (two to SceneBvh::leafSize of
+    // them) asks them without the BVH, each behind a slab test of its widened box (widenedBox),
+    // in the order the leaf tests them: lane i holds object[i]'s box, for i < count.
+    struct ListedBoxes {
+        alignas(32) double lo[3][SceneBvh::leafSize] = {};
+        alignas(32) double hi[3][SceneBvh::leafSize] = {};
+        std::uint32_t object[SceneBvh::leafSize] = {};
+        unsigned count = 0;
+    };
 
 private:
     template <class Query>
