@@ -95,6 +95,44 @@ TEST_P(MoleculeSurfaceScales, FirstRootIsTheUncutSumsFirstRoot) {
     EXPECT_EQ(facingAway, 0);
 }
 
+// The shadow query (occluded: any root, with the shortcut for a window that ends inside a core
+// and begins surely outside, and the terms' peaks taken four at a time after the gather) answers
+// as the first-hit query does, on segments from hit points towards a point light, through the
+// cluster from outside and from random points inside its box, most of them ending at random
+// points, so that windows end both inside and outside cores.
+TEST(MoleculeSurface, ShadowQueriesAnswerAsTheFirstHitDoes) {
+    const int n = 200;
+    const PlacedBlob blob(makeBlob(cluster::denseTerms(n, 0.6, 1.0, 1.0), 0.6, false));
+    const Camera camera(cluster::camera(n), 480, 360);
+    const Aabb box = bounds(blob);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const auto inBox = [&] { return box.lo + Vec3{unit(rng), unit(rng), unit(rng)} * box.extent(); };
+    std::uniform_int_distribution<int> column(120, 360), row(60, 300);
+    int blocked = 0, clear = 0, disagree = 0;
+    const auto check = [&](const Ray& ray, double tMin, double tMax) {
+        SurfaceHit hit;
+        const bool first = intersect(blob, ray, tMin, tMax, hit), any = blob.occluded(ray, tMin, tMax);
+        disagree += first != any;
+        (any ? blocked : clear) += 1;
+    };
+    for (int i = 0; i < 400; ++i) {
+        const Ray eye = camera.pixelCentreRay(row(rng), column(rng));
+        SurfaceHit hit;
+        if (intersect(blob, eye, 0, test::inf, hit)) {
+            const Vec3 p = eye.at(hit.t), light = inBox() + Vec3{0, 2 * box.extent().y, 0};
+            const Ray shadow{p, light - p};
+            check(shadow, spawnOffset(blob.shape()) / length(shadow.dir), 1);
+        }
+        check(eye, 0, 2 * unit(rng) * length(box.centre() - eye.origin) / length(eye.dir));
+        const Vec3 from = inBox(), to = inBox();
+        check(Ray{from, to - from}, 0, unit(rng) < 0.5 ? 1.0 : test::inf);
+    }
+    EXPECT_EQ(disagree, 0);
+    EXPECT_GT(blocked, 300);
+    EXPECT_GT(clear, 100);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scales, MoleculeSurfaceScales, testing::Values(1e-4, 0.01, 1.0, 100.0, 1e5),
                          [](const testing::TestParamInfo<double>& p) { return fmt::format("scale_{}", p.index); });
 

@@ -23,6 +23,7 @@ public:
         hit = found.surface;
         return true;
     }
+    bool occluded(const Ray& ray, double tMin, double tMax) const { return accel_.occluded(ray, tMin, tMax, scratch_); }
     BlobShading shadingAt(const Vec3& p, const Colour& material) const {
         return blobs().shadingAt(shape(), 0, p, material, &scratch_.blobs);
     }

@@ -38,7 +38,8 @@ struct RayTerm {
     double tIn, tOut;  // the support: q_i(t) < cutoff_i for tIn < t < tOut
     double tv;         // closest approach
     double A;          // q_i(t) = A (t - tv)^2 + qmin
-    double coef;       // a_i exp(-qmin)
+    double qMin;       // the term's smallest q along the ray, at tv
+    double strength;   // a_i; the evaluation loops take a_i exp(-qmin) (coefficient)
     std::uint32_t gathered, lane;  // the term is lane `lane` of the window's gathered group number `gathered`
     double strongReach;  // |a_i| exp(-q_i(t)) >= strongShare T where A (t - tv)^2 <= strongReach
 };
@@ -68,6 +69,12 @@ inline Double4 min4(Double4 a, Double4 b) { return a < b ? a : b; }
 inline Double4 max4(Double4 a, Double4 b) { return a > b ? a : b; }
 inline Double4 abs4(Double4 v) { return max4(v, -v); }
 
+// a_i exp(-qmin), the term's peak along the ray, four terms at a time. Taken where the kept terms
+// are packed in fours (TermArrays) rather than per group in the gather: most groups the gather
+// tests keep only a lane or two, and the exponential per group computed four for each. Lane for
+// lane it is the same arithmetic wherever it is taken, so the same bits.
+inline Double4 coefficient(Double4 strength, Double4 qMin) { return strength * expNonPositive(-qMin); }
+
 // A term e = a exp(-q) inside its support, cut off continuously: e - kappa^2 / e with
 // kappa = blobCutoff T = |a| exp(-cutoff), which is 0 at the support's boundary |e| = kappa
 // (docs/implicit-surfaces.md, "Cut-off").
@@ -82,13 +89,19 @@ struct TermArrays {
     void assign(std::span<const RayTerm> terms) {
         const std::size_t groups = (terms.size() + 3) / 4;
         for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
-        for (std::size_t k = 0; k < groups * 4; ++k) {
-            const RayTerm c = k < terms.size() ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0, 0, 0};
-            tIn[k / 4][k % 4] = c.tIn;
-            tOut[k / 4][k % 4] = c.tOut;
-            tv[k / 4][k % 4] = c.tv;
-            A[k / 4][k % 4] = c.A;
-            coef[k / 4][k % 4] = c.coef;
+        for (std::size_t g = 0; g < groups; ++g) {
+            Double4 qMin{}, strength{};
+            for (std::size_t lane = 0; lane < 4; ++lane) {
+                const std::size_t k = 4 * g + lane;
+                const RayTerm c = k < terms.size() ? terms[k] : RayTerm{HUGE_VAL, -HUGE_VAL, 0, 0, 0, 0, 0, 0, 0};
+                tIn[g][lane] = c.tIn;
+                tOut[g][lane] = c.tOut;
+                tv[g][lane] = c.tv;
+                A[g][lane] = c.A;
+                qMin[lane] = c.qMin;
+                strength[lane] = c.strength;
+            }
+            coef[g] = coefficient(strength, qMin);
         }
     }
 
@@ -284,7 +297,7 @@ bool surelyOutside(std::span<const RayTerm> terms, const Blob& blob, double t) {
     double f = -blob.threshold, size = blob.threshold;
     for (const RayTerm& c : terms) {
         if (!(c.tIn <= t && t <= c.tOut)) continue;
-        const double d = t - c.tv, e = c.coef * expNonPositive(-c.A * d * d);
+        const double d = t - c.tv, e = coefficient(splat(c.strength), splat(c.qMin))[0] * expNonPositive(-c.A * d * d);
         f += cut(e, blob.kappa);
         size += std::fabs(e);
     }
@@ -403,14 +416,13 @@ bool InnerAccel<Blob>::firstHit(const Blob& blob, std::uint32_t index, const Ray
             const Double4 w = sqrt4(max4(g.cutoff - qMin, Double4{}) * inverseA);
             const unsigned keep = lanes(crosses & (tv + w > tStart) & (tv - w < tFar));
             if (!keep) return;
-            const Double4 coef = g.strength * expNonPositive(-qMin);
             const Double4 strongReach = g.cutoff - strongDepth - qMin;
             const auto number = static_cast<std::uint32_t>(gathered.size());
             gathered.push_back(group);
             for (unsigned k = keep; k; k &= k - 1) {
                 const auto lane = static_cast<std::uint32_t>(__builtin_ctz(k));
-                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], coef[lane], number, lane,
-                                 strongReach[lane]});
+                terms.push_back({tv[lane] - w[lane], tv[lane] + w[lane], tv[lane], A[lane], qMin[lane], g.strength[lane],
+                                 number, lane, strongReach[lane]});
             }
             if (blob.anyNegative) return;
             const unsigned cored = keep & lanes(qMin < g.core);
