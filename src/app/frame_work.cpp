@@ -10,11 +10,22 @@
 namespace raycast {
 namespace {
 
-template <class T>
-void append(std::vector<std::byte>& bytes, const T* data, std::size_t count) {
-    const std::size_t at = bytes.size();
-    bytes.resize(at + count * sizeof(T));
-    std::memcpy(bytes.data() + at, data, count * sizeof(T));
+// fn(data, count) for each array of a picture, in the order a frame travels as bytes: the codes
+// or floats row by row, or the layers one after another.
+template <class PictureImage, class Fn>
+void forEachArray(PictureImage& image, Fn&& fn) {
+    std::visit(
+        [&](auto& picture) {
+            if constexpr (requires { picture.colour; }) {
+                fn(picture.colour.rgb.data(), picture.colour.rgb.size());
+                fn(picture.normal.rgb.data(), picture.normal.rgb.size());
+                fn(picture.depth.data(), picture.depth.size());
+                fn(picture.id.data(), picture.id.size());
+            } else {
+                fn(picture.rgb.data(), picture.rgb.size());
+            }
+        },
+        image);
 }
 
 }  // namespace
@@ -23,80 +34,68 @@ FrameWork::FrameWork(FrameScene& scene, const View& view, const RenderOptions& o
                      Progress& progress)
     : scene_(scene), view_(view), options_(options), output_(output), progress_(progress) {}
 
-// A frame travels as its RenderStats, then its codes or floats row by row (the layers one after
-// another).
-void FrameWork::produce(int frame, std::vector<std::byte>& result) const {
+FrameWork::Picture FrameWork::render(int frame) const {
     const RenderBackend& backend = scene_.backendFor(frame);
     View view = view_;
     view.camera = cameraAtFrame(scene_.accel().scene(), frame);
-    RenderStats stats;
-    const std::size_t at = result.size();
-    append(result, &stats, 1);  // its figures once it is rendered
+    Picture picture;
     switch (output_.kind) {
-        case Kind::Codes: {
-            const Image8 image = backend.renderEncoded(view, output_.encoding, options_, &stats);
-            append(result, image.rgb.data(), image.rgb.size());
-            break;
-        }
-        case Kind::Floats: {
-            const Image image = render(backend, view, options_, &stats);
-            append(result, image.rgb.data(), image.rgb.size());
-            break;
-        }
-        case Kind::Layers: {
-            const AovLayers layers = renderAovLayers(backend, view, options_, &stats);
-            append(result, layers.colour.rgb.data(), layers.colour.rgb.size());
-            append(result, layers.normal.rgb.data(), layers.normal.rgb.size());
-            append(result, layers.depth.data(), layers.depth.size());
-            append(result, layers.id.data(), layers.id.size());
-            break;
-        }
+        case Kind::Codes: picture.image = backend.renderEncoded(view, output_.encoding, options_, &picture.stats); break;
+        case Kind::Floats: picture.image = raycast::render(backend, view, options_, &picture.stats); break;
+        case Kind::Layers: picture.image = renderAovLayers(backend, view, options_, &picture.stats); break;
     }
-    std::memcpy(result.data() + at, &stats, sizeof stats);
+    return picture;
 }
 
-void FrameWork::consume(int frame, std::span<const std::byte> result) {
-    RenderStats stats;
-    std::memcpy(&stats, result.data(), sizeof stats);
-    const std::byte* bytes = result.data() + sizeof stats;
-    const auto take = [&](auto* data, std::size_t count) {
-        std::memcpy(data, bytes, count * sizeof *data);
-        bytes += count * sizeof *data;
-    };
+void FrameWork::write(int frame, const Picture& picture) {
     const std::string path = output_.path(frame);
-    const int w = view_.width, h = view_.height;
-    const std::size_t pixels = static_cast<std::size_t>(w) * h;
     switch (output_.kind) {
-        case Kind::Codes: {
-            Image8 image(w, h, output_.encoding);
-            take(image.rgb.data(), image.rgb.size());
-            writeImage(image, path, output_.write);
-            break;
-        }
-        case Kind::Floats: {
-            Image image(w, h);
-            take(image.rgb.data(), image.rgb.size());
-            writeImage(image, path, output_.encoding, output_.write);
-            break;
-        }
-        case Kind::Layers: {
-            AovLayers layers{Image(w, h), Image(w, h), std::vector<float>(pixels), std::vector<std::uint32_t>(pixels)};
-            take(layers.colour.rgb.data(), layers.colour.rgb.size());
-            take(layers.normal.rgb.data(), layers.normal.rgb.size());
-            take(layers.depth.data(), pixels);
-            take(layers.id.data(), pixels);
-            writeImage(layers, path);
-            break;
-        }
+        case Kind::Codes: writeImage(std::get<Image8>(picture.image), path, output_.write); break;
+        case Kind::Floats: writeImage(std::get<Image>(picture.image), path, output_.encoding, output_.write); break;
+        case Kind::Layers: writeImage(std::get<AovLayers>(picture.image), path); break;
     }
     {
         std::lock_guard lock(mutex_);
-        totals_.seconds += stats.seconds;
-        totals_.rays += stats.rays;
-        totals_.background += stats.background;
+        totals_.seconds += picture.stats.seconds;
+        totals_.rays += picture.stats.rays;
+        totals_.background += picture.stats.background;
     }
     written_.fetch_add(1);
     progress_.advance(1);
+}
+
+// A frame travels as its RenderStats, then its picture's arrays (forEachArray).
+void FrameWork::produce(int frame, std::vector<std::byte>& result) const {
+    const Picture picture = render(frame);
+    const auto append = [&](const void* data, std::size_t bytes) {
+        const std::size_t at = result.size();
+        result.resize(at + bytes);
+        std::memcpy(result.data() + at, data, bytes);
+    };
+    append(&picture.stats, sizeof picture.stats);
+    forEachArray(picture.image, [&](const auto* data, std::size_t count) { append(data, count * sizeof *data); });
+}
+
+void FrameWork::consume(int frame, std::span<const std::byte> result) {
+    const int w = view_.width, h = view_.height;
+    const std::size_t pixels = static_cast<std::size_t>(w) * h;
+    Picture picture;
+    switch (output_.kind) {
+        case Kind::Codes: picture.image = Image8(w, h, output_.encoding); break;
+        case Kind::Floats: picture.image = Image(w, h); break;
+        case Kind::Layers:
+            picture.image =
+                AovLayers{Image(w, h), Image(w, h), std::vector<float>(pixels), std::vector<std::uint32_t>(pixels)};
+            break;
+    }
+    const std::byte* bytes = result.data();
+    const auto take = [&](void* data, std::size_t count) {
+        std::memcpy(data, bytes, count);
+        bytes += count;
+    };
+    take(&picture.stats, sizeof picture.stats);
+    forEachArray(picture.image, [&](auto* data, std::size_t count) { take(data, count * sizeof *data); });
+    write(frame, picture);
 }
 
 RenderStats FrameWork::totals() const {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <variant>
 
 #include "cluster/item_dealer.h"
 #include "image/write_image.h"
@@ -34,6 +35,18 @@ public:
     FrameWork(FrameScene& scene, const View& view, const RenderOptions& options, const Output& output,
               Progress& progress);
 
+    // A frame rendered: its figures and its picture, of the output's kind.
+    struct Picture {
+        RenderStats stats;
+        std::variant<Image8, Image, AovLayers> image;
+    };
+    Picture render(int frame) const;
+    // Writes frame `frame` (on the rank that assembles) and counts it in written() and totals().
+    void write(int frame, const Picture& picture);
+
+    // Between ranks a frame travels as bytes: render(), then write() of the bytes' picture. A
+    // process that renders and writes its own frames calls render() and write() directly, with
+    // no copy of the picture.
     void produce(int frame, std::vector<std::byte>& result) const override;
     void consume(int frame, std::span<const std::byte> result) override;
 

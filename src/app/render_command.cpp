@@ -277,14 +277,14 @@ int RenderCommand::run(Job& job) const {
         } else if (dealFrames) {
             job.deal(plan.todo, work, &interrupted);
         } else {
-            std::vector<std::byte> picture;
             for (const int frame : plan.todo) {
-                picture.clear();
-                work.produce(frame, picture);
+                // Rendered and written here, the picture never copied (a fresh copy of a 1080p
+                // picture costs its page faults: docs/speed.md, "First touches").
+                const FrameWork::Picture picture = work.render(frame);
                 // A signal after the last tile still keeps the destination as it was. One during
                 // the write lets it finish: the write replaces the destination atomically.
                 if (interrupted.load()) break;
-                if (job.assembles()) work.consume(frame, picture);
+                if (job.assembles()) work.write(frame, picture);
             }
         }
     } catch (const Interrupted&) {
