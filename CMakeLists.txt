@@ -196,6 +196,7 @@ endif()
 add_executable(raycast_cli
   src/app/main.cpp
   src/app/job.cpp
+  src/app/interrupt.cpp
   src/app/frame_pattern.cpp
   src/app/frame_work.cpp
   src/app/poster.cpp

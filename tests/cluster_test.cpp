@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,14 +24,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// mpirun's options before the command: CI runs as root, which mpirun refuses unless told;
-// --oversubscribe lets 4 ranks share 2 cores. Under AddressSanitizer (the asan test preset sets
+// mpirun's command line before raycast's: CI runs as root, which mpirun refuses unless told;
+// --oversubscribe lets 4 ranks share 2 cores. PMIX_MCA_gds=hash: Debian 12's mpirun (Open MPI
+// 4.1 over PMIx 4.2) deadlocks in its PMIx server's finalize, after every rank has ended, in
+// about one job of four whose rank is killed as it starts (and more rarely later); PMIx's hash
+// store instead of its shared-memory one does not (docs/cluster.md, "A rank that dies"). Under AddressSanitizer (the asan test preset sets
 // ASAN_OPTIONS) the ranks unwind the stack of every allocation in full, through Open MPI's
 // libraries, which are built without frame pointers: the frame-pointer unwinder stops in them,
 // and LeakSanitizer's suppressions of them (tests/sanitizers/lsan.supp) could not tell their
 // allocations from raycast's.
 std::vector<std::string> mpirunOptions(int ranks) {
-    std::vector<std::string> options = {RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe"};
+    std::vector<std::string> options = {"/usr/bin/env", "PMIX_MCA_gds=hash", RAYCAST_MPIEXEC, "--allow-run-as-root",
+                                        "--oversubscribe"};
     if (const char* asan = std::getenv("ASAN_OPTIONS"))
         options.insert(options.end(), {"-x", std::string("ASAN_OPTIONS=") + asan + ":fast_unwind_on_malloc=0"});
     options.insert(options.end(), {"-np", std::to_string(ranks)});
@@ -185,29 +191,79 @@ TEST(ClusterAnimation, TrajectoryFramesAcrossRanksAreTheFramesRenderedOneByOne) 
     fs::remove_all(dir);
 }
 
-// The pid of the rank `rank` among mpirun's children (each has OMPI_COMM_WORLD_RANK set), or 0.
-pid_t rankProcess(pid_t mpirunPid, int rank) {
-    const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+// The processes whose parent is `parent`.
+std::vector<pid_t> childrenOf(pid_t parent) {
+    std::vector<pid_t> children;
     for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
         const std::string name = entry.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
         std::ifstream stat(entry.path() / "stat");
         std::string pid, comm, state;
-        pid_t parent = 0;
-        if (!(stat >> pid >> comm >> state >> parent) || parent != mpirunPid) continue;
-        const std::string env = readAll(entry.path() / "environ");
+        pid_t ppid = 0;
+        if (stat >> pid >> comm >> state >> ppid && ppid == parent) children.push_back(std::stoi(name));
+    }
+    return children;
+}
+
+// The pid of the rank `rank` among mpirun's children (each has OMPI_COMM_WORLD_RANK set), or 0.
+pid_t rankProcess(pid_t mpirunPid, int rank) {
+    const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    for (const pid_t child : childrenOf(mpirunPid)) {
+        const std::string env = readAll(fs::path("/proc") / std::to_string(child) / "environ");
         for (std::size_t at = 0; at < env.size(); at = env.find('\0', at) + 1) {
-            if (env.compare(at, wanted.size() + 1, wanted + '\0') == 0) return std::stoi(name);
+            if (env.compare(at, wanted.size() + 1, wanted + '\0') == 0) return child;
             if (env.find('\0', at) == std::string::npos) break;
         }
     }
     return 0;
 }
 
-// Rank 1 killed while MPI still starts (soon after the rank's start: MPI_Init runs on a thread of
-// its own beside the scene's load and the first tiles, and takes longer than these) or well into
-// the render: either way the job ends, non-zero, naming
-// the rank, without output.
+// The pid of mpirun's child of rank `rank` once it runs raycast (before its exec it is not yet the
+// rank), or 0 at `deadline`.
+pid_t runningRank(pid_t mpirunPid, int rank, std::chrono::steady_clock::time_point deadline) {
+    pid_t found = 0;
+    while (!(found = rankProcess(mpirunPid, rank)) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const fs::path exe = fs::path("/proc") / std::to_string(found) / "exe";
+    std::error_code error;
+    while (found && fs::read_symlink(exe, error).filename() != fs::path(RAYCAST_CLI).filename())
+        if (std::chrono::steady_clock::now() > deadline) return 0;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return found;
+}
+
+// Whether `pid` is gone or a zombie, not yet reaped by its parent.
+bool ended(pid_t pid) {
+    std::ifstream stat(fs::path("/proc") / std::to_string(pid) / "stat");
+    std::string id, comm, state;
+    return !(stat >> id >> comm >> state) || state == "Z";
+}
+
+// mpirun's end (its status), or its kill when it has not ended by `deadline` (nullopt).
+std::optional<int> jobEnd(pid_t pid, std::chrono::steady_clock::time_point deadline) {
+    int status = 0;
+    pid_t done = 0;
+    while ((done = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (done == pid) return status;
+    for (const pid_t rank : childrenOf(pid)) kill(rank, SIGKILL);
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    return std::nullopt;
+}
+
+// Far more work than the tests wait for.
+std::vector<std::string> longRender(int ranks, const fs::path& out) {
+    std::vector<std::string> command = mpirunOptions(ranks);
+    command.insert(command.end(), {RAYCAST_CLI, "render", scenes + "gallery.scene", "-o", out.string(), "-W", "1024",
+                                   "-H", "1024", "-s", "1024", "-t", "1", "--quiet"});
+    return command;
+}
+
+// Rank 1 killed as it starts, while MPI still starts (MPI_Init runs on a thread of its own beside
+// the scene's load and the first tiles, and takes longer than these) or well into the render:
+// either way the job ends, non-zero, naming the rank, without output. mpirun ends the others a
+// second or two after the death (SIGTERM, then SIGKILL); 30 s leave room for a loaded machine.
 class ClusterKill : public testing::TestWithParam<int> {};
 
 TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
@@ -215,48 +271,83 @@ TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path out = dir / "out.png", log = dir / "log.txt";
-    // Far more work than the test waits for.
-    std::vector<std::string> command = mpirunOptions(3);
-    command.insert(command.end(), {RAYCAST_CLI, "render", scenes + "gallery.scene", "-o", out.string(), "-W", "1024",
-                                   "-H", "1024", "-s", "1024", "-t", "1", "--quiet"});
-    const pid_t pid = spawnLogged(command, log);
+    const pid_t pid = spawnLogged(longRender(3, out), log);
     ASSERT_NE(pid, 0);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    pid_t victim = 0;
-    while (!(victim = rankProcess(pid, 1)) && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const pid_t victim = runningRank(pid, 1, std::chrono::steady_clock::now() + std::chrono::seconds(60));
+    if (victim == 0) jobEnd(pid, std::chrono::steady_clock::now());
     ASSERT_NE(victim, 0) << readAll(log);
-    // Until the rank runs raycast (mpirun's child before its exec is not yet the rank).
-    const fs::path exe = fs::path("/proc") / std::to_string(victim) / "exe";
-    std::error_code error;
-    while (fs::read_symlink(exe, error).filename() != fs::path(RAYCAST_CLI).filename() &&
-           std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(GetParam()));
     ASSERT_EQ(kill(victim, SIGKILL), 0);
 
-    int status = 0;
-    pid_t ended = 0;
-    while ((ended = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (ended == 0) {  // the job hangs: the failure under test; end it before failing
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        FAIL() << "the job did not end after rank 1 was killed\n" << readAll(log);
-    }
+    const std::optional<int> status = jobEnd(pid, std::chrono::steady_clock::now() + std::chrono::seconds(30));
     const std::string output = readAll(log);
-    EXPECT_TRUE(!WIFEXITED(status) || WEXITSTATUS(status) != 0) << output;
-    EXPECT_NE(output.find("rank 1"), std::string::npos) << output;  // mpirun names the rank that died
+    ASSERT_TRUE(status) << "the job did not end after rank 1 was killed\n" << output;
+    EXPECT_TRUE(!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) << output;
+    // mpirun names the rank that died, but not one killed before it called on mpirun: then it
+    // says only that a rank ended abnormally.
+    if (GetParam() > 0) EXPECT_NE(output.find("rank 1"), std::string::npos) << output;
+    else EXPECT_NE(output.find("the job has been aborted"), std::string::npos) << output;
     std::vector<std::string> left;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
     EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
     fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(ClusterFailure, ClusterKill, testing::Values(150, 1500),
+INSTANTIATE_TEST_SUITE_P(ClusterFailure, ClusterKill, testing::Values(0, 150, 1500),
                          [](const testing::TestParamInfo<int>& info) {
-                             return info.param < 1000 ? std::string("WhileMpiStarts") : std::string("IntoTheRender");
+                             return info.param == 0     ? std::string("AsItStarts")
+                                    : info.param < 1000 ? std::string("WhileMpiStarts")
+                                                        : std::string("IntoTheRender");
                          });
+
+// Whether `pid` handles SIGTERM (its handler is installed): /proc's SigCgt, a mask in hex.
+bool catchesSigterm(pid_t pid) {
+    std::ifstream status(fs::path("/proc") / std::to_string(pid) / "status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1)) & 1;
+    return false;
+}
+
+// Rank 1 stopped (SIGSTOP) as soon as it runs, so that MPI cannot start on rank 0 (nor, had it,
+// rank 0 hear from rank 1), then rank 0 told to stop as mpirun tells a rank (SIGTERM), once it
+// handles the signal: rank 0 ends by itself at once, saying so, and nothing is written; mpirun
+// then ends the job. A rank that waited for MPI, or for rank 1, would never end: no rank died,
+// so mpirun would not end it either. 10 s leave room for a loaded machine (rank 0 finishes the
+// tile it renders, a fraction of a second).
+TEST(ClusterFailure, ARankToldToStopWhileAPeerIsMissingEndsAtOnce) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-stop-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path out = dir / "out.png", log = dir / "log.txt";
+    const pid_t pid = spawnLogged(longRender(2, out), log);
+    ASSERT_NE(pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    const pid_t missing = runningRank(pid, 1, deadline);
+    if (missing) kill(missing, SIGSTOP);
+    const pid_t told = missing ? runningRank(pid, 0, deadline) : 0;
+    while (told && !catchesSigterm(told) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (!told || !catchesSigterm(told)) jobEnd(pid, std::chrono::steady_clock::now());
+    ASSERT_NE(missing, 0) << readAll(log);
+    ASSERT_TRUE(told && catchesSigterm(told)) << readAll(log);
+    ASSERT_EQ(kill(told, SIGTERM), 0);
+
+    const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!ended(told) && std::chrono::steady_clock::now() < bound)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const bool toldEnded = ended(told);
+    kill(missing, SIGCONT);  // as mpirun does before it ends a rank
+    const std::optional<int> status = jobEnd(pid, std::chrono::steady_clock::now() + std::chrono::seconds(30));
+    const std::string output = readAll(log);
+    EXPECT_TRUE(toldEnded) << "rank 0 did not end within 10 s of its SIGTERM\n" << output;
+    ASSERT_TRUE(status) << "the job did not end\n" << output;
+    EXPECT_TRUE(!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) << output;
+    EXPECT_NE(output.find("raycast: interrupted, '" + out.string() + "' left unchanged"), std::string::npos) << output;
+    std::vector<std::string> left;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
+    fs::remove_all(dir);
+}
 
 // Every rank fails to read the scene before MPI has started: each says why and the job ends,
 // non-zero, with nothing written.

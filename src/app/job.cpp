@@ -3,6 +3,7 @@
 #include "render/tbb_tile_scheduler.h"
 
 #ifdef RAYCAST_WITH_MPI
+#include "app/interrupt.h"
 #include "cluster/mpi_session.h"
 #include "cluster/mpi_tile_scheduler.h"
 #endif
@@ -25,7 +26,7 @@ void dealHere(std::span<const int> items, DealtWork& work, const std::atomic<boo
 #ifdef RAYCAST_WITH_MPI
 Job::Job() {
     if (MpiSession::launched()) {
-        session_ = std::make_shared<MpiSession>();
+        session_ = std::make_shared<MpiSession>(interrupted, interruptSignal);
         tiles_ = std::make_unique<MpiTileScheduler>(*session_);
     } else {
         tiles_ = std::make_unique<TbbTileScheduler>();

@@ -1,15 +1,14 @@
 #include "app/render_command.h"
 #include "app/frame_pattern.h"
 #include "app/frame_work.h"
+#include "app/interrupt.h"
 #include "app/job.h"
 #include "app/poster.h"
 #include "app/threads_option.h"
 
-#include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -61,26 +60,6 @@ void checkNotInput(const std::string& output, const Scene& scene) {
         if (std::filesystem::equivalent(output, input, ec))
             throw Error(fmt::format("output '{}' is '{}', a file the scene reads; choose another name with -o", output,
                                     input));
-}
-
-// SIGINT and SIGTERM only raise a flag (all a signal handler may safely do): the renderer stops at
-// its next tile, nothing is written, and run() reports it and returns 128 + the signal's number.
-std::atomic<bool> interrupted{false};
-std::atomic<int>  interruptSignal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
-extern "C" void onInterrupt(int signal) {
-    interruptSignal.store(signal);
-    interrupted.store(true);
-}
-
-void installInterruptHandlers() {
-    struct sigaction action {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
 }
 
 int reportInterrupted(const std::string& out, const Job& job) {

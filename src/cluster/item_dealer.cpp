@@ -21,6 +21,7 @@
 #include "cluster/idle_pause.h"
 #include "cluster/mpi_session.h"
 #include "core/error.h"
+#include "render/render_options.h"
 
 namespace raycast {
 namespace {
@@ -125,7 +126,7 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
     const std::size_t dealt = items.size() - (session.size() - 1) * firstShare(items.size(), session.size());
     FirstError errors;
     const auto take = [&]() -> std::optional<int> {
-        if (isSet(cancel) || errors.failed()) return std::nullopt;
+        if (isSet(cancel) || session.stopped() || errors.failed()) return std::nullopt;
         const std::size_t i = next.fetch_add(1);
         if (i >= dealt) return std::nullopt;
         return items[i];
@@ -211,9 +212,12 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
     IdlePause pause;
     try {
         for (;;) {
-            // Until MPI has started, this thread only renders; then it waits for MPI.
+            // Until MPI has started, this thread only renders; then it waits for MPI. Told to stop,
+            // it waits for nothing more, the other ranks' results nor MPI: no MPI call from then
+            // on (the session ends the process).
             if (!rendering) session.start();
-            const bool busy = session.started() && lookAtMessages();
+            if (session.stopped()) break;
+            const bool busy = session.started() && session.start() && lookAtMessages();
             if (rendering) {
                 if (const std::optional<int> item = take()) {
                     errors.guard([&] { render(*item, result); });
@@ -230,6 +234,7 @@ void assemble(const MpiSession& session, std::span<const int> items, int slots, 
         throw;
     }
     local.join();
+    if (session.stopped()) throw Interrupted();
     errors.rethrow();
     if (!isSet(cancel) && consumed.load() != items.size())
         throw Error(fmt::format("{} of {} parts of the render are missing: a rank stopped before rendering its share",
@@ -250,6 +255,14 @@ void serve(const MpiSession& session, std::span<const int> items, int slots, Ite
     bool noMore = false;           // rank 0 has no more items for this rank (or it stops)
     std::vector<std::byte> outbox;  // results not yet sent, each after its Record
     FirstError errors;
+    const auto release = [&] {  // the local threads finish their item and end
+        {
+            std::lock_guard lock(mutex);
+            noMore = true;
+            queue.clear();
+        }
+        wake.notify_all();
+    };
     const auto render = [&](int item) {
         std::vector<std::byte> result;
         work.produce(item, result);
@@ -298,8 +311,9 @@ void serve(const MpiSession& session, std::span<const int> items, int slots, Ite
             }
             errors.guard([&] { render(item); });
         }
-        session.start();
-        for (;;) {
+        // Told to stop, this thread waits for nothing more, MPI nor rank 0: no MPI call from then
+        // on (the session ends the process).
+        for (bool up = session.start(); up && !session.stopped();) {
             bool busy = false;
             const bool stop = isSet(cancel) || errors.failed();
             std::vector<std::byte> ready;
@@ -388,13 +402,13 @@ void serve(const MpiSession& session, std::span<const int> items, int slots, Ite
             }
         }
     } catch (...) {
-        {
-            std::lock_guard lock(mutex);  // the local threads finish their item and end
-            noMore = true;
-            queue.clear();
-        }
-        wake.notify_all();
+        release();
         throw;
+    }
+    if (session.stopped()) {
+        release();
+        local.join();
+        throw Interrupted();
     }
     check(MPI_Send(nullptr, 0, MPI_BYTE, 0, Bye, MPI_COMM_WORLD), "MPI_Send");
     local.join();

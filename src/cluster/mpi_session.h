@@ -9,8 +9,14 @@
 // the end, finalises it (the standard asks both of one thread, the "main thread"); in between,
 // only the thread that made the session calls MPI (MPI_THREAD_SERIALIZED: the two never call
 // at once), and the ranks' render threads never do.
+//
+// A rank told to stop stops waiting for the other ranks, whether MPI has started or not, and
+// ends: MPI_Init, a barrier and MPI_Finalize wait for every rank, and one that died never comes.
+// That is how Open MPI's mpirun ends a job when a rank dies (SIGTERM to the others, then SIGKILL
+// a second later: docs/cluster.md); SIGINT and SIGTERM from a user are the same.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <string>
@@ -25,8 +31,15 @@ public:
     // environment says so); a job of one rank runs as a process on its own.
     static bool launched();
 
-    MpiSession();   // starts MPI_Init_thread (waits for it when the environment lacks the rank)
-    ~MpiSession();  // waits, asleep, for every rank to get here, then MPI_Finalize
+    // Starts MPI_Init_thread (waits for it when the environment lacks the rank). The process is
+    // told to stop when `stop` turns true (a signal handler's flag), `stopSignal` holding the
+    // signal's number by then.
+    MpiSession(const std::atomic<bool>& stop, const std::atomic<int>& stopSignal);
+    // Waits, asleep, for every rank to get here, then MPI_Finalize. Told to stop, or once it is
+    // while it waits, it ends the process at once instead (status 128 + the signal's number),
+    // without another MPI call: the caller has stopped writing, and what it would write is left
+    // as it was.
+    ~MpiSession();
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;
 
@@ -34,26 +47,37 @@ public:
     int size() const { return size_; }
     bool assembles() const { return rank_ == 0; }  // rank 0 assembles and writes the outputs
 
-    // Whether MPI_Init has returned: never waits.
+    // Whether start() would return at once (MPI_Init has returned, or the process is told to
+    // stop): never waits.
     bool started() const;
-    // Waits for MPI_Init; throws Error when MPI could not start. Every MPI call comes after it.
-    void start() const;
+    // Waits for MPI_Init or for the process to be told to stop: true when MPI is up (every MPI call
+    // comes after it), false when told to stop first (then no MPI call may come: the caller winds
+    // down, and this session ends the process). Throws Error when MPI could not start.
+    bool start() const;
+    // Whether the process is told to stop: from then on, no MPI call (a peer may be gone, and
+    // this session ends the process without MPI).
+    bool stopped() const { return stop_.load(); }
 
-    // Rank 0's `values`, on every rank (a broadcast, waited for asleep).
+    // Rank 0's `values`, on every rank (a broadcast, waited for asleep); throws Interrupted when
+    // told to stop first.
     void broadcast(std::vector<int>& values) const;
 
     // Ends every rank of the job with `status` (MPI_Abort): for an error on one rank, which the
-    // others, waiting on it, could not otherwise learn of.
+    // others, waiting on it, could not otherwise learn of. Told to stop (mpirun is ending the
+    // job), or before MPI is up, it ends this rank alone.
     [[noreturn]] void abort(int status) const;
 
 private:
     void runMpi();  // the thread that initialises and finalises MPI
+    [[noreturn]] void endStopped() const;  // the process, told to stop
 
+    const std::atomic<bool>& stop_;
+    const std::atomic<int>& stopSignal_;
     int rank_ = 0, size_ = 1;
     bool known_ = false;  // the launcher's environment gave rank_ and size_
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
-    enum class State { Starting, Started, Failed, Finishing } state_ = State::Starting;
+    enum class State { Starting, Started, Failed, Finishing, Finished } state_ = State::Starting;
     std::string failure_;  // why MPI could not start
     std::thread mpi_;
 };
