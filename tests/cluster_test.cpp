@@ -283,10 +283,10 @@ TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
     const std::string output = readAll(log);
     ASSERT_TRUE(status) << "the job did not end after rank 1 was killed\n" << output;
     EXPECT_TRUE(!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) << output;
-    // mpirun names the rank that died, but not one killed before it called on mpirun: then it
-    // says only that a rank ended abnormally.
-    if (GetParam() > 0) EXPECT_NE(output.find("rank 1"), std::string::npos) << output;
-    else EXPECT_NE(output.find("the job has been aborted"), std::string::npos) << output;
+    // mpirun says it ended the job ("mpirun noticed that process rank 1 ... exited on signal 9"
+    // follows, but not when the rank died before it called on mpirun's PMIx server, which under
+    // load can be later than 150 ms).
+    EXPECT_NE(output.find("the job has been aborted"), std::string::npos) << output;
     std::vector<std::string> left;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
     EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file

@@ -1,6 +1,7 @@
 #include "cluster/mpi_session.h"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -139,9 +140,14 @@ bool MpiSession::start() const {
 void MpiSession::endStopped() const {
     // The MPI thread may be in MPI_Init, waiting for a rank that died, or the ranks may be in a
     // collective: nothing that waits for them, no destructor, no MPI_Finalize. Nothing is being
-    // written (the callers of MPI stop before they write), but the streams' text goes out.
+    // written (the callers of MPI stop before they write), but the streams' text goes out. The
+    // rank ends by its signal, as it would without the handler: the launcher sees a rank that
+    // was ended, not one that failed.
     std::fflush(nullptr);
-    std::_Exit(128 + stopSignal_.load());
+    const int signal = stopSignal_.load();
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    std::_Exit(128 + signal);  // should the signal be blocked
 }
 
 MpiSession::~MpiSession() {
