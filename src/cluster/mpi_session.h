@@ -36,7 +36,7 @@ public:
     // signal's number by then.
     MpiSession(const std::atomic<bool>& stop, const std::atomic<int>& stopSignal);
     // Waits, asleep, for every rank to get here, then MPI_Finalize. Told to stop, or once it is
-    // while it waits, it ends the process at once instead (status 128 + the signal's number),
+    // while it waits, it ends the process at once instead, by the signal (its default action),
     // without another MPI call: the caller has stopped writing, and what it would write is left
     // as it was.
     ~MpiSession();
