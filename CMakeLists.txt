@@ -83,6 +83,7 @@ add_library(raycast
   src/accel/scene_bvh.cpp
   src/accel/scene_accel.cpp
   src/accel/scene_accel_packet.cpp
+  src/accel/tile_projection.cpp
   src/accel/box_neighbours.cpp
   src/accel/csg_accel.cpp
   src/render/camera.cpp

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "accel/wide_build.h"
+#include "accel/wide_node.h"
 #include "core/vec.h"
 
 namespace raycast {
@@ -16,7 +18,8 @@ class Frustum {
 public:
     // `corners` are four points of the image plane in order around the rectangle, `forward` the
     // viewing direction (every ray of the bundle has a positive component along it).
-    Frustum(const Vec3& eye, const Vec3 (&corners)[4], const Vec3& forward) : eye_(eye) {
+    Frustum(const Vec3& eye, const Vec3 (&corners)[4], const Vec3& forward)
+        : eye_(eye), eyeMagnitude_(maxComponent(abs(eye))) {
         Vec3 inside{};
         for (const Vec3& c : corners) inside += 0.25 * (c - eye);
         for (int i = 0; i < 4; ++i) {
@@ -64,12 +67,43 @@ public:
         return ~_mm256_movemask_pd(outside) & 0xf;
     }
 
+    // Which of an 8-wide BVH node's children may meet the frustum, as a mask of its slots (empty
+    // slots clear). The frustum is exact (double) but a traversal tests float rays: the origin
+    // and direction rounded to float, off the frustum's rays by up to 2^-24 of the eye's and the
+    // box's largest coordinate. Boxes are grown by 2^-20 of that before the test, sixteen times
+    // the rounding, and tested four at a time in double (the scalar test of eight children was
+    // most of the entry search's time, docs/meshes.md).
+    int mayOverlap8(const WideNode& node) const {
+        constexpr double floatSlack = 0x1.0p-20;
+        const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+        int mask = 0;
+        for (int half = 0; half < 2; ++half) {
+            __m256d bound[6];
+            __m256d magnitude = _mm256_set1_pd(eyeMagnitude_);
+            for (int row = 0; row < 6; ++row) {
+                bound[row] = _mm256_cvtps_pd(_mm_load_ps(&node.bounds[row][4 * half]));
+                magnitude = _mm256_max_pd(magnitude, _mm256_and_pd(bound[row], absMask));
+            }
+            const __m256d slack = _mm256_mul_pd(magnitude, _mm256_set1_pd(floatSlack));
+            __m256d lo[3], hi[3];
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = _mm256_sub_pd(bound[2 * a], slack);
+                hi[a] = _mm256_add_pd(bound[2 * a + 1], slack);
+            }
+            mask |= mayOverlap4(lo, hi) << (4 * half);
+        }
+        for (int slot = 0; slot < wideBvhWidth; ++slot)
+            if (node.child[slot] == wideEmptyChild) mask &= ~(1 << slot);
+        return mask;
+    }
+
     const Vec3& eye() const { return eye_; }
 
 private:
     static constexpr double margin = 0x1.0p-24;  // see mayOverlap
 
     Vec3 eye_;
+    double eyeMagnitude_;  // its largest coordinate's magnitude
     Vec3 planes_[5];  // unit outward normals of planes through the eye: four sides, then the back
 };
 

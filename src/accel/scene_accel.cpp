@@ -208,17 +208,22 @@ bool SceneAccel::intersectInside(const Ray& ray, double tMin, double tMax, Hit& 
                    scratch);
 }
 
+bool SceneAccel::intersectObject(std::uint32_t object, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
+                                 TraversalScratch& scratch, const TileEntry& entry) const {
+    const Object& o = scene_.objects[object];
+    return inObjectSpace(o, ray, [&](const Ray& r) {
+        return visitShape(scene_, o.shape, [&](const auto& shape) {
+            return intersectShape(inner_, shape, o.shape.index, r, tMin, tMax, hit, entry, scratch);
+        });
+    });
+}
+
 bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
                          std::uint32_t inside, TraversalScratch& scratch) const {
     // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
     // tile's rays, from `start`.
     const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
-        const Object& o = scene_.objects[object];
-        return inObjectSpace(o, ray, [&](const Ray& r) {
-            return visitShape(scene_, o.shape, [&](const auto& shape) {
-                return intersectShape(inner_, shape, o.shape.index, r, tMin, tFar, into, start, scratch);
-            });
-        });
+        return intersectObject(object, ray, tMin, tFar, into, scratch, start);
     };
     bool found = false;
     for (std::uint32_t object : unbounded_) {

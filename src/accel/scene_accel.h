@@ -68,6 +68,10 @@ public:
 
     bool intersectInside(const Ray& ray, double tMin, double tMax, Hit& hit, std::uint32_t inside,
                          TraversalScratch& scratch) const;
+    // Object `object`'s own nearest hit with tMin < t < tMax: the test the BVH's leaves make
+    // (for the rays of a tile, `entry` is where they enter a lone object's inner structure).
+    bool intersectObject(std::uint32_t object, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
+                         TraversalScratch& scratch, const TileEntry& entry = rootEntry) const;
     // Whether anything lies on the ray with tMin < t < tMax (shadow rays).
     bool occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const;
     bool occluded(const Ray& ray, double tMin, double tMax) const {

@@ -58,6 +58,8 @@ public:
     std::span<const std::uint32_t> leafIds(std::uint32_t ref) const {
         return {ids_[packOf(ref)].data(), countOf(ref)};
     }
+    // The pre-test balls of leaf `ref`'s primitives, lane k for leafIds(ref)[k].
+    const LeafPack& leafPack(std::uint32_t ref) const { return packs_[packOf(ref)]; }
     std::size_t memoryBytes() const { return nodeCount_ * sizeof(WideNode) + packCount_ * (sizeof(LeafPack) + sizeof(Ids)); }
 
     // Where the rays inside `frustum` begin: wide_traverse::entryFor's answer, with the root as 0.

@@ -58,6 +58,13 @@ template <class Test>
 unsigned occluded(const SceneBvh& bvh, const Ray* rays, unsigned active, double tMin, const double (&tMax)[lanes],
                   Test&& test) {
     if (bvh.empty() || !active) return 0;
+    if (!(active & (active - 1))) {
+        // One ray (a packet of primaries of which one hit something: most packets among many small
+        // objects) goes alone, through the single-ray traversal: the packet's would set up and
+        // test eight lanes for it at every node.
+        const int i = __builtin_ctz(active);
+        return bvh.occluded(rays[i], tMin, tMax[i], [&](std::uint32_t prim) { return test(prim, active) != 0; }) ? active : 0;
+    }
     const Lanes p(rays, active, tMax);
     return wide_packet::any(bvh.nodes(), p.wide, active, static_cast<float>(tMin), p.tFar, bvh.root(),
                             [&](std::uint32_t ref, unsigned in) {

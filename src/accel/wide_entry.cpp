@@ -18,37 +18,6 @@
 namespace raycast {
 namespace {
 
-// The frustum is exact (double) but the traversal tests float rays: the origin and direction
-// rounded to float, off the frustum's rays by up to 2^-24 of the eye's and the box's largest
-// coordinate. Boxes are grown by 2^-20 of that before the test, sixteen times the rounding.
-constexpr double floatSlack = 0x1.0p-20;
-
-// Which of the node's children may meet the frustum, as a mask: each child's box grown by the
-// slack, four to a Frustum::mayOverlap4 test in double (the scalar test of eight children was
-// most of the search's time, docs/meshes.md).
-int overlapMask(const Frustum& frustum, const WideNode& node, double eyeMagnitude) {
-    const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
-    int mask = 0;
-    for (int half = 0; half < 2; ++half) {
-        __m256d bound[6];
-        __m256d magnitude = _mm256_set1_pd(eyeMagnitude);
-        for (int row = 0; row < 6; ++row) {
-            bound[row] = _mm256_cvtps_pd(_mm_load_ps(&node.bounds[row][4 * half]));
-            magnitude = _mm256_max_pd(magnitude, _mm256_and_pd(bound[row], absMask));
-        }
-        const __m256d slack = _mm256_mul_pd(magnitude, _mm256_set1_pd(floatSlack));
-        __m256d lo[3], hi[3];
-        for (int a = 0; a < 3; ++a) {
-            lo[a] = _mm256_sub_pd(bound[2 * a], slack);
-            hi[a] = _mm256_add_pd(bound[2 * a + 1], slack);
-        }
-        mask |= frustum.mayOverlap4(lo, hi) << (4 * half);
-    }
-    for (int slot = 0; slot < wideBvhWidth; ++slot)
-        if (node.child[slot] == wideEmptyChild) mask &= ~(1 << slot);
-    return mask;
-}
-
 // One subtree of the frontier: its reference, its box as its parent stores it (exact floats,
 // which the synthetic node's slot copies), and, for an inner node once tested, which of its
 // children may meet the frustum.
@@ -72,7 +41,6 @@ TileEntry wide_traverse::entryFor(const WideNode* nodes, std::uint32_t root, con
     TileEntry entry;
     entry.ref = root;
     if (root == wideEmptyChild || (root & wideLeafBit)) return entry;
-    const double eyeMagnitude = maxComponent(abs(frustum.eye()));
     Member frontier[wideBvhWidth];
     int size = 1;
     frontier[0] = {root, nullptr, 0, -1, INFINITY};
@@ -81,7 +49,7 @@ TileEntry wide_traverse::entryFor(const WideNode* nodes, std::uint32_t root, con
         for (int i = 0; i < size; ++i) {
             Member& m = frontier[i];
             if (m.ref & wideLeafBit) continue;
-            if (m.meets < 0) m.meets = overlapMask(frustum, nodes[m.ref], eyeMagnitude);
+            if (m.meets < 0) m.meets = frustum.mayOverlap8(nodes[m.ref]);
             const int count = __builtin_popcount(static_cast<unsigned>(m.meets));
             if (count <= 1) {  // shrinks the frontier or keeps its size: always
                 chosen = i;

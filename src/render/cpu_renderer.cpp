@@ -6,6 +6,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include "accel/tile_projection.h"
 #include "image/srgb.h"
 #include "render/camera.h"
 #include "render/progress.h"
@@ -36,10 +37,13 @@ Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t&
 template <class Store>
 class PassTiles : public TileWork {
 public:
-    PassTiles(const SceneAccel& accel, const View& view, int firstSample, int endSample, const RenderOptions& options,
-              Progress& progress, Store& store)
+    PassTiles(const SceneAccel& accel, const View& view, const TileGrid& grid, int firstSample, int endSample,
+              const RenderOptions& options, Progress& progress, Store& store)
         : accel_(accel), view_(view), camera_(view.camera, view.width, view.height), shader_(accel),
-          firstSample_(firstSample), endSample_(endSample), options_(options), progress_(progress), store_(store) {}
+          firstSample_(firstSample), endSample_(endSample), options_(options), progress_(progress), store_(store),
+          projection_(accel, {camera_.origin(), camera_.look(), camera_.horizontal(), camera_.vertical(), view.width, view.height},
+                      {TileGrid::tileSize, grid.rowBegin(), grid.rowEnd()},
+                      camera_.frustumThrough(0, grid.rowBegin(), view.width, grid.rowEnd()), packets_) {}
 
     TileCounts render(const Tile& tile, std::span<Colour> pixels) const override {
         TraversalScratch& scratch = scratch_.local();
@@ -86,29 +90,48 @@ public:
     // The tile's primary rays 8 at a time, in forEachSample's order (each pixel's samples are
     // summed in the same order), through SceneAccel's packet queries, and their shadow rays
     // towards each light as packets (Shader::shadePacket); reflections and refractions go alone.
+    // The primary hits are found by projection (accel/tile_projection.h) where it takes the tile,
+    // and a packet with a sample it leaves undecided is traced as before.
     void renderPackets(const Tile& tile, std::span<Colour> pixels, const TileEntry& entry, TraversalScratch& scratch,
                        TileCounts& counts) const {
         constexpr int lanes = 8;
-        Ray rays[lanes];
-        Colour* into[lanes];
-        SampleId ids[lanes];
-        int n = 0;
-        const auto flush = [&] {
+        TileSamples& own = samples_.local();
+        own.rays.clear();
+        own.into.clear();
+        own.ids.clear();
+        forEachSample(tile, pixels, [&](const Ray& ray, Colour& sum, SampleId id) {
+            own.rays.push_back(ray);
+            own.into.push_back(&sum);
+            own.ids.push_back(id);
+        });
+        const std::size_t count = own.rays.size();
+        own.hits.resize(count);
+        own.answers.resize(count);
+        const bool projected = projection_.enabled() &&
+                               projection_.nearestHits(tile.x0, tile.y0, tile.x1, tile.y1, own.rays,
+                                                       endSample_ - firstSample_, own.hits, own.answers, own.buffers,
+                                                       scratch);
+        for (std::size_t first = 0; first < count; first += lanes) {
+            const int n = static_cast<int>(std::min<std::size_t>(lanes, count - first));
+            Ray rays[lanes];
             Hit hits[lanes];
-            const unsigned found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
+            SampleId ids[lanes];
+            std::copy_n(&own.rays[first], n, rays);
+            std::copy_n(&own.ids[first], n, ids);
+            unsigned found = 0;
+            bool decided = projected;
+            for (int i = 0; i < n && projected; ++i) {
+                hits[i] = own.hits[first + i];
+                found |= static_cast<unsigned>(own.answers[first + i] == TileProjection::Answer::found) << i;
+                decided = decided && own.answers[first + i] != TileProjection::Answer::undecided;
+            }
+            if (!decided) found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
             Colour colours[lanes];
             shader_.shadePacket(rays, hits, found, counts.rays, scratch, ids, colours);
             counts.rays += static_cast<unsigned>(n);
-            for (int i = 0; i < n; ++i) *into[i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
-            n = 0;
-        };
-        forEachSample(tile, pixels, [&](const Ray& ray, Colour& sum, SampleId id) {
-            rays[n] = ray;
-            into[n] = &sum;
-            ids[n] = id;
-            if (++n == lanes) flush();
-        });
-        if (n) flush();
+            for (int i = 0; i < n; ++i)
+                *own.into[first + i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
+        }
     }
 
     void store(const Tile& tile, std::span<const Colour> pixels, const TileCounts& counts) override {
@@ -144,6 +167,17 @@ private:
     Store& store_;
     // Each thread's, kept from tile to tile: the scheduler may render tiles on any thread.
     mutable tbb::enumerable_thread_specific<TraversalScratch> scratch_;
+    // A tile's primary rays for renderPackets, with their pixels' sums, ids and hits.
+    struct TileSamples {
+        std::vector<Ray> rays;
+        std::vector<Colour*> into;
+        std::vector<SampleId> ids;
+        std::vector<Hit> hits;
+        std::vector<TileProjection::Answer> answers;
+        TileProjection::Buffers buffers;
+    };
+    mutable tbb::enumerable_thread_specific<TileSamples> samples_;
+    const TileProjection projection_;  // the primary hits by projection of the tiles of renderPackets
     std::atomic<std::uint64_t> rays_{0}, background_{0};
 };
 
@@ -156,7 +190,7 @@ void CpuRenderer::renderTiles(const View& view, const TileGrid& grid, int firstS
     std::uint64_t rays = 0, background = 0;
     {
         Progress progress(static_cast<std::uint64_t>(grid.count()), options.progress);
-        PassTiles<Store> work(accel_, view, firstSample, endSample, options, progress, store);
+        PassTiles<Store> work(accel_, view, grid, firstSample, endSample, options, progress, store);
         scheduler_.run(grid, work, options);
         rays = work.rays();
         background = work.background();

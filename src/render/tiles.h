@@ -37,6 +37,8 @@ public:
     }
     int width() const { return width_; }
     int height() const { return height_; }
+    int rowBegin() const { return rowBegin_; }
+    int rowEnd() const { return rowEnd_; }
 
 private:
     int width_, height_, rowBegin_, rowEnd_, tilesX_, tilesY_;

@@ -1,0 +1,232 @@
+#include "accel/tile_projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <tbb/parallel_for.h>
+
+#include "accel/packet_queries.h"
+#include "accel/wide_traverse.h"
+
+namespace raycast {
+namespace {
+
+// Kinds asked here: those without an inner structure of their own whose hit does not depend on
+// the bound it is searched within (see the header).
+template <class Shape>
+constexpr bool projectable = !hasInnerStructure<Shape> && packet_queries::packetExact<Shape>;
+
+// The pixel columns (or rows) [first, last] whose squares hold an image-plane coordinate in
+// [lo, hi], clipped to [begin, end); empty (first > last) when none. The margin, 2^-20 of the
+// coordinate and of a pixel, is far more than the rounding of the projection and of the
+// camera's own mapping from a sample's coordinates to its ray (a few 2^-53 of them).
+void pixelSpan(double lo, double hi, int begin, int end, int& first, int& last) {
+    constexpr double slack = 0x1p-20;
+    lo -= slack * (1 + std::fabs(lo));
+    hi += slack * (1 + std::fabs(hi));
+    first = static_cast<int>(std::max<double>(begin, std::floor(lo)));
+    last = static_cast<int>(std::min<double>(end - 1, std::floor(hi)));
+}
+
+}  // namespace
+
+TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection& camera, const TileLayout& tiles,
+                               const Frustum& frustum, bool wanted)
+    : accel_(accel), camera_(camera), tiles_(tiles) {
+    const double w = length(camera.horizontal), h = length(camera.vertical);
+    right_ = camera.horizontal / w;
+    up_ = camera.vertical / h;
+    halfWidth_ = 0.5 * w;
+    halfHeight_ = 0.5 * h;
+    tilesX_ = (camera.width + tiles.size - 1) / tiles.size;
+    tilesY_ = (tiles.rowEnd - tiles.rowBegin + tiles.size - 1) / tiles.size;
+    enabled_ = wanted && accel.boundedObjects().size() > SceneBvh::leafSize && w > 0 && h > 0 && std::isfinite(w + h) &&
+               tilesX_ > 0 && tilesY_ > 0;
+    forEachShapeType([&](auto type) {
+        using Shape = typename decltype(type)::type;
+        if (!projectable<Shape> && !accel.scene().of<Shape>().empty()) enabled_ = false;
+    });
+    if (enabled_) bin(frustum);
+}
+
+bool TileProjection::project(const LeafPack& pack, int lane, Rect& rect) const {
+    // The ball of the leaf's pre-test, widened by that test's own margin (accel/leaf_pack.h),
+    // which is far more than the float centre and radius are off the object's exact ball: every
+    // sample whose ray the object's own test could hit has a ray that passes within this radius
+    // of the centre, in front of the eye.
+    const Vec3 centre{pack.x[lane], pack.y[lane], pack.z[lane]};
+    const double largest = std::max(maxComponent(abs(camera_.eye)), maxComponent(abs(centre)));
+    const Vec3 c = centre - camera_.eye;
+    // In the camera's frame (right, up, look) the ball lies in the cube of side 2 r around
+    // (X, Y, Z); a ray of direction (u, v, 1) meets the cube only where u lies between the least
+    // and the greatest X / Z over it (and v so for Y / Z), when all of it is in front of the eye.
+    // 2^-30 of the distance covers rounding the frame's coordinates.
+    const double r = pack.r[lane] + largest * 0x1p-16 + 0x1p-60 + maxComponent(abs(c)) * 0x1p-30;
+    const double X = dot(c, right_), Y = dot(c, up_), Z = dot(c, camera_.look);
+    if (!(Z - r > 0) || !std::isfinite(r + X + Y + Z)) return false;
+    const double near = Z - r, far = Z + r;
+    const double uLo = (X - r) / (X - r < 0 ? near : far), uHi = (X + r) / (X + r > 0 ? near : far);
+    const double vLo = (Y - r) / (Y - r < 0 ? near : far), vHi = (Y + r) / (Y + r > 0 ? near : far);
+    // Image-plane coordinates: px = width (1/2 + u / |horizontal|), py = height (1/2 - v / |vertical|).
+    pixelSpan(camera_.width * (0.5 + 0.5 * uLo / halfWidth_), camera_.width * (0.5 + 0.5 * uHi / halfWidth_), 0,
+              camera_.width, rect.x0, rect.x1);
+    pixelSpan(camera_.height * (0.5 - 0.5 * vHi / halfHeight_), camera_.height * (0.5 - 0.5 * vLo / halfHeight_),
+              tiles_.rowBegin, tiles_.rowEnd, rect.y0, rect.y1);
+    return true;
+}
+
+void TileProjection::bin(const Frustum& frustum) {
+    const SceneBvh& bvh = accel_.wideBvh();
+    // The leaves whose boxes may meet the frustum.
+    std::vector<std::uint32_t> leaves;
+    std::uint32_t stack[wide_traverse::stackSize];
+    int depth = 0;
+    stack[depth++] = bvh.root();
+    while (depth > 0) {
+        const WideNode& node = bvh.node(stack[--depth]);
+        for (unsigned mask = static_cast<unsigned>(frustum.mayOverlap8(node)); mask; mask &= mask - 1) {
+            const std::uint32_t child = node.child[__builtin_ctz(mask)];
+            if (child & wideLeafBit)
+                leaves.push_back(child);
+            else
+                stack[depth++] = child;
+        }
+    }
+    // In the order of the leaves' packs, which the build wrote in its order of the objects,
+    // so that the passes below read them in the order they lie in memory.
+    std::sort(leaves.begin(), leaves.end(), [](std::uint32_t a, std::uint32_t b) {
+        return SceneBvh::packOf(a) < SceneBvh::packOf(b);
+    });
+    // Counting sort into the tiles' bins, in chunks of leaves whose number depends on the scene
+    // alone, so the bins' order is the same for any number of threads: each chunk counts its
+    // objects per tile, the counts become each chunk's first slot in each bin, and each chunk
+    // then fills its slots.
+    const std::size_t tileCount = static_cast<std::size_t>(tilesX_) * tilesY_;
+    const std::size_t chunks = std::min<std::size_t>(64, leaves.size() / 4096 + 1);
+    std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
+    std::vector<std::vector<std::uint32_t>> behind(chunks);
+    // The objects' rectangles, lane k of leaf l in rects[4 l + k], from the first pass for the second.
+    std::vector<Rect> rects(leaves.size() * leafPackWidth);
+    // fn(tile, object, pack, lane, rect) for each object of chunk c and each tile its rectangle
+    // meets (tile: tileCount for an object every sample may hit).
+    const auto forEachBinned = [&](std::size_t c, bool projected, auto&& fn) {
+        for (std::size_t l = leaves.size() * c / chunks; l < leaves.size() * (c + 1) / chunks; ++l) {
+            const LeafPack& pack = bvh.leafPack(leaves[l]);
+            const auto ids = bvh.leafIds(leaves[l]);
+            for (int k = 0; k < static_cast<int>(ids.size()); ++k) {
+                Rect& rect = rects[leafPackWidth * l + k];
+                // A rectangle's first column is never negative: -1 marks a ball every sample may meet.
+                if (!projected && !project(pack, k, rect)) rect.x0 = -1;
+                if (rect.x0 < 0) {
+                    fn(tileCount, ids[k], pack, k, rect);
+                    continue;
+                }
+                if (rect.x0 > rect.x1 || rect.y0 > rect.y1) continue;
+                for (int ty = (rect.y0 - tiles_.rowBegin) / tiles_.size; ty <= (rect.y1 - tiles_.rowBegin) / tiles_.size; ++ty)
+                    for (int tx = rect.x0 / tiles_.size; tx <= rect.x1 / tiles_.size; ++tx)
+                        fn(static_cast<std::size_t>(ty) * tilesX_ + tx, ids[k], pack, k, rect);
+            }
+        }
+    };
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        forEachBinned(c, false, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect&) {
+            if (tile == tileCount)
+                behind[c].push_back(object);
+            else
+                ++slot[c * tileCount + tile];
+        });
+    });
+    for (const auto& objects : behind) everywhere_.insert(everywhere_.end(), objects.begin(), objects.end());
+    if (everywhere_.size() > mostEverywhere) {
+        enabled_ = false;
+        everywhere_.clear();
+        return;
+    }
+    binStart_.resize(tileCount + 1);
+    std::size_t total = 0;
+    for (std::size_t t = 0; t < tileCount; ++t) {
+        binStart_[t] = total;
+        for (std::size_t c = 0; c < chunks; ++c) total += std::exchange(slot[c * tileCount + t], total);
+    }
+    binStart_[tileCount] = total;
+    quads_.resize((total + leafPackWidth - 1) / leafPackWidth);
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        forEachBinned(c, true, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const Rect& rect) {
+            if (tile == tileCount) return;
+            const std::size_t s = slot[c * tileCount + tile]++;
+            Quad& q = quads_[s / leafPackWidth];
+            const std::size_t lane = s % leafPackWidth;
+            q.balls.x[lane] = pack.x[k];
+            q.balls.y[lane] = pack.y[k];
+            q.balls.z[lane] = pack.z[k];
+            q.balls.r[lane] = pack.r[k];
+            q.object[lane] = object;
+            q.rect[lane] = rect;
+        });
+    });
+}
+
+bool TileProjection::nearestHits(int x0, int y0, int x1, int y1, std::span<const Ray> rays, int samplesPerPixel,
+                                 std::span<Hit> hits, std::span<Answer> answers, Buffers& buffers,
+                                 TraversalScratch& scratch) const {
+    const std::size_t tile =
+        static_cast<std::size_t>((y0 - tiles_.rowBegin) / tiles_.size) * tilesX_ + x0 / tiles_.size;
+    const std::size_t begin = binStart_[tile], end = binStart_[tile + 1];
+    const std::size_t count = rays.size();
+    if (end - begin + everywhere_.size() > mostObjectsPerSample * count) return false;
+
+    // Unbounded objects first, in their order, as SceneAccel::intersect asks them.
+    buffers.packRays.resize(count);
+    buffers.nearest.assign(count, Nearest::none);
+    for (std::size_t i = 0; i < count; ++i) {
+        answers[i] = Answer::missed;
+        buffers.packRays[i] = PackRay(rays[i]);
+        for (std::uint32_t object : accel_.unboundedObjects()) {
+            SurfaceHit candidate;
+            const double bound = answers[i] == Answer::found ? hits[i].surface.t : INFINITY;
+            if (!accel_.intersectObject(object, rays[i], 0.0, bound, candidate, scratch)) continue;
+            hits[i] = {candidate, object};
+            answers[i] = Answer::found;
+        }
+    }
+
+    // Sample i's test of bounded object `object`: its hit replaces an unbounded one's only when
+    // strictly nearer (the BVH path asks it with the unbounded hit's t as its bound), and meets
+    // another bounded one's at the same t as a tie.
+    const auto test = [&](std::size_t i, std::uint32_t object) {
+        const bool had = answers[i] == Answer::found;
+        const double t = hits[i].surface.t;
+        const bool bounded = buffers.nearest[i] != Nearest::none;
+        SurfaceHit candidate;
+        if (!accel_.intersectObject(object, rays[i], 0.0, !had ? INFINITY : bounded ? std::nextafter(t, INFINITY) : t,
+                                    candidate, scratch))
+            return;
+        if (had && candidate.t == t) {
+            buffers.nearest[i] = Nearest::tied;
+            return;
+        }
+        hits[i] = {candidate, object};
+        answers[i] = Answer::found;
+        buffers.nearest[i] = Nearest::bounded;
+    };
+    for (std::uint32_t object : everywhere_)
+        for (std::size_t i = 0; i < count; ++i) test(i, object);
+    const int width = x1 - x0;
+    for (std::size_t s = begin; s < end; ++s) {
+        const Quad& q = quads_[s / leafPackWidth];
+        const int lane = static_cast<int>(s % leafPackWidth);
+        const Rect& rect = q.rect[lane];
+        for (int y = std::max(rect.y0, y0); y <= std::min(rect.y1, y1 - 1); ++y)
+            for (int x = std::max(rect.x0, x0); x <= std::min(rect.x1, x1 - 1); ++x) {
+                const std::size_t first = (static_cast<std::size_t>(y - y0) * width + (x - x0)) * samplesPerPixel;
+                for (std::size_t i = first; i < first + samplesPerPixel; ++i)
+                    if (buffers.packRays[i].candidates(q.balls, leafPackWidth) >> lane & 1) test(i, q.object[lane]);
+            }
+    }
+    for (std::size_t i = 0; i < count; ++i)
+        if (buffers.nearest[i] == Nearest::tied) answers[i] = Answer::undecided;
+    return true;
+}
+
+}  // namespace raycast

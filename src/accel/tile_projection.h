@@ -1,0 +1,119 @@
+// Primary hits by projection: a tile's nearest hits found object by object, as rasterization
+// does, rather than ray by ray (the course notes' contrast of rasterization with ray casting).
+// Once per pass, the scene BVH is traversed with the frustum of the picture (accel/frustum.h)
+// down to its leaves, and each bounded object there is projected, by its leaf's pre-test ball
+// (accel/leaf_pack.h), to the rectangle of pixels whose samples it may cover, and binned into
+// the tiles that rectangle meets (a tiled rasterizer's binning pass). A tile then gives only
+// the samples of each binned object's rectangle that object's own test
+// (SceneAccel::intersectObject, the test the BVH's leaves make), keeping the nearest hit of each
+// sample as a depth buffer does. Among many small objects that most rays pass by (a particle
+// cloud), a ray through the BVH visits tens of leaves to hit nothing, where here each object
+// meets the one or two pixels it covers (figures in docs/speed.md, "Many objects").
+//
+// Each sample's hit is the BVH's, t and surface bit for bit: the BVH's answer is the nearest of
+// the objects' own hits (its box culling and leaf pre-test are conservative, accel/scene_bvh.h),
+// the objects of the kinds asked here find a hit that does not depend on the bound they are
+// searched within (packet_queries::packetExact), and every object whose test could hit a
+// sample is tested with it (the rectangle is conservative, tile_projection.cpp). Unbounded
+// objects are tested first for every sample, as the BVH path does, so a bounded object must
+// be strictly nearer to win. Where two bounded objects hit a sample at exactly the same t, the
+// BVH's answer depends on its order of visiting them: such a sample is left `undecided`, for
+// the caller to trace through the BVH.
+//
+// A tile goes the BVH's way (nearestHits answers false) where its bin holds many objects per
+// sample: deep, dense scenes, in which the BVH's front-to-back traversal stops early. A scene
+// goes the BVH's way when it has an object of a kind with an inner structure (meshes, blobs,
+// CSG: their own trees already serve rays), when its queries skip the BVH (a lone object, a few
+// listed ones), or when many objects reach behind the eye (each would be tested everywhere).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "accel/frustum.h"
+#include "accel/leaf_pack.h"
+#include "accel/scene_accel.h"
+
+namespace raycast {
+
+// The pinhole camera's rays: the sample at image-plane point (px, py), in pixels from the
+// top-left corner, has the direction look + (px / width - 0.5) horizontal + (0.5 - py / height)
+// vertical from `eye`, three mutually orthogonal vectors (look of length 1).
+struct PinholeProjection {
+    Vec3 eye, look, horizontal, vertical;
+    int width = 0, height = 0;
+};
+
+// The tiles of the picture's rows [rowBegin, rowEnd): squares of `size` pixels in row-major
+// order from (0, rowBegin), the last column and row cut to the picture.
+struct TileLayout {
+    int size = 16;
+    int rowBegin = 0, rowEnd = 0;
+};
+
+class TileProjection {
+public:
+    // The samples' answers.
+    enum class Answer : std::uint8_t { missed, found, undecided };
+    // What a sample's nearest hit so far is: none or an unbounded object's, a bounded object's,
+    // or two bounded objects' at one t.
+    enum class Nearest : std::uint8_t { none, bounded, tied };
+    // A thread's buffers, kept from tile to tile.
+    struct Buffers {
+        std::vector<PackRay> packRays;  // the samples' rays for the pre-test
+        std::vector<Nearest> nearest;
+    };
+
+    // Bins the objects that `frustum`, the pyramid of the tiles' rays, holds; with `wanted`
+    // false (a camera the projection does not describe), or a scene it does not take, nothing
+    // is binned and enabled() is false. Keeps a reference to `accel`, which must outlive this.
+    TileProjection(const SceneAccel& accel, const PinholeProjection& camera, const TileLayout& tiles,
+                   const Frustum& frustum, bool wanted);
+
+    bool enabled() const { return enabled_; }
+
+    // The nearest hits (0 < t) of the primary rays of the tile whose first pixel is (x0, y0):
+    // its pixels [x0, x1) x [y0, y1), row by row, each with `samplesPerPixel` consecutive rays
+    // in `rays`, whose image-plane points lie in their pixel's square. answers[i] says whether
+    // rays[i] hit (hits[i] set) or is undecided. False, with nothing set, where the tile goes
+    // the BVH's way.
+    bool nearestHits(int x0, int y0, int x1, int y1, std::span<const Ray> rays, int samplesPerPixel,
+                     std::span<Hit> hits, std::span<Answer> answers, Buffers& buffers,
+                     TraversalScratch& scratch) const;
+
+    // A tile goes the BVH's way when its bin holds more than this many objects per sample.
+    static constexpr int mostObjectsPerSample = 16;
+    // A scene goes the BVH's way when more objects than this reach behind the eye.
+    static constexpr std::size_t mostEverywhere = 64;
+
+private:
+    // Pixels [x0, x1] x [y0, y1] (inclusive) of the picture.
+    struct Rect {
+        int x0, y0, x1, y1;
+    };
+    // Four binned objects: their pre-test balls, ids and rectangles.
+    struct Quad {
+        LeafPack balls;
+        std::array<std::uint32_t, leafPackWidth> object;
+        std::array<Rect, leafPackWidth> rect;
+    };
+    // The rectangle of pixels whose samples' rays may meet the ball in lane `lane` of `pack`;
+    // false when the ball reaches behind the eye (or cannot be projected): every sample's may.
+    bool project(const LeafPack& pack, int lane, Rect& rect) const;
+    void bin(const Frustum& frustum);
+
+    const SceneAccel& accel_;
+    PinholeProjection camera_;
+    TileLayout tiles_;
+    int tilesX_ = 0, tilesY_ = 0;
+    Vec3 right_, up_;  // unit vectors along horizontal and vertical
+    double halfWidth_ = 0, halfHeight_ = 0;  // |horizontal| / 2, |vertical| / 2
+    bool enabled_ = false;
+    std::vector<std::size_t> binStart_;  // tile t's objects are slots [binStart_[t], binStart_[t + 1])
+    std::vector<Quad> quads_;            // slot s is lane s % 4 of quads_[s / 4]
+    std::vector<std::uint32_t> everywhere_;  // objects tested by every sample
+};
+
+}  // namespace raycast
