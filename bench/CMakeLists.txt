@@ -20,3 +20,10 @@ if(RAYCAST_HAVE_GPU)
   target_link_libraries(raycast_gpu_bench PRIVATE raycast_gpu TBB::tbb raycast_warnings raycast_isa)
   target_compile_definitions(raycast_gpu_bench PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Embree 3's sphere geometry on a scene's spheres (bench/sphere_embree_bench.cpp), where Embree
+# is found (cmake/sources_mesh.cmake looks for it).
+if(embree_FOUND)
+  add_executable(raycast_sphere_embree_bench ${PROJECT_SOURCE_DIR}/bench/sphere_embree_bench.cpp)
+  target_link_libraries(raycast_sphere_embree_bench PRIVATE raycast embree TBB::tbb raycast_warnings raycast_isa)
+endif()

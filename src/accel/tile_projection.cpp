@@ -41,7 +41,7 @@ TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection&
     halfHeight_ = 0.5 * h;
     tilesX_ = (camera.width + tiles.size - 1) / tiles.size;
     tilesY_ = (tiles.rowEnd - tiles.rowBegin + tiles.size - 1) / tiles.size;
-    enabled_ = wanted && accel.boundedObjects().size() > SceneBvh::leafSize && w > 0 && h > 0 && std::isfinite(w + h) &&
+    enabled_ = wanted && tiles.size <= 256 && accel.boundedObjects().size() > SceneBvh::leafSize && w > 0 && h > 0 && std::isfinite(w + h) &&
                tilesX_ > 0 && tilesY_ > 0;
     forEachShapeType([&](auto type) {
         using Shape = typename decltype(type)::type;
@@ -150,7 +150,15 @@ void TileProjection::bin(const Frustum& frustum) {
         for (std::size_t c = 0; c < chunks; ++c) total += std::exchange(slot[c * tileCount + t], total);
     }
     binStart_[tileCount] = total;
-    quads_.resize((total + leafPackWidth - 1) / leafPackWidth);
+    const std::size_t quads = (total + leafPackWidth - 1) / leafPackWidth;
+    quads_.reset(new Quad[quads]);
+    for (std::size_t s = total; s < quads * leafPackWidth; ++s) {  // the last quad's unused lanes
+        Quad& q = quads_[s / leafPackWidth];
+        const std::size_t lane = s % leafPackWidth;
+        q.balls.x[lane] = q.balls.y[lane] = q.balls.z[lane] = q.balls.r[lane] = 0;
+        q.object[lane] = 0;
+        q.rect[lane] = {};
+    }
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
         forEachBinned(c, true, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const Rect& rect) {
             if (tile == tileCount) return;
@@ -162,7 +170,12 @@ void TileProjection::bin(const Frustum& frustum) {
             q.balls.z[lane] = pack.z[k];
             q.balls.r[lane] = pack.r[k];
             q.object[lane] = object;
-            q.rect[lane] = rect;
+            const int left = static_cast<int>(tile % tilesX_) * tiles_.size;
+            const int top = tiles_.rowBegin + static_cast<int>(tile / tilesX_) * tiles_.size;
+            q.rect[lane] = {static_cast<std::uint8_t>(std::max(rect.x0 - left, 0)),
+                            static_cast<std::uint8_t>(std::max(rect.y0 - top, 0)),
+                            static_cast<std::uint8_t>(std::min(rect.x1 - left, tiles_.size - 1)),
+                            static_cast<std::uint8_t>(std::min(rect.y1 - top, tiles_.size - 1))};
         });
     });
 }
@@ -174,6 +187,8 @@ bool TileProjection::nearestHits(int x0, int y0, int x1, int y1, std::span<const
         static_cast<std::size_t>((y0 - tiles_.rowBegin) / tiles_.size) * tilesX_ + x0 / tiles_.size;
     const std::size_t begin = binStart_[tile], end = binStart_[tile + 1];
     const std::size_t count = rays.size();
+    const int width = x1 - x0;
+    if (count != static_cast<std::size_t>(width) * (y1 - y0) * samplesPerPixel) return false;
     if (end - begin + everywhere_.size() > mostObjectsPerSample * count) return false;
 
     // Unbounded objects first, in their order, as SceneAccel::intersect asks them.
@@ -212,14 +227,13 @@ bool TileProjection::nearestHits(int x0, int y0, int x1, int y1, std::span<const
     };
     for (std::uint32_t object : everywhere_)
         for (std::size_t i = 0; i < count; ++i) test(i, object);
-    const int width = x1 - x0;
     for (std::size_t s = begin; s < end; ++s) {
         const Quad& q = quads_[s / leafPackWidth];
         const int lane = static_cast<int>(s % leafPackWidth);
-        const Rect& rect = q.rect[lane];
-        for (int y = std::max(rect.y0, y0); y <= std::min(rect.y1, y1 - 1); ++y)
-            for (int x = std::max(rect.x0, x0); x <= std::min(rect.x1, x1 - 1); ++x) {
-                const std::size_t first = (static_cast<std::size_t>(y - y0) * width + (x - x0)) * samplesPerPixel;
+        const TileRect& rect = q.rect[lane];
+        for (int y = rect.y0; y <= rect.y1; ++y)
+            for (int x = rect.x0; x <= rect.x1; ++x) {
+                const std::size_t first = (static_cast<std::size_t>(y) * width + x) * samplesPerPixel;
                 for (std::size_t i = first; i < first + samplesPerPixel; ++i)
                     if (buffers.packRays[i].candidates(q.balls, leafPackWidth) >> lane & 1) test(i, q.object[lane]);
             }

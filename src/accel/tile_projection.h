@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -93,11 +94,15 @@ private:
     struct Rect {
         int x0, y0, x1, y1;
     };
-    // Four binned objects: their pre-test balls, ids and rectangles.
+    // A rectangle's part in one tile, relative to the tile's first pixel.
+    struct TileRect {
+        std::uint8_t x0, y0, x1, y1;
+    };
+    // Four binned objects: their pre-test balls, ids and rectangles in their tiles.
     struct Quad {
         LeafPack balls;
         std::array<std::uint32_t, leafPackWidth> object;
-        std::array<Rect, leafPackWidth> rect;
+        std::array<TileRect, leafPackWidth> rect;
     };
     // The rectangle of pixels whose samples' rays may meet the ball in lane `lane` of `pack`;
     // false when the ball reaches behind the eye (or cannot be projected): every sample's may.
@@ -112,7 +117,8 @@ private:
     double halfWidth_ = 0, halfHeight_ = 0;  // |horizontal| / 2, |vertical| / 2
     bool enabled_ = false;
     std::vector<std::size_t> binStart_;  // tile t's objects are slots [binStart_[t], binStart_[t + 1])
-    std::vector<Quad> quads_;            // slot s is lane s % 4 of quads_[s / 4]
+    // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB).
+    std::unique_ptr<Quad[]> quads_;
     std::vector<std::uint32_t> everywhere_;  // objects tested by every sample
 };
 
