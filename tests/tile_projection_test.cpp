@@ -22,22 +22,25 @@ namespace raycast {
 namespace {
 
 struct Tally {
+    bool enabled = false;
     int projectedTiles = 0, bvhTiles = 0;
     long hits = 0, misses = 0, undecided = 0;
 };
 
 // Each tile's primary rays as the renderer casts them (render/cpu_renderer.cpp), the projection's
-// answers against SceneAccel::intersect's from the root.
-Tally compareTiles(const Scene& scene) {
+// answers against SceneAccel::intersect's from the root. The tiles go the projection's way up to
+// the depth complexity `most` (by default any: these scenes' objects cover many pixels each).
+Tally compareTiles(const Scene& scene, std::size_t most = 1u << 30) {
     const SceneAccel accel(scene);
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
     const Camera camera(scene.camera, width, height);
     const TileGrid grid(width, height);
     const TileProjection projection(accel, {camera.origin(), camera.look(), camera.horizontal(), camera.vertical(), width, height},
                                     {TileGrid::tileSize, 0, height}, camera.frustumThrough(0, 0, width, height),
-                                    !camera.hasLens());
+                                    !camera.hasLens(), most);
     Tally tally;
-    if (!projection.enabled()) return tally;
+    tally.enabled = projection.enabled();
+    if (!tally.enabled) return tally;
     TileProjection::Buffers buffers;
     TraversalScratch scratch;
     for (int t = 0; t < grid.count(); ++t) {
@@ -188,14 +191,28 @@ TEST(TileProjection, OutlinesFarFromTheOriginAreCovered) {
     EXPECT_GT(t.hits, 2000);
 }
 
-// Many large spheres in every tile's frustum (four tiles, each over a quarter of a deep cloud):
-// the tiles go the BVH's way.
+// A dense cluster of large spheres in a few tiles among small spheres: those tiles go the
+// BVH's way, the others the projection's, with the default depth complexity.
 TEST(TileProjection, DenseTilesGoTheBvhWay) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> near(-0.8, 0.8);
+    std::string cluster;
+    for (int i = 0; i < 200; ++i)
+        cluster += fmt::format("Sphere {{ Center = {}, {}, {}; Radius = 0.3; Material.Id = 0; }}\n", near(rng), near(rng),
+                               near(rng));
+    const Scene scene = sceneOf(cloud(300, 3, 0.02, "0, 0, -8", 1, 12, cluster));
+    const Tally t = compareTiles(scene, TileProjection::defaultMostPixelsPerPixel);
+    EXPECT_TRUE(t.enabled);
+    EXPECT_GE(t.bvhTiles, 1);
+    EXPECT_GT(t.projectedTiles, 10);
+    expectSamePicture(scene);
+}
+
+// Large spheres over every tile, many deep: the whole pass goes the BVH's way.
+TEST(TileProjection, DenseScenesGoTheBvhWay) {
     Scene scene = sceneOf(cloud(30000, 12, 1.0, "0, 0, -30", 1, 5));
     scene.image.width = scene.image.height = 32;
-    const Tally t = compareTiles(scene);
-    EXPECT_EQ(t.bvhTiles, 4);
-    expectSamePicture(scene);
+    EXPECT_FALSE(compareTiles(scene, TileProjection::defaultMostPixelsPerPixel).enabled);
 }
 
 // A thread's tiles are any tiles: the picture does not depend on the number of threads.

@@ -32,8 +32,8 @@ void pixelSpan(double lo, double hi, int begin, int end, int& first, int& last) 
 }  // namespace
 
 TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection& camera, const TileLayout& tiles,
-                               const Frustum& frustum, bool wanted)
-    : accel_(accel), camera_(camera), tiles_(tiles) {
+                               const Frustum& frustum, bool wanted, std::size_t mostPixelsPerPixel)
+    : accel_(accel), camera_(camera), tiles_(tiles), mostPixelsPerPixel_(mostPixelsPerPixel) {
     const double w = length(camera.horizontal), h = length(camera.vertical);
     right_ = camera.horizontal / w;
     up_ = camera.vertical / h;
@@ -48,6 +48,14 @@ TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection&
         if (!projectable<Shape> && !accel.scene().of<Shape>().empty()) enabled_ = false;
     });
     if (enabled_) bin(frustum);
+}
+
+TileProjection::TileRect TileProjection::inTile(const Rect& rect, std::size_t tile) const {
+    const int left = static_cast<int>(tile % tilesX_) * tiles_.size;
+    const int top = tiles_.rowBegin + static_cast<int>(tile / tilesX_) * tiles_.size;
+    return {static_cast<std::uint8_t>(std::max(rect.x0 - left, 0)), static_cast<std::uint8_t>(std::max(rect.y0 - top, 0)),
+            static_cast<std::uint8_t>(std::min(rect.x1 - left, tiles_.size - 1)),
+            static_cast<std::uint8_t>(std::min(rect.y1 - top, tiles_.size - 1))};
 }
 
 bool TileProjection::project(const LeafPack& pack, int lane, Rect& rect) const {
@@ -106,6 +114,7 @@ void TileProjection::bin(const Frustum& frustum) {
     const std::size_t chunks = std::min<std::size_t>(64, leaves.size() / 4096 + 1);
     std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
     std::vector<std::vector<std::uint32_t>> behind(chunks);
+    std::vector<std::uint32_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
     // The objects' rectangles, lane k of leaf l in rects[4 l + k], from the first pass for the second.
     std::vector<Rect> rects(leaves.size() * leafPackWidth);
     // fn(tile, object, pack, lane, rect) for each object of chunk c and each tile its rectangle
@@ -130,11 +139,14 @@ void TileProjection::bin(const Frustum& frustum) {
         }
     };
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        forEachBinned(c, false, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect&) {
-            if (tile == tileCount)
+        forEachBinned(c, false, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect& rect) {
+            if (tile == tileCount) {
                 behind[c].push_back(object);
-            else
-                ++slot[c * tileCount + tile];
+                return;
+            }
+            ++slot[c * tileCount + tile];
+            const TileRect r = inTile(rect, tile);
+            pixels[c * tileCount + tile] += (r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1);
         });
     });
     for (const auto& objects : behind) everywhere_.insert(everywhere_.end(), objects.begin(), objects.end());
@@ -144,12 +156,24 @@ void TileProjection::bin(const Frustum& frustum) {
         return;
     }
     binStart_.resize(tileCount + 1);
+    binPixels_.assign(tileCount, 0);
     std::size_t total = 0;
     for (std::size_t t = 0; t < tileCount; ++t) {
         binStart_[t] = total;
+        for (std::size_t c = 0; c < chunks; ++c) binPixels_[t] += pixels[c * tileCount + t];
         for (std::size_t c = 0; c < chunks; ++c) total += std::exchange(slot[c * tileCount + t], total);
     }
     binStart_[tileCount] = total;
+    // Where most tiles would go the BVH's way, the whole pass does, without filling the bins.
+    std::uint64_t covered = 0;
+    for (std::uint64_t p : binPixels_) covered += p;
+    if (covered > mostPixelsPerPixel_ * static_cast<std::uint64_t>(camera_.width) * (tiles_.rowEnd - tiles_.rowBegin)) {
+        enabled_ = false;
+        binStart_.clear();
+        binPixels_.clear();
+        everywhere_.clear();
+        return;
+    }
     const std::size_t quads = (total + leafPackWidth - 1) / leafPackWidth;
     quads_.reset(new Quad[quads]);
     for (std::size_t s = total; s < quads * leafPackWidth; ++s) {  // the last quad's unused lanes
@@ -170,12 +194,7 @@ void TileProjection::bin(const Frustum& frustum) {
             q.balls.z[lane] = pack.z[k];
             q.balls.r[lane] = pack.r[k];
             q.object[lane] = object;
-            const int left = static_cast<int>(tile % tilesX_) * tiles_.size;
-            const int top = tiles_.rowBegin + static_cast<int>(tile / tilesX_) * tiles_.size;
-            q.rect[lane] = {static_cast<std::uint8_t>(std::max(rect.x0 - left, 0)),
-                            static_cast<std::uint8_t>(std::max(rect.y0 - top, 0)),
-                            static_cast<std::uint8_t>(std::min(rect.x1 - left, tiles_.size - 1)),
-                            static_cast<std::uint8_t>(std::min(rect.y1 - top, tiles_.size - 1))};
+            q.rect[lane] = inTile(rect, tile);
         });
     });
 }
@@ -188,8 +207,9 @@ bool TileProjection::nearestHits(int x0, int y0, int x1, int y1, std::span<const
     const std::size_t begin = binStart_[tile], end = binStart_[tile + 1];
     const std::size_t count = rays.size();
     const int width = x1 - x0;
-    if (count != static_cast<std::size_t>(width) * (y1 - y0) * samplesPerPixel) return false;
-    if (end - begin + everywhere_.size() > mostObjectsPerSample * count) return false;
+    const std::size_t tilePixels = static_cast<std::size_t>(width) * (y1 - y0);
+    if (count != tilePixels * samplesPerPixel) return false;
+    if (binPixels_[tile] + everywhere_.size() * tilePixels > mostPixelsPerPixel_ * tilePixels) return false;
 
     // Unbounded objects first, in their order, as SceneAccel::intersect asks them.
     buffers.packRays.resize(count);

@@ -20,11 +20,12 @@
 // BVH's answer depends on its order of visiting them: such a sample is left `undecided`, for
 // the caller to trace through the BVH.
 //
-// A tile goes the BVH's way (nearestHits answers false) where its bin holds many objects per
-// sample: deep, dense scenes, in which the BVH's front-to-back traversal stops early. A scene
-// goes the BVH's way when it has an object of a kind with an inner structure (meshes, blobs,
-// CSG: their own trees already serve rays), when its queries skip the BVH (a lone object, a few
-// listed ones), or when many objects reach behind the eye (each would be tested everywhere).
+// A tile goes the BVH's way (nearestHits answers false) where its objects' rectangles cover its
+// pixels many times over (its depth complexity): deep, dense scenes, in which the BVH's
+// front-to-back traversal stops early. A scene goes the BVH's way when it has an object of a
+// kind with an inner structure (meshes, blobs, CSG: their own trees already serve rays), when
+// its queries skip the BVH (a lone object, a few listed ones), or when many objects reach behind
+// the eye (each would be tested everywhere).
 #pragma once
 
 #include <array>
@@ -56,6 +57,7 @@ struct TileLayout {
 
 class TileProjection {
 public:
+    static constexpr std::size_t defaultMostPixelsPerPixel = 4;  // see the constructor
     // The samples' answers.
     enum class Answer : std::uint8_t { missed, found, undecided };
     // What a sample's nearest hit so far is: none or an unbounded object's, a bounded object's,
@@ -70,8 +72,11 @@ public:
     // Bins the objects that `frustum`, the pyramid of the tiles' rays, holds; with `wanted`
     // false (a camera the projection does not describe), or a scene it does not take, nothing
     // is binned and enabled() is false. Keeps a reference to `accel`, which must outlive this.
+    // A tile goes the BVH's way when its objects' rectangles cover each of its pixels more than
+    // `mostPixelsPerPixel` times on average (its depth complexity): there the projection tests
+    // every object on each pixel it covers, where the BVH's rays stop at their first hits.
     TileProjection(const SceneAccel& accel, const PinholeProjection& camera, const TileLayout& tiles,
-                   const Frustum& frustum, bool wanted);
+                   const Frustum& frustum, bool wanted, std::size_t mostPixelsPerPixel = defaultMostPixelsPerPixel);
 
     bool enabled() const { return enabled_; }
 
@@ -84,8 +89,6 @@ public:
                      std::span<Hit> hits, std::span<Answer> answers, Buffers& buffers,
                      TraversalScratch& scratch) const;
 
-    // A tile goes the BVH's way when its bin holds more than this many objects per sample.
-    static constexpr int mostObjectsPerSample = 16;
     // A scene goes the BVH's way when more objects than this reach behind the eye.
     static constexpr std::size_t mostEverywhere = 64;
 
@@ -107,6 +110,8 @@ private:
     // The rectangle of pixels whose samples' rays may meet the ball in lane `lane` of `pack`;
     // false when the ball reaches behind the eye (or cannot be projected): every sample's may.
     bool project(const LeafPack& pack, int lane, Rect& rect) const;
+    // The part of `rect` in tile `tile` (which it meets).
+    TileRect inTile(const Rect& rect, std::size_t tile) const;
     void bin(const Frustum& frustum);
 
     const SceneAccel& accel_;
@@ -115,8 +120,10 @@ private:
     int tilesX_ = 0, tilesY_ = 0;
     Vec3 right_, up_;  // unit vectors along horizontal and vertical
     double halfWidth_ = 0, halfHeight_ = 0;  // |horizontal| / 2, |vertical| / 2
+    std::size_t mostPixelsPerPixel_;
     bool enabled_ = false;
     std::vector<std::size_t> binStart_;  // tile t's objects are slots [binStart_[t], binStart_[t + 1])
+    std::vector<std::uint64_t> binPixels_;  // the pixels of tile t's objects' rectangles in it
     // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB).
     std::unique_ptr<Quad[]> quads_;
     std::vector<std::uint32_t> everywhere_;  // objects tested by every sample
