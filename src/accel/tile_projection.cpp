@@ -114,7 +114,7 @@ void TileProjection::bin(const Frustum& frustum) {
     const std::size_t chunks = std::min<std::size_t>(64, leaves.size() / 4096 + 1);
     std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
     std::vector<std::vector<std::uint32_t>> behind(chunks);
-    std::vector<std::uint32_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
+    std::vector<std::uint64_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
     // The objects' rectangles, lane k of leaf l in rects[4 l + k], from the first pass for the second.
     std::vector<Rect> rects(leaves.size() * leafPackWidth);
     // fn(tile, object, pack, lane, rect) for each object of chunk c and each tile its rectangle
