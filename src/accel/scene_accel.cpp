@@ -19,32 +19,46 @@ using namespace shape_queries;
 namespace {
 
 // The slab test of the few objects a scene asks without its BVH (SceneAccel::listFewObjects):
-// the ray within [tMin, tMax] against all their boxes at once, four lanes of double in AVX2.
-// Conservative, so that the hits are those of asking every object in the leaf's order, as the
-// BVH does (its leaf pre-test is as conservative): the boxes are widened by 2^-16 of their
-// coordinates, far more than an object's hit point is off its exact surface, and the distances,
-// products with the reciprocal direction, are each off their exact value by a few 2^-53 of it,
-// so the exit distance is widened by 2^-48 of itself (Ize, "Robust BVH Ray Traversal", JCGT
-// 2013). A zero direction component becomes a tiny one, whose huge finite reciprocal keeps
-// (bound - origin) * reciprocal from being 0 * infinity; a ray with a coordinate that is not
-// finite meets every box (the objects' own tests decide).
-static_assert(SceneBvh::leafSize == 4, "one AVX2 register of double per axis");
-unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax) {
+// the ray within [tMin, tMax] against all their boxes, four at a time in lanes of double (AVX2);
+// entry[i] is where the ray enters lane i's box. Conservative, so that the hits are those of
+// asking every object, as the BVH does (its leaf pre-test is as conservative): the boxes are
+// widened by 2^-16 of their coordinates, far more than an object's hit point is off its exact
+// surface, and the distances, products with the reciprocal direction, are each off their exact
+// value by a few 2^-53 of it, so the exit distance is widened by 2^-48 of itself (Ize, "Robust
+// BVH Ray Traversal", JCGT 2013; nearest() culls by the entry as widely). A zero direction
+// component becomes a tiny one, whose huge finite reciprocal keeps (bound - origin) * reciprocal
+// from being 0 * infinity; a ray with a coordinate that is not finite meets every box at tMin
+// (the objects' own tests decide).
+constexpr double exitWidening = 0x1p-48;
+static_assert(SceneAccel::mostListed % 4 == 0 && SceneAccel::mostListed < 32 && SceneBvh::leafSize <= SceneAccel::mostListed,
+              "groups of four lanes of double, a leaf's objects among them");
+unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax, double* entry) {
     const unsigned all = (1u << boxes.count) - 1;
-    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) return all;
-    __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
+    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) {
+        std::fill_n(entry, boxes.count, tMin);
+        return all;
+    }
+    __m256d o[3], r[3];
     for (int a = 0; a < 3; ++a) {
         const double d = ray.dir[a];
-        const __m256d o = _mm256_set1_pd(ray.origin[a]);
-        const __m256d r = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
-        const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a]), o), r);
-        const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a]), o), r);
-        t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
-        t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
+        o[a] = _mm256_set1_pd(ray.origin[a]);
+        r[a] = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
     }
-    const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
-    const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(0x1p-48)));
-    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) & all;
+    unsigned met = 0;
+    for (unsigned g = 0; g < boxes.count; g += 4) {
+        __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
+        for (int a = 0; a < 3; ++a) {
+            const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a] + g), o[a]), r[a]);
+            const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a] + g), o[a]), r[a]);
+            t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
+            t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
+        }
+        const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
+        const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(exitWidening)));
+        met |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) << g;
+        _mm256_storeu_pd(entry + g, t0);
+    }
+    return met & all;
 }
 
 }  // namespace
@@ -124,15 +138,24 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
 }
 
 void SceneAccel::listFewObjects() {
-    if (bounded_.size() < 2 || bounded_.size() > SceneBvh::leafSize) return;
-    // The tree is one leaf under a node of one slot (SceneBvh): its objects in the order it tests them.
-    for (std::uint32_t object : bvh_.leafIds(bvh_.node(0).child[0])) {
-        const Aabb box = widenedBox(worldBounds(object));
-        for (int a = 0; a < 3; ++a) {
-            listed_.lo[a][listed_.count] = box.lo[a];
-            listed_.hi[a][listed_.count] = box.hi[a];
+    const auto list = [&](std::span<const std::uint32_t> objects) {
+        for (std::uint32_t object : objects) {
+            const Aabb box = widenedBox(worldBounds(object));
+            for (int a = 0; a < 3; ++a) {
+                listed_.lo[a][listed_.count] = box.lo[a];
+                listed_.hi[a][listed_.count] = box.hi[a];
+            }
+            listed_.object[listed_.count++] = object;
         }
-        listed_.object[listed_.count++] = object;
+    };
+    const std::size_t n = bounded_.size();
+    if (n < 2) return;
+    if (n <= SceneBvh::leafSize) {
+        // The tree is one leaf under a node of one slot (SceneBvh): its objects in the order it tests them.
+        list(bvh_.leafIds(bvh_.node(0).child[0]));
+    } else if (n <= mostListed && std::all_of(bounded_.begin(), bounded_.end(), [&](std::uint32_t o) { return packetExact(o); })) {
+        list(bounded_);
+        listed_.nearestFirst = true;
     }
 }
 
@@ -256,9 +279,24 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
     }
     if (listed_.count > 0) {
         if (entry.ref == TileEntry::nothing) return found;
-        // In the leaf's order, each object with the distance left when its turn comes.
-        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax); lanes; lanes &= lanes - 1)
-            found |= take(listed_.object[__builtin_ctz(lanes)], tMax);
+        double entries[mostListed];
+        unsigned lanes = meetsListed(listed_, ray, tMin, tMax, entries);
+        if (!listed_.nearestFirst) {
+            // In the leaf's order, each object with the distance left when its turn comes.
+            for (; lanes; lanes &= lanes - 1) found |= take(listed_.object[__builtin_ctz(lanes)], tMax);
+            return found;
+        }
+        // Nearest entry first (the lowest lane among equal ones); a box entered beyond the
+        // nearest hit so far, by more than the slab test widens its exits, holds no nearer hit,
+        // nor does any box entered later.
+        while (lanes) {
+            int next = __builtin_ctz(lanes);
+            for (unsigned rest = lanes & (lanes - 1); rest; rest &= rest - 1)
+                if (entries[__builtin_ctz(rest)] < entries[next]) next = __builtin_ctz(rest);
+            if (entries[next] > tMax + std::fabs(tMax) * exitWidening) break;
+            lanes &= ~(1u << next);
+            found |= take(listed_.object[next], tMax);
+        }
         return found;
     }
     found |= bvh_.intersect(ray, tMin, tMax, take, entry);
@@ -280,7 +318,8 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScr
     // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return blocks(bounded_[0]);
     if (listed_.count > 0) {
-        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax); lanes; lanes &= lanes - 1)
+        double entries[mostListed];
+        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax, entries); lanes; lanes &= lanes - 1)
             if (blocks(listed_.object[__builtin_ctz(lanes)])) return true;
         return false;
     }

@@ -117,15 +117,24 @@ public:
     // The structures of the kinds with an inner structure (a mesh file's BVH: inner().meshes.bvh(m)).
     const InnerStructures& inner() const { return inner_; }
 
-    // A scene whose bounded objects fit in one leaf of its BVH (two to SceneBvh::leafSize of
-    // them) asks them without the BVH, each behind a slab test of its widened box (widenedBox),
-    // in the order the leaf tests them: lane i holds object[i]'s box, for i < count.
+    // A scene of a few bounded objects asks them without the BVH, each behind a slab test of its
+    // widened box (widenedBox): lane i holds object[i]'s box, for i < count. Objects that fit in
+    // one leaf of the BVH (two to SceneBvh::leafSize of them, of any kind) are asked in the order
+    // the leaf tests them, each with the distance left when its turn comes, as the BVH does:
+    // the hit of a blob, an implicit or a CSG depends on the distance it is searched within.
+    // Up to mostListed objects of kinds whose hit does not (packet_queries::packetExact) are
+    // asked nearest box entry first (nearestFirst), until the next entry lies beyond the
+    // nearest hit found, as the BVH visits its children.
+    static constexpr unsigned mostListed = 16;
     struct ListedBoxes {
-        alignas(32) double lo[3][SceneBvh::leafSize] = {};
-        alignas(32) double hi[3][SceneBvh::leafSize] = {};
-        std::uint32_t object[SceneBvh::leafSize] = {};
+        alignas(32) double lo[3][mostListed] = {};
+        alignas(32) double hi[3][mostListed] = {};
+        std::uint32_t object[mostListed] = {};
         unsigned count = 0;
+        bool nearestFirst = false;
     };
+    // How many objects are asked that way (0: the BVH is asked).
+    unsigned listedObjects() const { return listed_.count; }
 
 private:
     template <class Query>
