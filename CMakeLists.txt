@@ -84,6 +84,7 @@ add_library(raycast
   src/accel/scene_accel.cpp
   src/accel/scene_accel_packet.cpp
   src/accel/box_neighbours.cpp
+  src/accel/inside_clear.cpp
   src/accel/csg_accel.cpp
   src/render/camera.cpp
   src/render/sampler.cpp

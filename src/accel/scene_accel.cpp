@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "accel/inside_clear.h"
 #include "accel/packet_queries.h"
 #include "accel/page_array.h"
 
@@ -188,6 +189,8 @@ void SceneAccel::findInsides(std::span<const Aabb> worldBoxes) {
             allExact = allExact && packetExact(in.objects[k]);
         }
         if (!allExact) continue;
+        for (std::uint32_t k = 0; k < n.count; ++k)
+            if (surfaceClearOf(scene_, in.objects[k], in.object)) in.clear |= 1u << k;
         insideOf_[in.object] = static_cast<std::uint32_t>(inside_.size());
         inside_.push_back(in);
     }
@@ -271,9 +274,12 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
         // The ray starts in the object's widened box. When the object has a hit, the way to it
         // lies in that box, so only objects whose boxes overlap it can be hit sooner (findInsides):
         // every other object's hit lies in its own box, which the way never enters.
+        // Neighbours clear of a convex object's solid need no asking when the ray starts within it.
         const Inside& in = inside_[inside];
         if (take(in.object, tMax)) {
-            for (std::uint32_t k = 0; k < in.count; ++k) take(in.objects[k], tMax);
+            const std::uint32_t skipped = in.clear && startsWithinConvex(scene_, in.object, ray.origin) ? in.clear : 0;
+            for (std::uint32_t k = 0; k < in.count; ++k)
+                if (!(skipped >> k & 1)) take(in.objects[k], tMax);
             return true;
         }
     }

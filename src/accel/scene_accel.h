@@ -162,6 +162,9 @@ private:
         std::uint32_t object;
         std::uint32_t count;
         std::array<std::uint32_t, BoxNeighbours::most> objects;
+        // Bit k: objects[k]'s surface stays clear of the object's convex solid, so that a ray
+        // starting within the solid does not meet it before the object's hit (accel/inside_clear.h).
+        std::uint32_t clear = 0;
     };
     // `boxes[i]` is the world box of bounded_[i], as the constructor computed it.
     void findInsides(std::span<const Aabb> boxes);
