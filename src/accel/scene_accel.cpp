@@ -21,7 +21,7 @@ namespace {
 
 // The slab test of the few objects a scene asks without its BVH (SceneAccel::listFewObjects):
 // the ray within [tMin, tMax] against all their boxes, four at a time in lanes of double (AVX2);
-// entry[i] is where the ray enters lane i's box. Conservative, so that the hits are those of
+// entry[i] is where the ray enters lane i's box (entry may be null). Conservative, so that the hits are those of
 // asking every object, as the BVH does (its leaf pre-test is as conservative): the boxes are
 // widened by 2^-16 of their coordinates, far more than an object's hit point is off its exact
 // surface, and the distances, products with the reciprocal direction, are each off their exact
@@ -36,7 +36,7 @@ static_assert(SceneAccel::mostListed % 4 == 0 && SceneAccel::mostListed < 32 && 
 unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax, double* entry) {
     const unsigned all = (1u << boxes.count) - 1;
     if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) {
-        std::fill_n(entry, boxes.count, tMin);
+        if (entry) std::fill_n(entry, boxes.count, tMin);
         return all;
     }
     __m256d o[3], r[3];
@@ -45,8 +45,7 @@ unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, doubl
         o[a] = _mm256_set1_pd(ray.origin[a]);
         r[a] = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
     }
-    unsigned met = 0;
-    for (unsigned g = 0; g < boxes.count; g += 4) {
+    const auto group = [&](unsigned g) {
         __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
         for (int a = 0; a < 3; ++a) {
             const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a] + g), o[a]), r[a]);
@@ -54,11 +53,14 @@ unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, doubl
             t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
             t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
         }
+        if (entry) _mm256_storeu_pd(entry + g, t0);
         const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
         const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(exitWidening)));
-        met |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) << g;
-        _mm256_storeu_pd(entry + g, t0);
-    }
+        return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) << g;
+    };
+    if (boxes.count <= 4) return group(0) & all;  // one leaf's objects: no loop
+    unsigned met = 0;
+    for (unsigned g = 0; g < boxes.count; g += 4) met |= group(g);
     return met & all;
 }
 
@@ -286,7 +288,7 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
     if (listed_.count > 0) {
         if (entry.ref == TileEntry::nothing) return found;
         double entries[mostListed];
-        unsigned lanes = meetsListed(listed_, ray, tMin, tMax, entries);
+        unsigned lanes = meetsListed(listed_, ray, tMin, tMax, listed_.nearestFirst ? entries : nullptr);
         if (!listed_.nearestFirst) {
             // In the leaf's order, each object with the distance left when its turn comes.
             for (; lanes; lanes &= lanes - 1) found |= take(listed_.object[__builtin_ctz(lanes)], tMax);
@@ -324,8 +326,7 @@ bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScr
     // would only repeat the object's first cull (docs/meshes.md, "Data and instancing").
     if (bounded_.size() == 1) return blocks(bounded_[0]);
     if (listed_.count > 0) {
-        double entries[mostListed];
-        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax, entries); lanes; lanes &= lanes - 1)
+        for (unsigned lanes = meetsListed(listed_, ray, tMin, tMax, nullptr); lanes; lanes &= lanes - 1)
             if (blocks(listed_.object[__builtin_ctz(lanes)])) return true;
         return false;
     }
