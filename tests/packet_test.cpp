@@ -6,8 +6,10 @@
 #include <random>
 
 #include "accel/scene_accel.h"
+#include "accel/triangle_bvh.h"
 #include "accel/wide_packet_traverse.h"
 #include "render/renderer.h"
+#include "scene/load_mesh.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
 
@@ -130,6 +132,66 @@ Mesh { File = "meshes/globe.ply"; Material.Id = 0; }
         }
     }
     EXPECT_GT(hits, 2000);
+}
+
+// The triangle BVH's frustum packets (accel/wide_frustum_traverse.h) against its single-ray
+// queries, ray by ray, to the bit (t, barycentrics, triangle, leaf slot): bundles from one eye,
+// bundles whose origins are spread and whose rays converge on a point (as shadow rays towards a
+// light), bundles that span several octants, rays with a zero direction component (which the
+// frustum cannot hold), and partial packets.
+TEST(Packets, TriangleBvhFrustumAnswersAsSingleRays) {
+    const MeshGeometry mesh = loadMeshFile(std::string(RAYCAST_SOURCE_DIR) + "/scenes/meshes/globe.ply");
+    const TriangleBvh bvh(mesh);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1, 1);
+    int hits = 0, blocked = 0;
+    for (int bundle = 0; bundle < 6000; ++bundle) {
+        float origin[8][3], dir[8][3], far[8];
+        const int kind = bundle % 3;
+        const float eye[3] = {u(rng), u(rng), -4 + u(rng)};
+        const float aim[3] = {0.8f * u(rng), 0.8f * u(rng), 0};
+        for (int i = 0; i < 8; ++i) {
+            for (int k = 0; k < 3; ++k) {
+                if (kind == 0) {  // coherent, from one eye
+                    origin[i][k] = eye[k];
+                    dir[i][k] = aim[k] - eye[k] + (k < 2 ? 0.04f * u(rng) : 0.0f);
+                } else if (kind == 1) {  // spread origins converging on a point
+                    origin[i][k] = 1.5f * u(rng);
+                    dir[i][k] = 3 * aim[k] + (k == 1 ? 5.0f : 0.0f) - origin[i][k];
+                } else {  // from near the centre in all directions: several octants
+                    origin[i][k] = 0.1f * u(rng);
+                    dir[i][k] = u(rng);
+                }
+            }
+            if (bundle % 5 == 0 && i % 3 == 1) dir[i][i % 3] = 0;  // not finite as a reciprocal
+            far[i] = kind == 1 ? 1.0f + 2 * (u(rng) + 1) : INFINITY;
+        }
+        const unsigned active = bundle % 4 == 0 ? static_cast<unsigned>(rng() & 0xff) : 0xffu;
+        TriangleHit packet[8];
+        const unsigned found = bvh.intersect8(origin, dir, active, 0.0f, far, packet);
+        const unsigned shadowed = bvh.occluded8(origin, dir, active, 0.0f, far);
+        ASSERT_EQ(found & ~active, 0u);
+        ASSERT_EQ(shadowed & ~active, 0u);
+        for (int i = 0; i < 8; ++i) {
+            if (!(active >> i & 1)) continue;
+            TriangleHit single;
+            const bool any = bvh.intersect(origin[i], dir[i], 0.0f, far[i], single);
+            ASSERT_EQ(bool(found >> i & 1), any) << bundle << ' ' << i;
+            if (any) {
+                ++hits;
+                EXPECT_EQ(packet[i].t, single.t) << bundle << ' ' << i;
+                EXPECT_EQ(packet[i].u, single.u);
+                EXPECT_EQ(packet[i].v, single.v);
+                EXPECT_EQ(packet[i].triangle, single.triangle);
+                EXPECT_EQ(packet[i].slot, single.slot);
+            }
+            const bool occluded = bvh.occluded(origin[i], dir[i], 0.0f, far[i]);
+            blocked += occluded;
+            ASSERT_EQ(bool(shadowed >> i & 1), occluded) << bundle << ' ' << i;
+        }
+    }
+    EXPECT_GT(hits, 15000);
+    EXPECT_GT(blocked, 15000);
 }
 
 Image renderFilm(const Scene& scene, bool packets, int threads) {

@@ -1,81 +1,101 @@
-// Packet queries of the 8-wide triangle BVH: the packet traversal of accel/wide_packet_traverse.h
-// with leaves of one TrianglePack tested for each ray that reaches them by the same watertight
-// test, within the same bounds, as the single-ray queries (accel/triangle_bvh_traverse.cpp).
-// Compiled with -ffp-contract=off, as the watertight test requires.
+// Packet queries of the 8-wide triangle BVH: the frustum traversal of
+// accel/wide_frustum_traverse.h for the rays of one octant, with leaves of one TrianglePack
+// tested for each ray whose own slab test meets them by the same watertight test, within the
+// same bounds, as the single-ray queries (accel/triangle_bvh_traverse.cpp). A ray the frustum
+// cannot hold, or alone in its octant, takes the single-ray query itself. Compiled with
+// -ffp-contract=off, as the watertight test requires.
 #include <immintrin.h>
 
 #include "accel/triangle_bvh.h"
-#include "accel/wide_packet_traverse.h"
+#include "accel/wide_frustum_traverse.h"
 
 namespace raycast {
 
-using wide_packet::lanes;
+using wide_frustum::lanes;
 
 namespace {
 
-// The rays of `active` as the traversal meets them: each ray's slab test and watertight
-// triangle test, as the single-ray queries set them up.
-struct Lanes {
-    Lanes(const float (*origin)[3], const float (*dir)[3], unsigned active) {
-        for (unsigned a = active; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            node[i] = WideRay(origin[i], dir[i]);
-            triangle[i] = WatertightRay(origin[i], dir[i]);
+// Splits the rays of `active` into groups of one octant that the frustum can hold, each given
+// to packet(group), and rays to trace alone, each given to alone(i).
+template <class Packet, class Alone>
+void byOctant(const float (*origin)[3], const float (*dir)[3], unsigned active, Packet&& packet, Alone&& alone) {
+    while (active) {
+        unsigned single;
+        unsigned group = wide_frustum::sameOctant(origin, dir, active, single);
+        active &= ~(group | single);
+        if (!(group & (group - 1))) {  // one ray: the frustum would only add work
+            single |= group;
+            group = 0;
         }
+        for (unsigned a = single; a; a &= a - 1) alone(__builtin_ctz(a));
+        if (group) packet(group);
     }
-    WideRay node[lanes];
-    WatertightRay triangle[lanes];
-};
+}
 
 }  // namespace
 
 unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
                                  const float (&tMax)[8], TriangleHit (&hits)[8], const TileEntry* start) const {
-    const Lanes r(origin, dir, active);
-    PackHit best[lanes];
-    std::uint32_t bestPack[lanes] = {};
-    float tFar[lanes] = {};
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        best[i] = {-1, tMax[i], 0, 0};
-        tFar[i] = tMax[i];
-    }
     const bool synthetic = start && start->ref == TileEntry::synthetic;
-    wide_packet::closest(nodes_.data(), r.node, active, tMin, tFar, synthetic ? &start->node : nullptr,
-                         synthetic ? emptyChild : start ? start->ref : root_, [&](std::uint32_t ref, unsigned in) {
-        const std::uint32_t p = ref & ~leafBit;
-        for (unsigned a = in; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            PackHit candidate{-1, 0, 0, 0};
-            if (intersectPack(packs_[p], r.triangle[i], tMin, best[i].t, candidate) && candidate.t < best[i].t) {
-                best[i] = candidate;
-                bestPack[i] = p;
-                tFar[i] = candidate.t;
-            }
-        }
-    });
+    const WideNode* entryNode = synthetic ? &start->node : nullptr;
+    const std::uint32_t from = synthetic ? emptyChild : start ? start->ref : root_;
     unsigned found = 0;
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        if (best[i].lane < 0) continue;
-        hits[i] = {best[i].t, best[i].u, best[i].v, packs_[bestPack[i]].id[best[i].lane],
-                   bestPack[i] * TrianglePack::lanes + static_cast<std::uint32_t>(best[i].lane)};
-        found |= 1u << i;
-    }
+    byOctant(origin, dir, active, [&](unsigned group) {
+        WatertightRay triangle[lanes];
+        PackHit best[lanes];
+        std::uint32_t bestPack[lanes] = {};
+        float tFar[lanes] = {};
+        for (unsigned a = group; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            triangle[i] = WatertightRay(origin[i], dir[i]);
+            best[i] = {-1, tMax[i], 0, 0};
+            tFar[i] = tMax[i];
+        }
+        const wide_frustum::Packet packet(origin, dir, group);
+        wide_frustum::closest(nodes_.data(), packet, group, tMin, tFar, entryNode, from, [&](std::uint32_t ref, unsigned in) {
+            const std::uint32_t p = ref & ~leafBit;
+            for (unsigned a = in; a; a &= a - 1) {
+                const int i = __builtin_ctz(a);
+                PackHit candidate{-1, 0, 0, 0};
+                if (intersectPack(packs_[p], triangle[i], tMin, best[i].t, candidate) && candidate.t < best[i].t) {
+                    best[i] = candidate;
+                    bestPack[i] = p;
+                    tFar[i] = candidate.t;
+                }
+            }
+        });
+        for (unsigned a = group; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            if (best[i].lane < 0) continue;
+            hits[i] = {best[i].t, best[i].u, best[i].v, packs_[bestPack[i]].id[best[i].lane],
+                       bestPack[i] * TrianglePack::lanes + static_cast<std::uint32_t>(best[i].lane)};
+            found |= 1u << i;
+        }
+    }, [&](int i) {
+        if (intersectFrom(origin[i], dir[i], tMin, tMax[i], hits[i], entryNode, from)) found |= 1u << i;
+    });
     return found;
 }
 
 unsigned TriangleBvh::occluded8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
                                 const float (&tMax)[8]) const {
-    const Lanes r(origin, dir, active);
-    return wide_packet::any(nodes_.data(), r.node, active, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
-        unsigned blocked = 0;
-        for (unsigned a = in; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            if (occludesPack(packs_[ref & ~leafBit], r.triangle[i], tMin, tMax[i])) blocked |= 1u << i;
-        }
-        return blocked;
+    unsigned blocked = 0;
+    byOctant(origin, dir, active, [&](unsigned group) {
+        WatertightRay triangle[lanes];
+        for (unsigned a = group; a; a &= a - 1) triangle[__builtin_ctz(a)] = WatertightRay(origin[__builtin_ctz(a)], dir[__builtin_ctz(a)]);
+        const wide_frustum::Packet packet(origin, dir, group);
+        blocked |= wide_frustum::any(nodes_.data(), packet, group, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
+            unsigned hit = 0;
+            for (unsigned a = in; a; a &= a - 1) {
+                const int i = __builtin_ctz(a);
+                if (occludesPack(packs_[ref & ~leafBit], triangle[i], tMin, tMax[i])) hit |= 1u << i;
+            }
+            return hit;
+        });
+    }, [&](int i) {
+        if (occluded(origin[i], dir[i], tMin, tMax[i])) blocked |= 1u << i;
     });
+    return blocked;
 }
 
 }  // namespace raycast
