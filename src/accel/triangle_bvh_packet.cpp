@@ -15,20 +15,20 @@ using wide_frustum::lanes;
 
 namespace {
 
-// Splits the rays of `active` into groups of one octant that the frustum can hold, each given
-// to packet(group), and rays to trace alone, each given to alone(i).
-template <class Packet, class Alone>
-void byOctant(const float (*origin)[3], const float (*dir)[3], unsigned active, Packet&& packet, Alone&& alone) {
-    while (active) {
-        unsigned single;
-        unsigned group = wide_frustum::sameOctant(origin, dir, active, single);
-        active &= ~(group | single);
-        if (!(group & (group - 1))) {  // one ray: the frustum would only add work
-            single |= group;
-            group = 0;
+// Splits the rays of `active` into groups of one octant that the frustum can hold, each bound
+// in `packet` and given to group(lanes), and rays to trace alone, each given to alone(i).
+template <class Group, class Alone>
+void byOctant(wide_frustum::Packet& packet, unsigned active, Group&& group, Alone&& alone) {
+    for (unsigned a = active & ~packet.finite; a; a &= a - 1) alone(__builtin_ctz(a));
+    for (unsigned left = packet.finite; left;) {
+        const unsigned lanes = packet.octantOf(left);
+        left &= ~lanes;
+        if (!(lanes & (lanes - 1))) {  // one ray: the frustum would only add work
+            alone(__builtin_ctz(lanes));
+            continue;
         }
-        for (unsigned a = single; a; a &= a - 1) alone(__builtin_ctz(a));
-        if (group) packet(group);
+        packet.bound(lanes);
+        group(lanes);
     }
 }
 
@@ -39,8 +39,10 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
     const bool synthetic = start && start->ref == TileEntry::synthetic;
     const WideNode* entryNode = synthetic ? &start->node : nullptr;
     const std::uint32_t from = synthetic ? emptyChild : start ? start->ref : root_;
+    if (!active) return 0;
     unsigned found = 0;
-    byOctant(origin, dir, active, [&](unsigned group) {
+    wide_frustum::Packet packet(origin, dir, active);
+    byOctant(packet, active, [&](unsigned group) {
         WatertightRay triangle[lanes];
         PackHit best[lanes];
         std::uint32_t bestPack[lanes] = {};
@@ -51,7 +53,6 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
             best[i] = {-1, tMax[i], 0, 0};
             tFar[i] = tMax[i];
         }
-        const wide_frustum::Packet packet(origin, dir, group);
         wide_frustum::closest(nodes_.data(), packet, group, tMin, tFar, entryNode, from, [&](std::uint32_t ref, unsigned in) {
             const std::uint32_t p = ref & ~leafBit;
             for (unsigned a = in; a; a &= a - 1) {
@@ -79,11 +80,12 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
 
 unsigned TriangleBvh::occluded8(const float (*origin)[3], const float (*dir)[3], unsigned active, float tMin,
                                 const float (&tMax)[8]) const {
+    if (!active) return 0;
     unsigned blocked = 0;
-    byOctant(origin, dir, active, [&](unsigned group) {
+    wide_frustum::Packet packet(origin, dir, active);
+    byOctant(packet, active, [&](unsigned group) {
         WatertightRay triangle[lanes];
         for (unsigned a = group; a; a &= a - 1) triangle[__builtin_ctz(a)] = WatertightRay(origin[__builtin_ctz(a)], dir[__builtin_ctz(a)]);
-        const wide_frustum::Packet packet(origin, dir, group);
         blocked |= wide_frustum::any(nodes_.data(), packet, group, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
             unsigned hit = 0;
             for (unsigned a = in; a; a &= a - 1) {

@@ -36,68 +36,84 @@ namespace raycast::wide_frustum {
 
 inline constexpr int lanes = 8;
 
-// The lanes of `active` whose directions lie in the octant of the lowest one's and whose
-// origins and reciprocal directions are finite (those the frustum can hold); `alone` gets the
-// lanes of `active` that are not finite.
-inline unsigned sameOctant(const float (*origin)[3], const float (*dir)[3], unsigned active, unsigned& alone) {
-    alone = 0;
-    unsigned group = 0;
-    int octant = -1;
-    for (unsigned a = active; a; a &= a - 1) {
-        const int i = __builtin_ctz(a);
-        bool finite = true;
-        int o = 0;
-        for (int k = 0; k < 3; ++k) {
-            finite = finite && std::isfinite(origin[i][k]) && std::isfinite(1.0f / dir[i][k]);
-            o |= std::signbit(dir[i][k]) << k;
-        }
-        if (!finite) {
-            alone |= a & -a;
-            continue;
-        }
-        if (octant < 0) octant = o;
-        if (o == octant) group |= a & -a;
-    }
-    return group;
+// A horizontal reduction of the eight lanes by `op` (min or max), in every lane.
+template <class Op>
+inline __m256 across(__m256 x, Op op) {
+    x = op(x, _mm256_permute2f128_ps(x, x, 1));
+    x = op(x, _mm256_shuffle_ps(x, x, _MM_SHUFFLE(1, 0, 3, 2)));
+    return op(x, _mm256_shuffle_ps(x, x, _MM_SHUFFLE(2, 3, 0, 1)));
 }
 
-// The rays of one octant group, as structure of arrays over the lanes (each lane exactly as
-// WideRay holds that ray), and the packet's interval bounds.
-struct Packet {
-    __m256 origin[3], invDir[3], invDirFar[3];  // lane i: ray i's, as WideRay's broadcasts
-    int nearRow[3], farRow[3];                  // the octant's, shared by the group
-    __m256 originNear[3], originFar[3];         // the origin bounds for entry and exit distances
-    __m256 invLo[3], invHi[3], invFarLo[3], invFarHi[3];
+// Lane i all ones when bit i of `mask` is set.
+inline __m256 laneMask(unsigned mask) {
+    return _mm256_castsi256_ps(_mm256_cmpgt_epi32(
+        _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(mask)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),
+        _mm256_setzero_si256()));
+}
 
-    Packet(const float (*org)[3], const float (*dir)[3], unsigned group) {
-        const int first = __builtin_ctz(group);
-        for (int k = 0; k < 3; ++k) {
-            alignas(32) float o[lanes], inv[lanes], invFar[lanes];
-            float oLo = INFINITY, oHi = -INFINITY, iLo = INFINITY, iHi = -INFINITY, fLo = INFINITY, fHi = -INFINITY;
-            for (int i = 0; i < lanes; ++i) {
-                const int j = (group >> i & 1) ? i : first;  // lanes outside the group repeat a member
-                o[i] = org[j][k];
-                inv[i] = 1.0f / dir[j][k];
-                invFar[i] = 1.0f / dir[j][k] * wideRobustScale;
-                oLo = std::min(oLo, o[i]);
-                oHi = std::max(oHi, o[i]);
-                iLo = std::min(iLo, inv[i]);
-                iHi = std::max(iHi, inv[i]);
-                fLo = std::min(fLo, invFar[i]);
-                fHi = std::max(fHi, invFar[i]);
+// The rays of a packet as structure of arrays over the lanes (lane i exactly as WideRay holds
+// ray i: the reciprocals are IEEE divisions lane by lane, as the scalar ones), and the interval
+// bounds of the group of them being traversed (bound()).
+struct Packet {
+    __m256 origin[3], invDir[3], invDirFar[3];
+    unsigned finite = 0;   // the lanes of `active` whose origins and reciprocals are finite
+    unsigned negative[3];  // bit i: ray i's direction component is negative (or -0)
+    // The group's: the bound rows of its octant, and the origin bounds for entry and exit
+    // distances with its reciprocals' ranges.
+    int nearRow[3], farRow[3];
+    __m256 originNear[3], originFar[3], invLo[3], invHi[3], invFarLo[3], invFarHi[3];
+
+    Packet(const float (*org)[3], const float (*dir)[3], unsigned active) {
+        const int first = __builtin_ctz(active);
+        alignas(32) float o[3][lanes], d[3][lanes];
+        for (int i = 0; i < lanes; ++i) {
+            const int j = (active >> i & 1) ? i : first;  // lanes outside `active` repeat a member
+            for (int k = 0; k < 3; ++k) {
+                o[k][i] = org[j][k];
+                d[k][i] = dir[j][k];
             }
-            origin[k] = _mm256_load_ps(o);
-            invDir[k] = _mm256_load_ps(inv);
-            invDirFar[k] = _mm256_load_ps(invFar);
-            const bool negative = std::signbit(dir[first][k]);
-            nearRow[k] = 2 * k + negative;
-            farRow[k] = 2 * k + !negative;
-            originNear[k] = _mm256_set1_ps(negative ? oLo : oHi);
-            originFar[k] = _mm256_set1_ps(negative ? oHi : oLo);
-            invLo[k] = _mm256_set1_ps(iLo);
-            invHi[k] = _mm256_set1_ps(iHi);
-            invFarLo[k] = _mm256_set1_ps(fLo);
-            invFarHi[k] = _mm256_set1_ps(fHi);
+        }
+        const __m256 magnitude = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+        const __m256 infinity = _mm256_set1_ps(INFINITY);
+        __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+        for (int k = 0; k < 3; ++k) {
+            origin[k] = _mm256_load_ps(o[k]);
+            const __m256 dk = _mm256_load_ps(d[k]);
+            invDir[k] = _mm256_div_ps(_mm256_set1_ps(1.0f), dk);
+            invDirFar[k] = _mm256_mul_ps(invDir[k], _mm256_set1_ps(wideRobustScale));
+            negative[k] = static_cast<unsigned>(_mm256_movemask_ps(dk));
+            ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_and_ps(origin[k], magnitude), infinity, _CMP_LT_OQ));
+            ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_and_ps(invDir[k], magnitude), infinity, _CMP_LT_OQ));
+        }
+        finite = active & static_cast<unsigned>(_mm256_movemask_ps(ok));
+    }
+
+    // The lanes of `from` (finite ones) in the octant of its lowest lane.
+    unsigned octantOf(unsigned from) const {
+        const int i = __builtin_ctz(from);
+        unsigned group = from;
+        for (int k = 0; k < 3; ++k) group &= (negative[k] >> i & 1) ? negative[k] : ~negative[k];
+        return group;
+    }
+
+    // Makes `group` (one octant's finite lanes) the rays that meet() bounds.
+    void bound(unsigned group) {
+        const __m256 in = laneMask(group);
+        const __m256 inf = _mm256_set1_ps(INFINITY), minusInf = _mm256_set1_ps(-INFINITY);
+        const auto least = [&](__m256 v) { return across(_mm256_blendv_ps(inf, v, in), [](__m256 a, __m256 b) { return _mm256_min_ps(a, b); }); };
+        const auto largest = [&](__m256 v) { return across(_mm256_blendv_ps(minusInf, v, in), [](__m256 a, __m256 b) { return _mm256_max_ps(a, b); }); };
+        const int i = __builtin_ctz(group);
+        for (int k = 0; k < 3; ++k) {
+            const bool neg = negative[k] >> i & 1;
+            nearRow[k] = 2 * k + neg;
+            farRow[k] = 2 * k + !neg;
+            const __m256 lo = least(origin[k]), hi = largest(origin[k]);
+            originNear[k] = neg ? lo : hi;
+            originFar[k] = neg ? hi : lo;
+            invLo[k] = least(invDir[k]);
+            invHi[k] = largest(invDir[k]);
+            invFarLo[k] = least(invDirFar[k]);
+            invFarHi[k] = largest(invDirFar[k]);
         }
     }
 
@@ -130,16 +146,10 @@ struct Packet {
     }
 };
 
-// The largest of the lanes of `v` set in `mask` (not empty).
-inline float largestOf(__m256 v, unsigned mask) {
-    const __m256 m = _mm256_castsi256_ps(_mm256_cmpgt_epi32(
-        _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(mask)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),
-        _mm256_setzero_si256()));
-    __m256 x = _mm256_blendv_ps(_mm256_set1_ps(-INFINITY), v, m);
-    x = _mm256_max_ps(x, _mm256_permute2f128_ps(x, x, 1));
-    x = _mm256_max_ps(x, _mm256_shuffle_ps(x, x, _MM_SHUFFLE(1, 0, 3, 2)));
-    x = _mm256_max_ps(x, _mm256_shuffle_ps(x, x, _MM_SHUFFLE(2, 3, 0, 1)));
-    return _mm256_cvtss_f32(x);
+// The largest of the lanes of `v` set in `mask` (not empty), in every lane.
+inline __m256 largestOf(__m256 v, unsigned mask) {
+    return across(_mm256_blendv_ps(_mm256_set1_ps(-INFINITY), v, laneMask(mask)),
+                  [](__m256 a, __m256 b) { return _mm256_max_ps(a, b); });
 }
 
 // Nearest hits of the rays of `group` (one Packet): leaf(ref, lanes) tests the leaf for the rays
@@ -162,7 +172,7 @@ template <class Leaf>
     std::uint32_t ref = start;
     unsigned live = group;
     __m256 far8 = _mm256_loadu_ps(tFar);
-    __m256 packetFar = _mm256_set1_ps(largestOf(far8, live));
+    __m256 packetFar = largestOf(far8, live);
     // Goes on to the nearest child met, pushing the others; false when the rays meet none.
     const auto open = [&](const WideNode& node) {
         __m256 tNear;
@@ -182,9 +192,7 @@ template <class Leaf>
         }
         alignas(32) float entry[8];
         _mm256_store_ps(entry, tNear);
-        const __m256 hit = _mm256_castsi256_ps(_mm256_cmpgt_epi32(
-            _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(mask)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),
-            _mm256_setzero_si256()));
+        const __m256 hit = laneMask(mask);
         alignas(32) std::int32_t sorted[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), wide_traverse::sortedSlots(tNear, hit));
         for (int j = __builtin_popcount(mask) - 1; j > 0; --j) {
@@ -214,7 +222,7 @@ template <class Leaf>
             ref = p.ref;
         }
         if (!live) return;
-        packetFar = _mm256_set1_ps(largestOf(far8, live));
+        packetFar = largestOf(far8, live);
     }
 }
 
@@ -234,7 +242,7 @@ template <class Leaf>
     int top = 0;
     std::uint32_t ref = root;
     unsigned lanes = group, blocked = 0;
-    __m256 packetFar = _mm256_set1_ps(largestOf(far8, lanes));
+    __m256 packetFar = largestOf(far8, lanes);
     while (true) {
         if (!(ref & wideLeafBit)) {
             const WideNode& node = nodes[ref];
@@ -270,7 +278,7 @@ template <class Leaf>
             lanes = stack[top].lanes & ~blocked;
         }
         if (!lanes) return blocked;
-        if (lanes != before) packetFar = _mm256_set1_ps(largestOf(far8, lanes));
+        if (lanes != before) packetFar = largestOf(far8, lanes);
     }
 }
 
