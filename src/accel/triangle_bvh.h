@@ -56,7 +56,7 @@ public:
     // Whether any triangle lies on the ray with tMin < t < tMax; stops at the first found.
     bool occluded(const float origin[3], const float dir[3], float tMin, float tMax) const;
 
-    // Packets of up to eight rays (accel/wide_packet_traverse.h): the queries above for the rays
+    // Packets of up to eight rays (accel/wide_frustum_traverse.h): the queries above for the rays
     // set in `active` (ray i from origin[i] along dir[i], within (tMin, tMax[i])), each ray's
     // answer the single-ray query's, from the root or from entryFor's answer `start` for a bundle
     // holding the rays. The rays that found a hit (hits[i] set), or that are blocked.

@@ -1,11 +1,13 @@
 // Frustum traversal of the 8-wide BVHs for a packet of up to eight coherent rays whose
 // directions share one octant (a row of a tile's primary rays, their shadow rays towards one
 // point light): each node is met once for the whole packet by one conservative slab test of its
-// eight children against the interval of the packet's origins and reciprocal directions, in
-// place of one slab test per ray (Reshetov, Soupikov and Hurley 2005, "Multi-Level Ray Tracing
-// Algorithm", for frustum culling of packets; Benthin and Wald 2009, "Efficient Ray Traced Soft
-// Shadows using Multi-Frusta Tracing", for the interval form). A leaf is given only the rays
-// whose own slab test (WideRay::hits's arithmetic, lane by lane) meets its box.
+// eight children against the interval of the packet's origins and reciprocal directions
+// (Reshetov, Soupikov and Hurley 2005, "Multi-Level Ray Tracing Algorithm", for frustum culling
+// of packets; Benthin and Wald 2009, "Efficient Ray Traced Soft Shadows using Multi-Frusta
+// Tracing", for the interval form), and each child that test keeps is met by all the rays at
+// once, one ray per lane, each by its own slab test (WideRay::hits's arithmetic, lane by lane):
+// only the rays that meet a child go on into it. A node then costs one test plus one per child
+// kept, where one test per ray met all eight children before.
 //
 // Why the packet test never culls a box one of its rays meets: rounding to nearest is monotone,
 // so for every ray i and axis a its entry distance fl(fl(near - o_i) * r_i) is at least the
@@ -164,8 +166,8 @@ template <class Leaf>
     const __m256 tMin8 = _mm256_set1_ps(tMin);
     struct Pending {
         std::uint32_t ref;
-        unsigned live;  // the rays that go on into it: for a leaf, those whose own test meets its box
-        float entry;    // a lower bound of those rays' entry distances into its box
+        unsigned live;  // the rays that go on into it: those whose own test meets its box
+        float entry;    // a lower bound of those rays' entry distances into it (the frustum's)
     };
     Pending stack[wide_traverse::stackSize];
     int top = 0;

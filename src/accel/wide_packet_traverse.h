@@ -1,12 +1,13 @@
-// Packet traversal of the 8-wide BVHs (accel/wide_build.h's trees: the scene's BVH and a mesh's
-// triangle BVH) for up to eight coherent rays at once (a tile's primary rays, shadow rays
-// towards one point light): each node is fetched once for the packet and met with every active
-// ray by that ray's own slab test (WideRay::hits, the single-ray traversal's arithmetic), so
-// each ray sees exactly the boxes, and its leaf test exactly the bounds, the single-ray
-// traversal would give it, and only the order of the visits is shared (Wald, Slusallek,
-// Benthin and Wagner 2001, "Interactive Rendering with Coherent Ray Tracing", for packets;
-// Wald et al. 2008, "Getting Rid of Packets", for the wide node). Children are visited nearest
-// first by the least entry distance of the rays that meet them. The leaf test is the caller's.
+// Packet traversal of the scene's 8-wide BVH (accel/wide_build.h's tree; a mesh's triangle BVH
+// traverses its packets as frusta, accel/wide_frustum_traverse.h) for up to eight coherent rays
+// at once (a tile's primary rays, shadow rays towards one point light): each node is fetched
+// once for the packet and met with every active ray by that ray's own slab test (WideRay::hits,
+// the single-ray traversal's arithmetic), so each ray sees exactly the boxes, and its leaf test
+// exactly the bounds, the single-ray traversal would give it, and only the order of the visits
+// is shared (Wald, Slusallek, Benthin and Wagner 2001, "Interactive Rendering with Coherent Ray
+// Tracing", for packets; Wald et al. 2008, "Getting Rid of Packets", for the wide node).
+// Children are visited nearest first by the least entry distance of the rays that meet them.
+// The leaf test is the caller's.
 //
 // A ray may be handed a leaf the single-ray traversal would have culled once a closer hit had
 // been found (the packet's order is not the ray's): the leaf tests return only hits strictly
