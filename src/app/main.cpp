@@ -3,6 +3,8 @@
 // line CLI11 rejects (an unknown option, a bad or missing value), with its message and a pointer
 // to --help; 1 for every error found while running, printed once as `file:line:column: error: ...`;
 // 128 + the signal's number for an interrupted render (render_command.cpp).
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -16,7 +18,28 @@
 #include "app/view_command.h"
 #include "core/error.h"
 
+namespace {
+
+// A render is one short process that allocates and frees a few large buffers (the picture, the
+// PNG encoder's bands and deflate states, each thread's tile buffers). glibc's defaults give
+// each freed buffer back to the kernel at once (heap trimming, munmap, and MADV_DONTNEED in the
+// worker threads' arenas) and grow the heap in small steps, so the next buffer costs system
+// calls and its pages' first-touch faults again; on a virtual machine those calls were a tenth
+// of the notes-style render's wall time under load (docs/speed.md, "the process's memory
+// calls"). Here freed memory stays with the process for reuse up to a bound, and the heap grows
+// in larger steps; buffers of 32 MiB and more are still mapped and unmapped on their own, so a
+// large scene's peak resident set is what it was.
+void keepFreedMemory() {
+    constexpr int mib = 1 << 20;
+    mallopt(M_MMAP_THRESHOLD, 32 * mib);
+    mallopt(M_TRIM_THRESHOLD, 128 * mib);
+    mallopt(M_TOP_PAD, 16 * mib);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+    keepFreedMemory();
     // Under mpirun every rank runs this same command line (docs/cluster.md). An error on one
     // rank ends the whole job, since the others would wait for it.
     std::unique_ptr<raycast::Job> job;
