@@ -12,6 +12,7 @@
 #include "render/progress.h"
 #include "render/sampler.h"
 #include "render/shading.h"
+#include "render/uninitialised_lanes.h"
 
 namespace raycast {
 namespace {
@@ -113,9 +114,15 @@ public:
                                                        scratch);
         for (std::size_t first = 0; first < count; first += lanes) {
             const int n = static_cast<int>(std::min<std::size_t>(lanes, count - first));
-            Ray rays[lanes];
-            Hit hits[lanes];
-            SampleId ids[lanes];
+            // Lanes n and up (a tile's last packet) are never read.
+            UninitialisedLanes<Ray, lanes> rayLanes;
+            UninitialisedLanes<Hit, lanes> hitLanes;
+            UninitialisedLanes<SampleId, lanes> idLanes;
+            UninitialisedLanes<Colour, lanes> colourLanes;
+            Ray (&rays)[lanes] = rayLanes.items;
+            Hit (&hits)[lanes] = hitLanes.items;
+            SampleId (&ids)[lanes] = idLanes.items;
+            Colour (&colours)[lanes] = colourLanes.items;
             std::copy_n(&own.rays[first], n, rays);
             std::copy_n(&own.ids[first], n, ids);
             unsigned found = 0;
@@ -126,7 +133,6 @@ public:
                 decided = decided && own.answers[first + i] != TileProjection::Answer::undecided;
             }
             if (!decided) found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
-            Colour colours[lanes];
             shader_.shadePacket(rays, hits, found, counts.rays, scratch, ids, colours);
             counts.rays += static_cast<unsigned>(n);
             for (int i = 0; i < n; ++i)

@@ -6,6 +6,7 @@
 
 #include "render/optics.h"
 #include "render/sampler.h"
+#include "render/uninitialised_lanes.h"
 
 namespace raycast {
 namespace {
@@ -186,32 +187,34 @@ void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned
         }
         return;
     }
-    std::optional<Lit> at[8];
+    UninitialisedLanes<Lit, 8> lanes;  // the lanes of `found`
+    Lit* at = lanes.items;
     unsigned lit = 0;
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        at[i] = litAt(primary[i], hits[i], scratch);
-        lit |= unsigned{at[i]->lit} << i;
+        lanes.make(i, [&] { return litAt(primary[i], hits[i], scratch); });
+        lit |= unsigned{at[i].lit} << i;
     }
     // Light by light, as shade() adds them; a point or distant light's shadow rays as one packet.
     for (std::size_t k = 0; lit && k < scene_.lights.size(); ++k) {
         const Light& light = scene_.lights[k];
         if (light.kind == Light::Kind::Point && light.radius > 0) {
             for (unsigned a = lit; a; a &= a - 1) {
-                Lit& l = *at[__builtin_ctz(a)];
+                Lit& l = at[__builtin_ctz(a)];
                 l.colour += discLight(light, k, *l.m, l.sp, l.origin, l.V, samples[__builtin_ctz(a)], rays, scratch);
             }
             continue;
         }
-        Ray shadow[8];
+        UninitialisedLanes<Ray, 8> shadowLanes;  // the lanes of `cast`
+        Ray (&shadow)[8] = shadowLanes.items;
         double distance[8], nDotL[8];
         unsigned cast = 0;
         for (unsigned a = lit; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            const Way way = towards(light, at[i]->sp.p);
-            nDotL[i] = dot(at[i]->sp.normal, way.L);
+            const Way way = towards(light, at[i].sp.p);
+            nDotL[i] = dot(at[i].sp.normal, way.L);
             if (nDotL[i] <= 0) continue;  // as addLight: the surface itself shadows it
-            shadow[i] = {at[i]->origin, way.L};
+            shadow[i] = {at[i].origin, way.L};
             distance[i] = way.distance;
             cast |= 1u << i;
         }
@@ -219,13 +222,13 @@ void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned
         const unsigned reached = cast & ~accel_.occluded8(shadow, cast, 0.0, distance, scratch);
         for (unsigned a = reached; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            addReaching(at[i]->colour, *at[i]->m, at[i]->sp, at[i]->V, shadow[i].dir, nDotL[i],
+            addReaching(at[i].colour, *at[i].m, at[i].sp, at[i].V, shadow[i].dir, nDotL[i],
                         light.intensity * Colour{1, 1, 1});
         }
     }
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        colours[i] = beyond(primary[i], hits[i], *at[i], 0, rays, scratch, samples[i]);
+        colours[i] = beyond(primary[i], hits[i], at[i], 0, rays, scratch, samples[i]);
     }
 }
 
