@@ -220,5 +220,20 @@ TEST(Packets, ShippedScenesRenderTheSameFilm) {
     EXPECT_GE(packetScenes, 8);
 }
 
+// A picture whose tiles hold a number of pixels that is not a multiple of eight (37 x 23: tiles
+// of 16 x 7, 5 x 16 and 5 x 7 pixels), so that tiles end in packets of fewer than eight rays,
+// whose unused lanes the packet path leaves unset (render/uninitialised_lanes.h): the same film
+// as single rays, with a reflection, two lights and misses in the packets.
+TEST(Packets, PartialPacketsRenderTheSameFilm) {
+    for (const char* name : {"notes-style.scene", "gallery.scene", "primitives.scene"}) {
+        const Scene scene = shippedScene(name, 37, 23);
+        ASSERT_TRUE(SceneAccel(scene).packetQueries()) << name;
+        const Image packets = renderFilm(scene, true, 2), single = renderFilm(scene, false, 1);
+        ASSERT_EQ(packets.rgb.size(), single.rgb.size());
+        EXPECT_TRUE(packets.rgb == single.rgb) << name;
+        EXPECT_TRUE(renderFilm(scene, true, 1).rgb == packets.rgb) << name;
+    }
+}
+
 }  // namespace
 }  // namespace raycast
