@@ -9,6 +9,7 @@
 
 #include "accel/inside_clear.h"
 #include "accel/scene_accel.h"
+#include "inside_query_expect.h"
 #include "scene/load_scene.h"
 
 namespace raycast {
@@ -54,24 +55,14 @@ void expectSameHitsFromWithin(const Scene& scene, bool clear) {
     const SceneAccel accel(scene);
     const Aabb box = accel.worldBounds(1);
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> unit(-1, 1), within(-0.05, 1.05);
     int fromWithin = 0, meshHits = 0;
     for (int k = 0; k < 20000; ++k) {
-        const Vec3 e = box.extent();
-        const Vec3 origin = box.lo + Vec3{within(rng) * e.x, within(rng) * e.y, within(rng) * e.z};
-        Vec3 dir{unit(rng), unit(rng), unit(rng)};
-        if (lengthSquared(dir) < 1e-6) continue;
-        const Ray ray{origin, normalize(dir)};
-        Hit full, inside;
-        const bool a = accel.intersect(ray, 0.0, INFINITY, full);
-        TraversalScratch scratch;
-        const bool b = accel.intersectInside(ray, 0.0, INFINITY, inside, 1, scratch);
-        ASSERT_EQ(a, b) << k;
-        if (!a) continue;
-        ASSERT_EQ(full.object, inside.object) << k;
-        ASSERT_EQ(full.surface.t, inside.surface.t) << k;
-        ASSERT_EQ(full.surface.part, inside.surface.part) << k;
-        const bool started = startsWithinConvex(scene, 1, origin);
+        Ray ray;
+        if (!test::randomRayNear(box, 0.05, rng, ray)) continue;
+        Hit full;
+        ASSERT_TRUE(test::insideQueryMatches(accel, ray, 1, full)) << k;
+        if (full.object == SceneAccel::noObject) continue;
+        const bool started = startsWithinConvex(scene, 1, ray.origin);
         fromWithin += started;
         meshHits += started && full.object == 0;
     }

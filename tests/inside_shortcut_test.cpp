@@ -8,6 +8,7 @@
 
 #include "accel/box_neighbours.h"
 #include "accel/scene_accel.h"
+#include "inside_query_expect.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
 
@@ -52,26 +53,15 @@ TEST(BoxNeighbours, FindsWhatAnAllPairsCheckFinds) {
 void expectSameHits(const Scene& scene) {
     const SceneAccel accel(scene);
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> unit(-1, 1), within(-0.1, 1.1);
     int shortcuts = 0;
     for (std::uint32_t object = 0; object < scene.objects.size(); ++object) {
         const Aabb box = accel.worldBounds(object);
         if (!box.finite()) continue;
         for (int k = 0; k < 3000; ++k) {
-            const Vec3 e = box.extent();
-            const Vec3 origin = box.lo + Vec3{within(rng) * e.x, within(rng) * e.y, within(rng) * e.z};
-            Vec3 dir{unit(rng), unit(rng), unit(rng)};
-            if (lengthSquared(dir) < 1e-6) continue;
-            const Ray ray{origin, normalize(dir)};
-            Hit full, inside;
-            const bool a = accel.intersect(ray, 0.0, INFINITY, full);
-            TraversalScratch scratch;
-            const bool b = accel.intersectInside(ray, 0.0, INFINITY, inside, object, scratch);
-            ASSERT_EQ(a, b) << object << " " << k;
-            if (!a) continue;
-            ASSERT_EQ(full.object, inside.object) << object << " " << k;
-            ASSERT_EQ(full.surface.t, inside.surface.t) << object << " " << k;
-            ASSERT_EQ(full.surface.part, inside.surface.part) << object << " " << k;
+            Ray ray;
+            if (!test::randomRayNear(box, 0.1, rng, ray)) continue;
+            Hit full;
+            ASSERT_TRUE(test::insideQueryMatches(accel, ray, object, full)) << object << " " << k;
             shortcuts += full.object == object;
         }
     }

@@ -62,7 +62,9 @@ public:
     // intersect() from the root for a ray that leaves from inside object `inside` (a ray refracted
     // into a glass object, reflected within it, or a shadow ray going on through it): the same
     // hit, found without the BVH when the object's box overlaps few others (accel/box_neighbours.h)
-    // and the object's own test finds a hit, else by intersect(). Any object index will do:
+    // and the object's own test finds a hit, else by intersect(); of those others, the ones clear
+    // of a convex object's solid (accel/inside_clear.h) are not asked when the ray starts within
+    // that solid, where they cannot be met before the solid's own surface. Any object index will do:
     // the shortcut applies where it can; noObject says the ray is inside none.
     static constexpr std::uint32_t noObject = ~0u;
 
