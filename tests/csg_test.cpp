@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include "accel/box_lanes.h"
 #include "accel/scene_accel.h"
 #include "error_text.h"
 #include "geometry_expect.h"
@@ -230,6 +231,44 @@ TEST(CsgTransforms, OperandsAndBlocksArePlaced) {
     const Seen ball = cast(accel, Ray{{10, 2, -10}, {0, 0, 1}});
     ASSERT_TRUE(ball.hit);
     EXPECT_NEAR(ball.t, 9, 1e-12);
+}
+
+// The CSG query's box tests, four boxes at a time (accel/box_lanes.h), answer as clipToBox does
+// box by box: random boxes (some unbounded, some flat) and rays with zero, negative-zero and
+// non-finite coordinates, over ranges that start and end inside boxes.
+TEST(CsgBoxLanes, AnswerAsClipToBoxDoes) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> at(-3, 3), size(0, 2);
+    std::uniform_int_distribution<int> kind(0, 5);
+    const double special[] = {0.0, -0.0, INFINITY, -INFINITY, NAN, 1e-300};
+    const auto coordinate = [&] { return kind(rng) == 0 ? special[kind(rng)] : at(rng); };
+    int met = 0, missed = 0;
+    for (int set = 0; set < 400; ++set) {
+        FourBoxes lanes;
+        std::vector<Aabb> boxes;
+        for (int i = 0; i <= set % 4; ++i) {
+            const Vec3 lo{at(rng), at(rng), at(rng)};
+            Aabb box{lo, lo + Vec3{size(rng), kind(rng) == 0 ? 0.0 : size(rng), size(rng)}};
+            if (kind(rng) == 0) box.hi.x = INFINITY;
+            boxes.push_back(box);
+            lanes.push(box);
+        }
+        for (int k = 0; k < 200; ++k) {
+            Ray ray{{coordinate(), coordinate(), coordinate()}, {coordinate(), coordinate(), coordinate()}};
+            if (kind(rng) == 0) ray.dir.y = 0;
+            const double tMin = kind(rng) == 0 ? 0.5 : 0.0, tMax = kind(rng) == 0 ? 2.0 : INFINITY;
+            const unsigned bits = clipToBoxes(lanes, ray, tMin, tMax);
+            ASSERT_EQ(bits >> boxes.size(), 0u);
+            for (std::size_t i = 0; i < boxes.size(); ++i) {
+                double a = tMin, b = tMax;
+                const bool expected = clipToBox(boxes[i], ray, a, b);
+                ASSERT_EQ(bool(bits >> i & 1), expected) << set << " " << k << " " << i;
+                (expected ? met : missed) += 1;
+            }
+        }
+    }
+    EXPECT_GT(met, 5000);  // both answers are common
+    EXPECT_GT(missed, 5000);
 }
 
 TEST(CsgErrors, OperandsMustBeSolids) {

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "accel/box_lanes.h"
 #include "accel/inner_structures.h"
 #include "accel/shape_queries.h"
 
@@ -105,12 +106,16 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, d
     };
     std::vector<Pending>& pending = scratch.of<Csg>().pending;
     pending.clear();
-    for (std::uint32_t node : csg.leaves) {
-        double a = tMin, b = tMax;
-        if (!clipToBox(csg.nodes[node].box, ray, a, b)) continue;  // misses the operand's box
-        Pending p{node, classify.transformOf(csg.nodes[node]).rayToObject(ray), tMin};
-        next(p);
-        if (p.live) pending.push_back(p);
+    // The operands whose boxes the ray meets, tested four boxes at a time, each asked for its first hit.
+    for (std::size_t first = 0; first < csg.leaves.size(); first += 4) {
+        FourBoxes boxes;
+        for (std::size_t i = first; i < csg.leaves.size() && boxes.count < 4; ++i) boxes.push(csg.nodes[csg.leaves[i]].box);
+        for (unsigned met = clipToBoxes(boxes, ray, tMin, tMax); met; met &= met - 1) {
+            const std::uint32_t node = csg.leaves[first + __builtin_ctz(met)];
+            pending.push_back({node, classify.transformOf(csg.nodes[node]).rayToObject(ray), tMin});
+            next(pending.back());
+            if (!pending.back().live) pending.pop_back();
+        }
     }
     while (true) {
         Pending* nearest = nullptr;
