@@ -194,14 +194,9 @@ template <class Leaf>
         }
         alignas(32) float entry[8];
         _mm256_store_ps(entry, tNear);
-        const __m256 hit = laneMask(mask);
-        alignas(32) std::int32_t sorted[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), wide_traverse::sortedSlots(tNear, hit));
-        for (int j = __builtin_popcount(mask) - 1; j > 0; --j) {
-            const int slot = sorted[j] & 7;
-            stack[top++] = {node.child[slot], raysOf[slot], entry[slot]};
-        }
-        const int nearest = sorted[0] & 7;
+        const int nearest = wide_traverse::pushFarToNear(tNear, entry, laneMask(mask), __builtin_popcount(mask), [&](int slot, float distance) {
+            stack[top++] = {node.child[slot], raysOf[slot], distance};
+        });
         ref = node.child[nearest];
         live = raysOf[nearest];
         return true;

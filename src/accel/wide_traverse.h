@@ -44,6 +44,24 @@ inline __m256i sortedSlots(__m256 tNear, __m256 hit) {
     return v;
 }
 
+// The `count` (two or more) children of one wide node met by a closest-hit traversal, nearest
+// first: all but the nearest are handed to push(slot, entry distance), farthest first, so that
+// the nearest of them is popped first, and the nearest slot is returned for the traversal to go
+// on into. `tNear` holds the slots' entry distances (or lower bounds of them), `entry` the same
+// stored, `hit` all ones in the slots met. The single-ray and both packet traversals push their
+// own stack entries through it (a packet's carry the rays that go on).
+template <class Push>
+[[gnu::always_inline]] inline int pushFarToNear(__m256 tNear, const float (&entry)[8], __m256 hit, int count,
+                                                Push&& push) {
+    alignas(32) std::int32_t sorted[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), sortedSlots(tNear, hit));
+    for (int j = count - 1; j > 0; --j) {
+        const int slot = sorted[j] & 7;
+        push(slot, entry[slot]);
+    }
+    return sorted[0] & 7;
+}
+
 // A tile's synthetic entry is a reference no tree reaches (leafBit | 2^31 - 2: a leaf index
 // whose packs would fill hundreds of GiB), and its `nothing` is the empty child.
 static_assert(TileEntry::nothing == wideEmptyChild && (TileEntry::synthetic & wideLeafBit));
@@ -86,16 +104,10 @@ template <class Leaf>
             ref = node.child[nearSlot];
             return true;
         }
-        // Three or more: sort all eight slots at once without branches (keys are the entry
-        // distance with its low bits replaced by the slot, missed slots last), push all but the
-        // nearest, farthest first, and go on with the nearest.
-        alignas(32) std::int32_t sorted[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(sorted), sortedSlots(tNear, hitLanes));
-        for (int j = __builtin_popcount(mask); j > 0; --j) {
-            const int slot = sorted[j] & 7;
-            stack[top++] = {node.child[slot], entry[slot]};
-        }
-        ref = node.child[sorted[0] & 7];
+        // Three or more: sorted without branches (sortedSlots), all but the nearest pushed.
+        ref = node.child[pushFarToNear(tNear, entry, hitLanes, __builtin_popcount(mask) + 1, [&](int slot, float distance) {
+            stack[top++] = {node.child[slot], distance};
+        })];
         return true;
     };
     // A tile's synthetic entry node is tested like any other, but only by the first step.
