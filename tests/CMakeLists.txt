@@ -21,6 +21,7 @@ add_executable(raycast_tests
   exr_test.cpp
   bvh_test.cpp
   leaf_pack_test.cpp
+  float_round_test.cpp
   scene_bvh_test.cpp
   transform_test.cpp
   wide_bvh_test.cpp
