@@ -7,6 +7,10 @@
 // Prints BVH build seconds, Mrays/s and peak memory (getrusage ru_maxrss) side by side, and the
 // speed and build-time ratios again from passes and builds alternating raycast and Embree in one
 // process (steadier under load).
+// With a third argument, `raycast-packets`, `raycast-single`, `embree-packets` or
+// `embree-single` (and a fourth, `small` or `large`, the 70k mesh unless said), it only renders
+// that many passes of that path on the one mesh in this process and prints their median: for
+// counting instructions (callgrind, or `perf stat -e instructions`) and profiling one path alone.
 //
 // Each measurement runs in its own child process, so that peak memory is that measurement's
 // alone; the parent only forks and waits. The figure of a measurement is the median of its
@@ -444,6 +448,29 @@ int main(int argc, char** argv) {
             writeBenchMeshes(small, large);
             return Figures{};
         });
+    }
+    if (argc > 3) {
+        const std::string only = argv[3];
+        const std::string& file = argc > 4 && std::string(argv[4]) == "large" ? large : small;
+        const bool packets = only.ends_with("-packets");
+        Figures f;
+        double mrays = 0;
+        const auto run = [&](const MeshFraming& view, auto&& enter, auto&& trace, auto&& packet) {
+            mrays = packets ? medianMrays(passes, view.camera, enter, packet, f.coverage)
+                            : medianMrays(passes, view.camera, enter, trace, f.coverage);
+        };
+        if (only == "raycast-packets" || only == "raycast-single") {
+            withRaycast(file, f, run);
+#ifdef RAYCAST_HAVE_EMBREE
+        } else if (only == "embree-packets" || only == "embree-single") {
+            withEmbree(file, f, run);
+#endif
+        } else {
+            fmt::print(stderr, "unknown path '{}': raycast-packets, raycast-single, embree-packets or embree-single\n", only);
+            return 1;
+        }
+        fmt::print("{}: {}, {:.2f} Mrays/s (median of {} passes)\n", file, only, mrays, passes);
+        return 0;
     }
     fmt::print("{}x{}, {} threads, primary + shadow rays, median of {} passes\n", width, height, threads, passes);
     Figures ours[2];
