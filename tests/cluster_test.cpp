@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <thread>
@@ -239,6 +240,16 @@ bool ended(pid_t pid) {
     return !(stat >> id >> comm >> state) || state == "Z";
 }
 
+// Whether every child of mpirun (its ranks) has ended (gone, or a zombie) by `deadline`.
+bool ranksEnded(pid_t mpirunPid, std::chrono::steady_clock::time_point deadline) {
+    while (true) {
+        const std::vector<pid_t> children = childrenOf(mpirunPid);
+        if (std::all_of(children.begin(), children.end(), ended)) return true;
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
 // mpirun's end (its status), or its kill when it has not ended by `deadline` (nullopt).
 std::optional<int> jobEnd(pid_t pid, std::chrono::steady_clock::time_point deadline) {
     int status = 0;
@@ -250,6 +261,25 @@ std::optional<int> jobEnd(pid_t pid, std::chrono::steady_clock::time_point deadl
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
     return std::nullopt;
+}
+
+// How a job ends after one of its ranks died or was told to stop: whether every rank ended
+// within `bound` (raycast's part), and mpirun's status after it. Debian 12's mpirun can still
+// deadlock in its PMIx server's finalize once every rank is gone, even with PMIx's hash store (one
+// CI run in many; docs/cluster.md, "A rank that dies"): then it is ended here and the status,
+// which it never gives, is nullopt.
+struct JobOutcome {
+    bool ranksEnded = false;
+    std::optional<int> status;
+};
+JobOutcome jobOutcome(pid_t pid, std::chrono::seconds bound) {
+    JobOutcome outcome;
+    outcome.ranksEnded = ranksEnded(pid, std::chrono::steady_clock::now() + bound);
+    const auto grace = outcome.ranksEnded ? std::chrono::seconds(15) : std::chrono::seconds(0);
+    outcome.status = jobEnd(pid, std::chrono::steady_clock::now() + grace);
+    if (outcome.ranksEnded && !outcome.status)
+        std::cerr << "mpirun did not exit after all its ranks had ended (its PMIx finalize deadlock)\n";
+    return outcome;
 }
 
 // Far more work than the tests wait for.
@@ -279,10 +309,10 @@ TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
     std::this_thread::sleep_for(std::chrono::milliseconds(GetParam()));
     ASSERT_EQ(kill(victim, SIGKILL), 0);
 
-    const std::optional<int> status = jobEnd(pid, std::chrono::steady_clock::now() + std::chrono::seconds(30));
+    const JobOutcome end = jobOutcome(pid, std::chrono::seconds(30));
     const std::string output = readAll(log);
-    ASSERT_TRUE(status) << "the job did not end after rank 1 was killed\n" << output;
-    EXPECT_TRUE(!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) << output;
+    ASSERT_TRUE(end.ranksEnded) << "a rank did not end after rank 1 was killed\n" << output;
+    if (end.status) EXPECT_TRUE(!WIFEXITED(*end.status) || WEXITSTATUS(*end.status) != 0) << output;
     // mpirun says it ended the job ("mpirun noticed that process rank 1 ... exited on signal 9"
     // follows, but not when the rank died before it called on mpirun's PMIx server, which under
     // load can be later than 150 ms).
@@ -337,11 +367,11 @@ TEST(ClusterFailure, ARankToldToStopWhileAPeerIsMissingEndsAtOnce) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     const bool toldEnded = ended(told);
     kill(missing, SIGCONT);  // as mpirun does before it ends a rank
-    const std::optional<int> status = jobEnd(pid, std::chrono::steady_clock::now() + std::chrono::seconds(30));
+    const JobOutcome end = jobOutcome(pid, std::chrono::seconds(30));
     const std::string output = readAll(log);
     EXPECT_TRUE(toldEnded) << "rank 0 did not end within 10 s of its SIGTERM\n" << output;
-    ASSERT_TRUE(status) << "the job did not end\n" << output;
-    EXPECT_TRUE(!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) << output;
+    ASSERT_TRUE(end.ranksEnded) << "the job's ranks did not end\n" << output;
+    if (end.status) EXPECT_TRUE(!WIFEXITED(*end.status) || WEXITSTATUS(*end.status) != 0) << output;
     EXPECT_NE(output.find("raycast: interrupted, '" + out.string() + "' left unchanged"), std::string::npos) << output;
     std::vector<std::string> left;
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
