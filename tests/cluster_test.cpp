@@ -51,15 +51,28 @@ std::string mpirun(int ranks) {
 
 CommandResult run(const std::string& command) { return runCommand(command); }
 
+// An empty directory of this test's own: TempDir/raycast-cluster-NAME-PID, emptied if it exists.
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// A job that failed left only its log in `dir`: no picture, no temporary file.
+void expectOnlyTheLog(const fs::path& dir) {
+    std::vector<std::string> left;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"log.txt"});
+}
+
 class Cluster : public testing::TestWithParam<std::string> {
 protected:
     void SetUp() override {
         std::string name = testing::UnitTest::GetInstance()->current_test_info()->name();
         for (char& c : name)
             if (c == '/') c = '-';
-        dir_ = fs::path(testing::TempDir()) / ("raycast-cluster-" + std::to_string(getpid()) + "-" + name);
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshDir(name);
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -123,9 +136,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Cluster, testing::ValuesIn(shippedScenes()),
 // An animation of 5 frames across 2 and 3 ranks (frames dealt), and its one frame of --frames
 // across 2 ranks (tiles dealt): each frame has the bytes of the frames rendered one by one.
 TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-animation-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDir("animation");
     std::ofstream(dir / "t.scene") << "Image { Width = 40; Height = 30; Samples = 2; }\n"
                                       "Camera { Position = 0, 10, -60; LookAt = 0, 0, 0; }\n"
                                       "Animation { Frames = 5; Orbit = 360; }\n"
@@ -161,9 +172,7 @@ TEST(ClusterAnimation, FramesAcrossRanksAreTheFramesRenderedOneByOne) {
 // A molecular trajectory of 4 models dealt over 2 and 3 ranks, each rank building the models of
 // the frames it gets: every frame has the bytes of the frames rendered one by one.
 TEST(ClusterAnimation, TrajectoryFramesAcrossRanksAreTheFramesRenderedOneByOne) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-trajectory-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDir("trajectory");
     {
         std::ofstream xyz(dir / "t.xyz");
         for (int k = 0; k < 4; ++k)
@@ -297,9 +306,7 @@ std::vector<std::string> longRender(int ranks, const fs::path& out) {
 class ClusterKill : public testing::TestWithParam<int> {};
 
 TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-kill-" + std::to_string(getpid()) + "-" + std::to_string(GetParam()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDir("kill-" + std::to_string(GetParam()));
     const fs::path out = dir / "out.png", log = dir / "log.txt";
     const pid_t pid = spawnLogged(longRender(3, out), log);
     ASSERT_NE(pid, 0);
@@ -317,9 +324,7 @@ TEST_P(ClusterKill, KilledRankEndsTheJobWithoutOutput) {
     // follows, but not when the rank died before it called on mpirun's PMIx server, which under
     // load can be later than 150 ms).
     EXPECT_NE(output.find("the job has been aborted"), std::string::npos) << output;
-    std::vector<std::string> left;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
-    EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
+    expectOnlyTheLog(dir);
     fs::remove_all(dir);
 }
 
@@ -345,9 +350,7 @@ bool catchesSigterm(pid_t pid) {
 // so mpirun would not end it either. 10 s leave room for a loaded machine (rank 0 finishes the
 // tile it renders, a fraction of a second).
 TEST(ClusterFailure, ARankToldToStopWhileAPeerIsMissingEndsAtOnce) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-stop-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDir("stop");
     const fs::path out = dir / "out.png", log = dir / "log.txt";
     const pid_t pid = spawnLogged(longRender(2, out), log);
     ASSERT_NE(pid, 0);
@@ -373,18 +376,14 @@ TEST(ClusterFailure, ARankToldToStopWhileAPeerIsMissingEndsAtOnce) {
     ASSERT_TRUE(end.ranksEnded) << "the job's ranks did not end\n" << output;
     if (end.status) EXPECT_TRUE(!WIFEXITED(*end.status) || WEXITSTATUS(*end.status) != 0) << output;
     EXPECT_NE(output.find("raycast: interrupted, '" + out.string() + "' left unchanged"), std::string::npos) << output;
-    std::vector<std::string> left;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
-    EXPECT_EQ(left, std::vector<std::string>{"log.txt"});  // no picture, no temporary file
+    expectOnlyTheLog(dir);
     fs::remove_all(dir);
 }
 
 // Every rank fails to read the scene before MPI has started: each says why and the job ends,
 // non-zero, with nothing written.
 TEST(ClusterFailure, AnErrorBeforeMpiHasStartedEndsTheJob) {
-    const fs::path dir = fs::path(testing::TempDir()) / ("raycast-cluster-error-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = freshDir("error");
     {
         std::ofstream bad(dir / "bad.scene");
         bad << "Camera {\n  Position 0 0 oops;\n}\n";
