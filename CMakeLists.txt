@@ -17,7 +17,7 @@ find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp)
+find_package(OpenEXR 3 REQUIRED)  # .exr output (image/write_exr.cpp) and input (image/read_exr.cpp): raycast_exr
 find_path(STB_IMAGE_DIR stb/stb_image.h REQUIRED)  # TGA and PPM input (image/read_stb.cpp); Debian's libstb-dev
 
 # Flags as INTERFACE targets (pbrt's habit): warnings for our own code, and the instruction set.
@@ -108,8 +108,6 @@ add_library(raycast
   src/image/write_tga.cpp
   src/image/write_ppm.cpp
   src/image/write_pfm.cpp
-  src/image/write_exr.cpp
-  src/image/read_exr.cpp
   src/image/write_jpeg.cpp
   src/image/read_image.cpp
   src/image/read_stb.cpp
@@ -122,8 +120,24 @@ target_include_directories(raycast PUBLIC
 target_include_directories(raycast PRIVATE ${STB_IMAGE_DIR})
 target_link_libraries(raycast
   PUBLIC fmt::fmt
-  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG OpenEXR::OpenEXR raycast_warnings raycast_isa)
+  PRIVATE TBB::tbb PNG::PNG JPEG::JPEG raycast_warnings raycast_isa)
 target_compile_features(raycast PUBLIC cxx_std_20)
+
+# The EXR writer and reader, with OpenEXR, which every program linking raycast links too, except
+# one that sets the property RAYCAST_EXR_ON_DEMAND and brings its own (the command: it loads
+# them from the module raycast-exr.so only for an .exr picture, app/exr_on_demand.cpp, since
+# loading OpenEXR's libraries costs every process about 3.5 ms: docs/speed.md, "Loading shared
+# libraries").
+add_library(raycast_exr STATIC src/image/write_exr.cpp src/image/read_exr.cpp)
+target_link_libraries(raycast_exr PUBLIC raycast PRIVATE OpenEXR::OpenEXR raycast_warnings raycast_isa)
+target_link_libraries(raycast INTERFACE
+  $<BUILD_INTERFACE:$<$<NOT:$<BOOL:$<TARGET_PROPERTY:RAYCAST_EXR_ON_DEMAND>>>:raycast_exr>>
+  $<INSTALL_INTERFACE:raycast::raycast_exr>)  # an installed library's users always link the codec
+add_library(raycast_exr_module MODULE src/image/exr_module_entry.cpp)
+set_target_properties(raycast_exr_module PROPERTIES
+  OUTPUT_NAME raycast-exr PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(raycast_exr_module PRIVATE raycast_exr raycast_warnings raycast_isa)
+target_link_options(raycast_exr_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
 include(cmake/sources_gpu.cmake)
 
@@ -171,6 +185,7 @@ if(RAYCAST_WITH_MPI)
 endif()
 if(RAYCAST_WITH_MPI AND MPI_CXX_FOUND)
   add_library(raycast_cluster STATIC
+    src/cluster/launched.cpp
     src/cluster/mca_defaults.cpp
     src/cluster/mpi_session.cpp
     src/cluster/item_dealer.cpp
@@ -190,6 +205,13 @@ if(RAYCAST_WITH_MPI AND MPI_CXX_FOUND)
   endif()
   set_source_files_properties(src/cluster/mca_defaults.cpp PROPERTIES
     COMPILE_DEFINITIONS "RAYCAST_MPI_SYSCONFDIR=\"${RAYCAST_MPI_SYSCONFDIR}\"")
+  # ... which the command loads as a module only under an MPI launcher (cluster/cluster_job.h):
+  # loading Open MPI's libraries costs every process about 4.7 ms (docs/speed.md).
+  add_library(raycast_cluster_module MODULE src/cluster/module_entry.cpp)
+  set_target_properties(raycast_cluster_module PROPERTIES
+    OUTPUT_NAME raycast-cluster PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} RAYCAST_EXR_ON_DEMAND ON)
+  target_link_libraries(raycast_cluster_module PRIVATE raycast_cluster raycast_warnings raycast_isa)
+  target_link_options(raycast_cluster_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
   message(STATUS "MPI found: mpirun -np N raycast render ... deals tiles and frames over the ranks")
 else()
   message(STATUS "MPI not found (or RAYCAST_WITH_MPI=OFF): raycast renders in one process")
@@ -206,23 +228,33 @@ add_executable(raycast_cli
   src/app/threads_option.cpp
   src/app/view_command.cpp
   src/app/viewer_module.cpp
+  src/app/module_loader.cpp
+  src/app/exr_on_demand.cpp
 )
-set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast)
+set_target_properties(raycast_cli PROPERTIES OUTPUT_NAME raycast RAYCAST_EXR_ON_DEMAND ON)
 target_link_libraries(raycast_cli PRIVATE raycast CLI11::CLI11 ${CMAKE_DL_LIBS} raycast_warnings raycast_isa)
 if(RAYCAST_HAVE_GPU)
+  # The GPU renderer is a module the command loads for `--device gpu` or `auto` only
+  # (app/gpu_module.h): loading libepoxy costs every process about 2.7 ms (docs/speed.md).
   target_sources(raycast_cli PRIVATE src/app/gpu_render.cpp)
-  target_link_libraries(raycast_cli PRIVATE raycast_gpu)
+  add_library(raycast_gpu_module MODULE src/app/gpu_module_entry.cpp)
+  set_target_properties(raycast_gpu_module PROPERTIES
+    OUTPUT_NAME raycast-gpu PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} RAYCAST_EXR_ON_DEMAND ON)
+  target_link_libraries(raycast_gpu_module PRIVATE raycast_gpu raycast_warnings raycast_isa)
+  target_link_options(raycast_gpu_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  add_dependencies(raycast_cli raycast_gpu_module)
 else()
   target_sources(raycast_cli PRIVATE src/app/gpu_render_none.cpp)
 endif()
-if(TARGET raycast_cluster)
-  target_link_libraries(raycast_cli PRIVATE raycast_cluster)
+if(TARGET raycast_cluster_module)
+  target_sources(raycast_cli PRIVATE src/cluster/launched.cpp)
+  target_compile_definitions(raycast_cli PRIVATE RAYCAST_WITH_MPI)
+  add_dependencies(raycast_cli raycast_cluster_module)
 endif()
-add_dependencies(raycast_cli raycast_viewer_module)
+add_dependencies(raycast_cli raycast_viewer_module raycast_exr_module)
 include(GNUInstallDirs)
-file(RELATIVE_PATH viewer_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
-  ${CMAKE_INSTALL_FULL_LIBDIR}/raycast/raycast-viewer.so)
-target_compile_definitions(raycast_cli PRIVATE RAYCAST_VIEWER_MODULE_FROM_BIN="${viewer_module_from_bin}")
+file(RELATIVE_PATH module_dir_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/raycast)
+target_compile_definitions(raycast_cli PRIVATE RAYCAST_MODULE_DIR_FROM_BIN="${module_dir_from_bin}")
 
 if(RAYCAST_BUILD_TESTS)
   enable_testing()

@@ -3,11 +3,16 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS raycast raycast_warnings raycast_isa EXPORT raycastTargets
+install(TARGETS raycast raycast_exr raycast_warnings raycast_isa EXPORT raycastTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS raycast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS raycast_viewer_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raycast)
+install(TARGETS raycast_viewer_module raycast_exr_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raycast)
+foreach(module raycast_cluster_module raycast_gpu_module)
+  if(TARGET ${module})
+    install(TARGETS ${module} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/raycast)
+  endif()
+endforeach()
 # Headers keep their folders (core/, scene/, ...) under include/raycast, next to raycast.h.
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycast
   FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE PATTERN "viewer" EXCLUDE PATTERN "gpu" EXCLUDE)

@@ -19,6 +19,7 @@ add_executable(raycast_tests
   mesh_texcoords_test.cpp
   image_test.cpp
   exr_test.cpp
+  command_modules_test.cpp
   bvh_test.cpp
   leaf_pack_test.cpp
   float_round_test.cpp

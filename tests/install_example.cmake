@@ -24,6 +24,11 @@ execute_process(COMMAND "${prefix}/bin/raycast" view "${WORK_DIR}/no-such.scene"
 if(NOT rc EQUAL 1 OR NOT out MATCHES "cannot open scene file")
   message(FATAL_ERROR "the installed raycast view did not run its module (${rc}):\n${out}")
 endif()
+# ... and its EXR module, for an .exr picture.
+step("${prefix}/bin/raycast" render "${SOURCE_DIR}/scenes/notes-example.scene" -W 16 -H 16 --quiet -o "${WORK_DIR}/out.exr")
+if(NOT EXISTS "${WORK_DIR}/out.exr")
+  message(FATAL_ERROR "the installed raycast wrote no .exr picture")
+endif()
 # The Python module imports from where it was installed; and for the default prefix that is a
 # folder the interpreter searches by itself, so the README's `cmake --install build` is all a
 # user needs before `python3 -c "import raycast"`.

@@ -4,8 +4,9 @@
 
 #ifdef RAYCAST_WITH_MPI
 #include "app/interrupt.h"
+#include "app/module_loader.h"
+#include "cluster/cluster_job.h"
 #include "cluster/mpi_session.h"
-#include "cluster/mpi_tile_scheduler.h"
 #endif
 
 namespace raycast {
@@ -24,29 +25,32 @@ void dealHere(std::span<const int> items, DealtWork& work, const std::atomic<boo
 }  // namespace
 
 #ifdef RAYCAST_WITH_MPI
+// The MPI module is loaded only for a process an MPI launcher started (cluster/cluster_job.h).
 Job::Job() {
     if (MpiSession::launched()) {
-        session_ = std::make_shared<MpiSession>(interrupted, interruptSignal);
-        tiles_ = std::make_unique<MpiTileScheduler>(*session_);
+        const auto join = reinterpret_cast<ClusterEntry>(moduleEntry("raycast-cluster.so", clusterEntryName, "MPI"));
+        cluster_.reset(join(&interrupted, &interruptSignal));
     } else {
         tiles_ = std::make_unique<TbbTileScheduler>();
     }
 }
-int Job::rank() const { return session_ ? session_->rank() : 0; }
-int Job::ranks() const { return session_ ? session_->size() : 1; }
+TileScheduler& Job::tiles() { return cluster_ ? cluster_->tiles() : *tiles_; }
+int Job::rank() const { return cluster_ ? cluster_->rank() : 0; }
+int Job::ranks() const { return cluster_ ? cluster_->size() : 1; }
 int Job::fail(int status) const {
-    if (session_ && session_->size() > 1) session_->abort(status);
+    if (cluster_ && cluster_->size() > 1) cluster_->abort(status);
     return status;
 }
 void Job::agree(std::vector<int>& values) const {
-    if (session_) session_->broadcast(values);
+    if (cluster_) cluster_->broadcast(values);
 }
 void Job::deal(std::span<const int> items, DealtWork& work, const std::atomic<bool>* cancel) const {
-    if (session_) return dealItems(*session_, items, 1, ItemGrain::Coarse, work, cancel);
+    if (cluster_) return cluster_->deal(items, work, cancel);
     dealHere(items, work, cancel);
 }
 #else
 Job::Job() : tiles_(std::make_unique<TbbTileScheduler>()) {}
+TileScheduler& Job::tiles() { return *tiles_; }
 int Job::rank() const { return 0; }
 int Job::ranks() const { return 1; }
 int Job::fail(int status) const { return status; }

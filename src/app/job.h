@@ -13,7 +13,7 @@
 
 namespace raycast {
 
-class MpiSession;
+class ClusterJob;
 
 class Job {
 public:
@@ -26,7 +26,7 @@ public:
     int  ranks() const;
     bool assembles() const { return rank() == 0; }
     // Deals a pass's tiles over the ranks, or over this process's threads.
-    TileScheduler& tiles() { return *tiles_; }
+    TileScheduler& tiles();
     // Rank 0's `values` on every rank (what rank 0 decided from its view of the disk).
     void agree(std::vector<int>& values) const;
     // Deals the items over the ranks, one at a time per rank (cluster/item_dealer.h); in one
@@ -38,7 +38,9 @@ public:
     int fail(int status) const;
 
 private:
-    std::shared_ptr<MpiSession> session_;  // shared_ptr: no deleter is needed in a build without MPI
+    // Under an MPI launcher, the MPI module's session and scheduler (cluster/cluster_job.h);
+    // else this process's threads. shared_ptr: no deleter is needed in a build without MPI.
+    std::shared_ptr<ClusterJob> cluster_;
     std::unique_ptr<TileScheduler> tiles_;
 };
 

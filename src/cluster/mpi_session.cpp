@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
-#include <string_view>
 
 #include <fmt/core.h>
 #include <mpi.h>
@@ -58,16 +57,6 @@ std::optional<int> environmentNumber(std::initializer_list<const char*> names) {
 }
 
 }  // namespace
-
-bool MpiSession::launched() {
-    // A job of one rank has nothing to deal or to send: it renders as a process on its own and
-    // leaves MPI alone, which spares it MPI_Init and MPI_Finalize (docs/cluster.md). Open MPI's
-    // mpirun says the job's size (OMPI_COMM_WORLD_SIZE), PMI launchers too (PMI_SIZE, hydra);
-    // PMIx ones (srun) give only the rank, and MPI_Init learns the size.
-    for (const char* size : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-        if (const char* value = std::getenv(size)) return std::string_view(value) != "1";
-    return std::getenv("PMIX_RANK") != nullptr;
-}
 
 MpiSession::MpiSession(const std::atomic<bool>& stop, const std::atomic<int>& stopSignal)
     : stop_(stop), stopSignal_(stopSignal) {

@@ -38,10 +38,6 @@ private:
 
 }  // namespace
 
-bool isExr(const std::uint8_t* data, std::size_t size) {
-    return size >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 && data[3] == 0x01;
-}
-
 Image decodeExr(const std::uint8_t* data, std::size_t size, std::uint64_t maxPixels) {
     try {
         MemoryStream stream(data, size);

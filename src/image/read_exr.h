@@ -9,7 +9,9 @@
 namespace raycast {
 
 // Whether the bytes start with OpenEXR's magic number (76 2f 31 01).
-bool isExr(const std::uint8_t* data, std::size_t size);
+inline bool isExr(const std::uint8_t* data, std::size_t size) {
+    return size >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 && data[3] == 0x01;
+}
 
 // The default layer's colour (R, G, B, or luminance and chroma, as OpenEXR's RGBA interface
 // reads them) as linear floats; other layers are ignored. Throws Error for a malformed file or
