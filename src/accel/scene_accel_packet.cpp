@@ -106,7 +106,7 @@ unsigned SceneAccel::occluded8(const Ray (&rays)[8], unsigned active, double tMi
         // A tree of one leaf: each ray asks the objects whose boxes it meets, as occluded() does,
         // each object asked once for all the rays that meet it. Cheaper than the BVH's packet
         // query, whose float rays, node test and leaf pre-test per lane cost the notes-style
-        // render a fifth of its instructions (docs/speed.md, "Start-up: the command's modules").
+        // render a fifth of its instructions (docs/speed.md, "The notes-style render, ninth session").
         unsigned lanesOf[SceneBvh::leafSize] = {};
         for (unsigned a = open; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
