@@ -49,6 +49,7 @@ add_library(raycast
   src/scene/parser.cpp
   src/scene/block_reader.cpp
   src/scene/build.cpp
+  src/scene/scene_chunks.cpp
   src/scene/animation.cpp
   src/scene/block_checks.cpp
   src/scene/blocks/plane.cpp

@@ -5,6 +5,7 @@ add_executable(raycast_tests
   test_main.cpp
   lexer_test.cpp
   parser_test.cpp
+  scene_chunks_test.cpp
   bands_test.cpp
   scene_build_test.cpp
   plane_test.cpp

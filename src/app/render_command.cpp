@@ -203,7 +203,7 @@ int RenderCommand::run(Job& job) const {
     installInterruptHandlers();
 
     MemoryBudget memory = maxMemory ? MemoryBudget(*maxMemory, true) : MemoryBudget::ofMachine();
-    Scene s = loadSceneFile(scene, memory);
+    Scene s = loadSceneFile(scene, memory, threads);  // --threads bounds the scene's reading too
     checkNotInput(out, s);
     if (width) s.image.width = *width;
     if (height) s.image.height = *height;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <tbb/info.h>
 
 #include "scene/animation.h"
 #include "scene/block_checks.h"
@@ -14,6 +15,7 @@
 #include "scene/limits.h"
 #include "scene/load_texture.h"
 #include "scene/parser.h"
+#include "scene/scene_chunks.h"
 #include "scene/shape_block.h"
 #include "core/suggest.h"
 
@@ -33,14 +35,22 @@ struct MaterialUse {
 class Builder {
 public:
     Builder(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory)
-        : parser_(text, fileName), file_(fileName), blocksInText_(static_cast<std::size_t>(std::count(text.begin(), text.end(), '{'))),
-          baseDir_(baseDir), memory_(memory) {
+        : text_(text), parser_(text, fileName), file_(fileName),
+          blocksInText_(static_cast<std::size_t>(std::count(text.begin(), text.end(), '{'))), baseDir_(baseDir),
+          memory_(memory) {
         scene_.file = fileName;
     }
 
-    // Each top-level block becomes scene data as soon as it is parsed.
-    Scene run() {
-        while (const ast::Block* block = parser_.next()) dispatch(*block);
+    // Each top-level block becomes scene data as soon as it is parsed; with `threads` > 1 and a
+    // text of more than one chunk, other threads read the object blocks of later chunks
+    // meanwhile (scene/scene_chunks.h).
+    Scene run(int threads, std::size_t minChunkBytes) {
+        if (threads > 1 && text_.size() >= 2 * minChunkBytes) {
+            SceneChunks chunks(text_, file_, threads, minChunkBytes);
+            readInChunks(chunks);
+        } else {
+            while (const ast::Block* block = parser_.next()) dispatch(*block);
+        }
         resolveMaterials();
         resolveTrajectories();
         resolveKeyframes();
@@ -48,6 +58,99 @@ public:
     }
 
 private:
+    // The builder reads the text in order as with one thread, but wherever its reading arrives
+    // at a chunk that a helper has read, it takes the helper's objects instead of reading them,
+    // and reads only the blocks the helper left to it.
+    void readInChunks(SceneChunks& chunks) {
+        std::size_t later = 1;  // the first chunk whose start the reading has not passed
+        for (;;) {
+            const std::size_t at = parser_.nextOffset();
+            while (later < chunks.size() && chunks.startOf(later) < at) ++later;
+            if (later < chunks.size() && chunks.startOf(later) == at && !chunks.takeOver(later)) {
+                appendChunk(chunks.await(later));
+                ++later;  // read on from where the chunk's reading stopped, even at its start
+                continue;
+            }
+            const ast::Block* block = parser_.next();
+            if (!block) return;
+            dispatch(*block);
+        }
+    }
+
+    // A chunk's runs of objects, and the blocks between them, as reading them would add them;
+    // then the reading goes on where the chunk's stopped. A run that would pass a limit is read
+    // again (block by block, so that the refusal is the one-thread reading's).
+    void appendChunk(const SceneChunk& chunk) {
+        ChunkCounts from;
+        for (const ChunkRun& run : chunk.runs) {
+            if (!append(chunk, from, run.end)) {
+                parser_.seek(run.begin.offset, run.begin.line);
+                return;
+            }
+            from = run.end;
+            if (!run.toBuilder) {
+                parser_.seek(run.stop.offset, run.stop.line);
+                return;
+            }
+            parser_.seek(run.stop.offset, run.stop.line);
+            if (const ast::Block* block = parser_.next()) dispatch(*block);
+        }
+    }
+
+    // The chunk's objects from `from` to `to`, with the checks object() makes for each (false,
+    // and nothing added, when one of them would fail).
+    bool append(const SceneChunk& chunk, const ChunkCounts& from, const ChunkCounts& to) {
+        const std::size_t count = to.objects - from.objects;
+        if (count == 0) return true;
+        if (scene_.objects.size() + count > maxObjects) return false;
+        std::uint64_t bytes = 0;
+        std::array<std::uint32_t, shapeKindCount> shift{};  // chunk index -> scene index, per kind
+        forEachShapeType([&]<class Shape>(std::type_identity<Shape>) {
+            const auto k = static_cast<std::size_t>(ShapeTraits<Shape>::kind);
+            bytes += (to.shapes[k] - from.shapes[k]) * estimatedObjectBytes(sizeof(Shape));
+        });
+        if (!memory_.reserve(bytes)) return false;
+        forEachShapeType([&]<class Shape>(std::type_identity<Shape>) {
+            const auto k = static_cast<std::size_t>(ShapeTraits<Shape>::kind);
+            if (to.shapes[k] == from.shapes[k]) return;
+            std::vector<Shape>& shapes = scene_.of<Shape>();
+            const std::vector<Shape>& read = chunk.shapes.of<Shape>();
+            makeRoom(shapes, to.shapes[k] - from.shapes[k]);
+            shift[k] = static_cast<std::uint32_t>(shapes.size()) - from.shapes[k];
+            shapes.insert(shapes.end(), read.begin() + from.shapes[k], read.begin() + to.shapes[k]);
+        });
+        const auto transformShift = static_cast<std::uint32_t>(scene_.transforms.size() - from.transforms);
+        scene_.transforms.insert(scene_.transforms.end(), chunk.transforms.begin() + static_cast<std::ptrdiff_t>(from.transforms),
+                                 chunk.transforms.begin() + static_cast<std::ptrdiff_t>(to.transforms));
+        makeRoom(scene_.objects, count);
+        // The same material id a line, as exports write it: one map search for a run of them.
+        constexpr std::uint32_t unknown = ~0u;
+        int                     lastId = 0;
+        std::uint32_t           lastMaterial = unknown;
+        bool                    looked = false;
+        for (std::size_t i = from.objects; i < to.objects; ++i) {
+            const ChunkObject& read = chunk.objects[i];
+            const auto k = static_cast<std::size_t>(read.shape.kind);
+            Object object{ShapeRef{read.shape.kind, read.shape.index + shift[k]}, 0};
+            if (read.transform != Object::untransformed) object.transform = read.transform + transformShift;
+            if (read.materialAt.line != 0) {
+                if (!looked || lastId != read.materialId) {
+                    looked = true;
+                    lastId = read.materialId;
+                    const auto known = materialIds_.find(read.materialId);
+                    lastMaterial = known != materialIds_.end() ? static_cast<std::uint32_t>(known->second.index) : unknown;
+                }
+                if (lastMaterial != unknown)
+                    object.material = lastMaterial;
+                else
+                    materialUses_.push_back({scene_.objects.size(), read.materialId, read.materialAt});
+            }
+            scene_.objects.push_back(object);
+        }
+        blocksRead_ += count;
+        return true;
+    }
+
     using Handler = void (Builder::*)(BlockReader&);
     struct BlockType {
         std::string_view name;
@@ -391,10 +494,10 @@ private:
     // one kind of object then never grows its arrays by copying them), or double its size. The
     // room not used is address space, never touched, so it costs no memory.
     template <class T>
-    void makeRoom(std::vector<T>& array) const {
-        if (array.size() < array.capacity()) return;
+    void makeRoom(std::vector<T>& array, std::size_t more = 1) const {
+        if (array.size() + more <= array.capacity()) return;
         const std::size_t blocksLeft = blocksInText_ > blocksRead_ ? blocksInText_ - blocksRead_ : 0;
-        array.reserve(array.size() + std::max<std::size_t>({array.size(), blocksLeft + 1, 16}));
+        array.reserve(array.size() + std::max<std::size_t>({array.size(), blocksLeft + 1, more, 16}));
     }
 
     // Known ids to list after "unknown material id": all of them, or the nearest few.
@@ -437,6 +540,7 @@ private:
         SourceLocation where;  // of the Id value
     };
 
+    std::string_view            text_;
     Parser                      parser_;
     const std::string&          file_;
     std::size_t                 blocksInText_;    // its '{': at least as many as it has blocks
@@ -461,8 +565,10 @@ private:
 
 }  // namespace
 
-Scene buildScene(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory) {
-    return Builder(text, fileName, baseDir, memory).run();
+Scene buildScene(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory,
+                 int threads, std::size_t minChunkBytes) {
+    if (threads <= 0) threads = tbb::info::default_concurrency();
+    return Builder(text, fileName, baseDir, memory).run(threads, minChunkBytes);
 }
 
 }  // namespace raycast

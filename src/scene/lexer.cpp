@@ -27,9 +27,23 @@ int continuationBytes(const char* from, const char* to) {
 // those bytes. Only strings and comments may hold non-ASCII bytes (anywhere else the first is
 // an error at its own position), so only they count them.
 Lexer::Lexer(std::string_view text, const std::string& fileName)
-    : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), file_(fileName), lineStart_(p_) {
+    : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), file_(fileName), lineStart_(p_),
+      tokenStart_(p_) {
     // A UTF-8 byte order mark (some Windows editors write one) is not part of line 1.
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") lineStart_ = p_ = begin_ + 3;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") tokenStart_ = lineStart_ = p_ = begin_ + 3;
+}
+
+// Strings and comments end at the end of their line, so the bytes of the line before `offset`
+// hold whatever continuation bytes the lexer would have counted on the way there.
+void Lexer::seek(std::size_t offset, int line) {
+    const char* lineStart = begin_ + offset;
+    while (lineStart > begin_ && lineStart[-1] != '\n') --lineStart;
+    if (lineStart == begin_ && std::string_view(begin_, static_cast<std::size_t>(end_ - begin_)).substr(0, 3) == "\xEF\xBB\xBF")
+        lineStart = begin_ + 3;
+    p_ = tokenStart_ = begin_ + offset;
+    line_ = line;
+    lineStart_ = lineStart;
+    lineContinuations_ = continuationBytes(lineStart_, p_);
 }
 
 TextPos Lexer::here() const { return {line_, static_cast<int>(p_ - lineStart_) + 1 - lineContinuations_}; }
@@ -60,6 +74,7 @@ void Lexer::skipBlanksAndComments() {
 
 Token Lexer::next() {
     skipBlanksAndComments();
+    tokenStart_ = p_;
     Token token;
     token.pos = here();
     if (p_ >= end_) return token;

@@ -32,12 +32,21 @@ class Lexer {
 public:
     Lexer(std::string_view text, const std::string& fileName);
 
+    // Moves to `offset`, the start of a token (or a blank) on line `line`, as if every byte before
+    // had been read: the position of the tokens from there on is what reading the whole text would
+    // give. For parsing a text's parts on several threads (scene/scene_chunks.h); the caller knows
+    // the line, since counting it is the one thing a jump cannot do for free.
+    void seek(std::size_t offset, int line);
+
     // The next token; End at the end of the text, and again on every later call. Throws Error
     // at the file name and the position of the first character that does not start a valid token.
     Token next();
 
     // Bytes of the text consumed so far, for progress and memory estimates.
     std::size_t offset() const { return static_cast<std::size_t>(p_ - begin_); }
+
+    // Where the token last returned by next() starts (past its blanks and comments), as an offset.
+    std::size_t tokenOffset() const { return static_cast<std::size_t>(tokenStart_ - begin_); }
 
 private:
     [[noreturn]] void fail(TextPos at, const std::string& message) const;
@@ -57,6 +66,7 @@ private:
     const std::string& file_;
     int                line_ = 1;
     const char*        lineStart_;            // first byte of the current line
+    const char*        tokenStart_;           // first byte of the token last returned
     int                lineContinuations_ = 0;  // UTF-8 continuation bytes between lineStart_ and p_
 };
 

@@ -13,7 +13,7 @@ namespace raycast {
 
 // The text is read whole (scene/read_file.h says why not mapped), charged to the memory bound
 // while the scene is built, and parsed straight into the scene.
-Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
+Scene loadSceneFile(const std::string& path, MemoryBudget& memory, int threads) {
     const FileBytes file = readFile(path, memory.bound() - memory.estimate());
     const SourceLocation at{path, 0, 0};
     switch (file.problem) {
@@ -28,7 +28,7 @@ Scene loadSceneFile(const std::string& path, MemoryBudget& memory) {
     }
     if (!memory.reserve(file.bytes.size())) throw Error(at, memory.refusal("the scene file", file.bytes.size()));
     std::string baseDir = std::filesystem::path(path).parent_path().string();
-    Scene scene = loadSceneText(file.text(), path, baseDir.empty() ? "." : baseDir, memory);
+    Scene scene = loadSceneText(file.text(), path, baseDir.empty() ? "." : baseDir, memory, threads);
     memory.release(file.bytes.size());
     return scene;
 }
@@ -39,8 +39,9 @@ Scene loadSceneFile(const std::string& path) {
 }
 
 // `baseDir` resolves the `File` keys of Mesh and Blob blocks.
-Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory) {
-    return buildScene(text, fileName, baseDir, memory);
+Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir, MemoryBudget& memory,
+                    int threads) {
+    return buildScene(text, fileName, baseDir, memory, threads);
 }
 
 Scene loadSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir) {

@@ -10,6 +10,16 @@ Parser::Parser(std::string_view text, const std::string& fileName) : lexer_(text
     ahead_ = lexer_.next();
 }
 
+Parser::Parser(std::string_view text, const std::string& fileName, std::size_t offset, int line)
+    : lexer_(text, fileName), file_(fileName) {
+    seek(offset, line);
+}
+
+void Parser::seek(std::size_t offset, int line) {
+    lexer_.seek(offset, line);
+    ahead_ = lexer_.next();
+}
+
 Token Parser::take() {
     Token token = ahead_;
     if (token.kind != TokenKind::End) ahead_ = lexer_.next();

@@ -28,12 +28,22 @@ class Parser {
 public:
     // The text must outlive the parser and the blocks it gives (they point into it).
     Parser(std::string_view text, const std::string& fileName);
+    // Reads from `offset`, a place between top-level blocks on line `line` (Lexer::seek).
+    Parser(std::string_view text, const std::string& fileName, std::size_t offset, int line);
 
     // The next top-level block, valid until the next call; nullptr at the end of the text.
     // Throws Error at the first token that does not fit the grammar.
     const ast::Block* next();
 
     std::size_t offset() const { return lexer_.offset(); }  // bytes of the text read so far
+
+    // Where the next top-level block's type word starts (the text's size at its end): valid
+    // between calls of next(), when the parser has read one token past the block it gave.
+    std::size_t nextOffset() const { return lexer_.tokenOffset(); }
+    int         nextLine() const { return ahead_.pos.line; }
+
+    // Goes on from `offset`, a place between top-level blocks on line `line` (Lexer::seek).
+    void seek(std::size_t offset, int line);
 
 private:
     Token take();  // the current token, moving on (the End token is never passed)

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -55,6 +56,14 @@ public:
     Affine             worldFromObject;  // where the object stands (its shape is in its own coordinates):
                                          // Scale, then Rotate (degrees about x, y, z), then Translate
 };
+
+// A kind whose reader touches nothing but its block (no file, no array of the scene that other
+// blocks share, no memory estimate of its own, no part materials): its blocks may be read on any
+// thread, into arrays of their own (scene/scene_chunks.h). Mesh blocks read files, Blob blocks
+// molecule files and trajectories, CSG blocks place their operands in the scene's arrays.
+template <class Shape>
+inline constexpr bool readsOnlyItsBlock =
+    !std::is_same_v<Shape, MeshInstance> && !std::is_same_v<Shape, Blob> && !std::is_same_v<Shape, Csg>;
 
 // The readers, one per kind of the registry: `Plane readPlaneBlock(ShapeBlock&)`, ...
 #define RAYCAST_SHAPE_READER(Kind, Type, array, gpu) Type read##Kind##Block(ShapeBlock& block);
