@@ -68,6 +68,7 @@ private:
             while (later < chunks.size() && chunks.startOf(later) < at) ++later;
             if (later < chunks.size() && chunks.startOf(later) == at && !chunks.takeOver(later)) {
                 appendChunk(chunks.await(later));
+                chunks.release(later);
                 ++later;  // read on from where the chunk's reading stopped, even at its start
                 continue;
             }

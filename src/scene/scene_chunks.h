@@ -95,6 +95,9 @@ public:
     bool takeOver(std::size_t i);
     // Chunk i once its helper is done with it; the builder reads later chunks meanwhile.
     const SceneChunk& await(std::size_t i);
+    // Frees chunk i's arrays once the builder has taken its objects (the scene's peak memory
+    // then holds about one chunk's besides the scene's own).
+    void release(std::size_t i) { slots_[i].chunk = SceneChunk{slots_[i].chunk.start, {}, {}, {}, {}}; }
 
 private:
     enum State : int { Free, Builder, Helper, Done };
