@@ -2,7 +2,7 @@
 // program writes (`Sphere { Center = x, y, z; Radius = r; }`, about 70 bytes a line), from 10^3
 // to 10^6 spheres. SceneText is the parser alone (lexer and AST blocks), SceneLoad the whole of
 // loadSceneText (parser and scene builder, block readers and memory estimate included). Both
-// report MB/s of text; run: build/bench/raycast_parse_bench
+// report MB/s of text; SceneLoadThreads the load on 1 and 2 threads; run: build/bench/raycast_parse_bench
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -50,6 +50,22 @@ void SceneLoad(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
 }
 BENCHMARK(SceneLoad)->Arg(1000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// The same on 1 and 2 threads (scene/scene_chunks.h). Google Benchmark's CPU column is the
+// calling thread's, here the builder's: with a free core for the helper, the builder's CPU
+// is the load's critical path, whatever the machine's load; ProcessCpu adds the helper's.
+void SceneLoadThreads(benchmark::State& state) {
+    const std::string text = sphereText(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        MemoryBudget memory = MemoryBudget::ofMachine();
+        Scene scene = loadSceneText(text, "spheres.scene", ".", memory, static_cast<int>(state.range(1)));
+        benchmark::DoNotOptimize(scene.spheres.data());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(SceneLoadThreads)->ArgNames({"spheres", "threads"})->Args({1000000, 1})->Args({1000000, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(SceneLoadThreads)->Name("SceneLoadThreads/ProcessCpu")->ArgNames({"spheres", "threads"})->Args({1000000, 1})->Args({1000000, 2})
+    ->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace raycast
