@@ -97,7 +97,14 @@ public:
     const SceneChunk& await(std::size_t i);
     // Frees chunk i's arrays once the builder has taken its objects (the scene's peak memory
     // then holds about one chunk's besides the scene's own).
-    void release(std::size_t i) { slots_[i].chunk = SceneChunk{slots_[i].chunk.start, {}, {}, {}, {}}; }
+    // Its start stays: other readers read it meanwhile.
+    void release(std::size_t i) {
+        SceneChunk& chunk = slots_[i].chunk;
+        chunk.shapes = {};
+        chunk.transforms = {};
+        chunk.objects = {};
+        chunk.runs = {};
+    }
 
 private:
     enum State : int { Free, Builder, Helper, Done };
