@@ -92,7 +92,15 @@ struct Classifier {
 
 }  // namespace
 
-bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, double tMin, double tMax,
+InnerAccel<Csg>::InnerAccel(const Scene& scene) : scene_(scene) {
+    leafBoxes_.reserve(scene.csgs.size());
+    for (const Csg& csg : scene.csgs) {
+        std::vector<FourBoxes>& groups = leafBoxes_.emplace_back((csg.leaves.size() + 3) / 4);
+        for (std::size_t i = 0; i < csg.leaves.size(); ++i) groups[i / 4].push(csg.nodes[csg.leaves[i]].box);
+    }
+}
+
+bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t index, const Ray& ray, double tMin, double tMax,
                                 SurfaceHit& hit, const InnerStructures& inner, TraversalScratch& scratch) const {
     double t0 = tMin, t1 = tMax;
     if (!clipToBox(csg.nodes[0].box, ray, t0, t1)) return false;
@@ -107,11 +115,10 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t, const Ray& ray, d
     std::vector<Pending>& pending = scratch.of<Csg>().pending;
     pending.clear();
     // The operands whose boxes the ray meets, tested four boxes at a time, each asked for its first hit.
-    for (std::size_t first = 0; first < csg.leaves.size(); first += 4) {
-        FourBoxes boxes;
-        for (std::size_t i = first; i < csg.leaves.size() && boxes.count < 4; ++i) boxes.push(csg.nodes[csg.leaves[i]].box);
-        for (unsigned met = clipToBoxes(boxes, ray, tMin, tMax); met; met &= met - 1) {
-            const std::uint32_t node = csg.leaves[first + __builtin_ctz(met)];
+    const std::vector<FourBoxes>& groups = leafBoxes_[index];
+    for (std::size_t group = 0; group < groups.size(); ++group) {
+        for (unsigned met = clipToBoxes(groups[group], ray, tMin, tMax); met; met &= met - 1) {
+            const std::uint32_t node = csg.leaves[4 * group + __builtin_ctz(met)];
             pending.push_back({node, classify.transformOf(csg.nodes[node]).rayToObject(ray), tMin});
             next(pending.back());
             if (!pending.back().live) pending.pop_back();

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "accel/box_lanes.h"
 #include "accel/inner_accel.h"
 #include "geometry/csg.h"
 #include "scene/scene.h"
@@ -47,7 +48,7 @@ public:
         std::vector<Pending> pending;
     };
 
-    explicit InnerAccel(const Scene& scene) : scene_(scene) {}
+    explicit InnerAccel(const Scene& scene);
 
     bool intersect(const Csg& csg, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
                    const InnerStructures& inner, TraversalScratch& scratch) const;
@@ -64,6 +65,9 @@ public:
 
 private:
     const Scene& scene_;
+    // Each CSG's operand boxes (Csg::leaves' nodes' boxes, in that order), four to a group, laid
+    // out in lanes once rather than for every query.
+    std::vector<std::vector<FourBoxes>> leafBoxes_;
 };
 
 }  // namespace raycast
