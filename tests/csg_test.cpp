@@ -233,6 +233,31 @@ TEST(CsgTransforms, OperandsAndBlocksArePlaced) {
     EXPECT_NEAR(ball.t, 9, 1e-12);
 }
 
+// The point classification skips an operand whose widened box (accel/csg_accel.cpp, reachOf)
+// leaves the point outside: a point within the tolerance of an operand's surface but outside
+// its box (here by 1e-9, tolerances being 1e-7 of an operand's size) is still on that operand,
+// so a face it touches is subtracted with it. The ray along z meets the box's face at z = -1,
+// which the subtracted sphere (scaled), box and cylinder touch from outside to within 1e-9:
+// that face is gone, and the ray's hit is the box's far face at z = 1.
+TEST(CsgReach, PointsWithinTheToleranceOutsideAnOperandsBoxAreOnIt) {
+    const std::string cube = "Box { Min = -1, -1, -1; Max = 1, 1, 1; }";
+    const std::string touching[] = {
+        "Sphere { Center = 0, 0, -1; Radius = 0.4999999995; Scale = 2; }",  // z up to -1 - 1e-9
+        "Box { Min = -0.5, -0.5, -3; Max = 0.5, 0.5, -1.000000001; }",
+        "Cylinder { Start = 0, 0, -3; End = 0, 0, -1.000000001; Radius = 0.5; }",
+    };
+    for (const std::string& operand : touching) {
+        const Scene scene = load("Difference { " + cube + " " + operand + " }");
+        const SceneAccel accel(scene);
+        const Seen seen = cast(accel, Ray{{0, 0, -5}, {0, 0, 1}});
+        ASSERT_TRUE(seen.hit) << operand;
+        EXPECT_EQ(seen.t, 6) << operand;
+        // Without the operand the face is there.
+        const Scene alone = load("Difference { " + cube + " Sphere { Center = 9, 9, 9; Radius = 0.1; } }");
+        EXPECT_EQ(cast(SceneAccel(alone), Ray{{0, 0, -5}, {0, 0, 1}}).t, 4);
+    }
+}
+
 // The CSG query's box tests, four boxes at a time (accel/box_lanes.h), answer as clipToBox does
 // box by box: random boxes (some unbounded, some flat) and rays with zero, negative-zero and
 // non-finite coordinates, over ranges that start and end inside boxes.

@@ -1,5 +1,6 @@
 #include "accel/csg_accel.h"
 
+#include <type_traits>
 #include <vector>
 
 #include "accel/box_lanes.h"
@@ -16,10 +17,59 @@ using shape_queries::identityTransform;
 // have more, and a ray that crosses one operand more often than this sees only its first ones.
 constexpr int maxHitsPerOperand = 64;
 
+// Kinds whose solidDistance outside the solid is at least its Euclidean distance over sqrt 2:
+// the sphere's and the box's are that distance, the capped cylinder's the larger of its radial
+// and axial excesses (the distance is at most sqrt 2 times the larger). A point classified as
+// in such an operand's closure (distance <= tolerance) lies within sqrt 2 tolerances of it.
+template <class Shape>
+constexpr bool distanceBounded = std::is_same_v<Shape, Sphere> || std::is_same_v<Shape, Box> || std::is_same_v<Shape, Cylinder>;
+
+// Boxes (the CSG's coordinates) outside which no point is in a node's closure, so in neither
+// its closure nor its interior: an operand of a distance-bounded kind reaches its box widened
+// by four tolerances (its own unit, stretched by at most the Frobenius norm of its transform;
+// sqrt 2 is needed, the rest covers the rounding of the point's transform and distance, some
+// 1e-16 of the coordinates against tolerances of 1e-7 of the operand's size), any other
+// operand everywhere; a union reaches its operands' boxes, an intersection their overlap, a
+// difference its first operand's. A node's operands come after it in Csg::nodes.
+std::vector<Aabb> reachOf(const Scene& scene, const Csg& csg) {
+    constexpr double inf = Aabb::inf;
+    const Aabb everywhere{{-inf, -inf, -inf}, {inf, inf, inf}};
+    std::vector<Aabb> reach(csg.nodes.size(), everywhere);
+    for (std::size_t node = csg.nodes.size(); node-- > 0;) {
+        const CsgNode& n = csg.nodes[node];
+        const auto operand = [&](std::uint32_t i) -> const Aabb& { return reach[csg.operands[n.first + i]]; };
+        switch (n.op) {
+        case Op::Operand: {
+            const bool bounded = visitShape(scene, csg.shapes[n.shape], [](const auto& shape) {
+                return distanceBounded<std::remove_cvref_t<decltype(shape)>>;
+            });
+            if (!bounded || !n.box.finite()) break;
+            const double stretch = n.transform == CsgNode::none ? 1.0 : csg.transforms[n.transform].scale;
+            const double margin = 4 * n.tolerance * stretch;
+            reach[node] = {n.box.lo - Vec3{margin, margin, margin}, n.box.hi + Vec3{margin, margin, margin}};
+            break;
+        }
+        case Op::Union:
+            reach[node] = operand(0);
+            for (std::uint32_t i = 1; i < n.count; ++i) reach[node].grow(operand(i));
+            break;
+        case Op::Intersection:
+            reach[node] = operand(0);
+            for (std::uint32_t i = 1; i < n.count; ++i) reach[node] = intersection(reach[node], operand(i));
+            break;
+        case Op::Difference:
+            reach[node] = operand(0);
+            break;
+        }
+    }
+    return reach;
+}
+
 struct Classifier {
-    const Scene&           scene;
-    const Csg&             csg;
-    const InnerStructures& inner;
+    const Scene&             scene;
+    const Csg&               csg;
+    const InnerStructures&   inner;
+    const std::vector<Aabb>& reach;
 
     const Transform& transformOf(const CsgNode& n) const {
         return n.transform == CsgNode::none ? identityTransform : csg.transforms[n.transform];
@@ -34,6 +84,10 @@ struct Classifier {
     // Whether p (in the CSG's coordinates) lies in node `node`'s solid: its closure (points on
     // the surface count) or its interior (they do not).
     bool contains(std::uint32_t node, const Vec3& p, bool closed) const {
+        // Outside the node's reach nothing holds p (a NaN coordinate is left to the operands).
+        const Aabb& box = reach[node];
+        if (p.x < box.lo.x || p.x > box.hi.x || p.y < box.lo.y || p.y > box.hi.y || p.z < box.lo.z || p.z > box.hi.z)
+            return false;
         const CsgNode& n = csg.nodes[node];
         const auto operand = [&](std::uint32_t i) { return csg.operands[n.first + i]; };
         switch (n.op) {
@@ -94,7 +148,9 @@ struct Classifier {
 
 InnerAccel<Csg>::InnerAccel(const Scene& scene) : scene_(scene) {
     leafBoxes_.reserve(scene.csgs.size());
+    reach_.reserve(scene.csgs.size());
     for (const Csg& csg : scene.csgs) {
+        reach_.push_back(reachOf(scene, csg));
         std::vector<FourBoxes>& groups = leafBoxes_.emplace_back((csg.leaves.size() + 3) / 4);
         for (std::size_t i = 0; i < csg.leaves.size(); ++i) groups[i / 4].push(csg.nodes[csg.leaves[i]].box);
     }
@@ -104,7 +160,7 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t index, const Ray& 
                                 SurfaceHit& hit, const InnerStructures& inner, TraversalScratch& scratch) const {
     double t0 = tMin, t1 = tMax;
     if (!clipToBox(csg.nodes[0].box, ray, t0, t1)) return false;
-    const Classifier classify{scene_, csg, inner};
+    const Classifier classify{scene_, csg, inner, reach_[index]};
     // The operand's next hit after `from`, into `pending`.
     const auto next = [&](Pending& pending) {
         const CsgNode& n = csg.nodes[pending.node];
@@ -158,10 +214,10 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t index, const Ray& 
     }
 }
 
-SurfaceDetail InnerAccel<Csg>::surfaceAt(const Csg& csg, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
+SurfaceDetail InnerAccel<Csg>::surfaceAt(const Csg& csg, std::uint32_t index, const Vec3& p, const SurfaceHit& hit,
                                          const Colour&, const Transform& worldFromObject,
                                          const InnerStructures& inner, TraversalScratch& scratch) const {
-    const Classifier classify{scene_, csg, inner};
+    const Classifier classify{scene_, csg, inner, reach_[index]};
     const CsgNode& n = csg.nodes[hit.leaf];
     const Transform& csgFromOperand = classify.transformOf(n);
     SurfaceDetail d = classify.withOperand(n, [&](const auto& shape, std::uint32_t index) {

@@ -68,6 +68,10 @@ private:
     // Each CSG's operand boxes (Csg::leaves' nodes' boxes, in that order), four to a group, laid
     // out in lanes once rather than for every query.
     std::vector<std::vector<FourBoxes>> leafBoxes_;
+    // Each CSG's nodes' classification boxes: outside its box a node's closure holds no point,
+    // so the point classification answers "not inside" there without the operands' distances
+    // (csg_accel.cpp, reachOf).
+    std::vector<std::vector<Aabb>> reach_;
 };
 
 }  // namespace raycast
