@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "accel/box_lanes.h"
 #include "accel/inner_accel.h"
 #include "geometry/csg.h"
 #include "scene/scene.h"
@@ -47,7 +48,7 @@ public:
         std::vector<Pending> pending;
     };
 
-    explicit InnerAccel(const Scene& scene) : scene_(scene) {}
+    explicit InnerAccel(const Scene& scene);
 
     bool intersect(const Csg& csg, std::uint32_t index, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
                    const InnerStructures& inner, TraversalScratch& scratch) const;
@@ -64,6 +65,13 @@ public:
 
 private:
     const Scene& scene_;
+    // Each CSG's operand boxes (Csg::leaves' nodes' boxes, in that order), four to a group, laid
+    // out in lanes once rather than for every query.
+    std::vector<std::vector<FourBoxes>> leafBoxes_;
+    // Each CSG's nodes' classification boxes: outside its box a node's closure holds no point,
+    // so the point classification answers "not inside" there without the operands' distances
+    // (csg_accel.cpp, reachOf).
+    std::vector<std::vector<Aabb>> reach_;
 };
 
 }  // namespace raycast
