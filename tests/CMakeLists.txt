@@ -31,6 +31,7 @@ add_executable(raycast_tests
   glass_test.cpp
   inside_shortcut_test.cpp
   few_objects_test.cpp
+  listed_boxes_test.cpp
   inside_clear_test.cpp
   area_light_test.cpp
   depth_of_field_test.cpp

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <type_traits>
 
-#include <immintrin.h>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "accel/inside_clear.h"
+#include "accel/listed_boxes.h"
 #include "accel/packet_queries.h"
 #include "accel/page_array.h"
 
@@ -17,64 +16,46 @@ namespace raycast {
 
 using namespace shape_queries;
 
-namespace {
-
-// The slab test of the few objects a scene asks without its BVH (SceneAccel::listFewObjects):
-// the ray within [tMin, tMax] against all their boxes, four at a time in lanes of double (AVX2);
-// entry[i] is where the ray enters lane i's box (entry may be null). Conservative, so that the hits are those of
-// asking every object, as the BVH does (its leaf pre-test is as conservative): the boxes are
-// widened by 2^-16 of their coordinates, far more than an object's hit point is off its exact
-// surface, and the distances, products with the reciprocal direction, are each off their exact
-// value by a few 2^-53 of it, so the exit distance is widened by 2^-48 of itself (Ize, "Robust
-// BVH Ray Traversal", JCGT 2013; nearest() culls by the entry as widely). A zero direction
-// component becomes a tiny one, whose huge finite reciprocal keeps (bound - origin) * reciprocal
-// from being 0 * infinity; a ray with a coordinate that is not finite meets every box at tMin
-// (the objects' own tests decide).
-constexpr double exitWidening = 0x1p-48;
 static_assert(SceneAccel::mostListed % 4 == 0 && SceneAccel::mostListed < 32 && SceneBvh::leafSize <= SceneAccel::mostListed,
               "groups of four lanes of double, a leaf's objects among them");
-unsigned meetsListed(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax, double* entry) {
-    const unsigned all = (1u << boxes.count) - 1;
-    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) {
-        if (entry) std::fill_n(entry, boxes.count, tMin);
-        return all;
-    }
-    __m256d o[3], r[3];
-    for (int a = 0; a < 3; ++a) {
-        const double d = ray.dir[a];
-        o[a] = _mm256_set1_pd(ray.origin[a]);
-        r[a] = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
-    }
-    const auto group = [&](unsigned g) {
-        __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
-        for (int a = 0; a < 3; ++a) {
-            const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a] + g), o[a]), r[a]);
-            const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a] + g), o[a]), r[a]);
-            t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
-            t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
-        }
-        if (entry) _mm256_storeu_pd(entry + g, t0);
-        const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
-        const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(exitWidening)));
-        return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) << g;
-    };
-    if (boxes.count <= 4) return group(0) & all;  // one leaf's objects: no loop
-    unsigned met = 0;
-    for (unsigned g = 0; g < boxes.count; g += 4) met |= group(g);
-    return met & all;
+
+// The one place where an object's transform is applied to a ray (testObject, blocksObject).
+inline bool SceneAccel::intersectShapeOf(const Object& o, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
+                                  TraversalScratch& scratch, const TileEntry& entry) const {
+    return visitShape(scene_, o.shape, [&](const auto& shape) {
+        return intersectShape(inner_, shape, o.shape.index, ray, tMin, tMax, hit, entry, scratch);
+    });
 }
 
-}  // namespace
+bool SceneAccel::intersectTransformed(const Object& o, const Transform& t, const Ray& ray, double tMin, double tMax,
+                                      SurfaceHit& hit, TraversalScratch& scratch, const TileEntry& entry) const {
+    return intersectShapeOf(o, objectRay(t, ray), tMin, tMax, hit, scratch, entry);
+}
 
-// The one place where an object's transform is applied to a ray: into the shape's own space by
-// objectFromWorld (the direction is not renormalised, so t is the world's t); an untransformed
-// object's rays are used as they are.
-template <class Query>
-decltype(auto) SceneAccel::inObjectSpace(const Object& object, const Ray& ray, Query&& query) const {
-    if (object.transform == Object::untransformed) return query(ray);
-    const Transform& t = scene_.transforms[object.transform];
-    if (t.identity) return query(ray);
-    return query(objectRay(t, ray));
+inline bool SceneAccel::testObject(std::uint32_t object, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
+                            TraversalScratch& scratch, const TileEntry& entry) const {
+    const Object& o = scene_.objects[object];
+    if (const Transform* t = movingTransform(o)) return intersectTransformed(o, *t, ray, tMin, tMax, hit, scratch, entry);
+    return intersectShapeOf(o, ray, tMin, tMax, hit, scratch, entry);
+}
+
+inline bool SceneAccel::occludedShapeOf(const Object& o, const Ray& ray, double tMin, double tMax,
+                                 TraversalScratch& scratch) const {
+    return visitShape(scene_, o.shape, [&](const auto& shape) {
+        return occludedShape(inner_, shape, o.shape.index, ray, tMin, tMax, scratch);
+    });
+}
+
+bool SceneAccel::occludedTransformed(const Object& o, const Transform& t, const Ray& ray, double tMin, double tMax,
+                                     TraversalScratch& scratch) const {
+    return occludedShapeOf(o, objectRay(t, ray), tMin, tMax, scratch);
+}
+
+inline bool SceneAccel::blocksObject(std::uint32_t object, const Ray& ray, double tMin, double tMax,
+                              TraversalScratch& scratch) const {
+    const Object& o = scene_.objects[object];
+    if (const Transform* t = movingTransform(o)) return occludedTransformed(o, *t, ray, tMin, tMax, scratch);
+    return occludedShapeOf(o, ray, tMin, tMax, scratch);
 }
 
 Ray SceneAccel::objectRay(const Transform& t, const Ray& ray) { return t.rayToObject(ray); }
@@ -238,20 +219,16 @@ bool SceneAccel::intersectInside(const Ray& ray, double tMin, double tMax, Hit& 
 
 bool SceneAccel::intersectObject(std::uint32_t object, const Ray& ray, double tMin, double tMax, SurfaceHit& hit,
                                  TraversalScratch& scratch, const TileEntry& entry) const {
-    const Object& o = scene_.objects[object];
-    return inObjectSpace(o, ray, [&](const Ray& r) {
-        return visitShape(scene_, o.shape, [&](const auto& shape) {
-            return intersectShape(inner_, shape, o.shape.index, r, tMin, tMax, hit, entry, scratch);
-        });
-    });
+    return testObject(object, ray, tMin, tMax, hit, scratch, entry);
 }
 
 bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, const TileEntry& entry,
                          std::uint32_t inside, TraversalScratch& scratch) const {
     // Object `object`'s nearest hit with tMin < t < tFar into `into`, from the root or, for a
     // tile's rays, from `start`.
-    const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start) {
-        return intersectObject(object, ray, tMin, tFar, into, scratch, start);
+    const auto test = [&](std::uint32_t object, double tFar, SurfaceHit& into, const TileEntry& start)
+                          __attribute__((always_inline)) {
+        return testObject(object, ray, tMin, tFar, into, scratch, start);
     };
     bool found = false;
     for (std::uint32_t object : unbounded_) {
@@ -269,7 +246,7 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
         hit.object = bounded_[0];
         return true;
     }
-    const auto take = [&](std::uint32_t object, double& tFar) {
+    const auto take = [&](std::uint32_t object, double& tFar) __attribute__((always_inline)) {
         SurfaceHit candidate;
         if (!test(object, tFar, candidate, rootEntry)) return false;
         tFar = candidate.t;
@@ -306,7 +283,7 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
             int next = __builtin_ctz(lanes);
             for (unsigned rest = lanes & (lanes - 1); rest; rest &= rest - 1)
                 if (entries[__builtin_ctz(rest)] < entries[next]) next = __builtin_ctz(rest);
-            if (entries[next] > tMax + std::fabs(tMax) * exitWidening) break;
+            if (entries[next] > tMax + std::fabs(tMax) * listedExitWidening) break;
             lanes &= ~(1u << next);
             found |= take(listed_.object[next], tMax);
         }
@@ -317,14 +294,7 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
 }
 
 bool SceneAccel::occluded(const Ray& ray, double tMin, double tMax, TraversalScratch& scratch) const {
-    const auto blocks = [&](std::uint32_t object) {
-        const Object& o = scene_.objects[object];
-        return inObjectSpace(o, ray, [&](const Ray& r) {
-            return visitShape(scene_, o.shape, [&](const auto& shape) {
-                return occludedShape(inner_, shape, o.shape.index, r, tMin, tMax, scratch);
-            });
-        });
-    };
+    const auto blocks = [&](std::uint32_t object) { return blocksObject(object, ray, tMin, tMax, scratch); };
     for (std::uint32_t object : unbounded_)
         if (blocks(object)) return true;
     // A lone object (a scene of one mesh) goes straight to its own test: the BVH's box test

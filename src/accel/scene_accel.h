@@ -14,6 +14,7 @@
 #include "accel/box_neighbours.h"
 #include "accel/bvh.h"
 #include "accel/inner_structures.h"
+#include "accel/listed_boxes.h"
 #include "accel/scene_bvh.h"
 #include "accel/shape_queries.h"
 #include "accel/tile_entry.h"
@@ -131,20 +132,36 @@ public:
     // Up to mostListed objects of kinds whose hit does not (packet_queries::packetExact) are
     // asked nearest box entry first (nearestFirst), until the next entry lies beyond the
     // nearest hit found, as the BVH visits its children.
-    static constexpr unsigned mostListed = 16;
-    struct ListedBoxes {
-        alignas(32) double lo[3][mostListed] = {};
-        alignas(32) double hi[3][mostListed] = {};
-        std::uint32_t object[mostListed] = {};
-        unsigned count = 0;
-        bool nearestFirst = false;
-    };
+    // The boxes' test: accel/listed_boxes.h.
+    static constexpr unsigned mostListed = ListedBoxes::most;
     // How many objects are asked that way (0: the BVH is asked).
     unsigned listedObjects() const { return listed_.count; }
 
 private:
-    template <class Query>
-    decltype(auto) inObjectSpace(const Object& object, const Ray& ray, Query&& query) const;
+    // Object `object`'s own nearest hit (intersectObject) and any hit (occluded): the kind's
+    // dispatch inlined where it is asked, on the ray as it is for an object with no transform (or
+    // an identity one), out of line for the rest, which take the ray into the object's space
+    // first (objectRay; the direction is not renormalised, so t is the world's t). A lambda
+    // called both ways was kept out of line, at some 60 instructions a test (docs/speed.md).
+    [[gnu::always_inline]] bool testObject(std::uint32_t object, const Ray& ray, double tMin, double tMax,
+                                           SurfaceHit& hit, TraversalScratch& scratch, const TileEntry& entry) const;
+    [[gnu::always_inline]] bool intersectShapeOf(const Object& object, const Ray& ray, double tMin, double tMax,
+                                                 SurfaceHit& hit, TraversalScratch& scratch, const TileEntry& entry) const;
+    [[gnu::noinline]] bool intersectTransformed(const Object& object, const Transform& t, const Ray& ray, double tMin,
+                                                double tMax, SurfaceHit& hit, TraversalScratch& scratch,
+                                                const TileEntry& entry) const;
+    [[gnu::always_inline]] bool blocksObject(std::uint32_t object, const Ray& ray, double tMin, double tMax,
+                                             TraversalScratch& scratch) const;
+    [[gnu::always_inline]] bool occludedShapeOf(const Object& object, const Ray& ray, double tMin, double tMax,
+                                                TraversalScratch& scratch) const;
+    [[gnu::noinline]] bool occludedTransformed(const Object& object, const Transform& t, const Ray& ray, double tMin,
+                                               double tMax, TraversalScratch& scratch) const;
+    // The object's transform when it moves the object's rays, else null.
+    const Transform* movingTransform(const Object& object) const {
+        if (object.transform == Object::untransformed) return nullptr;
+        const Transform& t = scene_.transforms[object.transform];
+        return t.identity ? nullptr : &t;
+    }
     // A ray in the space of a transformed object. Out of line, so that the single-ray and the
     // packet queries (two files) round it alike: inlined, the compiler may fuse its products
     // into multiply-adds differently in each.
