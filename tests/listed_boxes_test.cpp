@@ -9,7 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "accel/listed_boxes.h"
+#include "accel/listed_slabs.h"
+#include "core/aabb.h"
 
 namespace raycast {
 namespace {
@@ -34,16 +35,16 @@ Vec3 boxLo(const ListedBoxes& boxes, unsigned i) { return {boxes.lo[0][i], boxes
 Vec3 boxHi(const ListedBoxes& boxes, unsigned i) { return {boxes.hi[0][i], boxes.hi[1][i], boxes.hi[2][i]}; }
 
 ListedBoxes randomBoxes(unsigned count, std::mt19937& rng) {
-    std::uniform_int_distribution<int> corner(-8, 8), size(0, 6);
+    std::uniform_int_distribution<int> corner(-8, 4), size(0, 10);
     ListedBoxes boxes;
     for (unsigned i = 0; i < count; ++i) {
+        Aabb box;
         for (int a = 0; a < 3; ++a) {
-            boxes.lo[a][i] = corner(rng);
-            boxes.hi[a][i] = boxes.lo[a][i] + size(rng);  // flat boxes among them
+            box.lo[a] = corner(rng);
+            box.hi[a] = box.lo[a] + size(rng);  // flat boxes among them
         }
-        boxes.object[i] = i;
+        boxes.push(box, i);
     }
-    boxes.count = count;
     return boxes;
 }
 
@@ -56,16 +57,18 @@ void expectExact(const ListedBoxes& boxes, const Ray& ray, double tMin, double t
         double exactEntry = 0;
         const bool meets = exactlyMeets(boxLo(boxes, i), boxHi(boxes, i), ray, tMin, tMax, exactEntry);
         ASSERT_EQ((met >> i & 1) != 0, meets) << "box " << i << " of " << boxes.count;
-        if (meets) ASSERT_EQ(entry[i], exactEntry) << "box " << i << " of " << boxes.count;
+        if (meets) {
+            ASSERT_EQ(entry[i], exactEntry) << "box " << i << " of " << boxes.count;
+        }
     }
 }
 
 TEST(ListedBoxes, AnswersAsAnExactSlabTest) {
     std::mt19937 rng(15);
-    std::uniform_int_distribution<int> coordinate(-12, 12), pick(0, 8);
+    std::uniform_int_distribution<int> coordinate(-9, 9), pick(0, 8);
     const double components[] = {-2, -1, -0.5, -0.0, 0.0, 0.25, 0.5, 1, 4};
     int met = 0, missed = 0;
-    for (int round = 0; round < 4000; ++round) {
+    for (int round = 0; round < 20000; ++round) {
         const ListedBoxes boxes = randomBoxes(1 + round % ListedBoxes::most, rng);
         const Ray ray{{double(coordinate(rng)), double(coordinate(rng)), double(coordinate(rng))},
                       {components[pick(rng)], components[pick(rng)], components[pick(rng)]}};
@@ -75,7 +78,7 @@ TEST(ListedBoxes, AnswersAsAnExactSlabTest) {
         met += __builtin_popcount(answer);
         missed += static_cast<int>(boxes.count) - __builtin_popcount(answer);
     }
-    EXPECT_GT(met, 5000);  // both answers are well represented
+    EXPECT_GT(met, 5000);  // both answers are well represented (8,853 and 161,147)
     EXPECT_GT(missed, 5000);
 }
 
@@ -84,13 +87,7 @@ TEST(ListedBoxes, AnswersAsAnExactSlabTest) {
 // missed. Of the other sign they head out of it, by 2^-1000 a unit of t, and miss it.
 TEST(ListedBoxes, RaysInABoxFaceMeetIt) {
     ListedBoxes boxes;
-    for (unsigned i = 0; i < 6; ++i) {
-        for (int a = 0; a < 3; ++a) {
-            boxes.lo[a][i] = -1.0 - i;
-            boxes.hi[a][i] = 2.0 + i;
-        }
-    }
-    boxes.count = 6;
+    for (unsigned i = 0; i < 6; ++i) boxes.push({Vec3{-1.0 - i, -1.0 - i, -1.0 - i}, Vec3{2.0 + i, 2.0 + i, 2.0 + i}}, i);
     int inward = 0;
     for (unsigned i = 0; i < boxes.count; ++i)
         for (int along = 0; along < 3; ++along)

@@ -1,15 +1,11 @@
 // The boxes of the few objects a scene asks without its BVH (SceneAccel, "A scene of a few
-// bounded objects"), in lanes of double, and the slab test of a ray against all of them, four
-// at a time (AVX2).
+// bounded objects"), in lanes of double; their slab test is accel/listed_slabs.h.
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 
-#include <immintrin.h>
-
-#include "core/ray.h"
+#include "core/aabb.h"
 
 namespace raycast {
 
@@ -17,58 +13,24 @@ struct ListedBoxes {
     static constexpr unsigned most = 16;
     alignas(32) double lo[3][most] = {};
     alignas(32) double hi[3][most] = {};
+    // Lane g: the box around the boxes of lanes 4g to 4g + 3 (those below count), tested first
+    // when there are more than four: a group whose box the ray misses has none of its lanes met.
+    alignas(32) double groupLo[3][most / 4] = {};
+    alignas(32) double groupHi[3][most / 4] = {};
     std::uint32_t object[most] = {};
     unsigned count = 0;         // lanes [0, count) hold boxes
     bool nearestFirst = false;  // how SceneAccel asks the objects
-};
 
-// The ray within [tMin, tMax] against all the boxes: bit i set where it may meet lane i's box;
-// entry[i] is where it enters that box (entry may be null). Conservative, so that the hits are
-// those of asking every object, as the BVH does (its leaf pre-test is as conservative): the
-// boxes are widened by 2^-16 of their coordinates (widenedBox), far more than an object's hit
-// point is off its exact surface, and the distances, products with the reciprocal direction,
-// are each off their exact value by a few 2^-53 of it, so the exit distance is widened by
-// 2^-48 of itself (Ize, "Robust BVH Ray Traversal", JCGT 2013; SceneAccel culls by the entry as
-// widely). A zero direction component becomes a tiny one (2^-1000, of its sign), whose huge
-// finite reciprocal keeps (bound - origin) * reciprocal from being 0 * infinity, a NaN that
-// would drop the box of a ray that runs in one of its faces; a ray with a coordinate that is
-// not finite meets every box at tMin (the objects' own tests decide).
-constexpr double listedExitWidening = 0x1p-48;
-
-[[gnu::always_inline]] inline unsigned meetsListed(const ListedBoxes& boxes, const Ray& ray, double tMin, double tMax,
-                                                   double* entry) {
-    const unsigned all = (1u << boxes.count) - 1;
-    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) {
-        if (entry) std::fill_n(entry, boxes.count, tMin);
-        return all;
-    }
-    // The three reciprocals by one 4-wide division (the fourth lane's is unused): the same
-    // quotients as three scalar divisions, each correctly rounded.
-    const __m256d signBit = _mm256_set1_pd(-0.0), tiny = _mm256_set1_pd(0x1p-1000);
-    const __m256d d = _mm256_set_pd(0.0, ray.dir.z, ray.dir.y, ray.dir.x);
-    const __m256d usable = _mm256_cmp_pd(_mm256_andnot_pd(signBit, d), tiny, _CMP_GT_OQ);
-    const __m256d clamped = _mm256_blendv_pd(_mm256_or_pd(_mm256_and_pd(signBit, d), tiny), d, usable);
-    const __m256d reciprocal = _mm256_div_pd(_mm256_set1_pd(1.0), clamped);
-    const __m256d r[3] = {_mm256_permute4x64_pd(reciprocal, 0x00), _mm256_permute4x64_pd(reciprocal, 0x55),
-                          _mm256_permute4x64_pd(reciprocal, 0xAA)};
-    const __m256d o[3] = {_mm256_set1_pd(ray.origin.x), _mm256_set1_pd(ray.origin.y), _mm256_set1_pd(ray.origin.z)};
-    const auto group = [&](unsigned g) {
-        __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
+    void push(const Aabb& box, std::uint32_t id) {
+        const unsigned g = count / 4;
         for (int a = 0; a < 3; ++a) {
-            const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a] + g), o[a]), r[a]);
-            const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a] + g), o[a]), r[a]);
-            t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
-            t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
+            lo[a][count] = box.lo[a];
+            hi[a][count] = box.hi[a];
+            groupLo[a][g] = count % 4 == 0 ? box.lo[a] : std::min(groupLo[a][g], box.lo[a]);
+            groupHi[a][g] = count % 4 == 0 ? box.hi[a] : std::max(groupHi[a][g], box.hi[a]);
         }
-        if (entry) _mm256_storeu_pd(entry + g, t0);
-        const __m256d magnitude = _mm256_andnot_pd(signBit, t1);
-        const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(listedExitWidening)));
-        return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) << g;
-    };
-    if (boxes.count <= 4) return group(0) & all;  // one leaf's objects: no loop
-    unsigned met = 0;
-    for (unsigned g = 0; g < boxes.count; g += 4) met |= group(g);
-    return met & all;
-}
+        object[count++] = id;
+    }
+};
 
 }  // namespace raycast

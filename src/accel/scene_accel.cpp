@@ -8,7 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/inside_clear.h"
-#include "accel/listed_boxes.h"
+#include "accel/listed_slabs.h"
 #include "accel/packet_queries.h"
 #include "accel/page_array.h"
 
@@ -124,12 +124,7 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
 void SceneAccel::listFewObjects() {
     const auto list = [&](std::span<const std::uint32_t> objects) {
         for (std::uint32_t object : objects) {
-            const Aabb box = widenedBox(worldBounds(object));
-            for (int a = 0; a < 3; ++a) {
-                listed_.lo[a][listed_.count] = box.lo[a];
-                listed_.hi[a][listed_.count] = box.hi[a];
-            }
-            listed_.object[listed_.count++] = object;
+            listed_.push(widenedBox(worldBounds(object)), object);
         }
     };
     const std::size_t n = bounded_.size();
