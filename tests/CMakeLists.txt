@@ -32,6 +32,7 @@ add_executable(raycast_tests
   inside_shortcut_test.cpp
   few_objects_test.cpp
   listed_boxes_test.cpp
+  listed_ties_test.cpp
   inside_clear_test.cpp
   area_light_test.cpp
   depth_of_field_test.cpp

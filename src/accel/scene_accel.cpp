@@ -225,6 +225,12 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
                           __attribute__((always_inline)) {
         return testObject(object, ray, tMin, tFar, into, scratch, start);
     };
+    // Whether listed lane `lane`'s object has an inner structure of its own.
+    const auto costly = [&](int lane) {
+        return visitShape(scene_, scene_.objects[listed_.object[lane]].shape, [](const auto& shape) {
+            return hasInnerStructure<std::remove_cvref_t<decltype(shape)>>;
+        });
+    };
     bool found = false;
     for (std::uint32_t object : unbounded_) {
         if (test(object, tMax, hit.surface, rootEntry)) {
@@ -271,16 +277,29 @@ bool SceneAccel::nearest(const Ray& ray, double tMin, double tMax, Hit& hit, con
             for (; lanes; lanes &= lanes - 1) found |= take(listed_.object[__builtin_ctz(lanes)], tMax);
             return found;
         }
-        // Nearest entry first (the lowest lane among equal ones); a box entered beyond the
-        // nearest hit so far, by more than the slab test widens its exits, holds no nearer hit,
-        // nor does any box entered later.
+        // Nearest entry first; a box entered beyond the nearest hit so far, by more than the
+        // slab test widens its exits, holds no nearer hit, nor does any box entered later. The
+        // hit is the nearest, of equal ones the first in the order of entry and then lane. Of
+        // boxes entered at one distance (a ray starting inside several: the water in the
+        // tumbler), an object with an inner structure (a mesh's BVH) is asked after the others,
+        // so that its search is bounded by their hits: it then takes a hit equal to the nearest
+        // so far when its lane comes before the one that gave that hit.
+        int best = -1;
         while (lanes) {
             int next = __builtin_ctz(lanes);
-            for (unsigned rest = lanes & (lanes - 1); rest; rest &= rest - 1)
-                if (entries[__builtin_ctz(rest)] < entries[next]) next = __builtin_ctz(rest);
+            for (unsigned rest = lanes & (lanes - 1); rest; rest &= rest - 1) {
+                const int r = __builtin_ctz(rest);
+                if (entries[r] < entries[next] || (entries[r] == entries[next] && costly(next) && !costly(r))) next = r;
+            }
             if (entries[next] > tMax + std::fabs(tMax) * listedExitWidening) break;
             lanes &= ~(1u << next);
-            found |= take(listed_.object[next], tMax);
+            double bound = tMax;
+            if (best > next && entries[best] == entries[next]) bound = std::nextafter(tMax, INFINITY);
+            if (take(listed_.object[next], bound)) {
+                tMax = bound;
+                best = next;
+                found = true;
+            }
         }
         return found;
     }
