@@ -132,7 +132,7 @@ public:
     // Up to mostListed objects of kinds whose hit does not (packet_queries::packetExact) are
     // asked nearest box entry first (nearestFirst), until the next entry lies beyond the
     // nearest hit found, as the BVH visits its children.
-    // The boxes' test: accel/listed_boxes.h.
+    // The boxes: accel/listed_boxes.h; their test: accel/listed_slabs.h.
     static constexpr unsigned mostListed = ListedBoxes::most;
     // How many objects are asked that way (0: the BVH is asked).
     unsigned listedObjects() const { return listed_.count; }
