@@ -1,10 +1,15 @@
 // Packet queries of the 8-wide triangle BVH: the frustum traversal of
 // accel/wide_frustum_traverse.h for the rays of one octant, with leaves of one TrianglePack
 // tested for each ray whose own slab test meets them by the same watertight test, within the
-// same bounds, as the single-ray queries (accel/triangle_bvh_traverse.cpp). A ray the frustum
+// same bounds, as the single-ray queries (accel/triangle_bvh_traverse.cpp). Rays that share
+// their origin bit for bit (a pinhole camera's primary rays) share the test's first step, the
+// leaf's vertices relative to the origin (detail::packRelative): the same subtractions of the
+// same floats, done once per leaf instead of once per ray. A ray the frustum
 // cannot hold, or alone in its octant, takes the single-ray query itself. Compiled with
 // -ffp-contract=off, as the watertight test requires.
 #include <immintrin.h>
+
+#include <cstring>
 
 #include "accel/triangle_bvh.h"
 #include "accel/wide_frustum_traverse.h"
@@ -47,21 +52,38 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
         PackHit best[lanes];
         std::uint32_t bestPack[lanes] = {};
         float tFar[lanes] = {};
+        const int first = __builtin_ctz(group);
+        bool sharedOrigin = true;
+        watertightRays(origin, dir, group, triangle);
         for (unsigned a = group; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            triangle[i] = WatertightRay(origin[i], dir[i]);
             best[i] = {-1, tMax[i], 0, 0};
             tFar[i] = tMax[i];
+            sharedOrigin &= std::memcmp(origin[i], origin[first], sizeof origin[i]) == 0 && triangle[i].kx == triangle[first].kx &&
+                            triangle[i].ky == triangle[first].ky && triangle[i].kz == triangle[first].kz;
         }
+        const auto keep = [&](int i, std::uint32_t p, const detail::PackEdges& edges) {
+            PackHit candidate{-1, 0, 0, 0};
+            if (detail::closestLane(edges, candidate) && candidate.t < best[i].t) {
+                best[i] = candidate;
+                bestPack[i] = p;
+                tFar[i] = candidate.t;
+            }
+        };
         wide_frustum::closest(nodes_.data(), packet, group, tMin, tFar, entryNode, from, [&](std::uint32_t ref, unsigned in) {
             const std::uint32_t p = ref & ~leafBit;
-            for (unsigned a = in; a; a &= a - 1) {
-                const int i = __builtin_ctz(a);
-                PackHit candidate{-1, 0, 0, 0};
-                if (intersectPack(packs_[p], triangle[i], tMin, best[i].t, candidate) && candidate.t < best[i].t) {
-                    best[i] = candidate;
-                    bestPack[i] = p;
-                    tFar[i] = candidate.t;
+            if (sharedOrigin) {
+                // One origin (bit for bit) and one set of axes for all: the leaf's vertices
+                // relative to them once.
+                const detail::PackRelative relative = detail::packRelative(packs_[p], triangle[first]);
+                for (unsigned a = in; a; a &= a - 1) {
+                    const int i = __builtin_ctz(a);
+                    keep(i, p, detail::packEdges(relative, triangle[i], tMin, best[i].t));
+                }
+            } else {
+                for (unsigned a = in; a; a &= a - 1) {
+                    const int i = __builtin_ctz(a);
+                    keep(i, p, detail::packEdges(packs_[p], triangle[i], tMin, best[i].t));
                 }
             }
         });
@@ -85,7 +107,7 @@ unsigned TriangleBvh::occluded8(const float (*origin)[3], const float (*dir)[3],
     wide_frustum::Packet packet(origin, dir, active);
     byOctant(packet, active, [&](unsigned group) {
         WatertightRay triangle[lanes];
-        for (unsigned a = group; a; a &= a - 1) triangle[__builtin_ctz(a)] = WatertightRay(origin[__builtin_ctz(a)], dir[__builtin_ctz(a)]);
+        watertightRays(origin, dir, group, triangle);
         blocked |= wide_frustum::any(nodes_.data(), packet, group, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
             unsigned hit = 0;
             for (unsigned a = in; a; a &= a - 1) {

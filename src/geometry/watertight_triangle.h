@@ -54,6 +54,49 @@ struct WatertightRay {
     }
 };
 
+// WatertightRay of each ray of `lanes` (not empty) of a packet, ray i from origin[i] along
+// dir[i], into out[i]: the constructor's choices and IEEE divisions for eight rays at once in
+// AVX2, lane by lane the same bits (the packets set up 8 rays a leaf query, and the scalar
+// constructor's three divisions and branches per ray were a tenth of a packet query).
+inline void watertightRays(const float (*origin)[3], const float (*dir)[3], unsigned lanes, WatertightRay (&out)[8]) {
+    const int first = __builtin_ctz(lanes);
+    alignas(32) float d[3][8];
+    for (int i = 0; i < 8; ++i)
+        for (int a = 0; a < 3; ++a) d[a][i] = dir[(lanes >> i & 1) ? i : first][a];  // others repeat a member
+    const __m256 magnitude = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+    const __m256 d0 = _mm256_load_ps(d[0]), d1 = _mm256_load_ps(d[1]), d2 = _mm256_load_ps(d[2]);
+    const __m256 a0 = _mm256_and_ps(d0, magnitude), a1 = _mm256_and_ps(d1, magnitude), a2 = _mm256_and_ps(d2, magnitude);
+    // kz = 0; 1 where |d1| > |d0|; 2 where |d2| > |d[kz]|, as the constructor decides.
+    const __m256 z1 = _mm256_cmp_ps(a1, a0, _CMP_GT_OQ);
+    const __m256 z2 = _mm256_cmp_ps(a2, _mm256_blendv_ps(a0, a1, z1), _CMP_GT_OQ);
+    const __m256 dz = _mm256_blendv_ps(_mm256_blendv_ps(d0, d1, z1), d2, z2);
+    // (kz, kx, ky) is (0, 1, 2), (1, 2, 0) or (2, 0, 1); kx and ky swap where dir[kz] < 0.
+    __m256 dx = _mm256_blendv_ps(_mm256_blendv_ps(d1, d2, z1), d0, z2);
+    __m256 dy = _mm256_blendv_ps(_mm256_blendv_ps(d2, d0, z1), d1, z2);
+    const __m256 negative = _mm256_cmp_ps(dz, _mm256_setzero_ps(), _CMP_LT_OQ);
+    const __m256 swappedX = _mm256_blendv_ps(dx, dy, negative);
+    dy = _mm256_blendv_ps(dy, dx, negative);
+    dx = swappedX;
+    alignas(32) float sx[8], sy[8], sz[8];
+    _mm256_store_ps(sx, _mm256_div_ps(dx, dz));
+    _mm256_store_ps(sy, _mm256_div_ps(dy, dz));
+    _mm256_store_ps(sz, _mm256_div_ps(_mm256_set1_ps(1.0f), dz));
+    const unsigned one = static_cast<unsigned>(_mm256_movemask_ps(z1)), two = static_cast<unsigned>(_mm256_movemask_ps(z2)),
+                   flip = static_cast<unsigned>(_mm256_movemask_ps(negative));
+    for (unsigned m = lanes; m; m &= m - 1) {
+        const int i = __builtin_ctz(m);
+        WatertightRay& r = out[i];
+        r.kz = (two >> i & 1) ? 2 : (one >> i & 1) ? 1 : 0;
+        r.kx = r.kz == 2 ? 0 : r.kz + 1;
+        r.ky = r.kx == 2 ? 0 : r.kx + 1;
+        if (flip >> i & 1) std::swap(r.kx, r.ky);
+        r.sx = sx[i];
+        r.sy = sy[i];
+        r.sz = sz[i];
+        for (int a = 0; a < 3; ++a) r.origin[a] = origin[i][a];
+    }
+}
+
 // Nearest hit within one pack: lane, distance and barycentrics.
 struct PackHit {
     int lane;
@@ -70,16 +113,36 @@ struct PackEdges {
     int mask;
 };
 
-inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax) {
+// The pack's vertices relative to the ray's origin along the ray's axes kx, ky, kz, the test's
+// first step (9 of its ~75 operations): x[k], y[k], z[k] for vertex k. It depends on the origin
+// and the axes alone, so rays that share both bit for bit (a packet of primary rays from a
+// pinhole camera, most of whose directions share their dominant axis) share it:
+// TriangleBvh::intersect8 computes it once per leaf for them (triangle_bvh_packet.cpp).
+struct PackRelative {
+    __m256 x[3], y[3], z[3];
+};
+
+inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) {
     const __m256 ox = _mm256_set1_ps(r.origin[r.kx]), oy = _mm256_set1_ps(r.origin[r.ky]), oz = _mm256_set1_ps(r.origin[r.kz]);
+    PackRelative d;
+    for (int k = 0; k < 3; ++k) {
+        d.x[k] = _mm256_sub_ps(_mm256_load_ps(p.v[k][r.kx]), ox);
+        d.y[k] = _mm256_sub_ps(_mm256_load_ps(p.v[k][r.ky]), oy);
+        d.z[k] = _mm256_sub_ps(_mm256_load_ps(p.v[k][r.kz]), oz);
+    }
+    return d;
+}
+
+// The rest of the test from the relative vertices, for a ray with the origin and axes they were
+// computed for: the same operations in the same order as ever, so the same bits.
+[[gnu::always_inline]] inline PackEdges packEdges(const PackRelative& d, const WatertightRay& r, float tMin, float tMax) {
     const __m256 sx = _mm256_set1_ps(r.sx), sy = _mm256_set1_ps(r.sy), sz = _mm256_set1_ps(r.sz);
     // Vertex k relative to the origin, sheared: (x - sx z, y - sy z, sz z).
     __m256 x[3], y[3], z[3];
     for (int k = 0; k < 3; ++k) {
-        const __m256 az = _mm256_sub_ps(_mm256_load_ps(p.v[k][r.kz]), oz);
-        x[k] = _mm256_sub_ps(_mm256_sub_ps(_mm256_load_ps(p.v[k][r.kx]), ox), _mm256_mul_ps(sx, az));
-        y[k] = _mm256_sub_ps(_mm256_sub_ps(_mm256_load_ps(p.v[k][r.ky]), oy), _mm256_mul_ps(sy, az));
-        z[k] = _mm256_mul_ps(sz, az);
+        x[k] = _mm256_sub_ps(d.x[k], _mm256_mul_ps(sx, d.z[k]));
+        y[k] = _mm256_sub_ps(d.y[k], _mm256_mul_ps(sy, d.z[k]));
+        z[k] = _mm256_mul_ps(sz, d.z[k]);
     }
     auto edge = [](__m256 ax, __m256 ay, __m256 bx, __m256 by) {
         return _mm256_sub_ps(_mm256_mul_ps(ax, by), _mm256_mul_ps(ay, bx));
@@ -126,11 +189,13 @@ inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float 
     return e;
 }
 
-}  // namespace detail
+// The whole test for one ray.
+inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax) {
+    return packEdges(packRelative(p, r), r, tMin, tMax);
+}
 
-// Nearest hit with tMin < t < tMax among the pack's eight triangles.
-inline bool intersectPack(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax, PackHit& hit) {
-    const detail::PackEdges e = detail::packEdges(p, r, tMin, tMax);
+// The nearest of the lanes `e` found hit: the lowest lane among those of the least t.
+inline bool closestLane(const PackEdges& e, PackHit& hit) {
     if (!e.mask) return false;
     alignas(32) float t[8], u[8], v[8], w[8], det[8];
     _mm256_store_ps(t, e.t);
@@ -148,6 +213,13 @@ inline bool intersectPack(const TrianglePack& p, const WatertightRay& r, float t
         hit = {lane, tl, v[lane] * inverse, w[lane] * inverse};
     }
     return true;
+}
+
+}  // namespace detail
+
+// Nearest hit with tMin < t < tMax among the pack's eight triangles.
+inline bool intersectPack(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax, PackHit& hit) {
+    return detail::closestLane(detail::packEdges(p, r, tMin, tMax), hit);
 }
 
 // Whether any of the pack's triangles is hit with tMin < t < tMax (shadow rays).
