@@ -50,11 +50,15 @@ struct FloatRay {
 // it, with its tMax rounded up as the single-ray queries round it.
 struct FloatPacket {
     FloatPacket(const Ray* rays, unsigned active, const double (&tMax)[8]) {
+        // Straight into the arrays, float by float: through a FloatRay and copies, GCC built
+        // each ray's six floats in registers, stored them on the stack and loaded them back
+        // (about 45 instructions a ray, 3% of a 70k mesh packet pass's).
         for (unsigned a = active; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            const FloatRay r(rays[i]);
-            std::copy_n(r.org, 3, org[i]);
-            std::copy_n(r.direction, 3, dir[i]);
+            for (int k = 0; k < 3; ++k) {
+                org[i][k] = floatAt((&rays[i].origin.x)[k]);
+                dir[i][k] = floatAt((&rays[i].dir.x)[k]);
+            }
             far[i] = upperFloat(tMax[i]);
         }
     }
