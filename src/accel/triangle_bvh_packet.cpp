@@ -2,11 +2,11 @@
 // accel/wide_frustum_traverse.h for the rays of one octant, with leaves of one TrianglePack
 // tested for each ray whose own slab test meets them by the same watertight test, within the
 // same bounds, as the single-ray queries (accel/triangle_bvh_traverse.cpp). Rays that share
-// their origin bit for bit (a pinhole camera's primary rays) share the test's first step, the
-// leaf's vertices relative to the origin (detail::packRelative): the same subtractions of the
-// same floats, done once per leaf instead of once per ray. A ray the frustum
-// cannot hold, or alone in its octant, takes the single-ray query itself. Compiled with
-// -ffp-contract=off, as the watertight test requires.
+// their origin bit for bit and their dominant axes (a pinhole camera's primary rays) share the
+// test's first step, the leaf's vertices relative to the origin along those axes
+// (detail::packRelative): the same subtractions of the same floats, done once per leaf instead
+// of once per ray. A ray the frustum cannot hold, or alone in its octant, takes the single-ray
+// query itself. Compiled with -ffp-contract=off, as the watertight test requires.
 #include <immintrin.h>
 
 #include <cstring>
