@@ -3,10 +3,7 @@
 // bounded object, a one-leaf tree's listed objects for shadow rays, or the scene BVH), with the scene BVH traversed by the packet
 // (accel/scene_bvh_packet.h) and each object asked for the rays that reach it at once
 // (accel/packet_queries.h).
-#include <cmath>
-
-#include <immintrin.h>
-
+#include "accel/listed_slabs.h"
 #include "accel/packet_queries.h"
 #include "accel/scene_accel.h"
 #include "accel/scene_bvh_packet.h"
@@ -14,33 +11,6 @@
 namespace raycast {
 
 using wide_packet::lanes;
-
-namespace {
-
-// The listed boxes of a one-leaf tree (SceneAccel::listFewObjects: at most four) that `ray`
-// meets within [tMin, tMax]: occluded()'s box test for them (meetsListed in
-// accel/scene_accel.cpp, one group of four lanes of double), the same operations on the same
-// values, so each ray asks the objects it asks alone. Conservative (see there).
-static_assert(SceneBvh::leafSize <= 4, "a leaf's listed boxes fill one group of four lanes");
-unsigned meetsLeafBoxes(const SceneAccel::ListedBoxes& boxes, const Ray& ray, double tMin, double tMax) {
-    const unsigned all = (1u << boxes.count) - 1;
-    if (!std::isfinite(ray.origin.x + ray.origin.y + ray.origin.z + ray.dir.x + ray.dir.y + ray.dir.z)) return all;
-    __m256d t0 = _mm256_set1_pd(tMin), t1 = _mm256_set1_pd(tMax);
-    for (int a = 0; a < 3; ++a) {
-        const double d = ray.dir[a];
-        const __m256d o = _mm256_set1_pd(ray.origin[a]);
-        const __m256d r = _mm256_set1_pd(1 / (std::fabs(d) > 0x1p-1000 ? d : std::copysign(0x1p-1000, d)));
-        const __m256d u = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.lo[a]), o), r);
-        const __m256d v = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(boxes.hi[a]), o), r);
-        t0 = _mm256_max_pd(t0, _mm256_min_pd(u, v));
-        t1 = _mm256_min_pd(t1, _mm256_max_pd(u, v));
-    }
-    const __m256d magnitude = _mm256_andnot_pd(_mm256_set1_pd(-0.0), t1);
-    const __m256d exit = _mm256_add_pd(t1, _mm256_mul_pd(magnitude, _mm256_set1_pd(0x1p-48)));
-    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(t0, exit, _CMP_LE_OQ))) & all;
-}
-
-}  // namespace
 
 const Ray* SceneAccel::inObjectSpace(const Object& object, const Ray (&rays)[8], unsigned in, Ray (&local)[8]) const {
     if (object.transform == Object::untransformed) return rays;
@@ -103,14 +73,15 @@ unsigned SceneAccel::occluded8(const Ray (&rays)[8], unsigned active, double tMi
     if (!open) return blocked;
     if (bounded_.size() == 1) return blocked | blocks(bounded_[0], open);  // as occluded()
     if (listed_.count > 0 && listed_.count <= SceneBvh::leafSize) {
-        // A tree of one leaf: each ray asks the objects whose boxes it meets, as occluded() does,
+        // A tree of one leaf: each ray asks the objects whose boxes it meets, by occluded()'s own
+        // box test (accel/listed_slabs.h, one group of four lanes), as occluded() does,
         // each object asked once for all the rays that meet it. Cheaper than the BVH's packet
         // query, whose float rays, node test and leaf pre-test per lane cost the notes-style
         // render a fifth of its instructions (docs/speed.md, "The notes-style render, ninth session").
         unsigned lanesOf[SceneBvh::leafSize] = {};
         for (unsigned a = open; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            for (unsigned m = meetsLeafBoxes(listed_, rays[i], tMin, tMax[i]); m; m &= m - 1)
+            for (unsigned m = meetsListed(listed_, rays[i], tMin, tMax[i], nullptr); m; m &= m - 1)
                 lanesOf[__builtin_ctz(m)] |= 1u << i;
         }
         for (unsigned k = 0; k < listed_.count; ++k)
