@@ -13,10 +13,9 @@ namespace raycast {
 using wide_packet::lanes;
 
 const Ray* SceneAccel::inObjectSpace(const Object& object, const Ray (&rays)[8], unsigned in, Ray (&local)[8]) const {
-    if (object.transform == Object::untransformed) return rays;
-    const Transform& t = scene_.transforms[object.transform];
-    if (t.identity) return rays;
-    for (unsigned a = in; a; a &= a - 1) local[__builtin_ctz(a)] = objectRay(t, rays[__builtin_ctz(a)]);
+    const Transform* t = movingTransform(object);
+    if (!t) return rays;
+    for (unsigned a = in; a; a &= a - 1) local[__builtin_ctz(a)] = objectRay(*t, rays[__builtin_ctz(a)]);
     return local;
 }
 
