@@ -68,6 +68,18 @@ bool intersectShape(const InnerStructures& inner, const Shape& shape, std::uint3
         return intersectShape(inner, shape, index, ray, tMin, tMax, hit, scratch);
 }
 
+// Whether the kind's surface always takes its object's material and the diffuse colour it is
+// given (surfaceOf's `material`), whatever the hit: the kinds answered by their normals alone
+// (localSurface without a surfaceAt of their own) and meshes; not CSGs (their operands' own
+// materials) nor blobs (their terms' colours).
+template <class Shape>
+constexpr bool takesObjectSurface =
+    std::is_same_v<Shape, MeshInstance> ||
+    (!hasInnerStructure<Shape> && !asksOtherKinds<Shape> &&
+     !requires(const Shape& shape, const Vec3& p, const SurfaceHit& hit, const Colour& material) {
+         surfaceAt(shape, p, hit, material);
+     });
+
 // The surface in the shape's own coordinates, for a kind without an inner structure.
 template <class Shape>
 SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& hit, const Colour& material) {

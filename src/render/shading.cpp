@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "render/optics.h"
 #include "render/sampler.h"
 #include "render/uninitialised_lanes.h"
+#include "scene/texture.h"
 
 namespace raycast {
 namespace {
@@ -38,6 +40,35 @@ Colour absorbed(const Colour& colour, const Material& m, const Ray& ray, const H
     return colour * beerTransmittance(m.absorption, hit.surface.t * length(ray.dir));
 }
 
+// Per object, whether shade() of its hits at the ray tree's last depth (depth >= MaxDepth) gives
+// exactly black, Colour{} with +0 components, whatever the hit, so that the surface point need
+// not be found (at the glass scene's depth 8, a third of its hits are such leaves on the
+// glass). There shade() adds the ambient term, the light terms when the surface is lit, and
+// Beer's law (absorbed). That is +0 when the surface takes the object's material and its diffuse
+// colour (shape_queries::takesObjectSurface: not a CSG's or a blob's), and the material has an
+// ambient term of +0s (a -0 would add to a -0 as +0 does not), no diffuse or specular colour and
+// no texture (unlit: no light terms), and an absorption that Beer's law turns into a finite
+// factor (finite and >= 0: 0 times it stays +0).
+std::vector<std::uint8_t> blackLeaves(const SceneAccel& accel) {
+    const Scene& scene = accel.scene();
+    const auto positiveZero = [](const Colour& c) {
+        return c == Colour{} && !std::signbit(c.x) && !std::signbit(c.y) && !std::signbit(c.z);
+    };
+    const auto finiteNonNegative = [](double a) { return a >= 0 && a < INFINITY; };
+    std::vector<std::uint8_t> black(scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const Material& m = scene.materials[o.material];
+        const bool objectSurface = visitShape(scene, o.shape, [](const auto& shape) {
+            return shape_queries::takesObjectSurface<std::remove_cvref_t<decltype(shape)>>;
+        });
+        black[i] = objectSurface && positiveZero(m.ambient) && m.diffuse == Colour{} && m.specular == Colour{} &&
+                   !hasTexture(m) && finiteNonNegative(m.absorption.x) && finiteNonNegative(m.absorption.y) &&
+                   finiteNonNegative(m.absorption.z);
+    }
+    return black;
+}
+
 }  // namespace
 
 SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
@@ -59,7 +90,8 @@ SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hi
 Shader::Shader(const SceneAccel& accel)
     : accel_(accel), scene_(accel.scene()),
       transmissive_(std::any_of(scene_.materials.begin(), scene_.materials.end(),
-                                [](const Material& m) { return m.transmission != Colour{}; })) {}
+                                [](const Material& m) { return m.transmission != Colour{}; })),
+      blackLeaf_(blackLeaves(accel)) {}
 
 Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
                      TraversalScratch& scratch, SampleId sample) const {
@@ -165,6 +197,7 @@ Shader::Lit Shader::litAt(const Ray& ray, const Hit& hit, TraversalScratch& scra
 
 Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& rays, TraversalScratch& scratch,
                      SampleId sample) const {
+    if (depth >= scene_.image.maxDepth && blackLeaf_[hit.object]) return {};  // see blackLeaves
     Lit at = litAt(ray, hit, scratch);
     for (std::size_t i = 0; at.lit && i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "accel/scene_accel.h"
 
@@ -119,6 +120,8 @@ private:
     const SceneAccel& accel_;
     const Scene& scene_;
     bool transmissive_;  // whether a material has Transmission: shadow rays then look past surfaces
+    // Per object: whether its hits at the ray tree's last depth shade to exactly black (blackLeaves).
+    std::vector<std::uint8_t> blackLeaf_;
 };
 
 }  // namespace raycast
