@@ -34,6 +34,7 @@ add_executable(raycast_tests
   inside_shortcut_test.cpp
   few_objects_test.cpp
   listed_boxes_test.cpp
+  last_depth_test.cpp
   listed_ties_test.cpp
   inside_clear_test.cpp
   area_light_test.cpp
