@@ -1,6 +1,6 @@
 // SceneAccel's queries for packets of up to eight rays: the single-ray queries' steps
 // (accel/scene_accel.cpp) in the same order for each ray (unbounded objects, then a lone
-// bounded object, a one-leaf tree's listed objects for shadow rays, or the scene BVH), with the scene BVH traversed by the packet
+// bounded object, a one-leaf tree's listed objects, or the scene BVH), with the scene BVH traversed by the packet
 // (accel/scene_bvh_packet.h) and each object asked for the rays that reach it at once
 // (accel/packet_queries.h).
 #include "accel/listed_slabs.h"
@@ -47,6 +47,25 @@ unsigned SceneAccel::intersect8(const Ray (&rays)[8], unsigned active, double tM
     for (std::uint32_t object : unbounded_) test(object, active, rootEntry);
     if (bounded_.size() == 1) {  // as intersect()
         if (entry.ref != TileEntry::nothing) test(bounded_[0], active, entry);
+        return found;
+    }
+    if (listed_.count > 0 && listed_.count <= SceneBvh::leafSize) {
+        // A tree of one leaf: as nearest() does, each ray asks the objects whose boxes it meets
+        // within the distance the unbounded objects left it (occluded()'s box test,
+        // accel/listed_slabs.h), in the leaf's order, each with the distance left when its turn
+        // comes: the single ray's tests in its order, so its hit, ties included. Each object is
+        // asked once for all the rays that meet it. Cheaper than the BVH's packet query, whose
+        // float rays, node test and leaf pre-test per lane are for trees of many nodes
+        // (docs/speed.md, "The notes-style render, tenth session").
+        if (entry.ref == TileEntry::nothing) return found;
+        unsigned lanesOf[SceneBvh::leafSize] = {};
+        for (unsigned a = active; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            for (unsigned m = meetsListed(listed_, rays[i], tMin, far[i], nullptr); m; m &= m - 1)
+                lanesOf[__builtin_ctz(m)] |= 1u << i;
+        }
+        for (unsigned k = 0; k < listed_.count; ++k)
+            if (lanesOf[k]) test(listed_.object[k], lanesOf[k], rootEntry);
         return found;
     }
     scene_packet::intersect(bvh_, rays, active, tMin, far,
