@@ -40,6 +40,7 @@ add_executable(raycast_tests
   depth_of_field_test.cpp
   render_test.cpp
   packet_test.cpp
+  plane_packet_test.cpp
   triangle_packet_leaf_test.cpp
   tile_projection_test.cpp
   seams_test.cpp

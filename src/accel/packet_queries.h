@@ -1,11 +1,14 @@
 // The per-kind calls of SceneAccel's packet queries (accel/scene_accel_packet.cpp), for up to
 // eight rays at once: a kind whose inner structure answers packets (a mesh's triangle BVH) is
-// asked once for them all, any other ray by ray through the single-ray calls
-// (accel/shape_queries.h), so that each ray's answer is the single-ray query's.
+// asked once for them all, a plane by its SIMD test of the same rounding (accel/plane_packet.h),
+// any other ray by ray through the single-ray calls (accel/shape_queries.h), so that each ray's
+// answer is the single-ray query's.
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
+#include "accel/plane_packet.h"
 #include "accel/shape_queries.h"
 #include "accel/wide_packet_traverse.h"
 
@@ -31,6 +34,15 @@ unsigned intersectShape(const InnerStructures& inner, const Shape& shape, std::u
                         const TileEntry& entry, TraversalScratch& scratch) {
     if constexpr (requires { inner.of<Shape>().intersect8(shape, index, rays, in, tMin, tMax, hits, entry); }) {
         return inner.of<Shape>().intersect8(shape, index, rays, in, tMin, tMax, hits, entry);
+    } else if constexpr (std::is_same_v<Shape, Plane>) {
+        double t[lanes];
+        const unsigned found = plane_packet::crossings(shape, rays, in, tMin, tMax, t);
+        for (unsigned a = found; a; a &= a - 1) {  // what intersect(Plane) sets
+            const int i = __builtin_ctz(a);
+            hits[i].t = t[i];
+            hits[i].part = 0;
+        }
+        return found;
     } else {
         unsigned found = 0;
         for (unsigned a = in; a; a &= a - 1) {
@@ -48,6 +60,9 @@ unsigned occludedShape(const InnerStructures& inner, const Shape& shape, std::ui
                        unsigned in, double tMin, const double (&tMax)[lanes], TraversalScratch& scratch) {
     if constexpr (requires { inner.of<Shape>().occluded8(shape, index, rays, in, tMin, tMax); }) {
         return inner.of<Shape>().occluded8(shape, index, rays, in, tMin, tMax);
+    } else if constexpr (std::is_same_v<Shape, Plane>) {
+        double t[lanes];
+        return plane_packet::crossings(shape, rays, in, tMin, tMax, t);
     } else {
         unsigned blocked = 0;
         for (unsigned a = in; a; a &= a - 1) {
