@@ -26,37 +26,46 @@ inline unsigned crossings(const Plane& plane, const Ray* rays, unsigned in, doub
     const int first = __builtin_ctz(in);
     const __m256d nx = _mm256_set1_pd(plane.normal.x), ny = _mm256_set1_pd(plane.normal.y),
                   nz = _mm256_set1_pd(plane.normal.z), distance = _mm256_set1_pd(plane.distance);
-    const __m256d signBit = _mm256_set1_pd(-0.0), low = _mm256_set1_pd(tMin);
+    const __m256d zero = _mm256_setzero_pd(), signBit = _mm256_set1_pd(-0.0), low = _mm256_set1_pd(tMin);
     unsigned crossed = 0;
     for (int half = 0; half < 2; ++half) {
         if (!(in >> 4 * half & 15u)) continue;
-        // The four lanes' coordinates, a lane outside `in` holding the first lane's ray.
-        alignas(32) double ox[4], oy[4], oz[4], dx[4], dy[4], dz[4], high[4];
-        for (int j = 0; j < 4; ++j) {
-            const int i = 4 * half + j;
-            const int from = in >> i & 1 ? i : first;
-            const Ray& ray = rays[from];
-            ox[j] = ray.origin.x, oy[j] = ray.origin.y, oz[j] = ray.origin.z;
-            dx[j] = ray.dir.x, dy[j] = ray.dir.y, dz[j] = ray.dir.z;
-            high[j] = tMax[from];
-        }
+        // The four lanes' rays, a lane outside `in` holding the first lane's. The vectors are
+        // made from the rays' doubles (_mm256_set_pd), not loaded from arrays just stored lane by
+        // lane: a wide load of narrow stores waits for them to retire (no store forwarding),
+        // which made this test slower than the scalar one at fewer instructions.
+        const Ray* r[4];
+        for (int j = 0; j < 4; ++j) r[j] = &rays[in >> (4 * half + j) & 1 ? 4 * half + j : first];
+        const auto gather = [&](auto get) { return _mm256_set_pd(get(*r[3]), get(*r[2]), get(*r[1]), get(*r[0])); };
+        const __m256d dx = gather([](const Ray& ray) { return ray.dir.x; });
+        const __m256d dy = gather([](const Ray& ray) { return ray.dir.y; });
+        const __m256d dz = gather([](const Ray& ray) { return ray.dir.z; });
         // dot(n, v) and -(dot(n, o) + d), as plane.cpp's object code computes them.
-        const __m256d denominator =
-            _mm256_fmadd_pd(nz, _mm256_load_pd(dz), _mm256_fmadd_pd(nx, _mm256_load_pd(dx), _mm256_mul_pd(ny, _mm256_load_pd(dy))));
-        const __m256d numerator = _mm256_xor_pd(
-            _mm256_add_pd(_mm256_fmadd_pd(nz, _mm256_load_pd(oz),
-                                          _mm256_fmadd_pd(nx, _mm256_load_pd(ox), _mm256_mul_pd(ny, _mm256_load_pd(oy)))),
-                          distance),
-            signBit);
-        // The scalar test's early answers are not repeated, as they drop only quotients that the
-        // interval's test drops too, and the division is done for all four lanes anyway: a parallel
-        // ray (denominator 0) has a quotient of +-infinity or NaN, outside (tMin, tMax) as tMax is
-        // at most infinity; one heading away from the plane or starting on it, when tMin >= 0, has
-        // a quotient of opposite signs or a zero numerator, t <= 0 or NaN.
+        const __m256d denominator = _mm256_fmadd_pd(nz, dz, _mm256_fmadd_pd(nx, dx, _mm256_mul_pd(ny, dy)));
+        const __m256d ox = gather([](const Ray& ray) { return ray.origin.x; });
+        const __m256d oy = gather([](const Ray& ray) { return ray.origin.y; });
+        const __m256d oz = gather([](const Ray& ray) { return ray.origin.z; });
+        const __m256d numerator =
+            _mm256_xor_pd(_mm256_add_pd(_mm256_fmadd_pd(nz, oz, _mm256_fmadd_pd(nx, ox, _mm256_mul_pd(ny, oy))), distance),
+                          signBit);
+        // The scalar test's early answers: parallel (denominator 0), or with tMin >= 0 heading
+        // away from the plane or starting on it (signs that differ, a zero numerator). Where
+        // every lane has one the division is skipped (a floor's shadow rays); otherwise they
+        // need no masking, as the interval's test drops their quotients too: +-infinity or NaN
+        // for a zero denominator (tMax is at most infinity), t <= 0 or NaN for the others.
+        const unsigned lanesIn = in >> 4 * half & 15u;
+        unsigned open = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(denominator, zero, _CMP_NEQ_UQ)));
+        if (tMin >= 0) {
+            const unsigned onPlane = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(numerator, zero, _CMP_EQ_OQ)));
+            const unsigned signsDiffer = static_cast<unsigned>(_mm256_movemask_pd(_mm256_xor_pd(numerator, denominator)));
+            open &= ~(onPlane | signsDiffer);
+        }
+        if (!(open & lanesIn)) continue;
         const __m256d quotient = _mm256_div_pd(numerator, denominator);
-        const __m256d within = _mm256_and_pd(_mm256_cmp_pd(quotient, low, _CMP_GT_OQ),
-                                             _mm256_cmp_pd(quotient, _mm256_load_pd(high), _CMP_LT_OQ));
-        const unsigned open = static_cast<unsigned>(_mm256_movemask_pd(within)) & (in >> 4 * half & 15u);
+        const __m256d high = gather([&](const Ray& ray) { return tMax[&ray - rays]; });
+        const __m256d within =
+            _mm256_and_pd(_mm256_cmp_pd(quotient, low, _CMP_GT_OQ), _mm256_cmp_pd(quotient, high, _CMP_LT_OQ));
+        open = static_cast<unsigned>(_mm256_movemask_pd(within)) & lanesIn;
         alignas(32) double quotients[4];
         _mm256_store_pd(quotients, quotient);
         for (unsigned a = open; a; a &= a - 1) t[4 * half + __builtin_ctz(a)] = quotients[__builtin_ctz(a)];
