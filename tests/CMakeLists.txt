@@ -41,6 +41,7 @@ add_executable(raycast_tests
   render_test.cpp
   packet_test.cpp
   plane_packet_test.cpp
+  camera_rays_test.cpp
   triangle_packet_leaf_test.cpp
   tile_projection_test.cpp
   seams_test.cpp

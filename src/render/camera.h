@@ -9,6 +9,8 @@
 // sample meets the plane at FocalDistance along l, so that plane is in focus.
 #pragma once
 
+#include <cmath>
+
 #include "accel/frustum.h"
 #include "core/ray.h"
 #include "render/sampler.h"
@@ -22,8 +24,13 @@ public:
 
     // Ray through the image-plane point (px, py), in pixels from the top-left corner: the centre
     // of pixel row i, column j is (j + 0.5, i + 0.5).
-    Ray rayThrough(double px, double py) const { return {origin_, normalize(planePoint(px, py) - origin_)}; }
+    Ray rayThrough(double px, double py) const { return {origin_, unit(planePoint(px, py) - origin_)}; }
     Ray pixelCentreRay(int row, int column) const { return rayThrough(column + 0.5, row + 0.5); }
+    // rayThrough(px[i], py[i]) into rays[i] for i < n (at most 8), four at a time in lanes of
+    // double (AVX2), bit for bit: the packets' primary rays, whose square roots and divisions
+    // alone took half the tile loop's time one by one (docs/speed.md, "The notes-style render,
+    // tenth session"). Pinhole rays: the lens is not used.
+    void raysThrough(const double* px, const double* py, int n, Ray* rays) const;
 
     // Whether the camera is a thin lens rather than a pinhole: its rays do not all start at o.
     bool hasLens() const { return lensRadius_ > 0; }
@@ -53,8 +60,16 @@ public:
     double focalDistance() const { return focalDistance_; }
 
 private:
-    Vec3 planePoint(double px, double py) const {  // x[i,j] of the formula above
-        return screenCentre_ + (px * invWidth_ - 0.5) * horizontal_ + (0.5 - py * invHeight_) * vertical_;
+    // normalize(d) (core/vec.h) with its dot product's products fused as the compiler fuses
+    // them there, written out so that raysThrough's lanes can round as this does.
+    static Vec3 unit(const Vec3& d) { return d * (1.0 / std::sqrt(std::fma(d.z, d.z, std::fma(d.x, d.x, d.y * d.y)))); }
+    // x[i,j] of the formula above. Its products are fused with the sums as written, so that
+    // raysThrough's lanes (camera.cpp) round as this does whatever the compiler would contract.
+    Vec3 planePoint(double px, double py) const {
+        const double a = std::fma(px, invWidth_, -0.5), b = std::fma(-py, invHeight_, 0.5);
+        return {std::fma(b, vertical_.x, std::fma(a, horizontal_.x, screenCentre_.x)),
+                std::fma(b, vertical_.y, std::fma(a, horizontal_.y, screenCentre_.y)),
+                std::fma(b, vertical_.z, std::fma(a, horizontal_.z, screenCentre_.z))};
     }
 
     Vec3 origin_;        // o

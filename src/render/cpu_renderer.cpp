@@ -37,6 +37,8 @@ Colour aovValue(const SceneAccel& accel, const Ray& ray, Aov aov, std::uint64_t&
 // pixels pixel ... pixel + n - 1 of one row), counts its rays and advances the progress bar.
 template <class Store>
 class PassTiles : public TileWork {
+    static constexpr int lanes = 8;  // a packet's rays
+
 public:
     PassTiles(const SceneAccel& accel, const View& view, const TileGrid& grid, int firstSample, int endSample,
               const RenderOptions& options, Progress& progress, Store& store)
@@ -71,10 +73,11 @@ public:
         return counts;
     }
 
-    // Calls sample(ray, sum, id) for each primary ray of the tile: row by row, pixel by pixel,
-    // each pixel's samples in order, `sum` the pixel's in `pixels`.
+    // Calls sample(px, py, sum, id) for each primary sample of the tile, at image-plane point
+    // (px, py): row by row, pixel by pixel, each pixel's samples in order, `sum` the pixel's in
+    // `pixels`.
     template <class Sample>
-    void forEachSample(const Tile& tile, std::span<Colour> pixels, Sample&& sample) const {
+    void forEachSamplePoint(const Tile& tile, std::span<Colour> pixels, Sample&& sample) const {
         Colour* sum = pixels.data();
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
@@ -82,20 +85,52 @@ public:
                 const std::uint64_t pixelKey = pixelPatternKey(pixel);
                 for (int s = firstSample_; s < endSample_; ++s) {
                     const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
-                    sample(camera_.rayThrough(x + at.x, y + at.y, lensPoint(pixelKey, s)), *sum, SampleId{pixelKey, s});
+                    sample(x + at.x, y + at.y, *sum, SampleId{pixelKey, s});
                 }
             }
         }
+    }
+
+    // Calls sample(ray, sum, id) for each primary ray of the tile, in forEachSamplePoint's order.
+    template <class Sample>
+    void forEachSample(const Tile& tile, std::span<Colour> pixels, Sample&& sample) const {
+        forEachSamplePoint(tile, pixels, [&](double px, double py, Colour& sum, SampleId id) {
+            sample(camera_.rayThrough(px, py, lensPoint(id.pixelKey, id.sample)), sum, id);
+        });
     }
 
     // The tile's primary rays 8 at a time, in forEachSample's order (each pixel's samples are
     // summed in the same order), through SceneAccel's packet queries, and their shadow rays
     // towards each light as packets (Shader::shadePacket); reflections and refractions go alone.
     // The primary hits are found by projection (accel/tile_projection.h) where it takes the tile,
-    // and a packet with a sample it leaves undecided is traced as before.
+    // and a packet with a sample it leaves undecided is traced as before. Without the projection
+    // the packets are filled straight from the camera (Camera::raysThrough, the rays of
+    // rayThrough four at a time), with no copy of the tile's rays kept.
     void renderPackets(const Tile& tile, std::span<Colour> pixels, const TileEntry& entry, TraversalScratch& scratch,
                        TileCounts& counts) const {
-        constexpr int lanes = 8;
+        UninitialisedLanes<Ray, lanes> rayLanes;
+        UninitialisedLanes<SampleId, lanes> idLanes;
+        Ray (&rays)[lanes] = rayLanes.items;
+        SampleId (&ids)[lanes] = idLanes.items;
+        Colour* into[lanes];
+        if (!projection_.enabled()) {  // packets_: a pinhole camera
+            double px[lanes], py[lanes];
+            int n = 0;
+            const auto trace = [&] {
+                camera_.raysThrough(px, py, n, rays);
+                tracePacket(rays, ids, into, n, nullptr, nullptr, entry, scratch, counts);
+                n = 0;
+            };
+            forEachSamplePoint(tile, pixels, [&](double x, double y, Colour& sum, SampleId id) {
+                px[n] = x;
+                py[n] = y;
+                ids[n] = id;
+                into[n] = &sum;
+                if (++n == lanes) trace();
+            });
+            if (n > 0) trace();
+            return;
+        }
         TileSamples& own = samples_.local();
         own.rays.clear();
         own.into.clear();
@@ -108,36 +143,40 @@ public:
         const std::size_t count = own.rays.size();
         own.hits.resize(count);
         own.answers.resize(count);
-        const bool projected = projection_.enabled() &&
-                               projection_.nearestHits(tile.x0, tile.y0, tile.x1, tile.y1, own.rays,
+        const bool projected = projection_.nearestHits(tile.x0, tile.y0, tile.x1, tile.y1, own.rays,
                                                        endSample_ - firstSample_, own.hits, own.answers, own.buffers,
                                                        scratch);
         for (std::size_t first = 0; first < count; first += lanes) {
             const int n = static_cast<int>(std::min<std::size_t>(lanes, count - first));
-            // Lanes n and up (a tile's last packet) are never read.
-            UninitialisedLanes<Ray, lanes> rayLanes;
-            UninitialisedLanes<Hit, lanes> hitLanes;
-            UninitialisedLanes<SampleId, lanes> idLanes;
-            UninitialisedLanes<Colour, lanes> colourLanes;
-            Ray (&rays)[lanes] = rayLanes.items;
-            Hit (&hits)[lanes] = hitLanes.items;
-            SampleId (&ids)[lanes] = idLanes.items;
-            Colour (&colours)[lanes] = colourLanes.items;
             std::copy_n(&own.rays[first], n, rays);
             std::copy_n(&own.ids[first], n, ids);
-            unsigned found = 0;
-            bool decided = projected;
-            for (int i = 0; i < n && projected; ++i) {
-                hits[i] = own.hits[first + i];
-                found |= static_cast<unsigned>(own.answers[first + i] == TileProjection::Answer::found) << i;
-                decided = decided && own.answers[first + i] != TileProjection::Answer::undecided;
-            }
-            if (!decided) found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
-            shader_.shadePacket(rays, hits, found, counts.rays, scratch, ids, colours);
-            counts.rays += static_cast<unsigned>(n);
-            for (int i = 0; i < n; ++i)
-                *own.into[first + i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
+            std::copy_n(&own.into[first], n, into);
+            tracePacket(rays, ids, into, n, projected ? &own.hits[first] : nullptr,
+                        projected ? &own.answers[first] : nullptr, entry, scratch, counts);
         }
+    }
+
+    // Lanes [0, n) of a packet (lanes n and up, a tile's last packet, are never read): their
+    // hits, by the projection's `projectedHits` and `answers` when given and none undecided, or
+    // by the packet query, shaded and added to the sums `into`.
+    void tracePacket(const Ray (&rays)[lanes], const SampleId (&ids)[lanes], Colour* const (&into)[lanes], int n,
+                     const Hit* projectedHits, const TileProjection::Answer* answers, const TileEntry& entry,
+                     TraversalScratch& scratch, TileCounts& counts) const {
+        UninitialisedLanes<Hit, lanes> hitLanes;
+        UninitialisedLanes<Colour, lanes> colourLanes;
+        Hit (&hits)[lanes] = hitLanes.items;
+        Colour (&colours)[lanes] = colourLanes.items;
+        unsigned found = 0;
+        bool decided = projectedHits != nullptr;
+        for (int i = 0; i < n && projectedHits; ++i) {
+            hits[i] = projectedHits[i];
+            found |= static_cast<unsigned>(answers[i] == TileProjection::Answer::found) << i;
+            decided = decided && answers[i] != TileProjection::Answer::undecided;
+        }
+        if (!decided) found = accel_.intersect8(rays, (1u << n) - 1, 0.0, INFINITY, hits, entry, scratch);
+        shader_.shadePacket(rays, hits, found, counts.rays, scratch, ids, colours);
+        counts.rays += static_cast<unsigned>(n);
+        for (int i = 0; i < n; ++i) *into[i] += found >> i & 1 ? colours[i] : accel_.scene().image.background;
     }
 
     void store(const Tile& tile, std::span<const Colour> pixels, const TileCounts& counts) override {
