@@ -26,6 +26,8 @@ add_executable(raycast_tests
   float_round_test.cpp
   scene_bvh_test.cpp
   transform_test.cpp
+  translation_test.cpp
+  checker_parity_test.cpp
   wide_bvh_test.cpp
   frustum_test.cpp
   camera_test.cpp
