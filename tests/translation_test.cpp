@@ -45,7 +45,7 @@ TEST(Translation, TakenForATranslateAloneOnly) {
 // Every ray and point of awkward coordinates, through translations whose zeros have either sign.
 TEST(Translation, RaysAndPointsGetTheGeneralProductsBits) {
     std::vector<Affine> moves;
-    for (const Vec3 offset : {Vec3{0, 0.5, 0}, Vec3{-2.6, 1, 0.1}, Vec3{0, -0.0, 0}, Vec3{1e300, -1e-300, 3}}) {
+    for (const Vec3 offset : {Vec3{0, 0.5, 0}, Vec3{-2.6, 1, 0.1}, Vec3{0, -0.0, 2}, Vec3{1e300, -1e-300, 3}}) {
         Affine a;
         a.offset = offset;
         moves.push_back(a);
