@@ -174,6 +174,13 @@ inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) 
                                          _mm256_cmp_ps(e.w, zero, _CMP_LT_OQ));
     const __m256 positive = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e.u, zero, _CMP_GT_OQ), _mm256_cmp_ps(e.v, zero, _CMP_GT_OQ)),
                                          _mm256_cmp_ps(e.w, zero, _CMP_GT_OQ));
+    // Most rays that reach a leaf miss all of its triangles (the leaf's box is larger than they
+    // are): when no lane's edge functions agree in sign, the distance test below cannot pass.
+    const __m256 mixed = _mm256_and_ps(negative, positive);
+    if (_mm256_movemask_ps(mixed) == 0xff) {
+        e.mask = 0;
+        return e;
+    }
     const __m256 det = _mm256_add_ps(_mm256_add_ps(e.u, e.v), e.w);
     const __m256 t = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(e.u, z[0]), _mm256_mul_ps(e.v, z[1])), _mm256_mul_ps(e.w, z[2]));
     const __m256 signMask = _mm256_set1_ps(-0.0f);
@@ -183,7 +190,7 @@ inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) 
     // tMin < T/det < tMax without dividing; det != 0 rejects degenerate and edge-on triangles.
     const __m256 inRange = _mm256_and_ps(_mm256_cmp_ps(e.t, _mm256_mul_ps(_mm256_set1_ps(tMin), e.det), _CMP_GT_OQ),
                                          _mm256_cmp_ps(e.t, _mm256_mul_ps(_mm256_set1_ps(tMax), e.det), _CMP_LT_OQ));
-    const __m256 valid = _mm256_and_ps(_mm256_andnot_ps(_mm256_and_ps(negative, positive), inRange),
+    const __m256 valid = _mm256_and_ps(_mm256_andnot_ps(mixed, inRange),
                                        _mm256_cmp_ps(e.det, zero, _CMP_NEQ_OQ));
     e.mask = _mm256_movemask_ps(valid);
     return e;
