@@ -34,15 +34,15 @@ TriangleCorners corners(const TriangleMesh& mesh, const TriangleBvh& bvh, std::u
 // retire instead of being forwarded from them (docs/meshes.md, "Data and instancing").
 float floatAt(const double& x) { return _mm_cvtss_f32(_mm_cvtsd_ss(_mm_setzero_ps(), _mm_load_sd(&x))); }
 
-// The ray in float, for the BVH and the triangle test, beside the double ray for the refinement.
+// The ray in float, for the BVH and the triangle test (the refinement takes the double ray, in
+// the mesh's coordinates, dir not renormalised: t is the world t).
 struct FloatRay {
-    explicit FloatRay(const Ray& ray) : ray(ray) {
+    explicit FloatRay(const Ray& ray) {
         for (int a = 0; a < 3; ++a) {
             org[a] = floatAt((&ray.origin.x)[a]);
             direction[a] = floatAt((&ray.dir.x)[a]);
         }
     }
-    const Ray& ray;  // in the mesh's coordinates (dir not renormalised: t is the world t)
     float org[3], direction[3];
 };
 
@@ -67,14 +67,14 @@ struct FloatPacket {
 
 // The hit the float traversal found, with t refined on the plane of the float triangle, in
 // double: t = ((v0 - o) . n) / (d . n).
-bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const FloatRay& r, double tMin, double tMax,
+bool refine(const TriangleMesh& mesh, const TriangleBvh& bvh, const Ray& ray, double tMin, double tMax,
             const TriangleHit& found, SurfaceHit& hit) {
     double t = found.t;
     const TriangleCorners c = corners(mesh, bvh, found.triangle, found.slot + 1);
     const Vec3 n = cross(c.v1 - c.v0, c.v2 - c.v0);
-    const double dn = dot(r.ray.dir, n);
+    const double dn = dot(ray.dir, n);
     if (dn != 0) {
-        const double refined = dot(c.v0 - r.ray.origin, n) / dn;
+        const double refined = dot(c.v0 - ray.origin, n) / dn;
         if (refined > tMin && refined < tMax) t = refined;
     }
     if (!(t > tMin && t < tMax)) return false;
@@ -115,7 +115,7 @@ bool InnerAccel<MeshInstance>::intersectFrom(const MeshInstance& instance, const
     TriangleHit found;
     const bool any = entry ? bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found, *entry)
                            : bvh.intersect(r.org, r.direction, static_cast<float>(tMin), upperFloat(tMax), found);
-    return any && refine(mesh, bvh, r, tMin, tMax, found, hit);
+    return any && refine(mesh, bvh, ray, tMin, tMax, found, hit);
 }
 
 bool InnerAccel<MeshInstance>::intersect(const MeshInstance& instance, std::uint32_t, const Ray& ray, double tMin,
@@ -156,7 +156,8 @@ unsigned InnerAccel<MeshInstance>::intersect8(const MeshInstance& instance, std:
     unsigned refined = 0;
     for (unsigned a = any; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        if (refine(mesh, bvh, FloatRay(rays[i]), tMin, tMax[i], found[i], hits[i])) refined |= 1u << i;
+        // The double ray alone: its float copy has done its work in the packet.
+        if (refine(mesh, bvh, rays[i], tMin, tMax[i], found[i], hits[i])) refined |= 1u << i;
     }
     return refined;
 }
