@@ -122,7 +122,7 @@ struct PackRelative {
     __m256 x[3], y[3], z[3];
 };
 
-inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) {
+[[gnu::always_inline]] inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) {
     const __m256 ox = _mm256_set1_ps(r.origin[r.kx]), oy = _mm256_set1_ps(r.origin[r.ky]), oz = _mm256_set1_ps(r.origin[r.kz]);
     PackRelative d;
     for (int k = 0; k < 3; ++k) {
@@ -196,8 +196,9 @@ inline PackRelative packRelative(const TrianglePack& p, const WatertightRay& r) 
     return e;
 }
 
-// The whole test for one ray.
-inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax) {
+// The whole test for one ray (always inlined: out of line, its result goes through memory and
+// the caller's vectors are spilled around the call).
+[[gnu::always_inline]] inline PackEdges packEdges(const TrianglePack& p, const WatertightRay& r, float tMin, float tMax) {
     return packEdges(packRelative(p, r), r, tMin, tMax);
 }
 
