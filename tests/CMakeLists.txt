@@ -41,6 +41,7 @@ add_executable(raycast_tests
   render_test.cpp
   packet_test.cpp
   triangle_packet_leaf_test.cpp
+  pack_early_stop_test.cpp
   tile_projection_test.cpp
   seams_test.cpp
   cli_test.cpp
@@ -51,6 +52,8 @@ add_executable(raycast_tests
   trajectory_test.cpp
   ${PROJECT_SOURCE_DIR}/src/app/frame_pattern.cpp
 )
+# Inlines the watertight pack test, which needs its products rounded one by one.
+set_source_files_properties(pack_early_stop_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
   target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
 endforeach()
