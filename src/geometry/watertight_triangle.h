@@ -175,7 +175,9 @@ struct PackRelative {
     const __m256 positive = _mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(e.u, zero, _CMP_GT_OQ), _mm256_cmp_ps(e.v, zero, _CMP_GT_OQ)),
                                          _mm256_cmp_ps(e.w, zero, _CMP_GT_OQ));
     // Most rays that reach a leaf miss all of its triangles (the leaf's box is larger than they
-    // are): when no lane's edge functions agree in sign, the distance test below cannot pass.
+    // are; 60% of the tests on the bench's 70k mesh, docs/speed.md, "Mesh packets, seventh
+    // round"): when no lane's edge functions agree in sign, the distance test below cannot pass.
+    // det and t are then left unset; the test's users read only the mask when it is clear.
     const __m256 mixed = _mm256_and_ps(negative, positive);
     if (_mm256_movemask_ps(mixed) == 0xff) {
         e.mask = 0;
