@@ -26,8 +26,6 @@ add_executable(raycast_tests
   float_round_test.cpp
   scene_bvh_test.cpp
   transform_test.cpp
-  translation_test.cpp
-  checker_parity_test.cpp
   wide_bvh_test.cpp
   frustum_test.cpp
   camera_test.cpp

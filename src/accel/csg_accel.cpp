@@ -92,8 +92,7 @@ struct Classifier {
         const auto operand = [&](std::uint32_t i) { return csg.operands[n.first + i]; };
         switch (n.op) {
         case Op::Operand: {
-            // An operand placed as given takes p as it is, without the transform's branches.
-            const Vec3 local = n.transform == CsgNode::none ? p : csg.transforms[n.transform].pointToObject(p);
+            const Vec3 local = transformOf(n).pointToObject(p);
             const double d = withOperand(n, [&](const auto& shape, std::uint32_t index) {
                 return shape_queries::solidDistanceOf(inner, shape, index, local, 100 * n.tolerance);
             });
@@ -176,8 +175,7 @@ bool InnerAccel<Csg>::intersect(const Csg& csg, std::uint32_t index, const Ray& 
     for (std::size_t group = 0; group < groups.size(); ++group) {
         for (unsigned met = clipToBoxes(groups[group], ray, tMin, tMax); met; met &= met - 1) {
             const std::uint32_t node = csg.leaves[4 * group + __builtin_ctz(met)];
-            const CsgNode& n = csg.nodes[node];
-            pending.push_back({node, n.transform == CsgNode::none ? ray : csg.transforms[n.transform].rayToObject(ray), tMin});
+            pending.push_back({node, classify.transformOf(csg.nodes[node]).rayToObject(ray), tMin});
             next(pending.back());
             if (!pending.back().live) pending.pop_back();
         }

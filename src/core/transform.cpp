@@ -29,20 +29,11 @@ Affine compose(const Affine& outer, const Affine& inner) {
     return out;
 }
 
-namespace {
-
-// A unit diagonal and zeros elsewhere, of either sign (Affine::unitDiagonalVector).
-bool unitDiagonal(const Affine& a) {
+bool isIdentity(const Affine& a) {
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
             if (a.linear[r][c] != (r == c ? 1 : 0)) return false;
-    return true;
-}
-
-}  // namespace
-
-bool isIdentity(const Affine& a) {
-    return unitDiagonal(a) && a.offset == Vec3{};
+    return a.offset == Vec3{};
 }
 
 Affine scaleRotateTranslate(const Vec3& scale, const Vec3& rotateDegrees, const Vec3& translate) {
@@ -64,21 +55,11 @@ Affine scaleRotateTranslate(const Vec3& scale, const Vec3& rotateDegrees, const 
 }
 
 Transform::Transform(const Affine& worldFromObject_)
-    : worldFromObject(worldFromObject_),
-      objectFromWorld(inverse(worldFromObject_)),
-      identity(isIdentity(worldFromObject_)),
-      translation(!identity && unitDiagonal(objectFromWorld)) {
+    : worldFromObject(worldFromObject_), objectFromWorld(inverse(worldFromObject_)), identity(isIdentity(worldFromObject_)) {
     double frobenius = 0;
     for (const auto& row : worldFromObject.linear)
         for (double x : row) frobenius += x * x;
     scale = std::sqrt(frobenius);
-    if (!translation) return;
-    const auto& m = objectFromWorld.linear;
-    for (int i = 0; i < 3; ++i) {
-        next[i] = nextHigh[i + 1] = m[i][(i + 1) % 3];
-        last[i] = lastHigh[i + 1] = m[i][(i + 2) % 3];
-        shift[i] = objectFromWorld.offset[i];
-    }
 }
 
 Aabb Transform::boundsToWorld(const Aabb& box) const {

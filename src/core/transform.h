@@ -4,8 +4,6 @@
 // into the object's space, hit details back into the world's).
 #pragma once
 
-#include <immintrin.h>
-
 #include "core/aabb.h"
 #include "core/ray.h"
 #include "core/vec.h"
@@ -47,50 +45,13 @@ struct Transform {
     bool   identity = true;  // worldFromObject is exactly the identity: rays, points and normals
                              // are used as they are (multiplying by it would change no finite value
                              // but the sign of a zero)
-    bool   translation = false;  // objectFromWorld's linear part has a unit diagonal and zeros
-                                 // elsewhere (a Translate alone): rays and points go to the object
-                                 // by translated(), with the general product's bits
-    // For a translation, objectFromWorld's zeros in lanes: row i's entries for coordinates i + 1
-    // and i + 2 (mod 3), for a vector in lanes 0 to 2 (`next`, `last`) and in lanes 1 to 3
-    // (`nextHigh`, `lastHigh`: a ray's direction loaded from its origin's z); its offset in lanes 0 to 2.
-    double next[4] = {}, last[4] = {}, nextHigh[4] = {}, lastHigh[4] = {}, shift[4] = {};
 
     explicit Transform(const Affine& worldFromObject = {});
 
     Ray  rayToObject(const Ray& ray) const {
-        if (identity) return ray;
-        if (translation) return translated(ray);
-        return {objectFromWorld.point(ray.origin), objectFromWorld.vector(ray.dir)};
+        return identity ? ray : Ray{objectFromWorld.point(ray.origin), objectFromWorld.vector(ray.dir)};
     }
-    Vec3 pointToObject(const Vec3& p) const {
-        if (identity) return p;
-        if (translation) {
-            const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);  // p's three lanes, nothing past it
-            Vec3 out;
-            const __m256d q = translatedLanesOf<0b11'00'10'01, 0b11'01'00'10>(_mm256_maskload_pd(&p.x, xyz), next, last);
-            _mm256_maskstore_pd(&out.x, xyz, _mm256_add_pd(q, _mm256_loadu_pd(shift)));
-            return out;
-        }
-        return objectFromWorld.point(p);
-    }
-    // objectFromWorld's product for a translation. The products by 1 are dropped, those by the
-    // zeros kept: each is an exact zero, so row i's sum is v_i whenever v_i is finite and not zero,
-    // and otherwise the zeros' signs (a zero sum is -0 only when all its terms are) and the NaN of
-    // zero times an infinity decide it, in any order of the sum and with or without fused
-    // multiply-adds. So the bits are the general product's (a NaN's payload aside), for a third
-    // of the instructions (tests/translation_test.cpp).
-    Ray translated(const Ray& ray) const {
-        // The origin in lanes 0 to 2 (lane 3 holds the direction's x, unused); the direction in
-        // lanes 1 to 3, loaded from the origin's z so that no load reads past the ray.
-        const __m256d o = translatedLanesOf<0b11'00'10'01, 0b11'01'00'10>(_mm256_loadu_pd(&ray.origin.x), next, last);
-        const __m256d d = translatedLanesOf<0b01'11'10'00, 0b10'01'11'00>(_mm256_loadu_pd(&ray.origin.z), nextHigh, lastHigh);
-        Ray out;
-        _mm256_storeu_pd(&out.origin.z, d);  // lane 0 is overwritten by the origin's z below
-        const __m256d shifted = _mm256_add_pd(o, _mm256_loadu_pd(shift));
-        _mm_storeu_pd(&out.origin.x, _mm256_castpd256_pd128(shifted));
-        _mm_store_sd(&out.origin.z, _mm256_extractf128_pd(shifted, 1));
-        return out;
-    }
+    Vec3 pointToObject(const Vec3& p) const { return identity ? p : objectFromWorld.point(p); }
     // An object-space normal (of any length) in world space, not normalised.
     Vec3 normalToWorld(const Vec3& n) const { return identity ? n : objectFromWorld.transposedVector(n); }
     // An object-space unit normal in world space, unit length; the identity passes it through,
@@ -103,15 +64,6 @@ struct Transform {
     }
     // The world box of the eight corners of an object-space box.
     Aabb boundsToWorld(const Aabb& box) const;
-
-private:
-    // v + (a * v's coordinates permuted by `toNext` + b * them permuted by `toLast`), lane by lane.
-    template <int toNext, int toLast>
-    static __m256d translatedLanesOf(__m256d v, const double (&a)[4], const double (&b)[4]) {
-        const __m256d zeros = _mm256_add_pd(_mm256_mul_pd(_mm256_loadu_pd(a), _mm256_permute4x64_pd(v, toNext)),
-                                            _mm256_mul_pd(_mm256_loadu_pd(b), _mm256_permute4x64_pd(v, toLast)));
-        return _mm256_add_pd(v, zeros);
-    }
 };
 
 }  // namespace raycast

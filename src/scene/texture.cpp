@@ -26,14 +26,6 @@ Colour sampleBilinear(const Texture& texture, double u, double v) {
     return (1 - fy) * ((1 - fx) * at(c0, r0) + fx * at(c1, r0)) + fy * ((1 - fx) * at(c0, r1) + fx * at(c1, r1));
 }
 
-bool oddCells(double cells) {
-    // fmod(cells, 2) != 0 without the library call (half the checker's cost): for a whole
-    // number (a sum of floors) the halving, the floor and the doubling are exact, so the
-    // difference is the remainder, 0 or 1; for any other finite value it is the difference of two
-    // distinct doubles, never zero; an infinite or NaN count gives NaN, as fmod does.
-    return cells - 2 * std::floor(cells / 2) != 0;
-}
-
 bool hasTexture(const Material& material) {
     return material.pattern != Material::Pattern::None || material.diffuseMap != Material::noMap;
 }
@@ -44,7 +36,7 @@ Colour texturedDiffuse(const Material& material, const std::vector<Texture>& tex
     if (material.pattern == Material::Pattern::Checker) {
         const double s = material.patternScale;
         const double cells = std::floor(local.x / s) + std::floor(local.y / s) + std::floor(local.z / s);
-        if (oddCells(cells)) diffuse = material.diffuse2;
+        if (std::fmod(cells, 2.0) != 0) diffuse = material.diffuse2;
     }
     if (material.diffuseMap != Material::noMap)
         diffuse = diffuse * sampleBilinear(textures[material.diffuseMap], uv.u / material.mapScale, uv.v / material.mapScale);

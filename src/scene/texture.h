@@ -25,8 +25,6 @@ Colour sampleBilinear(const Texture& texture, double u, double v);
 
 // Whether the material's diffuse colour varies over a surface (a Pattern or a DiffuseMap).
 bool hasTexture(const Material& material);
-// Whether the checker's cell count is odd: std::fmod(cells, 2.0) != 0, for every double.
-bool oddCells(double cells);
 
 // The diffuse colour of `material` at `local` (the object's own coordinates) with texture
 // coordinates `uv`: Diffuse, or Diffuse2 on the checker's odd cells, times the DiffuseMap's
