@@ -3,6 +3,8 @@
 // bounded object, a one-leaf tree's listed objects, or the scene BVH), with the scene BVH traversed by the packet
 // (accel/scene_bvh_packet.h) and each object asked for the rays that reach it at once
 // (accel/packet_queries.h).
+#include <algorithm>
+
 #include "accel/listed_slabs.h"
 #include "accel/packet_queries.h"
 #include "accel/scene_accel.h"
@@ -11,6 +13,26 @@
 namespace raycast {
 
 using wide_packet::lanes;
+
+namespace {
+
+// For each listed box k, the lanes of `in` whose rays meet it within (tMin, upTo[i]), by
+// occluded()'s and nearest()'s own box test (accel/listed_slabs.h): a one-leaf tree's objects
+// are then each asked once for all the rays that meet them.
+// Always inlined: out of line, the packets' lanes go through memory (1.5% more instructions in
+// the notes-style render).
+[[gnu::always_inline]] inline void lanesMeetingListed(const ListedBoxes& listed, const Ray (&rays)[lanes], unsigned in,
+                                                      double tMin, const double (&upTo)[lanes],
+                                                      unsigned (&lanesOf)[SceneBvh::leafSize]) {
+    std::fill_n(lanesOf, SceneBvh::leafSize, 0u);
+    for (unsigned a = in; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        for (unsigned m = meetsListed(listed, rays[i], tMin, upTo[i], nullptr); m; m &= m - 1)
+            lanesOf[__builtin_ctz(m)] |= 1u << i;
+    }
+}
+
+}  // namespace
 
 const Ray* SceneAccel::inObjectSpace(const Object& object, const Ray (&rays)[8], unsigned in, Ray (&local)[8]) const {
     const Transform* t = movingTransform(object);
@@ -58,12 +80,8 @@ unsigned SceneAccel::intersect8(const Ray (&rays)[8], unsigned active, double tM
         // float rays, node test and leaf pre-test per lane are for trees of many nodes
         // (docs/speed.md, "The notes-style render, tenth session").
         if (entry.ref == TileEntry::nothing) return found;
-        unsigned lanesOf[SceneBvh::leafSize] = {};
-        for (unsigned a = active; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            for (unsigned m = meetsListed(listed_, rays[i], tMin, far[i], nullptr); m; m &= m - 1)
-                lanesOf[__builtin_ctz(m)] |= 1u << i;
-        }
+        unsigned lanesOf[SceneBvh::leafSize];
+        lanesMeetingListed(listed_, rays, active, tMin, far, lanesOf);
         for (unsigned k = 0; k < listed_.count; ++k)
             if (lanesOf[k]) test(listed_.object[k], lanesOf[k], rootEntry);
         return found;
@@ -96,12 +114,8 @@ unsigned SceneAccel::occluded8(const Ray (&rays)[8], unsigned active, double tMi
         // each object asked once for all the rays that meet it. Cheaper than the BVH's packet
         // query, whose float rays, node test and leaf pre-test per lane cost the notes-style
         // render a fifth of its instructions (docs/speed.md, "The notes-style render, ninth session").
-        unsigned lanesOf[SceneBvh::leafSize] = {};
-        for (unsigned a = open; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            for (unsigned m = meetsListed(listed_, rays[i], tMin, tMax[i], nullptr); m; m &= m - 1)
-                lanesOf[__builtin_ctz(m)] |= 1u << i;
-        }
+        unsigned lanesOf[SceneBvh::leafSize];
+        lanesMeetingListed(listed_, rays, open, tMin, tMax, lanesOf);
         for (unsigned k = 0; k < listed_.count; ++k)
             if (const unsigned still = lanesOf[k] & ~blocked) blocked |= blocks(listed_.object[k], still);
         return blocked;
