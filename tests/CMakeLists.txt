@@ -35,6 +35,7 @@ add_executable(raycast_tests
   few_objects_test.cpp
   listed_boxes_test.cpp
   last_depth_test.cpp
+  blob_pictures_test.cpp
   listed_ties_test.cpp
   inside_clear_test.cpp
   area_light_test.cpp
