@@ -42,10 +42,10 @@
 #include <embree3/rtcore.h>
 #endif
 
+#include "accel/mesh_spawn.h"
 #include "accel/scene_accel.h"
 #include "bench_meshes.h"
 #include "render/camera.h"
-#include "render/shading.h"
 #include "scene/load_mesh.h"
 
 namespace raycast {
@@ -152,16 +152,17 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     buildScene(scene, built, file, std::move(geometry));
     f.build = seconds(start);
     const SceneAccel& accel = *built;
-    // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
+    // The renderer's own path: SceneAccel and its tile entries.
     const auto enter = [&](const Frustum& frustum) {
         TileEntry entry = accel.entryFor(frustum);
         if (accel.nothingAt(entry)) entry.ref = TileEntry::nothing;
         return entry;
     };
-    // The shadow ray of a hit, towards the light.
-    const auto shadowRay = [&](const Ray& ray, const Hit& hit, TraversalScratch& scratch, double& distance) {
-        const SurfacePoint sp = surfacePoint(accel, ray, hit, scratch);
-        const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
+    // The shadow ray of a hit, towards the light, from the renderer's spawn point (surfacePoint's,
+    // bit for bit) found from what Embree's side finds too, the hit point and the geometric
+    // normal: not the shading normal, material and colour, which Embree's side does not compute.
+    const auto shadowRay = [&](const Ray& ray, const Hit& hit, double& distance) {
+        const Vec3 origin = meshSpawnOrigin(accel, ray, hit);
         const Vec3 toLight = view.light - origin;
         distance = length(toLight);
         return Ray{origin, toLight / distance};
@@ -174,7 +175,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         if (!accel.intersect(ray, 0, INFINITY, hit, entry, scratch)) return;
         ++hits;
         double distance;
-        const Ray shadow = shadowRay(ray, hit, scratch, distance);
+        const Ray shadow = shadowRay(ray, hit, distance);
         ++rays;
         accel.occluded(shadow, 0, distance, scratch);
     };
@@ -188,7 +189,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         const unsigned found = accel.intersect8(primary, (1u << n) - 1, 0, INFINITY, hit, entry, scratch);
         for (unsigned a = found; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            shadow[i] = shadowRay(primary[i], hit[i], scratch, distance[i]);
+            shadow[i] = shadowRay(primary[i], hit[i], distance[i]);
         }
         hits += static_cast<unsigned>(__builtin_popcount(found));
         rays += static_cast<unsigned>(__builtin_popcount(found));

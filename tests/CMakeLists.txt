@@ -45,6 +45,7 @@ add_executable(raycast_tests
   camera_rays_test.cpp
   triangle_packet_leaf_test.cpp
   pack_early_stop_test.cpp
+  mesh_spawn_test.cpp
   tile_projection_test.cpp
   seams_test.cpp
   cli_test.cpp

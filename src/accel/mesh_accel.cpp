@@ -168,15 +168,34 @@ unsigned InnerAccel<MeshInstance>::occluded8(const MeshInstance& instance, std::
     return bvhs_[instance.mesh].occluded8(f.org, f.dir, active, static_cast<float>(tMin), f.far);
 }
 
+namespace {
+
+// The geometric normal and the spawn offset of a hit on `c`, for spawnAt and surfaceAt alike.
+[[gnu::always_inline]] inline InnerAccel<MeshInstance>::Spawn spawnOf(const TriangleCorners& c, const Vec3& p,
+                                                                     const Transform& worldFromObject) {
+    // Normals are transformed before they are normalised: one rounding, and a power-of-two
+    // scale changes no bit.
+    const Vec3 normal = normalize(worldFromObject.normalToWorld(cross(c.v1 - c.v0, c.v2 - c.v0)));
+    const double magnitude =
+        std::max({maxComponent(abs(p)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
+    return {normal, floatOffset * magnitude * worldFromObject.scale};
+}
+
+}  // namespace
+
+InnerAccel<MeshInstance>::Spawn InnerAccel<MeshInstance>::spawnAt(const MeshInstance& instance, const Vec3& p,
+                                                                  const SurfaceHit& hit,
+                                                                  const Transform& worldFromObject) const {
+    return spawnOf(corners(meshes_[instance.mesh], bvhs_[instance.mesh], hit.part, hit.leaf), p, worldFromObject);
+}
+
 SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p,
                                                   const SurfaceHit& hit, const Colour& material,
                                                   const Transform& worldFromObject) const {
     const TriangleMesh& mesh = meshes_[instance.mesh];
-    const TriangleCorners c = corners(mesh, bvhs_[instance.mesh], hit.part, hit.leaf);
+    const Spawn spawn = spawnOf(corners(mesh, bvhs_[instance.mesh], hit.part, hit.leaf), p, worldFromObject);
     SurfaceDetail d;
-    // Normals are transformed before they are normalised: one rounding, and a power-of-two
-    // scale changes no bit.
-    d.normal = normalize(worldFromObject.normalToWorld(cross(c.v1 - c.v0, c.v2 - c.v0)));
+    d.normal = spawn.normal;
     d.shadingNormal = d.normal;
     if (!mesh.geometry.normals.empty()) {
         const Vec3 world = worldFromObject.normalToWorld(interpolatedNormal(mesh.geometry, hit));
@@ -184,9 +203,7 @@ SurfaceDetail InnerAccel<MeshInstance>::surfaceAt(const MeshInstance& instance, 
         // Opposite normals at the corners can cancel: the flat normal stays there.
         if (len > 0 && std::isfinite(len)) d.shadingNormal = world / len;
     }
-    const double magnitude =
-        std::max({maxComponent(abs(p)), maxComponent(abs(c.v0)), maxComponent(abs(c.v1)), maxComponent(abs(c.v2))});
-    d.offset = floatOffset * magnitude * worldFromObject.scale;
+    d.offset = spawn.offset;
     d.diffuse = material;
     return d;
 }

@@ -53,6 +53,16 @@ public:
     // when the file has none, or where they cancel); the spawn offset of the float test.
     SurfaceDetail surfaceAt(const MeshInstance& instance, std::uint32_t, const Vec3& p, const SurfaceHit& hit,
                             const Colour& material, const Transform& worldFromObject) const;
+    // What a spawned ray needs of the hit and no more (the shading normal, the colour and the
+    // material left out): surfaceAt's geometric normal and offset, bit for bit (surfaceAt takes
+    // them from here). For bench/mesh_bench.cpp, whose shadow rays need what Embree's side
+    // computes and no more.
+    struct Spawn {
+        Vec3   normal;  // unit geometric normal in world space, not yet turned to the ray
+        double offset;  // SurfaceDetail::offset
+    };
+    Spawn spawnAt(const MeshInstance& instance, const Vec3& p, const SurfaceHit& hit,
+                  const Transform& worldFromObject) const;
     // The file's texture coordinates interpolated with the barycentrics, or the planar map of p
     // (the mesh's own x and y) when the file has none.
     TextureCoordinates textureCoordinates(const MeshInstance& instance, std::uint32_t, const Vec3& p,
