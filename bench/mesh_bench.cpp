@@ -66,6 +66,7 @@ struct Figures {
     double everyRay = 0;     // interleaved speed ratio with every ray cast from the root
     double packetMrays = 0;  // the same rays in packets of eight
     double packetGain = 0;   // interleaved speed ratio of raycast's packets to its single rays
+    double packetWorst = 0, packetBest = 0;  // the least and largest round's packet ratio (raycast / Embree)
     std::size_t triangles = 0;
 };
 
@@ -347,8 +348,10 @@ Figures measureEmbree(const std::string& file, int passes) {
 // does (the figure), and with every ray cast from the root, as Embree's are (for comparison).
 // Packets alternate too (raycast's against Embree's), and the ratio of raycast's packets to its
 // single rays is taken from the same rounds. Returns the medians over rounds of raycast / Embree
-// as {tiles, every ray, packets, raycast packets / raycast single rays}.
-std::tuple<double, double, double, double> interleavedRatio(const std::string& file, int passes) {
+// as {tiles, every ray, packets, raycast packets / raycast single rays}, and the least and
+// largest round's packet ratio in `worst` and `best`.
+std::tuple<double, double, double, double> interleavedRatio(const std::string& file, int passes, double& worst,
+                                                            double& best) {
     Figures fr, fe;
     std::vector<double> ratios, everyRay, packets, packetGain;
     const auto median = [](std::vector<double>& v) {
@@ -370,6 +373,9 @@ std::tuple<double, double, double, double> interleavedRatio(const std::string& f
             }
         });
     });
+    const auto [least, largest] = std::minmax_element(packets.begin(), packets.end());
+    worst = *least;
+    best = *largest;
     return {median(ratios), median(everyRay), median(packets), median(packetGain)};
 }
 
@@ -487,13 +493,14 @@ int main(int argc, char** argv) {
                    ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
         const Figures ratio = inChild([&] {
             Figures r;
-            std::tie(r.mraysPerSecond, r.everyRay, r.packetMrays, r.packetGain) = interleavedRatio(file, passes);
+            std::tie(r.mraysPerSecond, r.everyRay, r.packetMrays, r.packetGain) = interleavedRatio(file, passes, r.packetWorst, r.packetBest);
             return r;
         });
         fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {}; every ray from the root: {:.2f}x)\n",
                    ratio.mraysPerSecond, passes, ratio.everyRay);
-        fmt::print("  packets, alternating in one process: raycast / embree (rtcIntersect8) {:.2f}x; raycast packets / "
-                   "single rays {:.2f}x\n", ratio.packetMrays, ratio.packetGain);
+        fmt::print("  packets, alternating in one process: raycast / embree (rtcIntersect8) {:.2f}x (rounds {:.2f}x to "
+                   "{:.2f}x); raycast packets / single rays {:.2f}x\n",
+                   ratio.packetMrays, ratio.packetWorst, ratio.packetBest, ratio.packetGain);
         const Figures build = inChild([&] {
             Figures r;
             r.build = interleavedBuildRatio(file, passes);
