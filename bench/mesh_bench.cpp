@@ -42,10 +42,10 @@
 #include <embree3/rtcore.h>
 #endif
 
+#include "accel/mesh_spawn.h"
 #include "accel/scene_accel.h"
 #include "bench_meshes.h"
 #include "render/camera.h"
-#include "render/shading.h"
 #include "scene/load_mesh.h"
 
 namespace raycast {
@@ -66,6 +66,7 @@ struct Figures {
     double everyRay = 0;     // interleaved speed ratio with every ray cast from the root
     double packetMrays = 0;  // the same rays in packets of eight
     double packetGain = 0;   // interleaved speed ratio of raycast's packets to its single rays
+    double packetWorst = 0, packetBest = 0;  // the least and largest round's packet ratio (raycast / Embree)
     std::size_t triangles = 0;
 };
 
@@ -152,16 +153,17 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
     buildScene(scene, built, file, std::move(geometry));
     f.build = seconds(start);
     const SceneAccel& accel = *built;
-    // The renderer's own path: SceneAccel, surfacePoint and its spawn offset.
+    // The renderer's own path: SceneAccel and its tile entries.
     const auto enter = [&](const Frustum& frustum) {
         TileEntry entry = accel.entryFor(frustum);
         if (accel.nothingAt(entry)) entry.ref = TileEntry::nothing;
         return entry;
     };
-    // The shadow ray of a hit, towards the light.
-    const auto shadowRay = [&](const Ray& ray, const Hit& hit, TraversalScratch& scratch, double& distance) {
-        const SurfacePoint sp = surfacePoint(accel, ray, hit, scratch);
-        const Vec3 origin = sp.p + sp.offset * sp.spawnNormal;
+    // The shadow ray of a hit, towards the light, from the renderer's spawn point (surfacePoint's,
+    // bit for bit) found from what Embree's side finds too, the hit point and the geometric
+    // normal: not the shading normal, material and colour, which Embree's side does not compute.
+    const auto shadowRay = [&](const Ray& ray, const Hit& hit, double& distance) {
+        const Vec3 origin = meshSpawnOrigin(accel, ray, hit);
         const Vec3 toLight = view.light - origin;
         distance = length(toLight);
         return Ray{origin, toLight / distance};
@@ -174,7 +176,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         if (!accel.intersect(ray, 0, INFINITY, hit, entry, scratch)) return;
         ++hits;
         double distance;
-        const Ray shadow = shadowRay(ray, hit, scratch, distance);
+        const Ray shadow = shadowRay(ray, hit, distance);
         ++rays;
         accel.occluded(shadow, 0, distance, scratch);
     };
@@ -188,7 +190,7 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         const unsigned found = accel.intersect8(primary, (1u << n) - 1, 0, INFINITY, hit, entry, scratch);
         for (unsigned a = found; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            shadow[i] = shadowRay(primary[i], hit[i], scratch, distance[i]);
+            shadow[i] = shadowRay(primary[i], hit[i], distance[i]);
         }
         hits += static_cast<unsigned>(__builtin_popcount(found));
         rays += static_cast<unsigned>(__builtin_popcount(found));
@@ -346,8 +348,10 @@ Figures measureEmbree(const std::string& file, int passes) {
 // does (the figure), and with every ray cast from the root, as Embree's are (for comparison).
 // Packets alternate too (raycast's against Embree's), and the ratio of raycast's packets to its
 // single rays is taken from the same rounds. Returns the medians over rounds of raycast / Embree
-// as {tiles, every ray, packets, raycast packets / raycast single rays}.
-std::tuple<double, double, double, double> interleavedRatio(const std::string& file, int passes) {
+// as {tiles, every ray, packets, raycast packets / raycast single rays}, and the least and
+// largest round's packet ratio in `worst` and `best`.
+std::tuple<double, double, double, double> interleavedRatio(const std::string& file, int passes, double& worst,
+                                                            double& best) {
     Figures fr, fe;
     std::vector<double> ratios, everyRay, packets, packetGain;
     const auto median = [](std::vector<double>& v) {
@@ -369,6 +373,9 @@ std::tuple<double, double, double, double> interleavedRatio(const std::string& f
             }
         });
     });
+    const auto [least, largest] = std::minmax_element(packets.begin(), packets.end());
+    worst = *least;
+    best = *largest;
     return {median(ratios), median(everyRay), median(packets), median(packetGain)};
 }
 
@@ -486,13 +493,14 @@ int main(int argc, char** argv) {
                    ours[k].mraysPerSecond / embree.mraysPerSecond, ours[k].build / embree.build, ours[k].peakMiB / embree.peakMiB);
         const Figures ratio = inChild([&] {
             Figures r;
-            std::tie(r.mraysPerSecond, r.everyRay, r.packetMrays, r.packetGain) = interleavedRatio(file, passes);
+            std::tie(r.mraysPerSecond, r.everyRay, r.packetMrays, r.packetGain) = interleavedRatio(file, passes, r.packetWorst, r.packetBest);
             return r;
         });
         fmt::print("  raycast / embree, passes alternating in one process: speed {:.2f}x (median of {}; every ray from the root: {:.2f}x)\n",
                    ratio.mraysPerSecond, passes, ratio.everyRay);
-        fmt::print("  packets, alternating in one process: raycast / embree (rtcIntersect8) {:.2f}x; raycast packets / "
-                   "single rays {:.2f}x\n", ratio.packetMrays, ratio.packetGain);
+        fmt::print("  packets, alternating in one process: raycast / embree (rtcIntersect8) {:.2f}x (rounds {:.2f}x to "
+                   "{:.2f}x); raycast packets / single rays {:.2f}x\n",
+                   ratio.packetMrays, ratio.packetWorst, ratio.packetBest, ratio.packetGain);
         const Figures build = inChild([&] {
             Figures r;
             r.build = interleavedBuildRatio(file, passes);
