@@ -43,6 +43,7 @@ add_executable(raycast_tests
   packet_test.cpp
   plane_packet_test.cpp
   camera_rays_test.cpp
+  srgb_lanes_test.cpp
   triangle_packet_leaf_test.cpp
   pack_early_stop_test.cpp
   tile_projection_test.cpp

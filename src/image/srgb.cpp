@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include <immintrin.h>
+
 namespace raycast {
 namespace {
 
@@ -64,6 +66,34 @@ public:
                                          (static_cast<std::uint32_t>(j & 0xffff) >= (e & 0x1ffff)));
     }
 
+    // encode() of n values, eight at a time in AVX2 (the same integer operations on each lane,
+    // the bucket's entry by one gather), the last n % 8 one by one: the same codes. One value at
+    // a time, the table read and its operations were 30 instructions a value, a tenth of the
+    // notes-style render's (docs/speed.md, "The notes-style render, eleventh session").
+    void encode(const float* __restrict in, std::uint8_t* __restrict out, std::size_t n) const {
+        const __m256i one = _mm256_set1_epi32(kOneBits), infinity = _mm256_set1_epi32(kInfinityBits);
+        const __m256i base = _mm256_set1_epi32(kBaseBits), magnitude = _mm256_set1_epi32(0x7fffffff);
+        const __m256i offsetBits = _mm256_set1_epi32(0xffff), entryOffsetBits = _mm256_set1_epi32(0x1ffff);
+        const int* entries = reinterpret_cast<const int*>(entry_.data());
+        std::size_t i = 0;
+        for (; i + 8 <= n; i += 8) {
+            __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in + i));
+            // clippedBits(x, kBaseBits): NaN (all ones from the shift) to +0, then clipped.
+            const __m256i nan = _mm256_srai_epi32(_mm256_sub_epi32(infinity, _mm256_and_si256(x, magnitude)), 31);
+            x = _mm256_min_epi32(_mm256_max_epi32(_mm256_andnot_si256(nan, x), base), one);
+            const __m256i j = _mm256_sub_epi32(x, base);
+            const __m256i e = _mm256_i32gather_epi32(entries, _mm256_srli_epi32(j, 16), 4);
+            // The bucket's code, plus one where (j & 0xffff) >= (e & 0x1ffff): both in [0, 2^17),
+            // so the signed comparison is the unsigned one; `below` is -1 where it is not so.
+            const __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, entryOffsetBits), _mm256_and_si256(j, offsetBits));
+            const __m256i code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 17), _mm256_set1_epi32(1)), below);
+            // Codes in [0, 255]: packed to bytes without saturating any.
+            const __m128i words = _mm_packus_epi32(_mm256_castsi256_si128(code), _mm256_extracti128_si256(code, 1));
+            _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(words, words));
+        }
+        for (; i < n; ++i) out[i] = encode(in[i]);
+    }
+
     std::int32_t threshold(int k) const { return threshold_[k]; }
 
 private:
@@ -83,12 +113,7 @@ inline std::uint8_t quantiseClipped(float linear) {
     return static_cast<std::uint8_t>(static_cast<std::int32_t>(x * 255.0 + 0.5));
 }
 
-// Separate loops over restrict pointers, so the compiler may vectorise without alias checks.
-void encodeSrgb(const SrgbTable& table, const float* __restrict in, std::uint8_t* __restrict out,
-                std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = table.encode(in[i]);
-}
-
+// A loop over restrict pointers, so the compiler may vectorise without alias checks.
 void encodeLinear(const float* __restrict in, std::uint8_t* __restrict out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) out[i] = quantiseClipped(in[i]);
 }
@@ -107,7 +132,7 @@ std::uint8_t quantise8(float linear) { return quantiseClipped(linear); }
 
 void encode8Bit(const float* in, std::uint8_t* out, std::size_t count, Encoding encoding) {
     if (encoding == Encoding::Srgb)
-        encodeSrgb(srgbTable(), in, out, count);
+        srgbTable().encode(in, out, count);
     else
         encodeLinear(in, out, count);
 }
