@@ -69,6 +69,20 @@ std::vector<std::uint8_t> blackLeaves(const SceneAccel& accel) {
     return black;
 }
 
+// Per material, whether beyond() returns the lights' colour unchanged but for the sign of a
+// zero (Shader::plainBeyond): no transmission (no refracted ray), a reflection that makes no
+// reflected ray (kr = Reflection in each channel, not > 0) and no absorption (absorbed() returns
+// its colour as it is).
+std::vector<std::uint8_t> plainMaterials(const Scene& scene) {
+    std::vector<std::uint8_t> plain(scene.materials.size());
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        const Material& m = scene.materials[i];
+        plain[i] = m.transmission == Colour{} && !(maxComponent(Colour{m.reflection, m.reflection, m.reflection}) > 0) &&
+                   m.absorption == Colour{};
+    }
+    return plain;
+}
+
 }  // namespace
 
 SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
@@ -91,7 +105,7 @@ Shader::Shader(const SceneAccel& accel)
     : accel_(accel), scene_(accel.scene()),
       transmissive_(std::any_of(scene_.materials.begin(), scene_.materials.end(),
                                 [](const Material& m) { return m.transmission != Colour{}; })),
-      blackLeaf_(blackLeaves(accel)) {}
+      blackLeaf_(blackLeaves(accel)), plainMaterial_(plainMaterials(accel.scene())) {}
 
 Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
                      TraversalScratch& scratch, SampleId sample) const {
@@ -146,7 +160,7 @@ void Shader::addLight(Colour& colour, const Material& m, const SurfacePoint& sp,
     addReaching(colour, m, sp, V, L, nDotL, intensity * through);  // exactly the intensity when nothing is in the way
 }
 
-void Shader::addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+inline void Shader::addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
                          double nDotL, const Colour& I) const {
     colour += sp.diffuse * I * nDotL;
     if (m.specular != Colour{}) {
@@ -175,13 +189,6 @@ Colour Shader::discLight(const Light& light, std::size_t index, const Material& 
         addLight(sum, m, sp, origin, V, L, distance, light.intensity, rays, scratch);
     }
     return sum / light.samples;
-}
-
-Shader::Way Shader::towards(const Light& light, const Vec3& p) {
-    if (light.kind != Light::Kind::Point) return {-light.direction, INFINITY};
-    const Vec3 L = light.position - p;
-    const double distance = length(L);
-    return {L / distance, distance};
 }
 
 Shader::Lit Shader::litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const {
@@ -261,7 +268,8 @@ void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned
     }
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        colours[i] = beyond(primary[i], hits[i], at[i], 0, rays, scratch, samples[i]);
+        colours[i] = plainMaterial_[at[i].sp.material] ? plainBeyond(at[i].colour, 0)
+                                                      : beyond(primary[i], hits[i], at[i], 0, rays, scratch, samples[i]);
     }
 }
 

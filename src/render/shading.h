@@ -87,7 +87,14 @@ private:
         Vec3 L;
         double distance;
     };
-    static Way towards(const Light& light, const Vec3& p);
+    // Inline: out of line, its result went through memory for every lane and light (3% of the
+    // notes-style render's instructions).
+    static Way towards(const Light& light, const Vec3& p) {
+        if (light.kind != Light::Kind::Point) return {-light.direction, INFINITY};
+        const Vec3 L = light.position - p;
+        const double distance = length(L);
+        return {L / distance, distance};
+    }
     // trace() of a ray spawned from within object `inside` (SceneAccel::intersectInside).
     Colour traceInside(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t inside, TraversalScratch& scratch,
                        SampleId sample) const;
@@ -104,8 +111,13 @@ private:
     // shade()'s last step: the reflected and refracted terms and the absorption, after the lights.
     Colour beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
                   TraversalScratch& scratch, SampleId sample) const;
+    // beyond() of a hit whose material plainMaterial_ marks: the colour as it is, with beyond()'s
+    // addition of the (zero) refracted term below the last depth, which turns a -0 into +0.
+    Colour plainBeyond(const Colour& colour, int depth) const {
+        return depth >= scene_.image.maxDepth ? colour : colour + Colour{};
+    }
     // Adds the diffuse and specular terms of the intensity I that reaches the point along L.
-    void addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+    [[gnu::always_inline]] inline void addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
                      double nDotL, const Colour& I) const;
     // Adds to `colour` the diffuse and specular terms of light of intensity I arriving along L
     // from `distance` away, times what of it reaches the point.
@@ -122,6 +134,10 @@ private:
     bool transmissive_;  // whether a material has Transmission: shadow rays then look past surfaces
     // Per object: whether its hits at the ray tree's last depth shade to exactly black (blackLeaves).
     std::vector<std::uint8_t> blackLeaf_;
+    // Per material: whether beyond() adds nothing to the lights' colour (no reflection, no
+    // transmission, no absorption): plainBeyond() gives its result without the call (beyond()
+    // and absorbed() were 6% of the notes-style render's instructions, most of them for such hits).
+    std::vector<std::uint8_t> plainMaterial_;
 };
 
 }  // namespace raycast
