@@ -20,14 +20,17 @@ bool sameBits(const Colour& a, const Colour& b) {
            std::bit_cast<std::uint64_t>(a.z) == std::bit_cast<std::uint64_t>(b.z);
 }
 
-Scene sceneAtDepth(int maxDepth) {
+// The notes-style scene, its left sphere unlit with an ambient of -0s; with `twoMirrors` the right
+// sphere a mirror too, so that reflected rays meet a mirror again, down to the last depth.
+Scene sceneAtDepth(int maxDepth, bool twoMirrors) {
     return loadSceneText(
         "Image { MaxDepth = " + std::to_string(maxDepth) + "; Background = 0.05, 0.07, 0.15; }\n"
         "Light { Position = -20, 30, -20; Intensity = 0.6, 0.6, 0.6; }\n"
         "Light { Position = 15, 20, -25; Intensity = 0.5, 0.5, 0.5; }\n"
         "Material { Id = 0; Diffuse = 0.8, 0.8, 0.8; }\n"
         "Material { Id = 1; Diffuse = 0; Ambient = -0, -0, -0; }\n"
-        "Material { Id = 2; Diffuse = 0.1, 0.7, 0.2; Specular = 0.5, 0.5, 0.5; Shininess = 20; }\n"
+        "Material { Id = 2; Diffuse = 0.1, 0.7, 0.2; Specular = 0.5, 0.5, 0.5; Shininess = 20; " +
+            std::string(twoMirrors ? "Reflection = 0.5; " : "") + "}\n"
         "Material { Id = 3; Diffuse = 0.2, 0.2, 0.3; Reflection = 0.6; }\n"
         "Plane  { Normal = 0, 1, 0; Distance = 0; Material.Id = 0; }\n"
         "Sphere { Center = -2.5, 1, 0; Radius = 1; Material.Id = 1; }\n"
@@ -37,8 +40,9 @@ Scene sceneAtDepth(int maxDepth) {
 }
 
 TEST(ShadePacket, EachLaneIsShadeOfItsHitToTheBit) {
-    for (int maxDepth : {0, 1, 5}) {
-        const Scene scene = sceneAtDepth(maxDepth);
+    for (int maxDepth : {0, 1, 5})
+    for (bool twoMirrors : {false, true}) {
+        const Scene scene = sceneAtDepth(maxDepth, twoMirrors);
         const SceneAccel accel(scene);
         ASSERT_TRUE(accel.packetQueries());
         const Shader shader(accel);
@@ -61,7 +65,7 @@ TEST(ShadePacket, EachLaneIsShadeOfItsHitToTheBit) {
                     const int i = __builtin_ctz(a);
                     const Colour single = shader.shade(rays[i], hits[i], 0, singleRays, scratch, samples[i]);
                     ASSERT_TRUE(sameBits(colours[i], single))
-                        << "MaxDepth " << maxDepth << ", row " << row << ", column " << column + i << ": packet "
+                        << "MaxDepth " << maxDepth << (twoMirrors ? ", two mirrors" : "") << ", row " << row << ", column " << column + i << ": packet "
                         << colours[i].x << " " << colours[i].y << " " << colours[i].z << " (sign " << std::signbit(colours[i].x)
                         << "), shade() " << single.x << " " << single.y << " " << single.z << " (sign "
                         << std::signbit(single.x) << ")";

@@ -101,7 +101,8 @@ public:
 
     // The tile's primary rays 8 at a time, in forEachSample's order (each pixel's samples are
     // summed in the same order), through SceneAccel's packet queries, and their shadow rays
-    // towards each light as packets (Shader::shadePacket); reflections and refractions go alone.
+    // towards each light as packets (Shader::shadePacket), and a mirror's reflected rays;
+    // refractions and the rest of reflections go alone.
     // The primary hits are found by projection (accel/tile_projection.h) where it takes the tile,
     // and a packet with a sample it leaves undecided is traced as before. Without the projection
     // the packets are filled straight from the camera (Camera::raysThrough, the rays of

@@ -220,12 +220,32 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
 
 void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
                          TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const {
+    shadeLanes(primary, hits, found, 0, rays, scratch, samples, colours);
+}
+
+// The ray reflected at a hit, as beyond() casts it. Out of line, so that beyond() and
+// shadeLanes() round it alike (inlined, the compiler may fuse its products differently in each).
+[[gnu::noinline]] Ray Shader::reflectedRay(const Ray& ray, const Lit& at) {
+    return {at.origin, normalize(reflect(ray.dir, at.sp.normal))};
+}
+
+void Shader::shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, int depth, std::uint64_t& rays,
+                        TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const {
     if (transmissive_) {  // shadow rays go on through surfaces, each its own way
         for (unsigned a = found; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            colours[i] = shade(primary[i], hits[i], 0, rays, scratch, samples[i]);
+            colours[i] = shade(primary[i], hits[i], depth, rays, scratch, samples[i]);
         }
         return;
+    }
+    if (depth >= scene_.image.maxDepth) {  // as shade(): see blackLeaves
+        for (unsigned a = found; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            if (blackLeaf_[hits[i].object]) {
+                colours[i] = {};
+                found &= ~(1u << i);
+            }
+        }
     }
     UninitialisedLanes<Lit, 8> lanes;  // the lanes of `found`
     Lit* at = lanes.items;
@@ -266,10 +286,42 @@ void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned
                         light.intensity * Colour{1, 1, 1});
         }
     }
+    // beyond(), but for the lanes of a mirror (a reflection and no transmission) met from
+    // outside below the last depth: their reflected rays are traced as a packet (the rays a
+    // sphere reflects from neighbouring pixels are as coherent as the primary rays), each hit
+    // shaded as trace() shades it, and beyond()'s sum made of each lane's traced colour.
+    UninitialisedLanes<Ray, 8> reflectedLanes;  // the lanes of `mirror`
+    Ray (&reflected)[8] = reflectedLanes.items;
+    unsigned mirror = 0;
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        colours[i] = plainMaterial_[at[i].sp.material] ? plainBeyond(at[i].colour, 0)
-                                                      : beyond(primary[i], hits[i], at[i], 0, rays, scratch, samples[i]);
+        const Material& m = *at[i].m;
+        if (plainMaterial_[at[i].sp.material]) {
+            colours[i] = plainBeyond(at[i].colour, depth);
+        } else if (depth < scene_.image.maxDepth && m.transmission == Colour{} &&
+                   maxComponent(Colour{m.reflection, m.reflection, m.reflection}) > 0 &&
+                   dot(at[i].sp.geometricNormal, primary[i].dir) < 0) {
+            reflected[i] = reflectedRay(primary[i], at[i]);
+            mirror |= 1u << i;
+        } else {
+            colours[i] = beyond(primary[i], hits[i], at[i], depth, rays, scratch, samples[i]);
+        }
+    }
+    if (!mirror) return;
+    rays += static_cast<unsigned>(__builtin_popcount(mirror));  // as trace() counts each
+    UninitialisedLanes<Hit, 8> bouncedHits;
+    UninitialisedLanes<Colour, 8> tracedLanes;
+    Colour (&traced)[8] = tracedLanes.items;
+    const unsigned bounced = accel_.intersect8(reflected, mirror, 0.0, INFINITY, bouncedHits.items, rootEntry, scratch);
+    shadeLanes(reflected, bouncedHits.items, bounced, depth + 1, rays, scratch, samples, traced);
+    for (unsigned a = mirror; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        const Material& m = *at[i].m;
+        const Colour kr{m.reflection, m.reflection, m.reflection};
+        Colour colour = at[i].colour;
+        colour += kr * (bounced >> i & 1 ? traced[i] : scene_.image.background);
+        colour += Colour{};  // beyond()'s refracted term, zero without transmission
+        colours[i] = absorbed(colour, m, primary[i], hits[i], at[i].sp);
     }
 }
 
@@ -278,7 +330,6 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
     const SurfacePoint& sp = at.sp;
     const Material& m = *at.m;
     Colour colour = at.colour;
-    const Vec3& origin = at.origin;
     if (depth >= scene_.image.maxDepth) return absorbed(colour, m, ray, hit, sp);
 
     Colour kr{m.reflection, m.reflection, m.reflection};
@@ -307,7 +358,7 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
         }
     }
     if (maxComponent(kr) > 0) {
-        const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
+        const Ray reflected = reflectedRay(ray, at);
         colour += kr * (entering ? trace(reflected, depth + 1, rays, rootEntry, scratch, sample)
                                  : traceInside(reflected, depth + 1, rays, hit.object, scratch, sample));
     }

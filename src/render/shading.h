@@ -75,7 +75,9 @@ public:
 
     // shade() at depth 0 of up to eight primary rays' hits (the lanes of `found`) into colours[i],
     // with the shadow rays towards each point or distant light cast as one packet
-    // (SceneAccel::occluded8, which needs SceneAccel::packetQueries()): each colour, and the
+    // (SceneAccel::occluded8, which needs SceneAccel::packetQueries()), and the rays reflected
+    // by a mirror (a material with Reflection and no Transmission) met from outside traced as a
+    // packet too (SceneAccel::intersect8), their hits shaded so again: each colour, and the
     // count of rays, what shade() gives.
     void shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
                      TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const;
@@ -108,6 +110,10 @@ private:
         bool lit;       // whether the lights add anything (not for clear glass)
     };
     Lit litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const;
+    // shadePacket() at `depth`: shade() of each lane's hit (reflected rays' hits at depth > 0).
+    void shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, int depth, std::uint64_t& rays,
+                    TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const;
+    static Ray reflectedRay(const Ray& ray, const Lit& at);
     // shade()'s last step: the reflected and refracted terms and the absorption, after the lights.
     Colour beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
                   TraversalScratch& scratch, SampleId sample) const;
