@@ -45,6 +45,7 @@ add_executable(raycast_tests
   camera_rays_test.cpp
   srgb_lanes_test.cpp
   shade_packet_test.cpp
+  pixel_key_test.cpp
   triangle_packet_leaf_test.cpp
   pack_early_stop_test.cpp
   tile_projection_test.cpp

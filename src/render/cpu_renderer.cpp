@@ -82,7 +82,7 @@ public:
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x, ++sum) {
                 const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view_.width + x;
-                const std::uint64_t pixelKey = pixelPatternKey(pixel);
+                const std::uint64_t pixelKey = keyed_ ? pixelPatternKey(pixel) : 0;
                 for (int s = firstSample_; s < endSample_; ++s) {
                     const PixelOffset at = samplePosition(pixel, s, view_.samplesPerPixel);
                     sample(x + at.x, y + at.y, *sum, SampleId{pixelKey, s});
@@ -209,6 +209,11 @@ private:
     // different points), and a scene whose kinds allow them (SceneAccel::packetQueries).
     const bool packets_ = options_.packets && options_.aov == Aov::Colour && !camera_.hasLens() &&
                           accel_.packetQueries();
+    // Whether a sample's pixel pattern key is read: by a lens's points (lensPoint) and a disc
+    // light's shadow points (Shader::discLight), its only readers. Without either, SampleId's
+    // pixelKey is left 0 (its hash of each pixel was 2% of the notes-style render's instructions).
+    const bool keyed_ = camera_.hasLens() || std::any_of(accel_.scene().lights.begin(), accel_.scene().lights.end(),
+                                                         [](const Light& l) { return l.kind == Light::Kind::Point && l.radius > 0; });
     Progress& progress_;
     Store& store_;
     // Each thread's, kept from tile to tile: the scheduler may render tiles on any thread.

@@ -37,7 +37,7 @@ inline SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const 
 // Which image sample a ray serves: a disc light's shadow points are drawn from the pattern of
 // this pixel, sample and light (render/sampler.h), so they do not depend on the thread.
 struct SampleId {
-    std::uint64_t pixelKey = 0;  // pixelPatternKey(pixel)
+    std::uint64_t pixelKey = 0;  // pixelPatternKey(pixel); 0 where no lens and no disc light reads it
     int           sample = 0;
 };
 
