@@ -38,9 +38,9 @@ void expectEachPixelIsItsOwnSample(const Scene& scene) {
             const Ray ray = camera.rayThrough(x + at.x, y + at.y, lens);
             std::uint64_t rays = 0;
             const Colour own = shader.trace(ray, 0, rays, rootEntry, scratch, SampleId{key, 0});
-            const Colour unkeyed = shader.trace(camera.rayThrough(x + at.x, y + at.y,
-                                                                  concentricDisc(stratifiedPoint(derivedPatternKey(0, lensPattern, 0), 0, 1))),
-                                                0, rays, rootEntry, scratch, SampleId{0, 0});
+            const DiscPoint unkeyedLens = concentricDisc(stratifiedPoint(derivedPatternKey(0, lensPattern, 0), 0, 1));
+            const Colour unkeyed = shader.trace(camera.rayThrough(x + at.x, y + at.y, unkeyedLens), 0, rays, rootEntry,
+                                                scratch, SampleId{0, 0});
             keyed += own != unkeyed;
             const float* film = &image.rgb[3 * pixel];
             differ += film[0] != static_cast<float>(own.x) || film[1] != static_cast<float>(own.y) ||

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "render/shading.h"
 #include "scene/load_scene.h"
@@ -40,8 +41,8 @@ Scene sceneAtDepth(int maxDepth, bool twoMirrors) {
 }
 
 TEST(ShadePacket, EachLaneIsShadeOfItsHitToTheBit) {
-    for (int maxDepth : {0, 1, 5})
-    for (bool twoMirrors : {false, true}) {
+    for (const auto& [maxDepth, twoMirrors] : {std::pair{0, false}, std::pair{0, true}, std::pair{1, false},
+                                              std::pair{1, true}, std::pair{5, false}, std::pair{5, true}}) {
         const Scene scene = sceneAtDepth(maxDepth, twoMirrors);
         const SceneAccel accel(scene);
         ASSERT_TRUE(accel.packetQueries());
@@ -65,8 +66,9 @@ TEST(ShadePacket, EachLaneIsShadeOfItsHitToTheBit) {
                     const int i = __builtin_ctz(a);
                     const Colour single = shader.shade(rays[i], hits[i], 0, singleRays, scratch, samples[i]);
                     ASSERT_TRUE(sameBits(colours[i], single))
-                        << "MaxDepth " << maxDepth << (twoMirrors ? ", two mirrors" : "") << ", row " << row << ", column " << column + i << ": packet "
-                        << colours[i].x << " " << colours[i].y << " " << colours[i].z << " (sign " << std::signbit(colours[i].x)
+                        << "MaxDepth " << maxDepth << (twoMirrors ? ", two mirrors" : "") << ", row " << row
+                        << ", column " << column + i << ": packet " << colours[i].x << " " << colours[i].y << " "
+                        << colours[i].z << " (sign " << std::signbit(colours[i].x)
                         << "), shade() " << single.x << " " << single.y << " " << single.z << " (sign "
                         << std::signbit(single.x) << ")";
                     negativeZeros += std::signbit(single.x);

@@ -85,8 +85,10 @@ public:
             const __m256i e = _mm256_i32gather_epi32(entries, _mm256_srli_epi32(j, 16), 4);
             // The bucket's code, plus one where (j & 0xffff) >= (e & 0x1ffff): both in [0, 2^17),
             // so the signed comparison is the unsigned one; `below` is -1 where it is not so.
-            const __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, entryOffsetBits), _mm256_and_si256(j, offsetBits));
-            const __m256i code = _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 17), _mm256_set1_epi32(1)), below);
+            const __m256i below =
+                _mm256_cmpgt_epi32(_mm256_and_si256(e, entryOffsetBits), _mm256_and_si256(j, offsetBits));
+            const __m256i code =
+                _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(e, 17), _mm256_set1_epi32(1)), below);
             // Codes in [0, 255]: packed to bytes without saturating any.
             const __m128i words = _mm_packus_epi32(_mm256_castsi256_si128(code), _mm256_extracti128_si256(code, 1));
             _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(words, words));

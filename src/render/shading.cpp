@@ -77,8 +77,8 @@ std::vector<std::uint8_t> plainMaterials(const Scene& scene) {
     std::vector<std::uint8_t> plain(scene.materials.size());
     for (std::size_t i = 0; i < plain.size(); ++i) {
         const Material& m = scene.materials[i];
-        plain[i] = m.transmission == Colour{} && !(maxComponent(Colour{m.reflection, m.reflection, m.reflection}) > 0) &&
-                   m.absorption == Colour{};
+        const Colour kr{m.reflection, m.reflection, m.reflection};
+        plain[i] = m.transmission == Colour{} && !(maxComponent(kr) > 0) && m.absorption == Colour{};
     }
     return plain;
 }
