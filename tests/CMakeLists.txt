@@ -44,6 +44,9 @@ add_executable(raycast_tests
   packet_test.cpp
   plane_packet_test.cpp
   camera_rays_test.cpp
+  srgb_lanes_test.cpp
+  shade_packet_test.cpp
+  pixel_key_test.cpp
   triangle_packet_leaf_test.cpp
   pack_early_stop_test.cpp
   mesh_spawn_test.cpp

@@ -69,6 +69,20 @@ std::vector<std::uint8_t> blackLeaves(const SceneAccel& accel) {
     return black;
 }
 
+// Per material, whether beyond() returns the lights' colour unchanged but for the sign of a
+// zero (Shader::plainBeyond): no transmission (no refracted ray), a reflection that makes no
+// reflected ray (kr = Reflection in each channel, not > 0) and no absorption (absorbed() returns
+// its colour as it is).
+std::vector<std::uint8_t> plainMaterials(const Scene& scene) {
+    std::vector<std::uint8_t> plain(scene.materials.size());
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        const Material& m = scene.materials[i];
+        const Colour kr{m.reflection, m.reflection, m.reflection};
+        plain[i] = m.transmission == Colour{} && !(maxComponent(kr) > 0) && m.absorption == Colour{};
+    }
+    return plain;
+}
+
 }  // namespace
 
 SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
@@ -91,7 +105,7 @@ Shader::Shader(const SceneAccel& accel)
     : accel_(accel), scene_(accel.scene()),
       transmissive_(std::any_of(scene_.materials.begin(), scene_.materials.end(),
                                 [](const Material& m) { return m.transmission != Colour{}; })),
-      blackLeaf_(blackLeaves(accel)) {}
+      blackLeaf_(blackLeaves(accel)), plainMaterial_(plainMaterials(accel.scene())) {}
 
 Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
                      TraversalScratch& scratch, SampleId sample) const {
@@ -146,7 +160,7 @@ void Shader::addLight(Colour& colour, const Material& m, const SurfacePoint& sp,
     addReaching(colour, m, sp, V, L, nDotL, intensity * through);  // exactly the intensity when nothing is in the way
 }
 
-void Shader::addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+inline void Shader::addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
                          double nDotL, const Colour& I) const {
     colour += sp.diffuse * I * nDotL;
     if (m.specular != Colour{}) {
@@ -175,13 +189,6 @@ Colour Shader::discLight(const Light& light, std::size_t index, const Material& 
         addLight(sum, m, sp, origin, V, L, distance, light.intensity, rays, scratch);
     }
     return sum / light.samples;
-}
-
-Shader::Way Shader::towards(const Light& light, const Vec3& p) {
-    if (light.kind != Light::Kind::Point) return {-light.direction, INFINITY};
-    const Vec3 L = light.position - p;
-    const double distance = length(L);
-    return {L / distance, distance};
 }
 
 Shader::Lit Shader::litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const {
@@ -213,12 +220,32 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
 
 void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
                          TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const {
+    shadeLanes(primary, hits, found, 0, rays, scratch, samples, colours);
+}
+
+// The ray reflected at a hit, as beyond() casts it. Out of line, so that beyond() and
+// shadeLanes() round it alike (inlined, the compiler may fuse its products differently in each).
+[[gnu::noinline]] Ray Shader::reflectedRay(const Ray& ray, const Lit& at) {
+    return {at.origin, normalize(reflect(ray.dir, at.sp.normal))};
+}
+
+void Shader::shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, int depth, std::uint64_t& rays,
+                        TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const {
     if (transmissive_) {  // shadow rays go on through surfaces, each its own way
         for (unsigned a = found; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            colours[i] = shade(primary[i], hits[i], 0, rays, scratch, samples[i]);
+            colours[i] = shade(primary[i], hits[i], depth, rays, scratch, samples[i]);
         }
         return;
+    }
+    if (depth >= scene_.image.maxDepth) {  // as shade(): see blackLeaves
+        for (unsigned a = found; a; a &= a - 1) {
+            const int i = __builtin_ctz(a);
+            if (blackLeaf_[hits[i].object]) {
+                colours[i] = {};
+                found &= ~(1u << i);
+            }
+        }
     }
     UninitialisedLanes<Lit, 8> lanes;  // the lanes of `found`
     Lit* at = lanes.items;
@@ -259,9 +286,42 @@ void Shader::shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned
                         light.intensity * Colour{1, 1, 1});
         }
     }
+    // beyond(), but for the lanes of a mirror (a reflection and no transmission) met from
+    // outside below the last depth: their reflected rays are traced as a packet (the rays a
+    // sphere reflects from neighbouring pixels are as coherent as the primary rays), each hit
+    // shaded as trace() shades it, and beyond()'s sum made of each lane's traced colour.
+    UninitialisedLanes<Ray, 8> reflectedLanes;  // the lanes of `mirror`
+    Ray (&reflected)[8] = reflectedLanes.items;
+    unsigned mirror = 0;
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        colours[i] = beyond(primary[i], hits[i], at[i], 0, rays, scratch, samples[i]);
+        const Material& m = *at[i].m;
+        if (plainMaterial_[at[i].sp.material]) {
+            colours[i] = plainBeyond(at[i].colour, depth);
+        } else if (depth < scene_.image.maxDepth && m.transmission == Colour{} &&
+                   maxComponent(Colour{m.reflection, m.reflection, m.reflection}) > 0 &&
+                   dot(at[i].sp.geometricNormal, primary[i].dir) < 0) {
+            reflected[i] = reflectedRay(primary[i], at[i]);
+            mirror |= 1u << i;
+        } else {
+            colours[i] = beyond(primary[i], hits[i], at[i], depth, rays, scratch, samples[i]);
+        }
+    }
+    if (!mirror) return;
+    rays += static_cast<unsigned>(__builtin_popcount(mirror));  // as trace() counts each
+    UninitialisedLanes<Hit, 8> bouncedHits;
+    UninitialisedLanes<Colour, 8> tracedLanes;
+    Colour (&traced)[8] = tracedLanes.items;
+    const unsigned bounced = accel_.intersect8(reflected, mirror, 0.0, INFINITY, bouncedHits.items, rootEntry, scratch);
+    shadeLanes(reflected, bouncedHits.items, bounced, depth + 1, rays, scratch, samples, traced);
+    for (unsigned a = mirror; a; a &= a - 1) {
+        const int i = __builtin_ctz(a);
+        const Material& m = *at[i].m;
+        const Colour kr{m.reflection, m.reflection, m.reflection};
+        Colour colour = at[i].colour;
+        colour += kr * (bounced >> i & 1 ? traced[i] : scene_.image.background);
+        colour += Colour{};  // beyond()'s refracted term, zero without transmission
+        colours[i] = absorbed(colour, m, primary[i], hits[i], at[i].sp);
     }
 }
 
@@ -270,7 +330,6 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
     const SurfacePoint& sp = at.sp;
     const Material& m = *at.m;
     Colour colour = at.colour;
-    const Vec3& origin = at.origin;
     if (depth >= scene_.image.maxDepth) return absorbed(colour, m, ray, hit, sp);
 
     Colour kr{m.reflection, m.reflection, m.reflection};
@@ -299,7 +358,7 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
         }
     }
     if (maxComponent(kr) > 0) {
-        const Ray reflected{origin, normalize(reflect(ray.dir, sp.normal))};
+        const Ray reflected = reflectedRay(ray, at);
         colour += kr * (entering ? trace(reflected, depth + 1, rays, rootEntry, scratch, sample)
                                  : traceInside(reflected, depth + 1, rays, hit.object, scratch, sample));
     }

@@ -37,7 +37,7 @@ inline SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const 
 // Which image sample a ray serves: a disc light's shadow points are drawn from the pattern of
 // this pixel, sample and light (render/sampler.h), so they do not depend on the thread.
 struct SampleId {
-    std::uint64_t pixelKey = 0;  // pixelPatternKey(pixel)
+    std::uint64_t pixelKey = 0;  // pixelPatternKey(pixel); 0 where no lens and no disc light reads it
     int           sample = 0;
 };
 
@@ -75,7 +75,9 @@ public:
 
     // shade() at depth 0 of up to eight primary rays' hits (the lanes of `found`) into colours[i],
     // with the shadow rays towards each point or distant light cast as one packet
-    // (SceneAccel::occluded8, which needs SceneAccel::packetQueries()): each colour, and the
+    // (SceneAccel::occluded8, which needs SceneAccel::packetQueries()), and the rays reflected
+    // by a mirror (a material with Reflection and no Transmission) met from outside traced as a
+    // packet too (SceneAccel::intersect8), their hits shaded so again: each colour, and the
     // count of rays, what shade() gives.
     void shadePacket(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, std::uint64_t& rays,
                      TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const;
@@ -87,7 +89,14 @@ private:
         Vec3 L;
         double distance;
     };
-    static Way towards(const Light& light, const Vec3& p);
+    // Inline: out of line, its result went through memory for every lane and light (3% of the
+    // notes-style render's instructions).
+    static Way towards(const Light& light, const Vec3& p) {
+        if (light.kind != Light::Kind::Point) return {-light.direction, INFINITY};
+        const Vec3 L = light.position - p;
+        const double distance = length(L);
+        return {L / distance, distance};
+    }
     // trace() of a ray spawned from within object `inside` (SceneAccel::intersectInside).
     Colour traceInside(const Ray& ray, int depth, std::uint64_t& rays, std::uint32_t inside, TraversalScratch& scratch,
                        SampleId sample) const;
@@ -101,11 +110,20 @@ private:
         bool lit;       // whether the lights add anything (not for clear glass)
     };
     Lit litAt(const Ray& ray, const Hit& hit, TraversalScratch& scratch) const;
+    // shadePacket() at `depth`: shade() of each lane's hit (reflected rays' hits at depth > 0).
+    void shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned found, int depth, std::uint64_t& rays,
+                    TraversalScratch& scratch, const SampleId (&samples)[8], Colour (&colours)[8]) const;
+    static Ray reflectedRay(const Ray& ray, const Lit& at);
     // shade()'s last step: the reflected and refracted terms and the absorption, after the lights.
     Colour beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
                   TraversalScratch& scratch, SampleId sample) const;
+    // beyond() of a hit whose material plainMaterial_ marks: the colour as it is, with beyond()'s
+    // addition of the (zero) refracted term below the last depth, which turns a -0 into +0.
+    Colour plainBeyond(const Colour& colour, int depth) const {
+        return depth >= scene_.image.maxDepth ? colour : colour + Colour{};
+    }
     // Adds the diffuse and specular terms of the intensity I that reaches the point along L.
-    void addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
+    [[gnu::always_inline]] inline void addReaching(Colour& colour, const Material& m, const SurfacePoint& sp, const Vec3& V, const Vec3& L,
                      double nDotL, const Colour& I) const;
     // Adds to `colour` the diffuse and specular terms of light of intensity I arriving along L
     // from `distance` away, times what of it reaches the point.
@@ -122,6 +140,10 @@ private:
     bool transmissive_;  // whether a material has Transmission: shadow rays then look past surfaces
     // Per object: whether its hits at the ray tree's last depth shade to exactly black (blackLeaves).
     std::vector<std::uint8_t> blackLeaf_;
+    // Per material: whether beyond() adds nothing to the lights' colour (no reflection, no
+    // transmission, no absorption): plainBeyond() gives its result without the call (beyond()
+    // and absorbed() were 6% of the notes-style render's instructions, most of them for such hits).
+    std::vector<std::uint8_t> plainMaterial_;
 };
 
 }  // namespace raycast
