@@ -2,7 +2,7 @@
 # Ray packets against single rays on the same scenes, in one run: renders each scene with
 # raycast's packets (the default) and with --no-packets, RUNS times alternating, at 1920x1080 on
 # 2 threads, and prints the medians of the process's CPU seconds (user + system), of its wall
-# seconds and of the render's Mrays/s (--stats: rays over the render's wall time, which a loaded
+# seconds and of the render's Mrays/s (--stats: every primary sample and every other ray over the render's wall time, which a loaded
 # machine swamps), with the CPU-time ratio single / packets.
 # Also checks that the two pictures are the same bytes.
 #   bench/compare_packets.sh [BUILD_DIR] [RUNS] [SCENE...]   (default: scenes/notes-style.scene)

@@ -5,7 +5,8 @@
 # share of rays that hit) stays the same at every n and the cost per ray shows the BVH's growth.
 # Each scene is rendered RUNS times by `raycast render --stats` (1920 x 1080, 1 spp, 2 threads),
 # and the medians are printed: parse MB/s and the scene BVH's build (wall), Mrays/s over the
-# render's wall time, the rays cast, the process's CPU time (user + sys), the render's CPU time
+# render's wall time (--stats' rays line: every primary sample, cast or skipped, and every shadow
+# ray), the rays cast, the process's CPU time (user + sys), the render's CPU time
 # (the process's less that of the same scene at 16 x 16, which parses and builds the same) and
 # the rays per second of it (what a loaded machine's wall time does not blur), and the peak memory.
 #   bench/sphere_scaling.sh [BUILD_DIR] [RUNS] [N...]    (default N: 1000 10000 100000 1000000 10000000)
@@ -40,7 +41,7 @@ for n in "${counts[@]}"; do
     parse=$(awk '$1 == "parse" { print $2 }' "$out/stats")
     build_ms=$(awk '$1 == "scene" { print $2 }' "$out/stats")
     mrays=$(awk '$1 == "rays" { print $3 }' "$out/stats")
-    rays=$(awk '$1 == "rays" { print $2 }' "$out/stats")
+    rays=$(awk '$1 == "cast" { print $2 }' "$out/stats")
     read -r user sys peak < "$out/time"
     /usr/bin/time -f '%U %S' -o "$out/time16" "$build/raycast" render "$scene" -o "$out/p16.png" --threads 2 -q -W 16 -H 16
     read -r user16 sys16 < "$out/time16"

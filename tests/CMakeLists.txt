@@ -48,6 +48,7 @@ add_executable(raycast_tests
   tile_projection_test.cpp
   seams_test.cpp
   cli_test.cpp
+  stats_rays_line_test.cpp
   viewer_test.cpp
   view_cli_test.cpp
   animation_test.cpp

@@ -312,12 +312,20 @@ int RenderCommand::run(Job& job) const {
         if (poster)
             fmt::print("bands   {:12}  of {} rows: a poster, rendered and written band by band\n",
                        (s.image.height + bandRows - 1) / bandRows, bandRows);
+        // The rays line counts every ray the picture asks for, as POV-Ray and a user count them:
+        // every primary sample, however it is answered, and every shadow and secondary ray; the
+        // primary rays of tiles that meet nothing are answered by the tile's frustum test without
+        // being cast (docs/speed.md, "The rays line of --stats"). The cast and the skipped counts
+        // follow it, so that neither figure hides the other.
         const double raySeconds = animated ? renderMs * 1e-3 : renderStats.seconds;
-        fmt::print("rays    {:12}  {:.2f} Mrays/s\n", renderStats.rays,
-                   raySeconds > 0 ? renderStats.rays / raySeconds * 1e-6 : 0.0);
-        if (renderStats.background > 0)
-            fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
-                       renderStats.background);
+        const auto perSecond = [&](std::uint64_t rays) { return raySeconds > 0 ? rays / raySeconds * 1e-6 : 0.0; };
+        const std::uint64_t answered = renderStats.rays + renderStats.background;
+        fmt::print("rays    {:12}  {:.2f} Mrays/s: every primary sample and every shadow and secondary ray "
+                   "(cast + skipped)\n",
+                   answered, perSecond(answered));
+        fmt::print("cast    {:12}  {:.2f} Mrays/s: the rays traced\n", renderStats.rays, perSecond(renderStats.rays));
+        fmt::print("skipped {:12}  primary rays not cast: their tiles meet nothing, the pixels are background\n",
+                   renderStats.background);
         fmt::print("total   {:9.2f} ms\n", millisecondsSince(start));
         fmt::print("peak    {:9.1f} MiB memory: the largest resident set of the process so far\n", peakResidentMiB());
     }
