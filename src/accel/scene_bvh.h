@@ -53,6 +53,8 @@ public:
     // wideEmptyChild for an empty tree.
     std::uint32_t root() const { return root_; }
     std::size_t nodeCount() const { return nodeCount_; }
+    // The leaves' packs: each leaf has one of its own, packOf(ref) in [0, packCount()).
+    std::size_t packCount() const { return packCount_; }
     const WideNode& node(std::size_t i) const { return nodes_[i]; }
     // The ids of the primitives of leaf `ref` (a leaf child of a node), in the order they are tested.
     std::span<const std::uint32_t> leafIds(std::uint32_t ref) const {

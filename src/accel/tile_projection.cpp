@@ -18,15 +18,21 @@ template <class Shape>
 constexpr bool projectable = !hasInnerStructure<Shape> && packet_queries::packetExact<Shape>;
 
 // The pixel columns (or rows) [first, last] whose squares hold an image-plane coordinate in
-// [lo, hi], clipped to [begin, end); empty (first > last) when none. The margin, 2^-20 of the
-// coordinate and of a pixel, is far more than the rounding of the projection and of the
-// camera's own mapping from a sample's coordinates to its ray (a few 2^-53 of them).
-void pixelSpan(double lo, double hi, int begin, int end, int& first, int& last) {
-    constexpr double slack = 0x1p-20;
-    lo -= slack * (1 + std::fabs(lo));
-    hi += slack * (1 + std::fabs(hi));
-    first = static_cast<int>(std::max<double>(begin, std::floor(lo)));
-    last = static_cast<int>(std::min<double>(end - 1, std::floor(hi)));
+// [lo, hi], clipped to [begin, end), four lanes at once; empty (first > last) when none. The
+// margin, 2^-20 of the coordinate and of a pixel, is far more than the rounding of the
+// projection and of the camera's own mapping from a sample's coordinates to its ray (a few 2^-53
+// of them). A NaN bound (an infinite one less its margin) gives the whole span: max and min
+// answer their second operand when either is NaN.
+void pixelSpans(__m256d lo, __m256d hi, int begin, int end, __m128i& first, __m128i& last) {
+    const __m256d slack = _mm256_set1_pd(0x1p-20), one = _mm256_set1_pd(1);
+    const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    lo = _mm256_sub_pd(lo, _mm256_mul_pd(slack, _mm256_add_pd(one, _mm256_and_pd(lo, absMask))));
+    hi = _mm256_add_pd(hi, _mm256_mul_pd(slack, _mm256_add_pd(one, _mm256_and_pd(hi, absMask))));
+    const __m256d b = _mm256_set1_pd(begin), e = _mm256_set1_pd(end);
+    const __m256d f = _mm256_min_pd(_mm256_max_pd(_mm256_floor_pd(lo), b), e);
+    const __m256d l = _mm256_max_pd(_mm256_min_pd(_mm256_floor_pd(hi), _mm256_sub_pd(e, one)), _mm256_sub_pd(b, one));
+    first = _mm256_cvtpd_epi32(f);
+    last = _mm256_cvtpd_epi32(l);
 }
 
 }  // namespace
@@ -58,30 +64,62 @@ TileProjection::TileRect TileProjection::inTile(const Rect& rect, std::size_t ti
             static_cast<std::uint8_t>(std::min(rect.y1 - top, tiles_.size - 1))};
 }
 
-bool TileProjection::project(const LeafPack& pack, int lane, Rect& rect) const {
-    // The ball of the leaf's pre-test, widened by that test's own margin (accel/leaf_pack.h),
-    // which is far more than the float centre and radius are off the object's exact ball: every
-    // sample whose ray the object's own test could hit has a ray that passes within this radius
-    // of the centre, in front of the eye.
-    const Vec3 centre{pack.x[lane], pack.y[lane], pack.z[lane]};
-    const double largest = std::max(maxComponent(abs(camera_.eye)), maxComponent(abs(centre)));
-    const Vec3 c = centre - camera_.eye;
-    // In the camera's frame (right, up, look) the ball lies in the cube of side 2 r around
+unsigned TileProjection::project(const LeafPack& pack, Rect (&rects)[leafPackWidth]) const {
+    // The balls of the leaf's pre-test, widened by that test's own margin (accel/leaf_pack.h),
+    // which is far more than the float centres and radii are off the objects' exact balls:
+    // every sample whose ray an object's own test could hit has a ray that passes within this
+    // radius of the centre, in front of the eye.
+    const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d centre[3] = {_mm256_cvtps_pd(_mm_load_ps(pack.x)), _mm256_cvtps_pd(_mm_load_ps(pack.y)),
+                               _mm256_cvtps_pd(_mm_load_ps(pack.z))};
+    const __m256d largest =
+        _mm256_max_pd(_mm256_set1_pd(maxComponent(abs(camera_.eye))),
+                      _mm256_max_pd(_mm256_and_pd(centre[0], absMask),
+                                    _mm256_max_pd(_mm256_and_pd(centre[1], absMask), _mm256_and_pd(centre[2], absMask))));
+    __m256d c[3];
+    for (int a = 0; a < 3; ++a) c[a] = _mm256_sub_pd(centre[a], _mm256_set1_pd(camera_.eye[a]));
+    const __m256d cLargest = _mm256_max_pd(_mm256_and_pd(c[0], absMask),
+                                           _mm256_max_pd(_mm256_and_pd(c[1], absMask), _mm256_and_pd(c[2], absMask)));
+    // In the camera's frame (right, up, look) a ball lies in the cube of side 2 r around
     // (X, Y, Z); a ray of direction (u, v, 1) meets the cube only where u lies between the least
     // and the greatest X / Z over it (and v so for Y / Z), when all of it is in front of the eye.
     // 2^-30 of the distance covers rounding the frame's coordinates.
-    const double r = pack.r[lane] + largest * 0x1p-16 + 0x1p-60 + maxComponent(abs(c)) * 0x1p-30;
-    const double X = dot(c, right_), Y = dot(c, up_), Z = dot(c, camera_.look);
-    if (!(Z - r > 0) || !std::isfinite(r + X + Y + Z)) return false;
-    const double near = Z - r, far = Z + r;
-    const double uLo = (X - r) / (X - r < 0 ? near : far), uHi = (X + r) / (X + r > 0 ? near : far);
-    const double vLo = (Y - r) / (Y - r < 0 ? near : far), vHi = (Y + r) / (Y + r > 0 ? near : far);
+    const __m256d r = _mm256_add_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_cvtps_pd(_mm_load_ps(pack.r)), _mm256_mul_pd(largest, _mm256_set1_pd(0x1p-16))),
+                      _mm256_set1_pd(0x1p-60)),
+        _mm256_mul_pd(cLargest, _mm256_set1_pd(0x1p-30)));
+    const auto dot = [&](const Vec3& axis) {
+        return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(c[0], _mm256_set1_pd(axis.x)), _mm256_mul_pd(c[1], _mm256_set1_pd(axis.y))),
+                             _mm256_mul_pd(c[2], _mm256_set1_pd(axis.z)));
+    };
+    const __m256d X = dot(right_), Y = dot(up_), Z = dot(camera_.look);
+    const __m256d near = _mm256_sub_pd(Z, r), far = _mm256_add_pd(Z, r);
+    // Behind the eye, or not finite (inf - inf is NaN, and so is anything with a NaN).
+    const __m256d sum = _mm256_add_pd(_mm256_add_pd(r, X), _mm256_add_pd(Y, Z));
+    const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(near, zero, _CMP_GT_OQ), _mm256_cmp_pd(_mm256_sub_pd(sum, sum), zero, _CMP_EQ_OQ));
+    const unsigned behind = ~static_cast<unsigned>(_mm256_movemask_pd(ok)) & 0xf;
+    // The least and greatest of (X -+ r) / Z over the cube's depths: over near where the
+    // numerator is negative (positive) and over far otherwise.
+    const auto lowest = [&](__m256d q) { return _mm256_div_pd(q, _mm256_blendv_pd(far, near, _mm256_cmp_pd(q, zero, _CMP_LT_OQ))); };
+    const auto highest = [&](__m256d q) { return _mm256_div_pd(q, _mm256_blendv_pd(far, near, _mm256_cmp_pd(q, zero, _CMP_GT_OQ))); };
+    const __m256d uLo = lowest(_mm256_sub_pd(X, r)), uHi = highest(_mm256_add_pd(X, r));
+    const __m256d vLo = lowest(_mm256_sub_pd(Y, r)), vHi = highest(_mm256_add_pd(Y, r));
     // Image-plane coordinates: px = width (1/2 + u / |horizontal|), py = height (1/2 - v / |vertical|).
-    pixelSpan(camera_.width * (0.5 + 0.5 * uLo / halfWidth_), camera_.width * (0.5 + 0.5 * uHi / halfWidth_), 0,
-              camera_.width, rect.x0, rect.x1);
-    pixelSpan(camera_.height * (0.5 - 0.5 * vHi / halfHeight_), camera_.height * (0.5 - 0.5 * vLo / halfHeight_),
-              tiles_.rowBegin, tiles_.rowEnd, rect.y0, rect.y1);
-    return true;
+    const __m256d half = _mm256_set1_pd(0.5), width = _mm256_set1_pd(camera_.width), height = _mm256_set1_pd(camera_.height);
+    const __m256d halfW = _mm256_set1_pd(halfWidth_), halfH = _mm256_set1_pd(halfHeight_);
+    const auto px = [&](__m256d u) { return _mm256_mul_pd(width, _mm256_add_pd(half, _mm256_div_pd(_mm256_mul_pd(half, u), halfW))); };
+    const auto py = [&](__m256d v) { return _mm256_mul_pd(height, _mm256_sub_pd(half, _mm256_div_pd(_mm256_mul_pd(half, v), halfH))); };
+    __m128i x0, x1, y0, y1;
+    pixelSpans(px(uLo), px(uHi), 0, camera_.width, x0, x1);
+    pixelSpans(py(vHi), py(vLo), tiles_.rowBegin, tiles_.rowEnd, y0, y1);
+    alignas(16) int spans[4][leafPackWidth];
+    _mm_store_si128(reinterpret_cast<__m128i*>(spans[0]), x0);
+    _mm_store_si128(reinterpret_cast<__m128i*>(spans[1]), x1);
+    _mm_store_si128(reinterpret_cast<__m128i*>(spans[2]), y0);
+    _mm_store_si128(reinterpret_cast<__m128i*>(spans[3]), y1);
+    for (int k = 0; k < leafPackWidth; ++k) rects[k] = {spans[0][k], spans[2][k], spans[1][k], spans[3][k]};
+    return behind;
 }
 
 void TileProjection::bin(const Frustum& frustum) {
@@ -102,32 +140,38 @@ void TileProjection::bin(const Frustum& frustum) {
         }
     }
     // In the order of the leaves' packs, which the build wrote in its order of the objects,
-    // so that the passes below read them in the order they lie in memory.
-    std::sort(leaves.begin(), leaves.end(), [](std::uint32_t a, std::uint32_t b) {
-        return SceneBvh::packOf(a) < SceneBvh::packOf(b);
-    });
+    // so that the passes below read them in the order they lie in memory: each leaf put in its
+    // pack's place and the places compacted (every leaf has a pack of its own, and a leaf's
+    // reference is never 0, having wideLeafBit). The bins' order does not change a sample's
+    // answer (the nearest t, and whether two bounded objects share it), but it is the same for
+    // any number of threads all the same.
+    {
+        std::vector<std::uint32_t> byPack(bvh.packCount(), 0);
+        for (std::uint32_t leaf : leaves) byPack[SceneBvh::packOf(leaf)] = leaf;
+        std::erase(byPack, 0u);
+        leaves.swap(byPack);
+    }
     // Counting sort into the tiles' bins, in chunks of leaves whose number depends on the scene
     // alone, so the bins' order is the same for any number of threads: each chunk counts its
     // objects per tile, the counts become each chunk's first slot in each bin, and each chunk
-    // then fills its slots.
+    // then fills its slots. Each pass projects the chunk's leaves afresh (four balls at a time),
+    // which costs less than writing the rectangles to fresh memory and reading them back.
     const std::size_t tileCount = static_cast<std::size_t>(tilesX_) * tilesY_;
     const std::size_t chunks = std::min<std::size_t>(64, leaves.size() / 4096 + 1);
     std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
     std::vector<std::vector<std::uint32_t>> behind(chunks);
     std::vector<std::uint64_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
-    // The objects' rectangles, lane k of leaf l in rects[4 l + k], from the first pass for the second.
-    std::vector<Rect> rects(leaves.size() * leafPackWidth);
     // fn(tile, object, pack, lane, rect) for each object of chunk c and each tile its rectangle
     // meets (tile: tileCount for an object every sample may hit).
-    const auto forEachBinned = [&](std::size_t c, bool projected, auto&& fn) {
+    const auto forEachBinned = [&](std::size_t c, auto&& fn) {
         for (std::size_t l = leaves.size() * c / chunks; l < leaves.size() * (c + 1) / chunks; ++l) {
             const LeafPack& pack = bvh.leafPack(leaves[l]);
             const auto ids = bvh.leafIds(leaves[l]);
+            Rect rects[leafPackWidth];
+            const unsigned behindEye = project(pack, rects);
             for (int k = 0; k < static_cast<int>(ids.size()); ++k) {
-                Rect& rect = rects[leafPackWidth * l + k];
-                // A rectangle's first column is never negative: -1 marks a ball every sample may meet.
-                if (!projected && !project(pack, k, rect)) rect.x0 = -1;
-                if (rect.x0 < 0) {
+                const Rect& rect = rects[k];
+                if (behindEye >> k & 1) {
                     fn(tileCount, ids[k], pack, k, rect);
                     continue;
                 }
@@ -139,7 +183,7 @@ void TileProjection::bin(const Frustum& frustum) {
         }
     };
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        forEachBinned(c, false, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect& rect) {
+        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect& rect) {
             if (tile == tileCount) {
                 behind[c].push_back(object);
                 return;
@@ -184,7 +228,7 @@ void TileProjection::bin(const Frustum& frustum) {
         q.rect[lane] = {};
     }
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        forEachBinned(c, true, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const Rect& rect) {
+        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const Rect& rect) {
             if (tile == tileCount) return;
             const std::size_t s = slot[c * tileCount + tile]++;
             Quad& q = quads_[s / leafPackWidth];

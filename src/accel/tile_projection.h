@@ -107,9 +107,11 @@ private:
         std::array<std::uint32_t, leafPackWidth> object;
         std::array<TileRect, leafPackWidth> rect;
     };
-    // The rectangle of pixels whose samples' rays may meet the ball in lane `lane` of `pack`;
-    // false when the ball reaches behind the eye (or cannot be projected): every sample's may.
-    bool project(const LeafPack& pack, int lane, Rect& rect) const;
+    // The rectangles of pixels whose samples' rays may meet the balls of the four lanes of
+    // `pack`, four at a time (AVX2); bit k of the answer set when lane k's ball reaches behind
+    // the eye (or cannot be projected): every sample's ray may meet it. An empty rectangle
+    // (x0 > x1 or y0 > y1) meets no pixel of the picture's rows.
+    unsigned project(const LeafPack& pack, Rect (&rects)[leafPackWidth]) const;
     // The part of `rect` in tile `tile` (which it meets).
     TileRect inTile(const Rect& rect, std::size_t tile) const;
     void bin(const Frustum& frustum);
