@@ -56,9 +56,9 @@ TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection&
     if (enabled_) bin(frustum);
 }
 
-TileProjection::TileRect TileProjection::inTile(const Rect& rect, std::size_t tile) const {
-    const int left = static_cast<int>(tile % tilesX_) * tiles_.size;
-    const int top = tiles_.rowBegin + static_cast<int>(tile / tilesX_) * tiles_.size;
+TileProjection::TileRect TileProjection::inTile(const Rect& rect, int tx, int ty) const {
+    const int left = tx * tiles_.size;
+    const int top = tiles_.rowBegin + ty * tiles_.size;
     return {static_cast<std::uint8_t>(std::max(rect.x0 - left, 0)), static_cast<std::uint8_t>(std::max(rect.y0 - top, 0)),
             static_cast<std::uint8_t>(std::min(rect.x1 - left, tiles_.size - 1)),
             static_cast<std::uint8_t>(std::min(rect.y1 - top, tiles_.size - 1))};
@@ -161,8 +161,9 @@ void TileProjection::bin(const Frustum& frustum) {
     std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
     std::vector<std::vector<std::uint32_t>> behind(chunks);
     std::vector<std::uint64_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
-    // fn(tile, object, pack, lane, rect) for each object of chunk c and each tile its rectangle
-    // meets (tile: tileCount for an object every sample may hit).
+    // fn(tile, object, pack, lane, part) for each object of chunk c and each tile its rectangle
+    // meets, `part` the rectangle's part in that tile (tile: tileCount, part unset, for an
+    // object every sample may hit).
     const auto forEachBinned = [&](std::size_t c, auto&& fn) {
         for (std::size_t l = leaves.size() * c / chunks; l < leaves.size() * (c + 1) / chunks; ++l) {
             const LeafPack& pack = bvh.leafPack(leaves[l]);
@@ -172,24 +173,23 @@ void TileProjection::bin(const Frustum& frustum) {
             for (int k = 0; k < static_cast<int>(ids.size()); ++k) {
                 const Rect& rect = rects[k];
                 if (behindEye >> k & 1) {
-                    fn(tileCount, ids[k], pack, k, rect);
+                    fn(tileCount, ids[k], pack, k, TileRect{});
                     continue;
                 }
                 if (rect.x0 > rect.x1 || rect.y0 > rect.y1) continue;
                 for (int ty = (rect.y0 - tiles_.rowBegin) / tiles_.size; ty <= (rect.y1 - tiles_.rowBegin) / tiles_.size; ++ty)
                     for (int tx = rect.x0 / tiles_.size; tx <= rect.x1 / tiles_.size; ++tx)
-                        fn(static_cast<std::size_t>(ty) * tilesX_ + tx, ids[k], pack, k, rect);
+                        fn(static_cast<std::size_t>(ty) * tilesX_ + tx, ids[k], pack, k, inTile(rect, tx, ty));
             }
         }
     };
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const Rect& rect) {
+        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack&, int, const TileRect& r) {
             if (tile == tileCount) {
                 behind[c].push_back(object);
                 return;
             }
             ++slot[c * tileCount + tile];
-            const TileRect r = inTile(rect, tile);
             pixels[c * tileCount + tile] += (r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1);
         });
     });
@@ -228,7 +228,7 @@ void TileProjection::bin(const Frustum& frustum) {
         q.rect[lane] = {};
     }
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const Rect& rect) {
+        forEachBinned(c, [&](std::size_t tile, std::uint32_t object, const LeafPack& pack, int k, const TileRect& rect) {
             if (tile == tileCount) return;
             const std::size_t s = slot[c * tileCount + tile]++;
             Quad& q = quads_[s / leafPackWidth];
@@ -238,7 +238,7 @@ void TileProjection::bin(const Frustum& frustum) {
             q.balls.z[lane] = pack.z[k];
             q.balls.r[lane] = pack.r[k];
             q.object[lane] = object;
-            q.rect[lane] = inTile(rect, tile);
+            q.rect[lane] = rect;
         });
     });
 }

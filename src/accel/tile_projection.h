@@ -112,8 +112,8 @@ private:
     // the eye (or cannot be projected): every sample's ray may meet it. An empty rectangle
     // (x0 > x1 or y0 > y1) meets no pixel of the picture's rows.
     unsigned project(const LeafPack& pack, Rect (&rects)[leafPackWidth]) const;
-    // The part of `rect` in tile `tile` (which it meets).
-    TileRect inTile(const Rect& rect, std::size_t tile) const;
+    // The part of `rect` in the tile of column tx and row ty (which it meets).
+    TileRect inTile(const Rect& rect, int tx, int ty) const;
     void bin(const Frustum& frustum);
 
     const SceneAccel& accel_;
