@@ -4,10 +4,15 @@
 #include <cmath>
 #include <utility>
 
+#include <sys/mman.h>
+
+#include <new>
+
 #include <tbb/parallel_for.h>
 
 #include "accel/packet_queries.h"
 #include "accel/wide_traverse.h"
+#include "core/large_buffer_allocator.h"
 
 namespace raycast {
 namespace {
@@ -158,9 +163,13 @@ void TileProjection::bin(const Frustum& frustum) {
     // which costs less than writing the rectangles to fresh memory and reading them back.
     const std::size_t tileCount = static_cast<std::size_t>(tilesX_) * tilesY_;
     const std::size_t chunks = std::min<std::size_t>(64, leaves.size() / 4096 + 1);
-    std::vector<std::size_t> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
+    // The counts (4 MB each for the million-sphere cloud), and the bins below, are in huge pages:
+    // this machine's transparent huge pages come only where asked for (`madvise`), and the
+    // first touch of each 4 KiB page of fresh memory is slow on it (docs/speed.md, "First
+    // touches of fresh memory").
+    std::vector<std::size_t, LargeBufferAllocator<std::size_t>> slot(chunks * tileCount, 0);  // chunk c's count, then first slot, in tile t: [c * tileCount + t]
     std::vector<std::vector<std::uint32_t>> behind(chunks);
-    std::vector<std::uint64_t> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
+    std::vector<std::uint64_t, LargeBufferAllocator<std::uint64_t>> pixels(chunks * tileCount, 0);  // chunk c's objects' pixels in tile t, in the same layout
     // fn(tile, object, pack, lane, part) for each object of chunk c and each tile its rectangle
     // meets, `part` the rectangle's part in that tile (tile: tileCount, part unset, for an
     // object every sample may hit).
@@ -219,7 +228,16 @@ void TileProjection::bin(const Frustum& frustum) {
         return;
     }
     const std::size_t quads = (total + leafPackWidth - 1) / leafPackWidth;
-    quads_.reset(new Quad[quads]);
+    {
+        constexpr std::size_t hugePage = LargeBufferAllocator<Quad>::hugePage;
+        const std::size_t bytes = std::max<std::size_t>(1, quads) * sizeof(Quad);
+        const std::size_t align = bytes >= hugePage ? hugePage : alignof(Quad);
+        const std::size_t rounded = (bytes + align - 1) / align * align;
+        void* memory = std::aligned_alloc(align, rounded);
+        if (!memory) throw std::bad_alloc();
+        if (align == hugePage) ::madvise(memory, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
+        quads_.reset(static_cast<Quad*>(memory));  // Quad is trivial: its slots are written below
+    }
     for (std::size_t s = total; s < quads * leafPackWidth; ++s) {  // the last quad's unused lanes
         Quad& q = quads_[s / leafPackWidth];
         const std::size_t lane = s % leafPackWidth;

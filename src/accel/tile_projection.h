@@ -29,6 +29,7 @@
 #pragma once
 
 #include <array>
+#include <cstdlib>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -126,8 +127,12 @@ private:
     bool enabled_ = false;
     std::vector<std::size_t> binStart_;  // tile t's objects are slots [binStart_[t], binStart_[t + 1])
     std::vector<std::uint64_t> binPixels_;  // the pixels of tile t's objects' rectangles in it
-    // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB).
-    std::unique_ptr<Quad[]> quads_;
+    struct Free {
+        void operator()(void* p) const noexcept { std::free(p); }
+    };
+    // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB, in
+    // transparent huge pages: see bin()).
+    std::unique_ptr<Quad[], Free> quads_;
     std::vector<std::uint32_t> everywhere_;  // objects tested by every sample
 };
 
