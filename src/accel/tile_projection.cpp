@@ -148,8 +148,8 @@ void TileProjection::bin(const Frustum& frustum) {
     // so that the passes below read them in the order they lie in memory: each leaf put in its
     // pack's place and the places compacted (every leaf has a pack of its own, and a leaf's
     // reference is never 0, having wideLeafBit). The bins' order does not change a sample's
-    // answer (the nearest t, and whether two bounded objects share it), but it is the same for
-    // any number of threads all the same.
+    // answer (the nearest t, and whether two bounded objects share it), which matters: the
+    // parallel build numbers the packs in the order its threads reach the leaves.
     {
         std::vector<std::uint32_t> byPack(bvh.packCount(), 0);
         for (std::uint32_t leaf : leaves) byPack[SceneBvh::packOf(leaf)] = leaf;
