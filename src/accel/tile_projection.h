@@ -29,6 +29,7 @@
 #pragma once
 
 #include <array>
+#include <cstdlib>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -107,11 +108,13 @@ private:
         std::array<std::uint32_t, leafPackWidth> object;
         std::array<TileRect, leafPackWidth> rect;
     };
-    // The rectangle of pixels whose samples' rays may meet the ball in lane `lane` of `pack`;
-    // false when the ball reaches behind the eye (or cannot be projected): every sample's may.
-    bool project(const LeafPack& pack, int lane, Rect& rect) const;
-    // The part of `rect` in tile `tile` (which it meets).
-    TileRect inTile(const Rect& rect, std::size_t tile) const;
+    // The rectangles of pixels whose samples' rays may meet the balls of the four lanes of
+    // `pack`, four at a time (AVX2); bit k of the answer set when lane k's ball reaches behind
+    // the eye (or cannot be projected): every sample's ray may meet it. An empty rectangle
+    // (x0 > x1 or y0 > y1) meets no pixel of the picture's rows.
+    unsigned project(const LeafPack& pack, Rect (&rects)[leafPackWidth]) const;
+    // The part of `rect` in the tile of column tx and row ty (which it meets).
+    TileRect inTile(const Rect& rect, int tx, int ty) const;
     void bin(const Frustum& frustum);
 
     const SceneAccel& accel_;
@@ -124,8 +127,12 @@ private:
     bool enabled_ = false;
     std::vector<std::size_t> binStart_;  // tile t's objects are slots [binStart_[t], binStart_[t + 1])
     std::vector<std::uint64_t> binPixels_;  // the pixels of tile t's objects' rectangles in it
-    // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB).
-    std::unique_ptr<Quad[]> quads_;
+    struct Free {
+        void operator()(void* p) const noexcept { std::free(p); }
+    };
+    // Slot s is lane s % 4 of quads_[s / 4]; left unset before binning fills it (tens of MB, in
+    // transparent huge pages: see bin()).
+    std::unique_ptr<Quad[], Free> quads_;
     std::vector<std::uint32_t> everywhere_;  // objects tested by every sample
 };
 
