@@ -26,6 +26,27 @@ template <class Shape>
 constexpr bool packetExact = !hasScratch<Shape> && !asksOtherKinds<Shape> &&
                              !requires(const Shape& shape) { spawnOffset(shape); };
 
+// Whether the shape's rays may still go in packets where a packet asks the objects in each ray's
+// own single-ray order and with its own bounds (SceneAccel::intersect8 and occluded8 for the
+// unbounded objects, a lone bounded object and a one-leaf tree's objects in the leaf's order):
+// there each lane gets the single ray's query on the single ray's bound, whatever the kind, and
+// only a hit's state for the shading must not be shared between lanes. A CSG's is its own
+// (SurfaceHit::leaf, the operand hit; its scratch holds only the buffer of its operands in
+// flight, cleared by each query), unless an operand is of a kind that leaves state in the
+// scratch for the shading of its hit (a blob's terms, which the next lane's query overwrites
+// before shadePacket shades the first lane). tests/csg_packet_test.cpp compares the two paths.
+template <class Shape>
+bool exactInOrder(const Scene& scene, const Shape& shape) {
+    if constexpr (std::is_same_v<Shape, Csg>) {
+        for (const ShapeRef& ref : shape.shapes)
+            if (visitShape(scene, ref, [](const auto& operand) { return hasScratch<std::remove_cvref_t<decltype(operand)>>; }))
+                return false;
+        return true;
+    } else {
+        return packetExact<Shape>;
+    }
+}
+
 // The shape's nearest hits for the rays set in `in` (rays[i] within (tMin, tMax[i]), in the
 // shape's coordinates) into hits[i]: the rays that found one.
 template <class Shape>

@@ -117,8 +117,16 @@ SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), inner_(scene) {
     bvh_ = SceneBvh(std::span<const Aabb>(boxes.data(), count), bounded_, std::span<const Ball>(balls.data(), count));
     findInsides(std::span<const Aabb>(boxes.data(), count));
     listFewObjects();
+    // Where the packet queries ask the bounded objects in each ray's single-ray order (one
+    // object, or a one-leaf tree's in the leaf's order), CSGs may go in packets too
+    // (packet_queries::exactInOrder); the BVH's packets visit objects in their own order.
+    const bool inOrder = bounded_.size() <= 1 || (listed_.count > 0 && !listed_.nearestFirst);
     packets_ = true;
-    for (std::uint32_t i = 0; i < n && packets_; ++i) packets_ = packetExact(i);
+    for (std::uint32_t i = 0; i < n && packets_; ++i) {
+        packets_ = packetExact(i) || (inOrder && visitShape(scene_, scene_.objects[i].shape, [&](const auto& shape) {
+                                          return packet_queries::exactInOrder(scene_, shape);
+                                      }));
+    }
 }
 
 void SceneAccel::listFewObjects() {

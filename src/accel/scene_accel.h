@@ -85,7 +85,8 @@ public:
     // light; accel/scene_accel_packet.cpp): the two queries above for the rays set in `active`
     // at once, each ray's answer the single-ray query's (ties between two surfaces at exactly one
     // distance aside: accel/wide_packet_traverse.h). Only where packetQueries() (no object of a
-    // kind packet_queries::packetExact excludes). The rays that found a hit (hits[i] set), or the
+    // kind packet_queries::packetExact excludes, but CSGs where the objects are asked in the single
+    // ray's order: packet_queries::exactInOrder). The rays that found a hit (hits[i] set), or the
     // rays blocked, ray i within (tMin, tMax[i]).
     bool packetQueries() const { return packets_; }
     unsigned intersect8(const Ray (&rays)[8], unsigned active, double tMin, double tMax, Hit (&hits)[8],
