@@ -15,6 +15,7 @@ add_executable(raycast_tests
   quadric_test.cpp
   primitives_test.cpp
   csg_test.cpp
+  csg_packet_test.cpp
   object_transform_test.cpp
   texture_test.cpp
   mesh_texcoords_test.cpp
