@@ -5,6 +5,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "core/spawn_distance.h"
 #include "render/optics.h"
 #include "render/sampler.h"
 #include "render/uninitialised_lanes.h"
@@ -12,14 +13,6 @@
 
 namespace raycast {
 namespace {
-
-// Spawned rays start off the surface by a distance proportional to the magnitude of the
-// numbers that produced the hit point, never by a fixed epsilon, so there is no acne at any
-// scene scale (Wachter and Binder, "A Fast and Robust Method for Avoiding Self-Intersection",
-// Ray Tracing Gems ch. 6; pbrt-v4 OffsetRayOrigin). p = o + t v carries a rounding error of a
-// few ulps of max(|o|, t) <= |p| + t; the root solvers add more near tangency, so the margin is
-// generous (2^-28 relative, ~10^7 double ulps) yet far below any visible feature.
-constexpr double relativeOffset = 0x1.0p-28;
 
 // Two unit vectors completing the unit vector n to an orthonormal basis, without a branch
 // on an arbitrary threshold (Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017).
@@ -96,8 +89,7 @@ SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hi
     // The shading normal (smooth, for a mesh with vertex normals) on the side the ray came from;
     // spawned rays still leave along the geometric normal.
     sp.normal = dot(surface.shadingNormal, sp.spawnNormal) < 0 ? -surface.shadingNormal : surface.shadingNormal;
-    sp.offset = std::max(relativeOffset * (maxComponent(abs(sp.p)) + std::fabs(hit.surface.t) * length(ray.dir)),
-                         surface.offset);
+    sp.offset = spawnDistance(sp.p, hit.surface.t, ray.dir, surface.offset);
     return sp;
 }
 
