@@ -21,7 +21,7 @@ median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] 
 run() {
   local mode=$1 tag=$2 scene=$3
   /usr/bin/time -f '%U %S %e' -o "$out/time" "$build/raycast" render "$scene" -o "$out/$tag.png" --width 1920 \
-    --height 1080 --threads 2 --stats $mode 2> "$out/stats" > /dev/null
+    --height 1080 --threads 2 --stats $mode > "$out/stats"  # --stats prints on standard output
   local mrays
   mrays=$(awk '$1 == "rays" { print $3 }' "$out/stats")
   awk -v m="$mrays" '{ print $1 + $2, $3, m }' "$out/time" >> "$out/$tag"
