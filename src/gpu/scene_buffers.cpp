@@ -111,7 +111,7 @@ public:
             out_.lights.push_back({{f(l.position.x), f(l.position.y), f(l.position.z)}, l.kind == Light::Kind::Point ? 0.0f : 1.0f,
                                    {f(l.direction.x), f(l.direction.y), f(l.direction.z)}, f(l.radius),
                                    {f(l.intensity.x), f(l.intensity.y), f(l.intensity.z)}, static_cast<float>(l.samples)});
-        for (const Light& l : scene_.lights) out_.discLights |= l.kind == Light::Kind::Point && l.radius > 0;
+        for (const Light& l : scene_.lights) out_.discLights |= l.isDisc();
         meshWords_.assign(scene_.meshData.size(), MeshWords{});
         for (std::uint32_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];

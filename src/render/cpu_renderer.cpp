@@ -213,7 +213,7 @@ private:
     // light's shadow points (Shader::discLight), its only readers. Without either, SampleId's
     // pixelKey is left 0 (its hash of each pixel was 2% of the notes-style render's instructions).
     const bool keyed_ = camera_.hasLens() || std::any_of(accel_.scene().lights.begin(), accel_.scene().lights.end(),
-                                                         [](const Light& l) { return l.kind == Light::Kind::Point && l.radius > 0; });
+                                                         [](const Light& l) { return l.isDisc(); });
     Progress& progress_;
     Store& store_;
     // Each thread's, kept from tile to tile: the scheduler may render tiles on any thread.

@@ -200,7 +200,7 @@ Colour Shader::shade(const Ray& ray, const Hit& hit, int depth, std::uint64_t& r
     Lit at = litAt(ray, hit, scratch);
     for (std::size_t i = 0; at.lit && i < scene_.lights.size(); ++i) {
         const Light& light = scene_.lights[i];
-        if (light.kind == Light::Kind::Point && light.radius > 0) {
+        if (light.isDisc()) {
             at.colour += discLight(light, i, *at.m, at.sp, at.origin, at.V, sample, rays, scratch);
             continue;
         }
@@ -250,7 +250,7 @@ void Shader::shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned 
     // Light by light, as shade() adds them; a point or distant light's shadow rays as one packet.
     for (std::size_t k = 0; lit && k < scene_.lights.size(); ++k) {
         const Light& light = scene_.lights[k];
-        if (light.kind == Light::Kind::Point && light.radius > 0) {
+        if (light.isDisc()) {
             for (unsigned a = lit; a; a &= a - 1) {
                 Lit& l = at[__builtin_ctz(a)];
                 l.colour += discLight(light, k, *l.m, l.sp, l.origin, l.V, samples[__builtin_ctz(a)], rays, scratch);

@@ -40,6 +40,9 @@ struct Light {
     Colour intensity = {1, 1, 1};  // I, no falloff
     double radius    = 0;          // point lights: > 0 makes a disc facing the shaded point
     int    samples   = 16;         // shadow rays per shading point to a disc light
+
+    // An area light: a point light with a radius, sampled by `samples` shadow rays.
+    bool isDisc() const { return kind == Kind::Point && radius > 0; }
 };
 
 struct Material {
