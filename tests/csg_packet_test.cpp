@@ -9,7 +9,8 @@
 #include <string>
 
 #include "accel/scene_accel.h"
-#include "render/renderer.h"
+#include "packet_expect.h"
+#include "render_scene.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
 
@@ -49,8 +50,10 @@ void expectPacketsAnswerAsSingleRays(const Scene& scene, int bundles, int leastC
     TraversalScratch scratch;
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1, 1);
-    int csgHits = 0, blocked = 0;
+    PacketTally tally;
+    int csgHits = 0;
     for (int bundle = 0; bundle < bundles; ++bundle) {
+        SCOPED_TRACE(bundle);
         const bool coherent = bundle % 2 == 0;
         const Vec3 eye{0, 4.5, -9};
         const Vec3 aim{u(rng) * 4, 1 + u(rng), u(rng) * 2};
@@ -60,44 +63,31 @@ void expectPacketsAnswerAsSingleRays(const Scene& scene, int bundles, int leastC
                          : Ray{Vec3{u(rng) * 5, 1.5 + u(rng) * 2, u(rng) * 4 - 4}, normalize(Vec3{u(rng), u(rng), u(rng)})};
         }
         const unsigned active = bundle % 5 == 0 ? 0xb6 : 0xff;
-        Hit packet[8];
-        const unsigned found = accel.intersect8(rays, active, 0.0, INFINITY, packet, rootEntry, scratch);
-        SurfaceDetail packetSurface[8];
-        for (unsigned a = found; a; a &= a - 1) {
-            const int i = __builtin_ctz(a);
-            packetSurface[i] = accel.surfaceAt(packet[i], rays[i].at(packet[i].surface.t), scratch);
-        }
         double tMax[8];
         for (double& t : tMax) t = 1 + 5 * (u(rng) + 1);
-        const unsigned shadowed = accel.occluded8(rays, active, 0.0, tMax, scratch);
-        for (int i = 0; i < 8; ++i) {
-            if (!(active >> i & 1)) {
-                ASSERT_FALSE(found >> i & 1);
-                continue;
-            }
-            Hit single;
-            const bool any = accel.intersect(rays[i], 0.0, INFINITY, single, rootEntry, scratch);
-            ASSERT_EQ(bool(found >> i & 1), any) << bundle << ' ' << i;
-            if (any) {
-                EXPECT_EQ(packet[i].object, single.object);
-                EXPECT_EQ(packet[i].surface.t, single.surface.t) << bundle << ' ' << i;
-                EXPECT_EQ(packet[i].surface.part, single.surface.part);
-                EXPECT_EQ(packet[i].surface.leaf, single.surface.leaf);
+        SurfaceDetail packetSurface[8];
+        expectBundleAnswersAsSingleRays(
+            accel, rays, active, tMax, scratch, tally,
+            [&](const Hit (&packet)[8], unsigned found) {
+                for (unsigned a = found; a; a &= a - 1) {
+                    const int i = __builtin_ctz(a);
+                    packetSurface[i] = accel.surfaceAt(packet[i], rays[i].at(packet[i].surface.t), scratch);
+                }
+            },
+            [&](int i, const Hit& packet, const Hit& single) {
+                EXPECT_EQ(packet.surface.leaf, single.surface.leaf);
                 const SurfaceDetail s = accel.surfaceAt(single, rays[i].at(single.surface.t), scratch);
-                EXPECT_TRUE(sameBits(packetSurface[i].normal, s.normal)) << bundle << ' ' << i;
-                EXPECT_TRUE(sameBits(packetSurface[i].shadingNormal, s.shadingNormal)) << bundle << ' ' << i;
-                EXPECT_TRUE(sameBits(packetSurface[i].diffuse, s.diffuse)) << bundle << ' ' << i;
-                EXPECT_EQ(packetSurface[i].material, s.material) << bundle << ' ' << i;
+                EXPECT_TRUE(sameBits(packetSurface[i].normal, s.normal)) << i;
+                EXPECT_TRUE(sameBits(packetSurface[i].shadingNormal, s.shadingNormal)) << i;
+                EXPECT_TRUE(sameBits(packetSurface[i].diffuse, s.diffuse)) << i;
+                EXPECT_EQ(packetSurface[i].material, s.material) << i;
                 EXPECT_EQ(packetSurface[i].offset, s.offset);
                 csgHits += scene.objects[single.object].shape.kind == ShapeKind::Csg;
-            }
-            const bool occluded = accel.occluded(rays[i], 0.0, tMax[i], scratch);
-            ASSERT_EQ(bool(shadowed >> i & 1), occluded) << bundle << ' ' << i;
-            blocked += occluded;
-        }
+            });
+        if (testing::Test::HasFatalFailure()) return;
     }
     EXPECT_GT(csgHits, leastCsgHits);  // the rays meet the CSGs, not only the floor
-    EXPECT_GT(blocked, bundles);
+    EXPECT_GT(tally.blocked, bundles);
 }
 
 TEST(CsgPackets, ShippedSceneAnswersAsSingleRays) {
@@ -108,20 +98,12 @@ TEST(CsgPackets, LoneCsgAnswersAsSingleRays) {
     expectPacketsAnswerAsSingleRays(sceneText(die(0, 0)), 3000, 3000);
 }
 
-Image renderFilm(const Scene& scene, bool packets) {
-    const SceneAccel accel(scene);
-    RenderOptions options;
-    options.packets = packets;
-    options.threads = 2;
-    return render(accel, options);
-}
-
 // The film to the bit with and without packets: the shipped CSG scene, at a size whose tiles end
 // in partial packets, and a lone CSG on the floor.
 TEST(CsgPackets, RenderTheSameFilm) {
     for (Scene scene : {shippedScene("csg.scene", 120, 67), sceneText(die(0.3, 0))}) {
         ASSERT_TRUE(SceneAccel(scene).packetQueries());
-        const Image packets = renderFilm(scene, true), single = renderFilm(scene, false);
+        const Image packets = renderScene(scene, 2, true), single = renderScene(scene, 2, false);
         ASSERT_EQ(packets.rgb.size(), single.rgb.size());
         EXPECT_TRUE(packets.rgb == single.rgb);
     }

@@ -8,7 +8,8 @@
 #include "accel/scene_accel.h"
 #include "accel/triangle_bvh.h"
 #include "accel/wide_packet_traverse.h"
-#include "render/renderer.h"
+#include "packet_expect.h"
+#include "render_scene.h"
 #include "scene/load_mesh.h"
 #include "scene/load_scene.h"
 #include "shipped_scene.h"
@@ -52,8 +53,9 @@ TEST(Packets, SceneQueriesAnswerAsSingleRays) {
     TraversalScratch scratch;
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
-    int hits = 0, blocked = 0;
+    PacketTally tally;
     for (int bundle = 0; bundle < 3000; ++bundle) {
+        SCOPED_TRACE(bundle);
         const bool coherent = bundle % 2 == 0;
         Ray rays[8];
         const Vec3 eye{u(rng) * 6, 3 + u(rng) * 2, -14};
@@ -66,34 +68,17 @@ TEST(Packets, SceneQueriesAnswerAsSingleRays) {
             }
         }
         const unsigned active = bundle % 7 == 0 ? 0x5a : 0xff;
-        Hit packet[8];
-        const unsigned found = accel.intersect8(rays, active, 0.0, INFINITY, packet, rootEntry, scratch);
         double tMax[8];
         for (int i = 0; i < 8; ++i) tMax[i] = 2 + 6 * (u(rng) + 1);
-        const unsigned shadowed = accel.occluded8(rays, active, 0.0, tMax, scratch);
-        for (int i = 0; i < 8; ++i) {
-            if (!(active >> i & 1)) {
-                ASSERT_FALSE(found >> i & 1);
-                continue;
-            }
-            Hit single;
-            const bool any = accel.intersect(rays[i], 0.0, INFINITY, single, rootEntry, scratch);
-            ASSERT_EQ(bool(found >> i & 1), any) << bundle << ' ' << i;
-            if (any) {
-                ++hits;
-                EXPECT_EQ(packet[i].object, single.object);
-                EXPECT_EQ(packet[i].surface.t, single.surface.t) << "object " << single.object;
-                EXPECT_EQ(packet[i].surface.part, single.surface.part);
-                EXPECT_EQ(packet[i].surface.u, single.surface.u);
-                EXPECT_EQ(packet[i].surface.v, single.surface.v);
-            }
-            const bool occluded = accel.occluded(rays[i], 0.0, tMax[i], scratch);
-            ASSERT_EQ(bool(shadowed >> i & 1), occluded) << bundle << ' ' << i;
-            blocked += occluded;
-        }
+        expectBundleAnswersAsSingleRays(accel, rays, active, tMax, scratch, tally, [](const Hit (&)[8], unsigned) {},
+                                        [](int, const Hit& packet, const Hit& single) {
+                                            EXPECT_EQ(packet.surface.u, single.surface.u);
+                                            EXPECT_EQ(packet.surface.v, single.surface.v);
+                                        });
+        if (testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_GT(hits, 10000);  // the test meets the objects, not only the background
-    EXPECT_GT(blocked, 3000);
+    EXPECT_GT(tally.hits, 10000);  // the test meets the objects, not only the background
+    EXPECT_GT(tally.blocked, 3000);
 }
 
 // A lone mesh: the packet goes straight into the triangle BVH, from a tile's entry.
@@ -109,29 +94,19 @@ Mesh { File = "meshes/globe.ply"; Material.Id = 0; }
     TraversalScratch scratch;
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
-    int hits = 0;
+    PacketTally tally;
     for (int bundle = 0; bundle < 2000; ++bundle) {
+        SCOPED_TRACE(bundle);
         const Vec3 eye{u(rng), u(rng), -5};
         const Vec3 aim{u(rng), u(rng), 0};
         Ray rays[8];
         for (Ray& r : rays) r = {eye, normalize(aim + 0.03 * Vec3{u(rng), u(rng), 0} - eye)};
-        Hit packet[8];
-        const unsigned found = accel.intersect8(rays, 0xff, 0.0, INFINITY, packet, rootEntry, scratch);
         const double far[8] = {2, 3, 4, 5, 6, 7, 8, 9};
-        const unsigned shadowed = accel.occluded8(rays, 0xff, 0.0, far, scratch);
-        for (int i = 0; i < 8; ++i) {
-            Hit single;
-            const bool any = accel.intersect(rays[i], 0.0, INFINITY, single, rootEntry, scratch);
-            ASSERT_EQ(bool(found >> i & 1), any);
-            if (any) {
-                ++hits;
-                EXPECT_EQ(packet[i].surface.t, single.surface.t) << "object " << single.object;
-                EXPECT_EQ(packet[i].surface.part, single.surface.part);
-            }
-            ASSERT_EQ(bool(shadowed >> i & 1), accel.occluded(rays[i], 0.0, far[i], scratch));
-        }
+        expectBundleAnswersAsSingleRays(accel, rays, 0xff, far, scratch, tally, [](const Hit (&)[8], unsigned) {},
+                                        [](int, const Hit&, const Hit&) {});
+        if (testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_GT(hits, 2000);
+    EXPECT_GT(tally.hits, 2000);
 }
 
 // The triangle BVH's frustum packets (accel/wide_frustum_traverse.h) against its single-ray
@@ -194,14 +169,6 @@ TEST(Packets, TriangleBvhFrustumAnswersAsSingleRays) {
     EXPECT_GT(blocked, 15000);
 }
 
-Image renderFilm(const Scene& scene, bool packets, int threads) {
-    const SceneAccel accel(scene);
-    RenderOptions options;
-    options.packets = packets;
-    options.threads = threads;
-    return render(accel, options);
-}
-
 // Every shipped scene: the same film, to the bit, with and without packets, and with packets on
 // one thread and two.
 TEST(Packets, ShippedScenesRenderTheSameFilm) {
@@ -212,10 +179,10 @@ TEST(Packets, ShippedScenesRenderTheSameFilm) {
         const bool big = name == "cluster-10000.scene";  // 10,000 atoms: single rays either way
         const Scene scene = shippedScene(name, big ? 32 : 160, big ? 18 : 90);
         packetScenes += SceneAccel(scene).packetQueries();
-        const Image packets = renderFilm(scene, true, 2), single = renderFilm(scene, false, 2);
+        const Image packets = renderScene(scene, 2, true), single = renderScene(scene, 2, false);
         ASSERT_EQ(packets.rgb.size(), single.rgb.size());
         EXPECT_TRUE(packets.rgb == single.rgb) << name;
-        EXPECT_TRUE(renderFilm(scene, true, 1).rgb == packets.rgb) << name;
+        EXPECT_TRUE(renderScene(scene, 1, true).rgb == packets.rgb) << name;
     }
     EXPECT_GE(packetScenes, 8);
 }
@@ -228,10 +195,10 @@ TEST(Packets, PartialPacketsRenderTheSameFilm) {
     for (const char* name : {"notes-style.scene", "gallery.scene", "primitives.scene"}) {
         const Scene scene = shippedScene(name, 37, 23);
         ASSERT_TRUE(SceneAccel(scene).packetQueries()) << name;
-        const Image packets = renderFilm(scene, true, 2), single = renderFilm(scene, false, 1);
+        const Image packets = renderScene(scene, 2, true), single = renderScene(scene, 1, false);
         ASSERT_EQ(packets.rgb.size(), single.rgb.size());
         EXPECT_TRUE(packets.rgb == single.rgb) << name;
-        EXPECT_TRUE(renderFilm(scene, true, 1).rgb == packets.rgb) << name;
+        EXPECT_TRUE(renderScene(scene, 1, true).rgb == packets.rgb) << name;
     }
 }
 
