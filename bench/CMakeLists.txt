@@ -8,6 +8,8 @@ foreach(bench IN ITEMS bench/scene_bench.cpp bench/parse_bench.cpp LISTS RAYCAST
   target_compile_definitions(raycast_${name} PRIVATE RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(raycast_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shipped_scene.h
 endforeach()
+# The mesh bench's shadow-ray origin (mesh_spawn.h), which tests/CMakeLists.txt builds into the tests too.
+target_sources(raycast_mesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench/mesh_spawn.cpp)
 
 # Not a benchmark: counts surface defects in pictures the raycast command wrote (see its header).
 add_executable(raycast_surface_defects ${PROJECT_SOURCE_DIR}/bench/surface_defects.cpp)

@@ -42,9 +42,9 @@
 #include <embree3/rtcore.h>
 #endif
 
-#include "accel/mesh_spawn.h"
 #include "accel/scene_accel.h"
 #include "bench_meshes.h"
+#include "mesh_spawn.h"
 #include "render/camera.h"
 #include "scene/load_mesh.h"
 

@@ -4,7 +4,6 @@ set(RAYCAST_MESH_SOURCES
   src/geometry/mesh.cpp
   src/scene/blocks/mesh.cpp
   src/accel/mesh_accel.cpp
-  src/accel/mesh_spawn.cpp
   src/accel/triangle_bvh_build.cpp
   src/accel/triangle_bvh_traverse.cpp
   src/accel/triangle_bvh_packet.cpp

@@ -67,6 +67,10 @@ set_source_files_properties(pack_early_stop_test.cpp PROPERTIES COMPILE_OPTIONS 
 foreach(test IN LISTS RAYCAST_MESH_TESTS RAYCAST_IMPLICIT_TESTS)
   target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/${test})
 endforeach()
+# The mesh bench's shadow-ray origin (bench/mesh_spawn.h), which mesh_spawn_test.cpp checks; built
+# from bench/ here, so the test builds with the benchmarks off too (RAYCAST_BUILD_BENCH).
+target_sources(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/mesh_spawn.cpp)
+target_include_directories(raycast_tests PRIVATE ${PROJECT_SOURCE_DIR})  # "bench/mesh_spawn.h"
 # Reliability (docs/reliability.md): limits, interrupted renders, the bad-input catalogue, robustness.
 target_sources(raycast_tests PRIVATE
   limits_test.cpp

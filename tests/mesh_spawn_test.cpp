@@ -1,4 +1,4 @@
-// The mesh bench's shadow-ray origin (accel/mesh_spawn.h) is the renderer's, bit for bit:
+// The mesh bench's shadow-ray origin (bench/mesh_spawn.h) is the renderer's, bit for bit:
 // surfacePoint's p + offset * spawnNormal, on meshes untransformed, scaled by a power of two and
 // rotated and stretched, with and without vertex normals (the spawn normal is the geometric one
 // either way), from rays meeting either side; and InnerAccel<MeshInstance>::spawnAt gives
@@ -8,8 +8,8 @@
 #include <cstring>
 #include <random>
 
-#include "accel/mesh_spawn.h"
 #include "accel/scene_accel.h"
+#include "bench/mesh_spawn.h"
 #include "mesh_fixtures.h"
 #include "render/shading.h"
 

@@ -1,5 +1,5 @@
 // How far a spawned ray starts off its hit point, shared by the renderer's surface points
-// (render/shading.cpp) and the mesh bench's shadow origins (accel/mesh_spawn.cpp), which must
+// (render/shading.cpp) and the mesh bench's shadow origins (bench/mesh_spawn.cpp), which must
 // agree bit for bit (tests/mesh_spawn_test.cpp).
 #pragma once
 

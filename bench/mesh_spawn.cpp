@@ -1,6 +1,6 @@
 // The renderer's spawn origin of a mesh hit from its geometric normal and offset alone
-// (accel/mesh_spawn.h).
-#include "accel/mesh_spawn.h"
+// (bench/mesh_spawn.h).
+#include "mesh_spawn.h"
 
 #include "accel/shape_queries.h"
 #include "core/spawn_distance.h"
