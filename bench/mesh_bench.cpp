@@ -46,6 +46,7 @@
 #include "bench_meshes.h"
 #include "mesh_spawn.h"
 #include "render/camera.h"
+#include "render/uninitialised_lanes.h"
 #include "scene/load_mesh.h"
 
 namespace raycast {
@@ -97,10 +98,12 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
                     }
                     for (int y = y0; y < y1; ++y)
                         for (int x = x0; x < x1; x += 8) {
-                            Ray row[8];
+                            // Lanes past n are not set, and neither side reads them (as the
+                            // renderer's tile loop: render/uninitialised_lanes.h).
+                            UninitialisedLanes<Ray, 8> row;
                             const int n = std::min(8, x1 - x);
-                            for (int i = 0; i < n; ++i) row[i] = camera.pixelCentreRay(y, x + i);
-                            trace(row, n, entry, rays, hits);
+                            for (int i = 0; i < n; ++i) row.make(i, [&] { return camera.pixelCentreRay(y, x + i); });
+                            trace(row.items, n, entry, rays, hits);
                         }
                 }
                 rayCount += rays;
@@ -117,7 +120,7 @@ double medianMrays(int passes, const CameraSettings& settings, Enter&& enter, Tr
 // A tracer of one pixel's rays made a tracer of n pixels' rays, one after the other.
 template <class One>
 auto oneByOne(One& one) {
-    return [&one](const Ray* row, int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+    return [&one](const Ray (&row)[8], int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
         for (int i = 0; i < n; ++i) one(row[i], entry, rays, hits);
     };
 }
@@ -180,21 +183,23 @@ void withRaycast(const std::string& file, Figures& f, Use&& use) {
         ++rays;
         accel.occluded(shadow, 0, distance, scratch);
     };
-    const auto packet = [&](const Ray* row, int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
+    // The lanes as the renderer keeps them (render/cpu_renderer.cpp, Shader::shadePacket): the
+    // camera rays given as they are, hits and shadow rays uninitialised until a lane is written
+    // (a copy of the rows and cleared arrays were about 7% of this loop's own samples).
+    const auto packet = [&](const Ray (&row)[8], int n, const TileEntry& entry, std::uint64_t& rays, std::uint64_t& hits) {
         thread_local TraversalScratch scratch;
-        Ray primary[8], shadow[8];
-        std::copy_n(row, n, primary);
-        Hit hit[8];
+        UninitialisedLanes<Hit, 8> hit;
+        UninitialisedLanes<Ray, 8> shadow;
         double distance[8];
         rays += static_cast<unsigned>(n);
-        const unsigned found = accel.intersect8(primary, (1u << n) - 1, 0, INFINITY, hit, entry, scratch);
+        const unsigned found = accel.intersect8(row, (1u << n) - 1, 0, INFINITY, hit.items, entry, scratch);
         for (unsigned a = found; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
-            shadow[i] = shadowRay(primary[i], hit[i], distance[i]);
+            shadow.make(i, [&] { return shadowRay(row[i], hit.items[i], distance[i]); });
         }
         hits += static_cast<unsigned>(__builtin_popcount(found));
         rays += static_cast<unsigned>(__builtin_popcount(found));
-        accel.occluded8(shadow, found, 0, distance, scratch);
+        accel.occluded8(shadow.items, found, 0, distance, scratch);
     };
     use(view, enter, oneByOne(one), packet);
 }
@@ -278,7 +283,7 @@ void withEmbree(const std::string& file, Figures& f, Use&& use) {
         rtcOccluded1(rtcScene, &context, &shadow);
     };
     // The same rays through Embree's packet API, eight neighbouring pixels at once.
-    const auto packet = [&](const Ray* row, int n, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
+    const auto packet = [&](const Ray (&row)[8], int n, const TileEntry&, std::uint64_t& rays, std::uint64_t& hits) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;

@@ -49,6 +49,7 @@ add_executable(raycast_tests
   shade_packet_test.cpp
   pixel_key_test.cpp
   triangle_packet_leaf_test.cpp
+  frustum_packet_bounds_test.cpp
   pack_early_stop_test.cpp
   mesh_spawn_test.cpp
   tile_projection_test.cpp

@@ -54,7 +54,7 @@ unsigned TriangleBvh::intersect8(const float (*origin)[3], const float (*dir)[3]
         float tFar[lanes] = {};
         const int first = __builtin_ctz(group);
         bool sharedOrigin = true;
-        watertightRays(origin, dir, group, triangle);
+        watertightRays(origin, packet.direction[0], packet.direction[1], packet.direction[2], group, triangle);
         for (unsigned a = group; a; a &= a - 1) {
             const int i = __builtin_ctz(a);
             best[i] = {-1, tMax[i], 0, 0};
@@ -107,7 +107,7 @@ unsigned TriangleBvh::occluded8(const float (*origin)[3], const float (*dir)[3],
     wide_frustum::Packet packet(origin, dir, active);
     byOctant(packet, active, [&](unsigned group) {
         WatertightRay triangle[lanes];
-        watertightRays(origin, dir, group, triangle);
+        watertightRays(origin, packet.direction[0], packet.direction[1], packet.direction[2], group, triangle);
         blocked |= wide_frustum::any(nodes_.data(), packet, group, tMin, tMax, root_, [&](std::uint32_t ref, unsigned in) {
             unsigned hit = 0;
             for (unsigned a = in; a; a &= a - 1) {

@@ -57,7 +57,7 @@ inline __m256 laneMask(unsigned mask) {
 // ray i: the reciprocals are IEEE divisions lane by lane, as the scalar ones), and the interval
 // bounds of the group of them being traversed (bound()).
 struct Packet {
-    __m256 origin[3], invDir[3], invDirFar[3];
+    __m256 origin[3], direction[3], invDir[3], invDirFar[3];
     unsigned finite = 0;   // the lanes of `active` whose origins and reciprocals are finite
     unsigned negative[3];  // bit i: ray i's direction component is negative (or -0)
     // The group's: the bound rows of its octant, and the origin bounds for entry and exit
@@ -80,7 +80,7 @@ struct Packet {
         __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
         for (int k = 0; k < 3; ++k) {
             origin[k] = _mm256_load_ps(o[k]);
-            const __m256 dk = _mm256_load_ps(d[k]);
+            const __m256 dk = direction[k] = _mm256_load_ps(d[k]);
             invDir[k] = _mm256_div_ps(_mm256_set1_ps(1.0f), dk);
             invDirFar[k] = _mm256_mul_ps(invDir[k], _mm256_set1_ps(wideRobustScale));
             negative[k] = static_cast<unsigned>(_mm256_movemask_ps(dk));
@@ -114,8 +114,11 @@ struct Packet {
             originFar[k] = neg ? hi : lo;
             invLo[k] = least(invDir[k]);
             invHi[k] = largest(invDir[k]);
-            invFarLo[k] = least(invDirFar[k]);
-            invFarHi[k] = largest(invDirFar[k]);
+            // The far reciprocals' bounds from the near ones': rounding to nearest is monotone and
+            // the scale positive, so fl(min(r) * s) = min(fl(r * s)), bit for bit: two of an
+            // axis's six reductions across the lanes become one multiplication each.
+            invFarLo[k] = _mm256_mul_ps(invLo[k], _mm256_set1_ps(wideRobustScale));
+            invFarHi[k] = _mm256_mul_ps(invHi[k], _mm256_set1_ps(wideRobustScale));
         }
     }
 
