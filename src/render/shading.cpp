@@ -62,21 +62,32 @@ std::vector<std::uint8_t> blackLeaves(const SceneAccel& accel) {
     return black;
 }
 
-// Per material, whether beyond() returns the lights' colour unchanged but for the sign of a
-// zero (Shader::plainBeyond): no transmission (no refracted ray), a reflection that makes no
-// reflected ray (kr = Reflection in each channel, not > 0) and no absorption (absorbed() returns
-// its colour as it is).
-std::vector<std::uint8_t> plainMaterials(const Scene& scene) {
-    std::vector<std::uint8_t> plain(scene.materials.size());
-    for (std::size_t i = 0; i < plain.size(); ++i) {
-        const Material& m = scene.materials[i];
-        const Colour kr{m.reflection, m.reflection, m.reflection};
-        plain[i] = m.transmission == Colour{} && !(maxComponent(kr) > 0) && m.absorption == Colour{};
-    }
-    return plain;
-}
+// A material's reflection weight kr before any Fresnel share of its transmission: Reflection in
+// each channel.
+Colour reflection(const Material& m) { return {m.reflection, m.reflection, m.reflection}; }
 
 }  // namespace
+
+// Per material, what beyond() does with its hits, fixed by the material alone:
+// - Plain: returns the lights' colour unchanged but for the sign of a zero (plainBeyond): no
+//   transmission (no refracted ray), a reflection that makes no reflected ray (kr = Reflection in
+//   each channel, not > 0) and no absorption (absorbed() returns its colour as it is);
+// - Mirror: no transmission and a reflection that makes a reflected ray (kr > 0), so that below
+//   the last depth, met from outside, the hit's one further ray is the reflected one, traced from
+//   the root (shadeLanes() traces those of a packet's lanes as a packet);
+// - Other: anything else (a transmission: refracted rays, Fresnel, total internal reflection).
+std::vector<Shader::Beyond> Shader::beyondKinds(const Scene& scene) {
+    std::vector<Beyond> kinds(scene.materials.size());
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+        const Material& m = scene.materials[i];
+        const bool reflects = maxComponent(reflection(m)) > 0;
+        const bool transmits = m.transmission != Colour{};
+        kinds[i] = !transmits && !reflects && m.absorption == Colour{} ? Beyond::Plain
+                   : !transmits && reflects                            ? Beyond::Mirror
+                                                                       : Beyond::Other;
+    }
+    return kinds;
+}
 
 SurfacePoint surfacePoint(const SceneAccel& accel, const Ray& ray, const Hit& hit, TraversalScratch& scratch) {
     SurfacePoint sp;
@@ -97,7 +108,7 @@ Shader::Shader(const SceneAccel& accel)
     : accel_(accel), scene_(accel.scene()),
       transmissive_(std::any_of(scene_.materials.begin(), scene_.materials.end(),
                                 [](const Material& m) { return m.transmission != Colour{}; })),
-      blackLeaf_(blackLeaves(accel)), plainMaterial_(plainMaterials(accel.scene())) {}
+      blackLeaf_(blackLeaves(accel)), beyond_(beyondKinds(accel.scene())) {}
 
 Colour Shader::trace(const Ray& ray, int depth, std::uint64_t& rays, const TileEntry& entry,
                      TraversalScratch& scratch, SampleId sample) const {
@@ -287,12 +298,11 @@ void Shader::shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned 
     unsigned mirror = 0;
     for (unsigned a = found; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        const Material& m = *at[i].m;
-        if (plainMaterial_[at[i].sp.material]) {
+        const Beyond kind = beyond_[at[i].sp.material];
+        if (kind == Beyond::Plain) {
             colours[i] = plainBeyond(at[i].colour, depth);
-        } else if (depth < scene_.image.maxDepth && m.transmission == Colour{} &&
-                   maxComponent(Colour{m.reflection, m.reflection, m.reflection}) > 0 &&
-                   dot(at[i].sp.geometricNormal, primary[i].dir) < 0) {
+        } else if (kind == Beyond::Mirror && depth < scene_.image.maxDepth &&
+                   dot(at[i].sp.geometricNormal, primary[i].dir) < 0) {  // entering, as beyond() tests it
             reflected[i] = reflectedRay(primary[i], at[i]);
             mirror |= 1u << i;
         } else {
@@ -308,12 +318,8 @@ void Shader::shadeLanes(const Ray (&primary)[8], const Hit (&hits)[8], unsigned 
     shadeLanes(reflected, bouncedHits.items, bounced, depth + 1, rays, scratch, samples, traced);
     for (unsigned a = mirror; a; a &= a - 1) {
         const int i = __builtin_ctz(a);
-        const Material& m = *at[i].m;
-        const Colour kr{m.reflection, m.reflection, m.reflection};
-        Colour colour = at[i].colour;
-        colour += kr * (bounced >> i & 1 ? traced[i] : scene_.image.background);
-        colour += Colour{};  // beyond()'s refracted term, zero without transmission
-        colours[i] = absorbed(colour, m, primary[i], hits[i], at[i].sp);
+        const Colour& seen = bounced >> i & 1 ? traced[i] : scene_.image.background;
+        colours[i] = beyondSum(at[i], reflection(*at[i].m), &seen, Colour{}, primary[i], hits[i]);
     }
 }
 
@@ -321,10 +327,9 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
                       TraversalScratch& scratch, SampleId sample) const {
     const SurfacePoint& sp = at.sp;
     const Material& m = *at.m;
-    Colour colour = at.colour;
-    if (depth >= scene_.image.maxDepth) return absorbed(colour, m, ray, hit, sp);
+    if (depth >= scene_.image.maxDepth) return absorbed(at.colour, m, ray, hit, sp);
 
-    Colour kr{m.reflection, m.reflection, m.reflection};
+    Colour kr = reflection(m);
     Colour refracted;
     // Rays that go on inside the object hit (refracted into it, reflected within it) ask the
     // scene from there (SceneAccel::intersectInside); the others from the root.
@@ -349,13 +354,19 @@ Colour Shader::beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, 
             kr += m.transmission;  // total internal reflection
         }
     }
-    if (maxComponent(kr) > 0) {
-        const Ray reflected = reflectedRay(ray, at);
-        colour += kr * (entering ? trace(reflected, depth + 1, rays, rootEntry, scratch, sample)
-                                 : traceInside(reflected, depth + 1, rays, hit.object, scratch, sample));
-    }
+    if (!(maxComponent(kr) > 0)) return beyondSum(at, kr, nullptr, refracted, ray, hit);
+    const Ray reflected = reflectedRay(ray, at);
+    const Colour traced = entering ? trace(reflected, depth + 1, rays, rootEntry, scratch, sample)
+                                   : traceInside(reflected, depth + 1, rays, hit.object, scratch, sample);
+    return beyondSum(at, kr, &traced, refracted, ray, hit);
+}
+
+Colour Shader::beyondSum(const Lit& at, const Colour& kr, const Colour* traced, const Colour& refracted, const Ray& ray,
+                         const Hit& hit) {
+    Colour colour = at.colour;
+    if (traced) colour += kr * *traced;
     colour += refracted;
-    return absorbed(colour, m, ray, hit, sp);
+    return absorbed(colour, *at.m, ray, hit, at.sp);
 }
 
 }  // namespace raycast

@@ -117,7 +117,16 @@ private:
     // shade()'s last step: the reflected and refracted terms and the absorption, after the lights.
     Colour beyond(const Ray& ray, const Hit& hit, const Lit& at, int depth, std::uint64_t& rays,
                   TraversalScratch& scratch, SampleId sample) const;
-    // beyond() of a hit whose material plainMaterial_ marks: the colour as it is, with beyond()'s
+    // beyond()'s sum once its rays are traced, written once for beyond() and for shadeLanes()'s
+    // mirror lanes (whose reflected rays are traced as a packet), so that both round alike: the
+    // lights' colour, plus kr times the reflected ray's colour where a reflected ray was cast
+    // (`traced` not null), plus the refracted term, then Beer's law (absorbed).
+    static Colour beyondSum(const Lit& at, const Colour& kr, const Colour* traced, const Colour& refracted,
+                            const Ray& ray, const Hit& hit);
+    // What beyond() does with the hits of a material (beyondKinds).
+    enum class Beyond : std::uint8_t { Plain, Mirror, Other };
+    static std::vector<Beyond> beyondKinds(const Scene& scene);
+    // beyond() of a hit whose material is Beyond::Plain: the colour as it is, with beyond()'s
     // addition of the (zero) refracted term below the last depth, which turns a -0 into +0.
     Colour plainBeyond(const Colour& colour, int depth) const {
         return depth >= scene_.image.maxDepth ? colour : colour + Colour{};
@@ -140,10 +149,11 @@ private:
     bool transmissive_;  // whether a material has Transmission: shadow rays then look past surfaces
     // Per object: whether its hits at the ray tree's last depth shade to exactly black (blackLeaves).
     std::vector<std::uint8_t> blackLeaf_;
-    // Per material: whether beyond() adds nothing to the lights' colour (no reflection, no
-    // transmission, no absorption): plainBeyond() gives its result without the call (beyond()
-    // and absorbed() were 6% of the notes-style render's instructions, most of them for such hits).
-    std::vector<std::uint8_t> plainMaterial_;
+    // Per material, what beyond() does with its hits (beyondKinds): for a Plain one plainBeyond()
+    // gives its result without the call (beyond() and absorbed() were 6% of the notes-style
+    // render's instructions, most of them for such hits); a Mirror one's lanes met from outside
+    // have their reflected rays traced as a packet (shadeLanes).
+    std::vector<Beyond> beyond_;
 };
 
 }  // namespace raycast
