@@ -26,8 +26,4 @@ bool intersect(const Plane& plane, const Ray& ray, double tMin, double tMax, Sur
     return true;
 }
 
-// n is stored unit length (normalised together with d when the scene is built), and it is the
-// gradient of n . x + d, so it is already the outward normal.
-Vec3 normalAt(const Plane& plane, const Vec3&, const SurfaceHit&) { return plane.normal; }
-
 }  // namespace raycast

@@ -14,7 +14,11 @@ struct Plane {
 
 Aabb bounds(const Plane& plane);
 bool intersect(const Plane& plane, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
-Vec3 normalAt(const Plane& plane, const Vec3& p, const SurfaceHit& hit);
+// n is stored unit length (normalised together with d when the scene is built), and it is the
+// gradient of n . x + d, so it is already the outward normal. Inline, as the sphere's: out of
+// line, the surface point read the returned normal back from memory by loads wider than the
+// callee's stores, which the store buffer cannot forward (docs/speed.md, twelfth session).
+inline Vec3 normalAt(const Plane& plane, const Vec3&, const SurfaceHit&) { return plane.normal; }
 // n . p + d: the signed distance, negative in the half-space n . x + d < 0 (a CSG operand).
 inline double solidDistance(const Plane& plane, const Vec3& p) { return dot(plane.normal, p) + plane.distance; }
 

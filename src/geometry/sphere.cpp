@@ -27,7 +27,6 @@ bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, S
 
 // The normalised gradient 2 (p - c); normalising rather than dividing by r keeps it unit length
 // when p lies a rounding error off the surface.
-Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit&) { return normalize(p - sphere.centre); }
 
 double solidDistance(const Sphere& sphere, const Vec3& p) { return length(p - sphere.centre) - sphere.radius; }
 
