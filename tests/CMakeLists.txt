@@ -20,6 +20,7 @@ add_executable(raycast_tests
   texture_test.cpp
   mesh_texcoords_test.cpp
   image_test.cpp
+  png_band_sizes_test.cpp
   exr_test.cpp
   command_modules_test.cpp
   bvh_test.cpp
