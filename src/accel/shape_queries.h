@@ -105,8 +105,8 @@ SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::u
             return inner.of<Shape>().surfaceAt(shape, index, p, hit, material, worldFromObject, own...);
         });
     } else {
+        if (worldFromObject.identity) return localSurface(shape, p, hit, material);
         SurfaceDetail d = localSurface(shape, p, hit, material);
-        if (worldFromObject.identity) return d;
         d.normal = worldFromObject.unitNormalToWorld(d.normal);
         d.shadingNormal = worldFromObject.unitNormalToWorld(d.shadingNormal);
         d.offset *= worldFromObject.scale;
