@@ -93,7 +93,7 @@ SurfaceDetail localSurface(const Shape& shape, const Vec3& p, const SurfaceHit& 
     }
 }
 
-// The surface at p (in the shape's coordinates), in the world's.
+// The surface at p (in the shape's coordinates), in the world's; untransformed, as made (docs/speed.md, twelfth session).
 template <class Shape>
 SurfaceDetail surfaceOf(const InnerStructures& inner, const Shape& shape, std::uint32_t index, const Vec3& p,
                         const SurfaceHit& hit, const Colour& material, const Transform& worldFromObject,
