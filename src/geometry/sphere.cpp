@@ -25,9 +25,6 @@ bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, S
     return true;
 }
 
-// The normalised gradient 2 (p - c); normalising rather than dividing by r keeps it unit length
-// when p lies a rounding error off the surface.
-
 double solidDistance(const Sphere& sphere, const Vec3& p) { return length(p - sphere.centre) - sphere.radius; }
 
 TextureCoordinates textureCoordinates(const Sphere& sphere, const Vec3& p) {

@@ -17,9 +17,9 @@ Aabb bounds(const Sphere& sphere);
 // The sphere itself: the scene BVH's leaf pre-test is then as tight as the sphere's own test.
 inline Ball boundingBall(const Sphere& sphere) { return {sphere.centre, sphere.radius}; }
 bool intersect(const Sphere& sphere, const Ray& ray, double tMin, double tMax, SurfaceHit& hit);
-// Inline: out of line, the surface point read the returned normal back from memory by loads
-// wider than the callee's stores, which the store buffer cannot forward (docs/speed.md, twelfth
-// session).
+// The normalised gradient 2 (p - c), unit length even when p lies a rounding error off the
+// surface (not divided by r). Inline: out of line, its result came back through memory, read by
+// loads wider than the stores, which the store buffer cannot forward (docs/speed.md, twelfth).
 inline Vec3 normalAt(const Sphere& sphere, const Vec3& p, const SurfaceHit&) { return normalize(p - sphere.centre); }
 // The signed distance from the surface, negative inside (a CSG operand: geometry/csg.h).
 double solidDistance(const Sphere& sphere, const Vec3& p);
