@@ -25,6 +25,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// This test process's folder for Open MPI's session directories (mpirunOptions), made at its
+// first job and removed when the process ends.
+const std::string& sessionBase() {
+    struct Folder {
+        fs::path path = fs::path(testing::TempDir()) / ("raycast-ompi-" + std::to_string(getpid()));
+        Folder() { fs::create_directories(path); }
+        ~Folder() {
+            std::error_code ignored;  // a job's leftovers must not fail the process's exit
+            fs::remove_all(path, ignored);
+        }
+    };
+    static const Folder folder;
+    static const std::string name = folder.path.string();
+    return name;
+}
+
 // mpirun's command line before raycast's: CI runs as root, which mpirun refuses unless told;
 // --oversubscribe lets 4 ranks share 2 cores. PMIX_MCA_gds=hash: Debian 12's mpirun (Open MPI
 // 4.1 over PMIx 4.2) deadlocks in its PMIx server's finalize, after every rank has ended, in
@@ -33,10 +49,14 @@ namespace fs = std::filesystem;
 // ASAN_OPTIONS) the ranks unwind the stack of every allocation in full, through Open MPI's
 // libraries, which are built without frame pointers: the frame-pointer unwinder stops in them,
 // and LeakSanitizer's suppressions of them (tests/sanitizers/lsan.supp) could not tell their
-// allocations from raycast's.
+// allocations from raycast's. OMPI_MCA_orte_tmpdir_base: each test process's jobs keep their
+// session directories under a folder of its own (sessionBase), since two mpiruns that start at
+// once (ctest -j2 runs two of these tests side by side) race to make and remove the shared
+// /tmp/ompi.HOST.UID, and one fails with "A call to mkdir was unable to create the desired
+// directory ... File exists" (Open MPI issue 8510).
 std::vector<std::string> mpirunOptions(int ranks) {
-    std::vector<std::string> options = {"/usr/bin/env", "PMIX_MCA_gds=hash", RAYCAST_MPIEXEC, "--allow-run-as-root",
-                                        "--oversubscribe"};
+    std::vector<std::string> options = {"/usr/bin/env", "PMIX_MCA_gds=hash", "OMPI_MCA_orte_tmpdir_base=" + sessionBase(),
+                                        RAYCAST_MPIEXEC, "--allow-run-as-root", "--oversubscribe"};
     if (const char* asan = std::getenv("ASAN_OPTIONS"))
         options.insert(options.end(), {"-x", std::string("ASAN_OPTIONS=") + asan + ":fast_unwind_on_malloc=0"});
     options.insert(options.end(), {"-np", std::to_string(ranks)});
