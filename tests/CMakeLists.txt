@@ -52,6 +52,8 @@ add_executable(raycast_tests
   pack_early_stop_test.cpp
   mesh_spawn_test.cpp
   tile_projection_test.cpp
+  tile_divisor_test.cpp
+  unordered_occlusion_test.cpp
   seams_test.cpp
   cli_test.cpp
   stats_rays_line_test.cpp

@@ -147,22 +147,19 @@ bool SceneBvh::intersect(const Ray& ray, double tMin, double& tMax, Test&& test,
     return found;
 }
 
-// Nearest boxes first, as for closest hits, though any hit will do: among many small objects
-// the ray passes the blocker most likely to be found soonest is the nearest, where an unordered
-// walk meets the subtrees along the ray in the order of their slots. A hit culls all that is left.
+// Any hit, boxes in the order of their slots (wide_traverse::any): the answer is whether some
+// primitive the boxes within [tMin, tMax] lead to blocks, the same whichever is tested first, so
+// the nearest-first walk's sorting and stack of entry distances are not needed; in the million-
+// sphere cloud this walk takes 8.6% fewer of the shadow rays' instructions (docs/speed.md,
+// twelfth session). Shadow rays through transmissive surfaces do not come here: they multiply
+// the transmittances of the surfaces nearest first (Shader::visibility, by intersectInside).
 template <class Test>
 bool SceneBvh::occluded(const Ray& ray, double tMin, double tMax, Test&& test) const {
     if (root_ == wideEmptyChild) return false;
     const WideRay r = wideRay(ray);
     const PackRay packRay(ray);
-    float tFar = cullDistance(tMax);
-    bool blocked = false;
-    wide_traverse::closest(nodes_.data(), r, static_cast<float>(tMin), tFar, nullptr, root_, [&](std::uint32_t ref) {
-        if (!forCandidates(ref, packRay, test)) return;
-        blocked = true;
-        tFar = -INFINITY;
-    });
-    return blocked;
+    return wide_traverse::any(nodes_.data(), r, static_cast<float>(tMin), cullDistance(tMax), root_,
+                              [&](std::uint32_t ref) { return forCandidates(ref, packRay, test); });
 }
 
 }  // namespace raycast

@@ -50,10 +50,17 @@ TileProjection::TileProjection(const SceneAccel& accel, const PinholeProjection&
     up_ = camera.vertical / h;
     halfWidth_ = 0.5 * w;
     halfHeight_ = 0.5 * h;
-    tilesX_ = (camera.width + tiles.size - 1) / tiles.size;
-    tilesY_ = (tiles.rowEnd - tiles.rowBegin + tiles.size - 1) / tiles.size;
-    enabled_ = wanted && tiles.size <= 256 && accel.boundedObjects().size() > SceneBvh::leafSize && w > 0 && h > 0 && std::isfinite(w + h) &&
-               tilesX_ > 0 && tilesY_ > 0;
+    // The binning's tile bounds (TileDivisor) hold for these tile sizes and pixel coordinates
+    // only: a larger tile or picture goes the BVH's way.
+    const bool inRange = tiles.size >= 1 && tiles.size <= TileDivisor::mostSize && camera.width <= TileDivisor::mostPixel &&
+                         tiles.rowBegin >= 0 && tiles.rowEnd <= TileDivisor::mostPixel;
+    if (inRange) {
+        tilesX_ = (camera.width + tiles.size - 1) / tiles.size;
+        tilesY_ = (tiles.rowEnd - tiles.rowBegin + tiles.size - 1) / tiles.size;
+        tileOf_ = TileDivisor(tiles.size);
+    }
+    enabled_ = wanted && inRange && accel.boundedObjects().size() > SceneBvh::leafSize && w > 0 && h > 0 &&
+               std::isfinite(w + h) && tilesX_ > 0 && tilesY_ > 0;
     forEachShapeType([&](auto type) {
         using Shape = typename decltype(type)::type;
         if (!projectable<Shape> && !accel.scene().of<Shape>().empty()) enabled_ = false;
@@ -186,8 +193,12 @@ void TileProjection::bin(const Frustum& frustum) {
                     continue;
                 }
                 if (rect.x0 > rect.x1 || rect.y0 > rect.y1) continue;
-                for (int ty = (rect.y0 - tiles_.rowBegin) / tiles_.size; ty <= (rect.y1 - tiles_.rowBegin) / tiles_.size; ++ty)
-                    for (int tx = rect.x0 / tiles_.size; tx <= rect.x1 / tiles_.size; ++tx)
+                // A rectangle that meets the rows lies within the picture (pixelSpans): every
+                // coordinate is one TileDivisor takes. The tiles' range once, not in each test.
+                const int tx0 = tileOf_(rect.x0), tx1 = tileOf_(rect.x1);
+                const int ty0 = tileOf_(rect.y0 - tiles_.rowBegin), ty1 = tileOf_(rect.y1 - tiles_.rowBegin);
+                for (int ty = ty0; ty <= ty1; ++ty)
+                    for (int tx = tx0; tx <= tx1; ++tx)
                         fn(static_cast<std::size_t>(ty) * tilesX_ + tx, ids[k], pack, k, inTile(rect, tx, ty));
             }
         }

@@ -56,6 +56,25 @@ struct TileLayout {
     int rowBegin = 0, rowEnd = 0;
 };
 
+// Division of a pixel coordinate by the tile size without a divide instruction (the binning
+// asks it four times for each of a million objects, twice: 32-bit idiv takes 10 to 14 cycles on
+// this host's cores): floor(n / d) = (n ceil(2^32 / d)) >> 32 for 0 <= n < 2^24 and
+// 1 <= d <= 256. With m = ceil(2^32 / d) = 2^32 / d + e, 0 <= e < 1, the product is
+// 2^32 (n / d + n e 2^-32), and n e 2^-32 < 2^24 2^-32 = 2^-8 <= 1 / d, while n / d falls
+// short of the next integer by at least 1 / d: the floor is n / d's.
+class TileDivisor {
+public:
+    static constexpr int mostPixel = (1 << 24) - 1;
+    static constexpr int mostSize = 256;
+    explicit TileDivisor(int size) : m_(((std::uint64_t{1} << 32) + static_cast<std::uint64_t>(size) - 1) / static_cast<std::uint64_t>(size)) {}
+    // pixel / size, for 0 <= pixel <= mostPixel and 1 <= size <= mostSize (TileProjection's
+    // constructor turns the projection off outside them).
+    int operator()(int pixel) const { return static_cast<int>((static_cast<std::uint64_t>(pixel) * m_) >> 32); }
+
+private:
+    std::uint64_t m_;
+};
+
 class TileProjection {
 public:
     static constexpr std::size_t defaultMostPixelsPerPixel = 4;  // see the constructor
@@ -120,6 +139,7 @@ private:
     const SceneAccel& accel_;
     PinholeProjection camera_;
     TileLayout tiles_;
+    TileDivisor tileOf_{1};  // tiles_.size's
     int tilesX_ = 0, tilesY_ = 0;
     Vec3 right_, up_;  // unit vectors along horizontal and vertical
     double halfWidth_ = 0, halfHeight_ = 0;  // |horizontal| / 2, |vertical| / 2
