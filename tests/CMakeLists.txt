@@ -28,6 +28,7 @@ add_executable(raycast_tests
   scene_bvh_test.cpp
   transform_test.cpp
   wide_bvh_test.cpp
+  record_columns_test.cpp
   frustum_test.cpp
   camera_test.cpp
   shading_test.cpp

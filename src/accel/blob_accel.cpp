@@ -26,7 +26,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 
+#include "accel/record_columns.h"
 #include "geometry/fast_exp.h"
 #include "geometry/root_isolation.h"
 
@@ -87,9 +89,21 @@ struct TermArrays {
     std::vector<Double4> tIn, tOut, tv, A, coef;
 
     void assign(std::span<const RayTerm> terms) {
-        const std::size_t groups = (terms.size() + 3) / 4;
+        const std::size_t groups = (terms.size() + 3) / 4, full = terms.size() / 4;
         for (auto* v : {&tIn, &tOut, &tv, &A, &coef}) v->resize(groups);
-        for (std::size_t g = 0; g < groups; ++g) {
+        // Four whole records at a time (record_columns.h), the last group lane by lane with its padding.
+        static_assert(offsetof(RayTerm, tOut) == 8 && offsetof(RayTerm, tv) == 16 && offsetof(RayTerm, A) == 24 &&
+                      offsetof(RayTerm, qMin) == 32 && offsetof(RayTerm, strength) == 40 && sizeof(RayTerm) == 64);
+        for (std::size_t g = 0; g < full; ++g) {
+            Double4 c[6];
+            columnsOfFour(reinterpret_cast<const double*>(&terms[4 * g]), c);
+            tIn[g] = c[0];
+            tOut[g] = c[1];
+            tv[g] = c[2];
+            A[g] = c[3];
+            coef[g] = coefficient(c[5], c[4]);
+        }
+        for (std::size_t g = full; g < groups; ++g) {
             Double4 qMin{}, strength{};
             for (std::size_t lane = 0; lane < 4; ++lane) {
                 const std::size_t k = 4 * g + lane;
