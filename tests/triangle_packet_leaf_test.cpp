@@ -4,6 +4,8 @@
 // query's answer, bit for bit.
 #include <gtest/gtest.h>
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -33,7 +35,12 @@ TEST(TrianglePacketLeaf, WatertightRaysAreTheConstructorsLaneByLane) {
         const unsigned lanes = bundle % 3 == 0 ? (static_cast<unsigned>(rng()) & 0xffu) | 1u : 0xffu;
         WatertightRay packet[8];
         for (WatertightRay& r : packet) r.kx = -1;  // lanes outside `lanes` must stay as they are
-        watertightRays(origin, dir, lanes, packet);
+        // By axis, as the packet traversal keeps them (wide_frustum::Packet::direction); the
+        // lanes outside `lanes` hold directions too, which must not be written out.
+        alignas(32) float d[3][8];
+        for (int i = 0; i < 8; ++i)
+            for (int k = 0; k < 3; ++k) d[k][i] = dir[i][k];
+        watertightRays(origin, _mm256_load_ps(d[0]), _mm256_load_ps(d[1]), _mm256_load_ps(d[2]), lanes, packet);
         for (int i = 0; i < 8; ++i) {
             if (!(lanes >> i & 1)) {
                 EXPECT_EQ(packet[i].kx, -1);

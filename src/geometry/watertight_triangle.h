@@ -54,13 +54,12 @@ struct WatertightRay {
     }
 };
 
-// WatertightRay of each ray of `lanes` (not empty) of a packet, ray i from origin[i] along
-// dir[i], into out[i]: the constructor's choices and IEEE divisions for eight rays at once in
-// AVX2, lane by lane the same bits (the packets set up 8 rays a leaf query, and the scalar
-// constructor's three divisions and branches per ray were a tenth of a packet query).
-// Here the directions come by axis, lane i of d0, d1, d2 being ray i's (lanes outside `lanes` may
-// hold any values: they are computed and not written out), as the packet traversal
-// has them in vectors already (wide_frustum::Packet::direction).
+// WatertightRay of each ray of `lanes` (not empty) of a packet, ray i from origin[i] along the
+// direction in lane i of d0, d1, d2 (by axis, as the packet traversal keeps them:
+// wide_frustum::Packet::direction; lanes outside `lanes` may hold any values: they are computed
+// and not written out), into out[i]: the constructor's choices and IEEE divisions for eight rays
+// at once in AVX2, lane by lane the same bits (the packets set up 8 rays a leaf query, and the
+// scalar constructor's three divisions and branches per ray were a tenth of a packet query).
 inline void watertightRays(const float (*origin)[3], __m256 d0, __m256 d1, __m256 d2, unsigned lanes,
                            WatertightRay (&out)[8]) {
     const __m256 magnitude = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
@@ -94,15 +93,6 @@ inline void watertightRays(const float (*origin)[3], __m256 d0, __m256 d1, __m25
         r.sz = sz[i];
         for (int a = 0; a < 3; ++a) r.origin[a] = origin[i][a];
     }
-}
-
-// The same from the rays' directions dir[i] as rows.
-inline void watertightRays(const float (*origin)[3], const float (*dir)[3], unsigned lanes, WatertightRay (&out)[8]) {
-    const int first = __builtin_ctz(lanes);
-    alignas(32) float d[3][8];
-    for (int i = 0; i < 8; ++i)
-        for (int a = 0; a < 3; ++a) d[a][i] = dir[(lanes >> i & 1) ? i : first][a];  // others repeat a member
-    watertightRays(origin, _mm256_load_ps(d[0]), _mm256_load_ps(d[1]), _mm256_load_ps(d[2]), lanes, out);
 }
 
 // Nearest hit within one pack: lane, distance and barycentrics.
